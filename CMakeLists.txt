@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.16)
+project(conf_slammot_bench VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SLAMMOT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SLAMMOT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(SLAMMOT_NATIVE "Compile with -march=native" OFF)
+
+include(cmake/SlammotWarnings.cmake)
+if(SLAMMOT_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_subdirectory(slammot)
+add_subdirectory(sim)
+add_subdirectory(eval)
+
+if(SLAMMOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SLAMMOT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,29 @@
+# The pure core: Eigen + Ceres only. Configures on its own (`cmake -S slammot`) as well as from the
+# top level, which proves it needs nothing from sim/ or eval/.
+cmake_minimum_required(VERSION 3.16)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(slammot_core CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/SlammotWarnings.cmake)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+
+add_library(slammot)
+target_include_directories(slammot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(slammot PUBLIC Eigen3::Eigen Ceres::ceres)
+target_compile_features(slammot PUBLIC cxx_std_17)
+slammot_set_warnings(slammot)
+
+# One source list per area, each owned by that area.
+include(src/core/sources.cmake)
+foreach(area odometry tracking joint)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake)
+    include(src/${area}/sources.cmake)
+  endif()
+endforeach()
