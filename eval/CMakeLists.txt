@@ -10,11 +10,6 @@ target_include_directories(slammot_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(slammot_eval PUBLIC slammot nlohmann_json::nlohmann_json)
 slammot_set_warnings(slammot_eval)
 target_sources(slammot_eval PRIVATE src/version.cpp)
-foreach(area metrics kitti)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake)
-    include(src/${area}/sources.cmake)
-  endif()
-endforeach()
 
 add_library(slammot_driver)
 target_include_directories(slammot_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,11 +12,10 @@ target_link_libraries(slammot_sim PUBLIC slammot PRIVATE SUMO::libsumocpp embree
 target_compile_definitions(slammot_sim PRIVATE SLAMMOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 slammot_set_warnings(slammot_sim)
 
-# One source list per area, each owned by that area.
-foreach(area scenario sumo lidar detector)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake)
-    include(src/${area}/sources.cmake)
-  endif()
+# Source lists per area (src/<area>/*.cmake, each `target_sources(slammot_sim PRIVATE ...)`).
+file(GLOB SLAMMOT_SIM_AREA_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cmake)
+foreach(f ${SLAMMOT_SIM_AREA_LISTS})
+  include(${f})
 endforeach()
 # A library needs at least one source.
 target_sources(slammot_sim PRIVATE src/sim_info.cpp)

@@ -20,10 +20,9 @@ target_link_libraries(slammot PUBLIC Eigen3::Eigen Ceres::ceres)
 target_compile_features(slammot PUBLIC cxx_std_17)
 slammot_set_warnings(slammot)
 
-# One source list per area, each owned by that area.
-include(src/core/sources.cmake)
-foreach(area odometry tracking joint)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake)
-    include(src/${area}/sources.cmake)
-  endif()
+# Source lists per area (src/<area>/*.cmake, each `target_sources(slammot PRIVATE ...)`), owned by
+# that area so areas never edit a shared list.
+file(GLOB SLAMMOT_AREA_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cmake)
+foreach(f ${SLAMMOT_AREA_LISTS})
+  include(${f})
 endforeach()
