@@ -9,19 +9,21 @@ add_library(slammot_eval)
 target_include_directories(slammot_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slammot_eval PUBLIC slammot nlohmann_json::nlohmann_json)
 slammot_set_warnings(slammot_eval)
-target_sources(slammot_eval PRIVATE src/version.cpp)
+target_sources(slammot_eval PRIVATE src/version.cpp src/run_paths.cpp)
 
 add_library(slammot_driver)
 target_include_directories(slammot_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slammot_driver PUBLIC slammot slammot_eval slammot_sim PRIVATE yaml-cpp TBB::tbb)
 target_compile_definitions(slammot_driver PRIVATE SLAMMOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 slammot_set_warnings(slammot_driver)
-foreach(area export run report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake)
-    include(src/${area}/sources.cmake)
-  endif()
+
+# Source lists per area (src/<area>/*.cmake), each naming its target: `target_sources(slammot_eval
+# PRIVATE ...)` for metrics/kitti (core types only), `slammot_driver` for export/run/report/replay/
+# sweep (may use sim/).
+file(GLOB SLAMMOT_EVAL_AREA_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cmake)
+foreach(f ${SLAMMOT_EVAL_AREA_LISTS})
+  include(${f})
 endforeach()
-target_sources(slammot_driver PRIVATE src/run_paths.cpp)
 
 # The CLI: app/main.cpp plus one app/cmd_<name>.cpp per subcommand, each registering itself.
 file(GLOB SLAMMOT_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/cmd_*.cpp)

@@ -1,0 +1,111 @@
+// Simulator benchmarks on the default scenario (intersection-occlusion): targets ray cast <= 5 ms
+// per HDL-64E scan, whole simulated frame <= 15 ms on the 2-core CI machine.
+
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "sim/lidar/lidar_scanner.hpp"
+#include "sim/lidar/visibility.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+using namespace slammot::sim;
+
+const Scenario& defaultScenario() {
+  static const Scenario s = loadScenario("intersection-occlusion");
+  return s;
+}
+
+/// 30 cars around the junction, the sensor where the ego waits.
+std::vector<SceneObject> junctionTraffic() {
+  std::vector<SceneObject> objects;
+  for (int i = 0; i < 30; ++i) {
+    slammot::Box3 b;
+    const bool ew = i % 2 == 0;
+    const double along = -90.0 + 6.0 * i;
+    b.center_m = ew ? Eigen::Vector3d(along, (i % 4 == 0) ? 1.6 : -4.8, 0.75)
+                    : Eigen::Vector3d((i % 4 == 1) ? 1.6 : -1.6, along, 0.75);
+    b.length_m = 4.5;
+    b.width_m = 1.8;
+    b.height_m = 1.5;
+    b.yaw_rad = ew ? 0.0 : 1.5707963;
+    SceneObject o{i, b, b};
+    o.box_end_world.center_m += (ew ? Eigen::Vector3d(1.2, 0, 0) : Eigen::Vector3d(0, 1.2, 0));
+    objects.push_back(o);
+  }
+  return objects;
+}
+
+Eigen::Isometry3d sensorPose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(4.8, -20.7, 1.73);
+  T.linear() = Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+void BM_RayCastHdl64e(benchmark::State& state) {
+  Scene scene(defaultScenario().world);
+  scene.setObjects(junctionTraffic());
+  const LidarScanner scanner(defaultScenario().sensor);
+  ScanResult scan;
+  Eigen::Isometry3d T1 = sensorPose();
+  T1.translation().y() += 1.0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    scanner.scan(scene, sensorPose(), T1, seed++, scan);
+    benchmark::DoNotOptimize(scan.points.xyz_m.data());
+  }
+  state.counters["Mrays/s"] = benchmark::Counter(
+      static_cast<double>(scanner.config().raysPerScan()) * state.iterations() / 1e6,
+      benchmark::Counter::kIsRate);
+  state.counters["points"] = static_cast<double>(scan.points.size());
+}
+BENCHMARK(BM_RayCastHdl64e)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SceneUpdate30(benchmark::State& state) {
+  Scene scene(defaultScenario().world);
+  const auto objects = junctionTraffic();
+  for (auto _ : state) scene.setObjects(objects);
+}
+BENCHMARK(BM_SceneUpdate30)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Visibility30(benchmark::State& state) {
+  Scene scene(defaultScenario().world);
+  scene.setObjects(junctionTraffic());
+  const LidarScanner scanner(defaultScenario().sensor);
+  ScanResult scan;
+  scanner.scan(scene, sensorPose(), sensorPose(), 1, scan);
+  for (auto _ : state) benchmark::DoNotOptimize(computeVisibility(scene, scanner, scan));
+}
+BENCHMARK(BM_Visibility30)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Whole frames of the default scenario through SimulatedRun, restarted when it ends; the
+/// counters are the mean stage times per frame.
+void BM_SimulatedFrame(benchmark::State& state) {
+  auto run = std::make_unique<SimulatedRun>(defaultScenario());
+  SimFrame frame;
+  SimTimings sum;
+  for (auto _ : state) {
+    if (!run->next(frame)) {
+      state.PauseTiming();
+      run.reset();
+      run = std::make_unique<SimulatedRun>(defaultScenario());
+      state.ResumeTiming();
+      run->next(frame);
+    }
+    sum.sumo_ms += frame.timings.sumo_ms;
+    sum.scene_ms += frame.timings.scene_ms;
+    sum.raycast_ms += frame.timings.raycast_ms;
+    sum.gt_ms += frame.timings.gt_ms;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["sumo_ms"] = sum.sumo_ms / n;
+  state.counters["scene_ms"] = sum.scene_ms / n;
+  state.counters["raycast_ms"] = sum.raycast_ms / n;
+  state.counters["gt_ms"] = sum.gt_ms / n;
+}
+BENCHMARK(BM_SimulatedFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(450);
+
+}  // namespace

@@ -1,0 +1,89 @@
+// Tracking cost per frame with 30 live tracks (target <= 10 ms per frame on the 2-core machine).
+// 30 cars on six lanes with seeded box noise and 5% random misses, ego driving along; the tracker
+// is warmed up for 30 frames so every track is confirmed and the window is full, then each
+// iteration is one frame.
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "slammot/core/se3.hpp"
+#include "slammot/tracking/tracker.hpp"
+
+namespace {
+
+using slammot::Box3;
+using slammot::Detection;
+
+struct Scene {
+  std::mt19937 rng{42};
+  int frame = 0;
+  static constexpr int kTargets = 30;
+
+  Eigen::Isometry3d ego() const { return slammot::poseFromXyzRpy(10.0 * 0.1 * frame, 0.0, 1.7, 0, 0, 0); }
+
+  std::vector<Detection> detections() {
+    std::normal_distribution<double> n01(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Detection> out;
+    const double t = 0.1 * frame;
+    const Eigen::Isometry3d T_ego_world = ego().inverse();
+    for (int i = 0; i < kTargets; ++i) {
+      if (u(rng) < 0.05) continue;
+      const int lane = i % 6;
+      const double dir = lane < 3 ? 1.0 : -1.0;
+      const double speed = 8.0 + 0.5 * (i % 5);
+      Box3 w;
+      w.center_m = {-40.0 + 14.0 * (i / 6) + dir * speed * t,
+                    -10.0 + 3.5 * lane + 0.1 * n01(rng), 0.8};
+      w.center_m.x() += 0.1 * n01(rng);
+      w.length_m = 4.5;
+      w.width_m = 1.8;
+      w.height_m = 1.6;
+      w.yaw_rad = (dir > 0 ? 0.0 : M_PI) + 0.02 * n01(rng);
+      Detection d;
+      d.box_sensor = slammot::transformBox(T_ego_world, w);
+      d.confidence = 0.6 + 0.35 * u(rng);
+      out.push_back(d);
+    }
+    ++frame;
+    return out;
+  }
+};
+
+void runMethod(benchmark::State& state, slammot::TrackerMethod method) {
+  slammot::Tracker tracker(slammot::trackerConfigFor(method));
+  Scene scene;
+  std::size_t live = 0;
+  for (int k = 0; k < 30; ++k) live = tracker.update(scene.detections(), scene.ego(), 0.1 * k).size();
+  double solve_ms = 0.0;
+  double assoc_ms = 0.0;
+  double rounds = 0.0;
+  for (auto _ : state) {
+    const Eigen::Isometry3d T = scene.ego();
+    const double stamp = 0.1 * scene.frame;
+    auto dets = scene.detections();
+    live = tracker.update(dets, T, stamp).size();
+    solve_ms += tracker.lastTimings().solve_ms;
+    assoc_ms += tracker.lastTimings().association_ms;
+    rounds += tracker.lastTimings().solve_rounds;
+    benchmark::DoNotOptimize(live);
+  }
+  state.counters["live_tracks"] = static_cast<double>(live);
+  state.counters["solve_ms"] = solve_ms / static_cast<double>(state.iterations());
+  state.counters["solve_rounds"] = rounds / static_cast<double>(state.iterations());
+  state.counters["assoc_ms"] = assoc_ms / static_cast<double>(state.iterations());
+}
+
+void BM_TrackConf30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kConf); }
+void BM_TrackConfPred30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kConfPred); }
+void BM_TrackFg3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kFg3dmot); }
+void BM_TrackAb3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kAb3dmot); }
+BENCHMARK(BM_TrackConf30)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_TrackConfPred30)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_TrackFg3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_TrackAb3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);
+
+}  // namespace

@@ -1,0 +1,77 @@
+// `slammot bench [SCENARIO] [--frames N]`: simulator cost per frame, stage by stage (DESIGN 6-7).
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "sim/simulation.hpp"
+
+namespace slammot::cli {
+namespace {
+
+struct BenchOptions {
+  std::string scenario = "intersection-occlusion";
+  int frames = 0;
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+int runBench(const BenchOptions& o) {
+  const sim::Scenario scenario = sim::loadScenario(o.scenario);
+  sim::SimulatedRun run(scenario);
+  std::vector<double> stages[5];
+  sim::SimFrame frame;
+  std::size_t points = 0;
+  while ((o.frames <= 0 || static_cast<int>(stages[0].size()) < o.frames) && run.next(frame)) {
+    const sim::SimTimings& t = frame.timings;
+    const double v[5] = {t.sumo_ms, t.scene_ms, t.raycast_ms, t.gt_ms, t.total_ms()};
+    for (int i = 0; i < 5; ++i) stages[i].push_back(v[i]);
+    points += frame.frame.points.size();
+  }
+  const auto n = stages[0].size();
+  if (n == 0) {
+    std::cerr << "slammot bench: the scenario produced no frames\n";
+    return 1;
+  }
+  const char* names[5] = {"SUMO step", "scene update", "ray cast", "GT / visibility", "whole frame"};
+  const char* targets[5] = {"", "", "<= 5", "", "<= 15"};
+  std::printf("slammot bench: %s, %zu frames, sensor %s (%d rays/scan), %.0f points/frame\n",
+              scenario.name.c_str(), n, scenario.sensor.name.c_str(),
+              scenario.sensor.raysPerScan(), static_cast<double>(points) / n);
+  std::printf("%-16s %9s %9s %9s %9s %8s\n", "stage (ms/frame)", "mean", "p50", "p95", "max",
+              "target");
+  for (int i = 0; i < 5; ++i) {
+    double sum = 0;
+    for (double x : stages[i]) sum += x;
+    std::printf("%-16s %9.2f %9.2f %9.2f %9.2f %8s\n", names[i], sum / n,
+                percentile(stages[i], 0.5), percentile(stages[i], 0.95),
+                *std::max_element(stages[i].begin(), stages[i].end()), targets[i]);
+  }
+  double ray_sum = 0;
+  for (double x : stages[2]) ray_sum += x;
+  std::printf("ray throughput: %.1f Mrays/s\n",
+              scenario.sensor.raysPerScan() * static_cast<double>(n) / (ray_sum * 1e3));
+  return 0;
+}
+
+void setupBench(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("bench", "Time the simulator per frame (SUMO, scene, rays, GT)");
+  auto opts = std::make_shared<BenchOptions>();
+  cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
+      ->capture_default_str();
+  cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([opts, &exit_code]() { exit_code = runBench(*opts); });
+}
+
+const RegisterCommand kRegister{60, "bench", setupBench};
+
+}  // namespace
+}  // namespace slammot::cli

@@ -1,0 +1,34 @@
+// `slammot export SCENARIO --out DIR [--sequence 0000] [--frames N] [--seed N]` (DESIGN 7).
+
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "eval/export/kitti_export.hpp"
+
+namespace slammot::cli {
+namespace {
+
+void setupExport(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("export", "Write a simulated run as a KITTI tracking dataset");
+  auto opts = std::make_shared<eval::ExportOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
+      ->required();
+  cmd->add_option("--out", opts->out_dir, "Dataset root (velodyne/, label_02/, calib/, poses/)")
+      ->required();
+  cmd->add_option("--sequence", opts->sequence, "Sequence name")->capture_default_str();
+  cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
+      ->check(CLI::NonNegativeNumber);
+  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)");
+  cmd->callback([opts, seed, seed_opt, &exit_code]() {
+    eval::ExportOptions o = *opts;
+    if (seed_opt->count() > 0) o.seed = *seed;
+    eval::exportKittiDataset(o, std::cout);
+    exit_code = 0;
+  });
+}
+
+const RegisterCommand kRegister{20, "export", setupExport};
+
+}  // namespace
+}  // namespace slammot::cli

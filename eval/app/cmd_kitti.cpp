@@ -1,0 +1,46 @@
+// `slammot kitti --root DIR --detections DIR [--seqmap FILE] [--poses DIR] [--method ...]
+// [--out DIR]` (DESIGN 7, issue 9).
+
+#include <iostream>
+#include <memory>
+
+#include "command_registry.hpp"
+#include "eval/replay/kitti_command.hpp"
+
+namespace slammot::cli {
+namespace {
+
+void setupKitti(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "kitti", "Replay a KITTI tracking root (full SLAMMOT with scans, else tracking-only), write "
+               "KITTI result files and score them");
+  auto o = std::make_shared<eval::KittiCommandOptions>();
+  cmd->add_option("--root", o->root, "KITTI tracking root: calib/, label_02/, [velodyne/, oxts/]")
+      ->required();
+  cmd->add_option("--detections", o->detections,
+                  "Detections: <dir>/<Class>/<seq>.txt (AB3DMOT) or <dir>/<seq>/<frame>.txt")
+      ->required();
+  cmd->add_option("--seqmap", o->seqmap, "Seqmap of the sequences to replay (default: all labels)");
+  cmd->add_option("--poses", o->poses, "Ego poses <dir>/<seq>.txt (KITTI odometry format)");
+  cmd->add_option("--poses-frame", o->poses_frame, "Sensor the pose files describe: camera|lidar")
+      ->capture_default_str();
+  cmd->add_option("--method", o->methods,
+                  "conf|conf-pred|fg3dmot|ab3dmot|separate|all, or a comma list")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder (default runs/kitti-<time>/)");
+  cmd->add_option("--score-calibration", o->score_calibration,
+                  "Raw score -> c_det: auto|identity|sigmoid[:SCALE:OFFSET]|linear:SCALE:OFFSET")
+      ->capture_default_str();
+  cmd->add_option("--mode", o->mode, "auto|full|tracking (auto: full when every scan exists)")
+      ->capture_default_str();
+  cmd->add_option("--iou", o->iou_thresholds, "3D IoU thresholds of the evaluation")
+      ->capture_default_str();
+  cmd->add_flag("!--no-sweep", o->sweep, "Skip the sAMOTA score-threshold sweep");
+  cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  cmd->callback([o, &exit_code]() { exit_code = eval::kittiCommand(*o, std::cout, std::cerr); });
+}
+
+const RegisterCommand kRegister{30, "kitti", setupKitti};
+
+}  // namespace
+}  // namespace slammot::cli

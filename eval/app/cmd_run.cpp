@@ -1,0 +1,53 @@
+// `slammot run [SCENARIO] [--method ...] [--seed N] [--out DIR] [--frames N] ...` (DESIGN 7).
+
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "eval/run/run_command.hpp"
+
+namespace slammot::cli {
+namespace {
+
+void setupRun(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "run", "Simulate a scenario once and run every selected method on the same frame stream");
+  auto opts = std::make_shared<eval::RunOptions>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
+      ->capture_default_str();
+  cmd->add_option("--method", opts->methods,
+                  "conf|conf-pred|fg3dmot|ab3dmot|separate|all, or a comma list")
+      ->capture_default_str();
+  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed of SUMO and the detector (default: the "
+                                                    "scenario's)");
+  cmd->add_option("--out", opts->out_dir, "Run folder (default runs/<scenario>-<time>/)");
+  cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--detector-override", opts->detector_overrides,
+                  "YAML mapping merged into the scenario's detector: block (repeatable)");
+  cmd->add_option("--set", opts->sets,
+                  "detector.KEY=VALUE or evaluation.KEY=VALUE (dotted keys, repeatable)");
+  cmd->add_option("--gap-length", opts->gap_length,
+                  "Force gaps of K missed frames for every object (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--gap-start", opts->gap_start, "Frame of the first forced gap")
+      ->capture_default_str();
+  cmd->add_option("--gap-period", opts->gap_period,
+                  "Frames between forced-gap starts (0: gap length + 40)");
+  cmd->add_flag("--gt-ego", opts->ego_from_gt,
+                "Track on ground-truth ego poses instead of LiDAR odometry");
+  cmd->add_flag("--quiet", opts->quiet, "No progress bar and no table (sweep jobs)");
+  auto no_report = std::make_shared<bool>(false);
+  cmd->add_flag("--no-report", *no_report, "Skip report.html (plots)");
+  cmd->callback([opts, seed, seed_opt, no_report, &exit_code]() {
+    eval::RunOptions o = *opts;
+    if (seed_opt->count() > 0) o.seed = *seed;
+    o.report = !*no_report;
+    exit_code = eval::runCommand(o, std::cout, std::cerr);
+  });
+}
+
+const RegisterCommand kRegister{10, "run", setupRun};
+
+}  // namespace
+}  // namespace slammot::cli

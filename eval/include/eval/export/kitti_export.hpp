@@ -1,0 +1,50 @@
+#pragma once
+// A simulated run written to disk in KITTI tracking layout (DESIGN 1, 7: `slammot export`):
+//   <out>/velodyne/<seq>/<frame %06d>.bin   float32 x y z reflectance, LiDAR frame
+//   <out>/label_02/<seq>.txt                 17-column tracking labels, rectified camera frame
+//   <out>/calib/<seq>.txt                    synthetic KITTI-like calibration, original spelling
+//   <out>/poses/<seq>.txt                    camera-0 poses T_cam0_cami (KITTI odometry format)
+//   <out>/sim_gt/<seq>.csv                   per object and frame: points, visible fraction, ...
+// Labels hold every object the LiDAR hit at least once in that frame; objects outside the
+// camera image get truncated = 2 and a zero 2D box (camera evaluators ignore them).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "eval/kitti/kitti_types.hpp"
+#include "slammot/core/ground_truth.hpp"
+
+namespace slammot::eval {
+
+struct ExportOptions {
+  std::string scenario = "intersection-occlusion";  ///< Name in scenarios/ or a YAML path.
+  std::filesystem::path out_dir;                    ///< Dataset root (created).
+  std::string sequence = "0000";                    ///< Sequence name (4 digits in KITTI).
+  int frames = 0;                                   ///< Stop after N frames (0: whole run).
+  std::optional<std::uint64_t> seed;                ///< Overrides the scenario's seed.
+};
+
+struct ExportSummary {
+  int frames = 0;
+  int label_rows = 0;
+};
+
+/// A KITTI-like calibration: Tr_velo_cam = the axis permutation velodyne (x fwd, y left, z up)
+/// -> camera (x right, y down, z fwd) with KITTI's ~0.27 m offset, R_rect = I, and the P2 of
+/// KITTI tracking sequence 0000. Exactly orthonormal, so poses convert without loss.
+KittiCalib syntheticKittiCalib();
+
+/// KITTI type name of a class (bus -> "Tram", two-wheelers -> "Cyclist", unknown -> "Misc").
+std::string kittiTypeName(ObjectClass cls);
+
+/// One label row of a ground-truth object seen from the LiDAR pose T_world_velo.
+KittiTrackingRow kittiLabelRow(const GroundTruthObject& object, const Eigen::Isometry3d& T_world_velo,
+                               const KittiCalib& calib, int frame);
+
+/// Runs the scenario through the simulator and writes the dataset; progress lines go to `log`.
+ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log);
+
+}  // namespace slammot::eval

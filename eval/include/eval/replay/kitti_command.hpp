@@ -1,0 +1,29 @@
+#pragma once
+// `slammot kitti` (DESIGN 7): replay a KITTI tracking root, write per-method result folders,
+// results.json, and print the evaluation table.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace slammot::eval {
+
+struct KittiCommandOptions {
+  std::string root;                 ///< KITTI tracking root (calib/, label_02/, [velodyne/, oxts/]).
+  std::string detections;           ///< Detector folder (AB3DMOT or KITTI object-result layout).
+  std::string seqmap;               ///< Empty: every label_02 sequence.
+  std::string poses;                ///< Pose folder (<seq>.txt, KITTI odometry format); empty: none.
+  std::string poses_frame = "camera";  ///< camera | lidar: which sensor the pose files describe.
+  std::string methods = "all";      ///< all | name | comma list.
+  std::string out;                  ///< Empty: runs/kitti-<time>/.
+  std::string score_calibration = "auto";  ///< auto | identity | sigmoid[:s:o] | linear:s:o.
+  std::string mode = "auto";        ///< auto | full | tracking.
+  std::vector<double> iou_thresholds = {0.25, 0.5};
+  bool sweep = true;                ///< sAMOTA / best-threshold MOTA sweep.
+  bool quiet = false;               ///< No progress bar.
+};
+
+/// Runs the command; returns the exit code (errors are printed to `err`, naming file/line).
+int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace slammot::eval

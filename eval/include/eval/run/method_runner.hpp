@@ -1,0 +1,56 @@
+#pragma once
+// One method of DESIGN 4.8 as the run loop drives it: frame in, ego pose + tracks + timings out.
+// Each method is the SLAMMOT pipeline (slammot::SlamMot) with its own odometry, unless the ego
+// poses are given by a shared stage (ground truth: tracking-only evaluation), computed once per
+// frame for every method.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "eval/run/run_record.hpp"
+#include "slammot/core/frame.hpp"
+#include "slammot/core/trajectory.hpp"
+
+namespace slammot::eval {
+
+/// Ego pose of one frame from the shared pose stage.
+struct SharedPose {
+  Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
+  bool valid = false;   ///< False when no shared stage ran (no runner needs one).
+};
+
+struct MethodStep {
+  Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
+  std::vector<TrackOutput> tracks;   ///< Track boxes in the method's world frame.
+  StageTimings timings;
+};
+
+class MethodRunner {
+ public:
+  virtual ~MethodRunner() = default;
+  virtual const std::string& name() const = 0;
+  /// True when the runner tracks on the shared stage's poses instead of registering scans.
+  virtual bool usesSharedPose() const = 0;
+  virtual MethodStep step(const Frame& frame, const SharedPose& poses) = 0;
+};
+
+/// Produces the shared ego pose per frame (e.g. ground truth).
+class PoseStage {
+ public:
+  virtual ~PoseStage() = default;
+  /// `gt` is there for stages that replay ground truth; a real pose source must not read it.
+  virtual SharedPose step(const Frame& frame, const GroundTruthFrame& gt) = 0;
+};
+
+/// The SLAMMOT pipeline of the given method (conf, conf-pred, fg3dmot: joint graph; ab3dmot,
+/// separate: tracking on the odometry poses). With `poses_given` it uses the shared stage's poses
+/// instead of registering scans. Throws std::invalid_argument on an unknown method name.
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given);
+
+/// Replays the ground-truth ego pose (tracking-only evaluation, synthetic streams without points).
+std::unique_ptr<PoseStage> makeGroundTruthPoseStage();
+
+}  // namespace slammot::eval

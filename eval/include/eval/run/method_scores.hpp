@@ -1,0 +1,43 @@
+#pragma once
+// The figures of one method in one run: exactly the results.json entry of DESIGN 7, plus the gap
+// counts behind the ID recovery rates (for the CSV and the pooled rate in the table).
+
+#include <limits>
+#include <map>
+#include <string>
+
+namespace slammot::eval {
+
+/// Mean wall time per frame of each stage (ms); sim_ms is the shared simulation + detector time.
+struct TimingSummary {
+  double odometry_ms = 0.0;
+  double association_ms = 0.0;
+  double solve_ms = 0.0;
+  double core_ms = 0.0;
+  double sim_ms = 0.0;
+};
+
+struct MethodScores {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::string method;
+  double mota = kNaN;
+  double motp = kNaN;
+  double hota = kNaN;
+  double deta = kNaN;
+  double assa = kNaN;
+  int idsw = 0;
+  int frag = 0;
+  double recall = kNaN;
+  double precision = kNaN;
+  std::map<int, double> id_recovery;   ///< Gap length k (frames) -> recovered fraction.
+  std::map<int, int> id_recovery_gaps; ///< Gap length k -> number of gaps seen (not in JSON).
+  double ate_rmse = kNaN;              ///< Unaligned from the known start (m).
+  double ate_mean = kNaN;
+  TimingSummary timing;
+
+  /// Recovered fraction over every gap of any length (NaN without gaps); weights by gap count
+  /// when counts are known, else the plain mean of the per-k rates.
+  double pooledIdRecovery() const;
+};
+
+}  // namespace slammot::eval

@@ -1,0 +1,38 @@
+#pragma once
+// `slammot run`: scenario -> simulator -> detector -> every selected method (lockstep, one
+// simulation) -> evaluation -> run folder (results.json, CSV tables, report.html) + terminal table.
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace slammot::eval {
+
+struct RunOptions {
+  std::string scenario = "intersection-occlusion";  ///< Name in scenarios/ or a path.
+  std::string methods = "all";                      ///< --method selection.
+  std::optional<std::uint64_t> seed;                ///< Overrides the scenario's (SUMO + detector).
+  std::filesystem::path out_dir;                    ///< Empty: runs/<scenario>-<time>/.
+  int frames = 0;                                   ///< > 0: stop after this many frames.
+  std::vector<std::string> detector_overrides;      ///< YAML mappings merged into `detector:`.
+  std::vector<std::string> sets;                    ///< BLOCK.KEY=VALUE (yaml_overrides.hpp).
+  int gap_length = 0;        ///< > 0: forced gaps of this many frames for every object ...
+  int gap_start = 30;        ///< ... the first starting at this frame ...
+  int gap_period = 0;        ///< ... then every this many frames (0: gap_length + 40).
+  bool ego_from_gt = false;  ///< Track on ground-truth ego poses instead of LiDAR odometry.
+  bool quiet = false;        ///< No progress bar and no table (sweep jobs).
+  bool report = true;        ///< Make report.html (needs /usr/bin/python3 for the plots).
+};
+
+/// Runs and writes everything; returns the process exit code (0 ok, 1 failure, 2 bad input).
+/// Messages go to `out` (table) and `err` (progress, warnings, errors). Files already in the
+/// run folder are replaced atomically, so a failure never leaves a half-written one.
+int runCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+/// The forced-gap list for --gap-length (YAML `forced_gaps:` value) over `frame_count` frames.
+std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int frame_count);
+
+}  // namespace slammot::eval

@@ -1,0 +1,22 @@
+#pragma once
+// The simulator as a FrameSource: SUMO + Embree LiDAR (sim::SimulatedRun), then the detector
+// emulator on each frame. One per process (libsumo).
+
+#include <memory>
+
+#include "eval/run/frame_source.hpp"
+
+namespace slammot::sim {
+struct Scenario;
+}
+
+namespace slammot::eval {
+
+/// `detector_yaml` replaces the scenario's `detector:` block (overrides already applied).
+std::unique_ptr<FrameSource> makeSimFrameSource(const sim::Scenario& scenario,
+                                                const std::string& detector_yaml);
+
+/// Frame count of the scenario's simulation without starting it (duration / 0.1 s).
+int scenarioFrameCount(const sim::Scenario& scenario);
+
+}  // namespace slammot::eval

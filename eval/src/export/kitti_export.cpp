@@ -1,0 +1,159 @@
+#include "eval/export/kitti_export.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "eval/kitti/calib.hpp"
+#include "eval/kitti/image_projection.hpp"
+#include "eval/kitti/poses.hpp"
+#include "eval/kitti/tracking_file.hpp"
+#include "eval/kitti/velodyne.hpp"
+#include "eval/run_paths.hpp"
+#include "sim/simulation.hpp"
+#include "slammot/core/conversions.hpp"
+
+namespace slammot::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string frameName(int frame) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%06d", frame);
+  return buf;
+}
+
+/// P0, P1, P3 lines ahead of the project's calib text: some third-party readers need all four.
+std::string calibText(const KittiCalib& calib) {
+  std::string out;
+  for (const char* key : {"P0:", "P1:"}) {
+    Eigen::Matrix<double, 3, 4> P = calib.P2;
+    P(0, 3) = key[1] == '0' ? 0.0 : -386.1448;  // P0 at the reference camera, P1 the right grey one
+    P(1, 3) = 0.0;
+    P(2, 3) = 0.0;
+    out += key;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, " %.12e", P(r, c));
+        out += buf;
+      }
+    out += "\n";
+  }
+  std::string rest = formatKittiCalib(calib);
+  const std::size_t after_p2 = rest.find('\n') + 1;
+  std::string p3 = rest.substr(0, after_p2);
+  p3.replace(0, 3, "P3:");
+  return out + rest.substr(0, after_p2) + p3 + rest.substr(after_p2);
+}
+
+}  // namespace
+
+KittiCalib syntheticKittiCalib() {
+  KittiCalib c;
+  c.P2 << 721.5377, 0.0, 609.5593, 44.85728, 0.0, 721.5377, 172.854, 0.2163791, 0.0, 0.0, 1.0,
+      0.002745884;
+  c.R_rect.setIdentity();
+  c.Tr_velo_cam << 0, -1, 0, 0.0, 0, 0, -1, -0.08, 1, 0, 0, -0.27;
+  c.Tr_imu_velo << 1, 0, 0, -0.81, 0, 1, 0, 0.32, 0, 0, 1, -0.80;
+  return c;
+}
+
+std::string kittiTypeName(ObjectClass cls) {
+  switch (cls) {
+    case ObjectClass::kCar: return "Car";
+    case ObjectClass::kVan: return "Van";
+    case ObjectClass::kTruck: return "Truck";
+    case ObjectClass::kBus: return "Tram";
+    case ObjectClass::kPedestrian: return "Pedestrian";
+    case ObjectClass::kMotorcycle:
+    case ObjectClass::kBicycle:
+    case ObjectClass::kCyclist: return "Cyclist";
+    default: return "Misc";
+  }
+}
+
+KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
+                               const KittiCalib& calib, int frame) {
+  const Box3 box_velo = transformBox(T_world_velo.inverse(), o.box_world);
+  const KittiCameraBox cam = kittiLidarToCamera(box_velo, rectFromVelo(calib));
+  KittiTrackingRow row;
+  row.frame = frame;
+  row.track_id = o.id;
+  row.type = kittiTypeName(o.cls);
+  row.occluded = o.visible_fraction >= 0.8 ? 0 : o.visible_fraction >= 0.4 ? 1 : 2;
+  row.alpha = observationAlpha(cam);
+  row.h = cam.h_m;
+  row.w = cam.w_m;
+  row.l = cam.l_m;
+  row.location = cam.bottom_center_rect_m;
+  row.rotation_y = cam.rotation_y_rad;
+  const auto bbox = projectBoxToImage(cam, calib.P2);
+  const auto unclipped = projectBoxToImage(cam, calib.P2, ImageSize{1 << 20, 1 << 20});
+  if (!bbox) {
+    row.truncated = 2;
+    row.bbox_2d.setZero();
+  } else {
+    row.bbox_2d = *bbox;
+    row.truncated = unclipped && unclipped->isApprox(*bbox, 1e-9) && cam.bottom_center_rect_m.z() > 0.1 ? 0 : 1;
+  }
+  return row;
+}
+
+ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log) {
+  if (options.out_dir.empty()) throw std::invalid_argument("export: --out is required");
+  if (options.sequence.empty() || options.sequence.find('/') != std::string::npos)
+    throw std::invalid_argument("export: bad sequence name '" + options.sequence + "'");
+  sim::Scenario scenario = sim::loadScenario(options.scenario);
+  if (options.seed) scenario.seed = *options.seed;
+  const fs::path root = options.out_dir;
+  const fs::path scans = root / "velodyne" / options.sequence;
+  for (const char* d : {"label_02", "calib", "poses", "sim_gt"}) fs::create_directories(root / d);
+  fs::create_directories(scans);
+
+  const KittiCalib calib = syntheticKittiCalib();
+  const Eigen::Affine3d T_cam_velo = rectFromVelo(calib);
+  KittiTrackingSequence labels;
+  std::vector<Eigen::Isometry3d> cam_poses;
+  std::ostringstream side;
+  side << "frame,track_id,name,class,points_on_object,visible_fraction,speed_mps,yaw_rate_radps,"
+          "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
+  Eigen::Isometry3d T_world_velo0 = Eigen::Isometry3d::Identity();
+
+  sim::SimulatedRun run(scenario);
+  sim::SimFrame f;
+  ExportSummary summary;
+  while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
+    const int k = summary.frames;
+    writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
+    if (k == 0) T_world_velo0 = f.gt.T_world_ego;
+    const Eigen::Isometry3d T_v0_vk = T_world_velo0.inverse() * f.gt.T_world_ego;
+    cam_poses.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
+    for (const GroundTruthObject& o : f.gt.objects) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%d,%d,%s,%s,%d,%.6f,%.4f,%.5f,%d,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f\n",
+                    k, o.id, o.name.c_str(), std::string(toString(o.cls)).c_str(),
+                    o.points_on_object, o.visible_fraction, o.speed_mps, o.yaw_rate_radps,
+                    o.parked ? 1 : 0, o.box_world.center_m.x(), o.box_world.center_m.y(),
+                    o.box_world.center_m.z(), o.box_world.length_m, o.box_world.width_m,
+                    o.box_world.height_m, o.box_world.yaw_rad);
+      side << line;
+      if (o.points_on_object > 0) labels.push_back(kittiLabelRow(o, f.gt.T_world_ego, calib, k));
+    }
+    ++summary.frames;
+    if (summary.frames % 50 == 0) log << "export: " << summary.frames << " frames\n";
+  }
+  if (summary.frames == 0) throw std::runtime_error("export: " + scenario.name + " produced no frames");
+  writeFileAtomic(root / "label_02" / (options.sequence + ".txt"), formatKittiTracking(labels, false));
+  writeFileAtomic(root / "calib" / (options.sequence + ".txt"), calibText(calib));
+  writeKittiPoses(root / "poses" / (options.sequence + ".txt"), cam_poses);
+  writeFileAtomic(root / "sim_gt" / (options.sequence + ".csv"), side.str());
+  summary.label_rows = static_cast<int>(labels.size());
+  log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
+      << ", " << summary.frames << " frames, " << summary.label_rows << " label rows)\n";
+  return summary;
+}
+
+}  // namespace slammot::eval

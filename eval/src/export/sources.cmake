@@ -1,0 +1,2 @@
+target_sources(slammot_driver PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/kitti_export.cpp)

@@ -1,0 +1,77 @@
+#include "eval/replay/kitti_command.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <exception>
+
+#include "eval/replay/kitti_replay.hpp"
+#include "eval/replay/kitti_replay_report.hpp"
+#include "eval/run/method_names.hpp"
+#include "eval/run_paths.hpp"
+
+namespace slammot::eval {
+
+namespace {
+
+ReplayMode parseMode(const std::string& mode) {
+  if (mode == "auto") return ReplayMode::kAuto;
+  if (mode == "full") return ReplayMode::kFull;
+  if (mode == "tracking") return ReplayMode::kTrackingOnly;
+  throw std::invalid_argument("--mode '" + mode + "': use auto, full or tracking");
+}
+
+PoseFileFrame parsePoseFrame(const std::string& frame) {
+  if (frame == "camera") return PoseFileFrame::kCamera;
+  if (frame == "lidar") return PoseFileFrame::kLidar;
+  throw std::invalid_argument("--poses-frame '" + frame + "': use camera or lidar");
+}
+
+}  // namespace
+
+int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    KittiReplayConfig config;
+    config.inputs.root = options.root;
+    config.inputs.detections = options.detections;
+    if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
+    if (!options.poses.empty()) {
+      config.inputs.poses_dir = options.poses;
+      if (!std::filesystem::is_directory(options.poses))
+        throw std::runtime_error("pose folder not found: " + options.poses);
+    }
+    config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
+    config.methods = parseMethodSelection(options.methods);
+    config.score_calibration = options.score_calibration;
+    if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
+    config.mode = parseMode(options.mode);
+    config.progress = !options.quiet;
+    config.out = options.out.empty() ? defaultRunDir(".", "kitti", std::time(nullptr))
+                                     : std::filesystem::path(options.out);
+    if (options.iou_thresholds.empty()) throw std::invalid_argument("--iou needs a threshold");
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const KittiReplayResult result = runKittiReplay(config, out);
+    std::vector<KittiMethodReport> reports;
+    if (canEvaluateKittiReplay(config, result)) {
+      KittiReplayReportConfig rc;
+      rc.iou_thresholds = options.iou_thresholds;
+      rc.sweep = options.sweep;
+      reports = evaluateKittiReplay(config, result, rc);
+      out << "\n" << kittiReplayTable(reports);
+    } else {
+      out << "kitti: no label_02 for every sequence under " << config.inputs.root.string()
+          << ": result files written, nothing scored\n";
+    }
+    writeKittiReplayOutputs(config, result, reports);
+    const double total_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out << "kitti: wrote " << (config.out / "results.json").string() << " (" << total_s
+        << " s in all)\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "slammot kitti: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace slammot::eval

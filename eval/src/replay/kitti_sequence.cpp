@@ -1,0 +1,129 @@
+#include "eval/replay/kitti_sequence.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "eval/kitti/calib.hpp"
+#include "eval/kitti/oxts.hpp"
+#include "eval/kitti/poses.hpp"
+#include "eval/kitti/tracking_file.hpp"
+
+namespace slammot::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void requireDir(const fs::path& dir, const std::string& what) {
+  if (!fs::is_directory(dir)) throw std::runtime_error(what + " folder not found: " + dir.string());
+}
+
+int lastLabelFrame(const fs::path& labels, const std::string& seq) {
+  const fs::path file = labels / (seq + ".txt");
+  if (!fs::exists(file)) return -1;
+  int last = -1;
+  for (const auto& row : readKittiTrackingFile(file, KittiTrackingKind::kLabels))
+    last = std::max(last, row.frame);
+  return last;
+}
+
+std::string frameFile(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.bin", frame);
+  return name;
+}
+
+}  // namespace
+
+std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
+  requireDir(paths.root, "KITTI root");
+  const fs::path labels = paths.root / "label_02";
+  std::vector<SequenceSpec> specs;
+  if (paths.seqmap) {
+    if (!fs::exists(*paths.seqmap)) throw std::runtime_error("seqmap not found: " + paths.seqmap->string());
+    const auto entries = readSeqmap(*paths.seqmap, SeqmapLayout::kLastFrameIndex);
+    std::vector<int> last_gt;
+    for (const auto& e : entries) last_gt.push_back(lastLabelFrame(labels, e.sequence));
+    const bool have_labels =
+        std::all_of(last_gt.begin(), last_gt.end(), [](int f) { return f >= 0; });
+    const SeqmapLayout layout =
+        have_labels ? guessSeqmapLayout(entries, last_gt) : SeqmapLayout::kLastFrameIndex;
+    for (const auto& e : readSeqmap(*paths.seqmap, layout))
+      specs.push_back({e.sequence, e.last_frame + 1});
+  } else {
+    requireDir(labels, "label_02 (or pass --seqmap)");
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(labels))
+      if (e.is_regular_file() && e.path().extension() == ".txt") names.push_back(e.path().stem());
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) specs.push_back({n, lastLabelFrame(labels, n) + 1});
+  }
+  if (specs.empty()) throw std::runtime_error("no sequences to replay under " + paths.root.string());
+  return specs;
+}
+
+KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const SequenceSpec& spec,
+                                     const ScoreCalibration& calibration) {
+  KittiSequenceInput in;
+  in.spec = spec;
+  const fs::path calib_file = paths.root / "calib" / (spec.name + ".txt");
+  if (!fs::exists(calib_file)) throw std::runtime_error("calibration not found: " + calib_file.string());
+  in.calib = readKittiCalib(calib_file);
+
+  requireDir(paths.detections, "detections");
+  DetectionReadOptions options;
+  options.score_calibration = calibration;
+  options.num_frames = spec.num_frames;
+  if (detectDetectionLayout(paths.detections, spec.name) == DetectionLayout::kAb3dmot) {
+    std::vector<ObjectClass> classes;
+    for (const ObjectClass cls : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist})
+      if (fs::is_directory(paths.detections / ab3dmotClassFolder(cls))) classes.push_back(cls);
+    in.detections = readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
+  } else {
+    in.detections = readKittiObjectDetections(paths.detections, spec.name, in.calib, options);
+  }
+
+  std::vector<Eigen::Isometry3d> poses;
+  if (paths.poses_dir) {
+    const fs::path file = *paths.poses_dir / (spec.name + ".txt");
+    if (!fs::exists(file)) throw std::runtime_error("pose file not found: " + file.string());
+    poses = readKittiPoses(file);
+    if (paths.poses_frame == PoseFileFrame::kCamera) {
+      poses = posesOfMountedSensor(poses, rectFromVelo(in.calib));
+      in.ego_source = "poses (camera frame) " + file.string();
+    } else {
+      in.ego_source = "poses (LiDAR frame) " + file.string();
+    }
+  } else if (fs::exists(paths.root / "oxts" / (spec.name + ".txt"))) {
+    poses = oxtsToLidarPoses(readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
+    in.ego_source = "oxts";
+  } else {
+    in.ego_source = "none (sensor frame)";
+  }
+  if (!poses.empty()) {
+    if (static_cast<int>(poses.size()) < spec.num_frames) {
+      throw std::runtime_error("sequence " + spec.name + ": " + std::to_string(poses.size()) +
+                               " ego poses (" + in.ego_source + ") for " +
+                               std::to_string(spec.num_frames) + " frames");
+    }
+    poses.resize(static_cast<std::size_t>(spec.num_frames));
+    in.T_world_ego = std::move(poses);
+  }
+
+  const fs::path velo = paths.root / "velodyne" / spec.name;
+  if (fs::is_directory(velo)) {
+    std::vector<fs::path> scans;
+    for (int f = 0; f < spec.num_frames; ++f) {
+      const fs::path scan = velo / frameFile(f);
+      if (fs::exists(scan)) {
+        ++in.scans_found;
+        scans.push_back(scan);
+      }
+    }
+    if (in.scans_found == spec.num_frames) in.scans = std::move(scans);
+  }
+  return in;
+}
+
+}  // namespace slammot::eval

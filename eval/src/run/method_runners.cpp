@@ -1,0 +1,50 @@
+#include <stdexcept>
+
+#include "eval/run/method_names.hpp"
+#include "eval/run/method_runner.hpp"
+#include "slammot/joint/slam_mot.hpp"
+#include "slammot/tracking/factor_graph_tracker.hpp"
+
+namespace slammot::eval {
+namespace {
+
+class SlamMotRunner : public MethodRunner {
+ public:
+  SlamMotRunner(std::string name, PipelineMethod method, bool poses_given)
+      : name_(std::move(name)), poses_given_(poses_given), pipeline_(slamMotConfigFor(method)) {}
+
+  const std::string& name() const override { return name_; }
+  bool usesSharedPose() const override { return poses_given_; }
+
+  MethodStep step(const Frame& frame, const SharedPose& shared) override {
+    const SlamMotFrameResult r =
+        pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
+    MethodStep out;
+    out.T_world_ego = r.T_world_ego;
+    // The joint backend returns every confirmed track, coasting ones included; what is reported
+    // follows the tracker's own rule (max_reported_misses), the same for every method.
+    for (const TrackOutput& t : r.tracks)
+      if (isReported(pipeline_.config().tracker, t)) out.tracks.push_back(t);
+    out.timings.odometry_ms = r.timings.odometry_ms;
+    out.timings.association_ms = r.timings.association_ms;
+    out.timings.solve_ms = r.timings.solve_ms;
+    out.timings.core_ms = r.timings.core_ms;
+    return out;
+  }
+
+ private:
+  std::string name_;
+  bool poses_given_;
+  SlamMot pipeline_;
+};
+
+}  // namespace
+
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given) {
+  const auto pipeline_method = parsePipelineMethod(method);
+  if (!isMethodName(method) || !pipeline_method)
+    throw std::invalid_argument("unknown method '" + method + "'");
+  return std::make_unique<SlamMotRunner>(method, *pipeline_method, poses_given);
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,22 @@
+#include "eval/run/method_runner.hpp"
+
+namespace slammot::eval {
+namespace {
+
+class GroundTruthPoseStage : public PoseStage {
+ public:
+  SharedPose step(const Frame& /*frame*/, const GroundTruthFrame& gt) override {
+    SharedPose out;
+    out.T_world_ego = gt.T_world_ego;
+    out.valid = true;
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<PoseStage> makeGroundTruthPoseStage() {
+  return std::make_unique<GroundTruthPoseStage>();
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,139 @@
+#include "eval/run/run_command.hpp"
+
+#include <ctime>
+#include <ostream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/report/report.hpp"
+#include "eval/run/eval_settings.hpp"
+#include "eval/run/method_evaluation.hpp"
+#include "eval/run/method_names.hpp"
+#include "eval/run/progress_bar.hpp"
+#include "eval/run/results_table.hpp"
+#include "eval/run/run_loop.hpp"
+#include "eval/run/run_outputs.hpp"
+#include "eval/run/sim_frame_source.hpp"
+#include "eval/run/yaml_overrides.hpp"
+#include "eval/run_paths.hpp"
+#include "sim/detector/detector_config.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace fs = std::filesystem;
+
+namespace slammot::eval {
+namespace {
+
+/// The scenario's blocks after every override, checked before anything runs.
+struct ResolvedInputs {
+  sim::Scenario scenario;
+  std::string detector_yaml;
+  std::string evaluation_yaml;
+  EvalSettings settings;
+};
+
+ResolvedInputs resolveInputs(const RunOptions& o) {
+  ResolvedInputs in;
+  in.scenario = sim::loadScenario(o.scenario);
+  if (o.seed) in.scenario.seed = *o.seed;
+  in.detector_yaml = in.scenario.detector_yaml;
+  in.evaluation_yaml = in.scenario.evaluation_yaml;
+  for (const auto& ov : o.detector_overrides)
+    in.detector_yaml = mergeYamlOverride(in.detector_yaml, ov, "--detector-override");
+  if (o.seed) in.detector_yaml = setYamlKey(in.detector_yaml, "seed", std::to_string(*o.seed), "--seed");
+  if (o.gap_length > 0) {
+    const int frames = o.frames > 0 ? o.frames : scenarioFrameCount(in.scenario);
+    in.detector_yaml = setYamlKey(in.detector_yaml, "forced_gaps",
+                                  forcedGapsYaml(o.gap_length, o.gap_start, o.gap_period, frames),
+                                  "--gap-length");
+  }
+  for (const auto& text : o.sets) {
+    const SetOverride s = parseSetOverride(text);
+    std::string& block = s.block == "detector" ? in.detector_yaml : in.evaluation_yaml;
+    block = setYamlKey(block, s.path, s.value, "--set " + text);
+  }
+  const std::string where = in.scenario.file.string();
+  sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
+  in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
+  return in;
+}
+
+nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
+                             const std::vector<std::string>& methods, std::size_t frames) {
+  return {{"scenario", in.scenario.name},
+          {"scenario_file", in.scenario.file.string()},
+          {"seed", in.scenario.seed},
+          {"methods", methods},
+          {"frames", frames},
+          {"ego", o.ego_from_gt ? "ground_truth" : "lidar_odometry"},
+          {"detector_overrides", o.detector_overrides},
+          {"sets", o.sets},
+          {"gap_length", o.gap_length},
+          {"detector_yaml", in.detector_yaml},
+          {"evaluation_yaml", in.evaluation_yaml}};
+}
+
+}  // namespace
+
+std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int frame_count) {
+  const int period = gap_period > 0 ? gap_period : gap_length + 40;
+  std::string y = "[";
+  for (int s = gap_start; s + gap_length <= frame_count; s += period)
+    y += std::string(y.size() > 1 ? ", " : "") + "{object_id: -1, start_frame: " +
+         std::to_string(s) + ", length_frames: " + std::to_string(gap_length) + "}";
+  return y + "]";
+}
+
+int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> methods;
+  ResolvedInputs in;
+  try {
+    methods = parseMethodSelection(o.methods);
+    if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
+    if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
+      throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
+    in = resolveInputs(o);
+  } catch (const std::exception& e) {
+    err << "slammot run: error: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path dir = o.out_dir.empty()
+                           ? defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr))
+                           : o.out_dir;
+  try {
+    std::vector<std::unique_ptr<MethodRunner>> runners;
+    for (const auto& m : methods) runners.push_back(makeMethodRunner(m, o.ego_from_gt));
+    auto poses = o.ego_from_gt ? makeGroundTruthPoseStage() : nullptr;
+    auto source = makeSimFrameSource(in.scenario, in.detector_yaml);
+
+    ProgressBar bar("run " + in.scenario.name, "frames", !o.quiet);
+    RunRecord record = runLockstep(*source, poses.get(), runners, o.frames,
+                                   [&bar](int done, int total) { bar.update(done, total); });
+    bar.finish();
+    if (record.frameCount() == 0) throw std::runtime_error("the simulation produced no frame");
+    record.stream.scenario = in.scenario.name;
+    record.stream.seed = in.scenario.seed;
+
+    const RunEvaluation evaluation = evaluateRun(record, in.settings);
+    writeRunOutputs(dir, record, evaluation);
+    writeFileAtomic(dir / "run_config.json",
+                    runConfigJson(o, in, methods, record.frameCount()).dump(2) + "\n");
+    const RunResults results = runResults(record, evaluation);
+    if (!o.quiet)
+      out << formatResultsTable(in.scenario.name, static_cast<int>(record.frameCount()),
+                                results.methods);
+    if (o.report) {
+      const ReportOutcome report = writeRunReport(dir, results);
+      if (!report.warning.empty()) err << "slammot run: warning: " << report.warning << "\n";
+    }
+    if (!o.quiet) out << "run folder: " << dir.string() << "\n";
+  } catch (const std::exception& e) {
+    err << "slammot run: error: " << e.what() << "\n"
+        << "slammot run: files already in " << dir.string() << " are left as they were\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace slammot::eval

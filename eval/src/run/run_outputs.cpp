@@ -1,0 +1,30 @@
+#include "eval/run/run_outputs.hpp"
+
+#include "eval/run/run_tables.hpp"
+#include "eval/run_paths.hpp"
+
+namespace slammot::eval {
+
+RunResults runResults(const RunRecord& run, const RunEvaluation& eval) {
+  RunResults r;
+  r.scenario = run.stream.scenario;
+  r.seed = run.stream.seed;
+  for (const auto& m : eval.methods) r.methods.push_back(m.scores);
+  return r;
+}
+
+std::vector<std::string> writeRunOutputs(const std::filesystem::path& dir, const RunRecord& run,
+                                         const RunEvaluation& eval) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> written;
+  // Tables first, results.json last: a results.json present means the run's tables are complete.
+  for (const auto& [name, text] : runTables(run, eval)) {
+    writeFileAtomic(dir / name, text);
+    written.push_back(name);
+  }
+  writeFileAtomic(dir / "results.json", toJson(runResults(run, eval)).dump(2) + "\n");
+  written.push_back("results.json");
+  return written;
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,94 @@
+#include "eval/run/yaml_overrides.hpp"
+
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace slammot::eval {
+namespace {
+
+YAML::Node parseMapping(const std::string& text, const std::string& where, const char* what) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": " + what + " does not parse: " + e.what());
+  }
+  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) throw std::invalid_argument(where + ": " + what + " is not a YAML mapping");
+  return node;
+}
+
+// yaml-cpp nodes share storage; Clone keeps the base untouched while merging.
+void merge(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
+      merge(base[key], kv.second);
+    } else {
+      base[key] = YAML::Clone(kv.second);
+    }
+  }
+}
+
+std::string emit(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << node;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace
+
+std::string mergeYamlOverride(const std::string& base_yaml, const std::string& override_yaml,
+                              const std::string& where) {
+  YAML::Node base = YAML::Clone(parseMapping(base_yaml, where, "base block"));
+  merge(base, parseMapping(override_yaml, where, "override"));
+  return emit(base);
+}
+
+std::string setYamlKey(const std::string& base_yaml, const std::string& dotted_path,
+                       const std::string& value_yaml, const std::string& where) {
+  std::vector<std::string> keys;
+  std::stringstream ss(dotted_path);
+  for (std::string k; std::getline(ss, k, '.');) {
+    if (k.empty()) throw std::invalid_argument(where + ": empty key in '" + dotted_path + "'");
+    keys.push_back(k);
+  }
+  if (keys.empty()) throw std::invalid_argument(where + ": empty key path");
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_yaml);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": value '" + value_yaml + "' does not parse: " + e.what());
+  }
+  // Build the override as nested maps, then merge, so one code path handles both flags.
+  YAML::Node over(YAML::NodeType::Map);
+  YAML::Node cursor = over;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    cursor[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    cursor.reset(cursor[keys[i]]);
+  }
+  cursor[keys.back()] = value;
+  return mergeYamlOverride(base_yaml, emit(over), where);
+}
+
+SetOverride parseSetOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos)
+    throw std::invalid_argument("--set '" + text + "': expected BLOCK.KEY=VALUE");
+  const std::string key = text.substr(0, eq);
+  const auto dot = key.find('.');
+  SetOverride o;
+  o.block = key.substr(0, dot);
+  o.path = dot == std::string::npos ? "" : key.substr(dot + 1);
+  o.value = text.substr(eq + 1);
+  if (o.block != "detector" && o.block != "evaluation")
+    throw std::invalid_argument("--set '" + text + "': unknown block '" + o.block +
+                                "' (expected detector.* or evaluation.*)");
+  if (o.path.empty()) throw std::invalid_argument("--set '" + text + "': empty key");
+  return o;
+}
+
+}  // namespace slammot::eval

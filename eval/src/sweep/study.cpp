@@ -1,0 +1,174 @@
+#include "eval/sweep/study.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "eval/run/method_names.hpp"
+#include "eval/run/yaml_overrides.hpp"
+
+namespace slammot::eval {
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& msg) {
+  throw std::invalid_argument(where + ": key '" + key + "': " + msg);
+}
+
+void checkKeys(const YAML::Node& node, const std::set<std::string>& known, const std::string& where,
+               const std::string& prefix) {
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (!known.count(key)) fail(where, prefix + key, "unknown key");
+  }
+}
+
+/// A list of scalars, or a range {from, to[, step]} of integers.
+std::vector<std::string> scalarList(const YAML::Node& node, const std::string& where,
+                                    const std::string& key) {
+  std::vector<std::string> out;
+  if (node.IsSequence()) {
+    for (const auto& v : node) {
+      if (!v.IsScalar()) fail(where, key, "expected a list of scalars");
+      out.push_back(v.as<std::string>());
+    }
+  } else if (node.IsMap()) {
+    checkKeys(node, {"from", "to", "step"}, where, key + ".");
+    if (!node["from"] || !node["to"]) fail(where, key, "a range needs 'from' and 'to'");
+    try {
+      const long from = node["from"].as<long>(), to = node["to"].as<long>();
+      const long step = node["step"] ? node["step"].as<long>() : 1;
+      if (step <= 0) fail(where, key + ".step", "must be positive");
+      for (long v = from; v <= to; v += step) out.push_back(std::to_string(v));
+    } catch (const YAML::Exception&) {
+      fail(where, key, "range bounds must be integers");
+    }
+  } else if (node.IsScalar()) {
+    out.push_back(node.as<std::string>());
+  } else {
+    fail(where, key, "expected a list, a range {from, to} or a scalar");
+  }
+  if (out.empty()) fail(where, key, "no values");
+  return out;
+}
+
+}  // namespace
+
+bool isStudyFlag(const std::string& flag) {
+  return flag == "--gap-length" || flag == "--gap-start" || flag == "--gap-period";
+}
+
+Study parseStudy(const std::string& yaml_text, const std::string& where) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": does not parse: " + e.what());
+  }
+  if (!root.IsMap()) throw std::invalid_argument(where + ": a study is a YAML mapping");
+  checkKeys(root, {"scenario", "methods", "frames", "seeds", "axes", "fixed", "curve_axis"},
+            where, "");
+  Study s;
+  if (!root["scenario"]) fail(where, "scenario", "missing");
+  s.scenario = root["scenario"].as<std::string>();
+  if (root["methods"]) {
+    std::string sel;
+    for (const auto& m : scalarList(root["methods"], where, "methods"))
+      sel += (sel.empty() ? "" : ",") + m;
+    try {
+      parseMethodSelection(sel);
+    } catch (const std::invalid_argument& e) {
+      fail(where, "methods", e.what());
+    }
+    s.methods = sel;
+  }
+  if (root["frames"]) {
+    try {
+      s.frames = root["frames"].as<int>();
+    } catch (const YAML::Exception&) {
+      fail(where, "frames", "expected an integer");
+    }
+    if (s.frames < 0) fail(where, "frames", "must be >= 0");
+  }
+  const std::vector<std::string> seeds =
+      root["seeds"] ? scalarList(root["seeds"], where, "seeds") : std::vector<std::string>{"1"};
+  for (const auto& v : seeds) {
+    try {
+      s.seeds.push_back(std::stoull(v));
+    } catch (const std::exception&) {
+      fail(where, "seeds", "'" + v + "' is not a non-negative integer");
+    }
+  }
+  if (root["axes"]) {
+    if (!root["axes"].IsSequence()) fail(where, "axes", "expected a list");
+    std::set<std::string> names;
+    int i = 0;
+    for (const auto& a : root["axes"]) {
+      const std::string key = "axes[" + std::to_string(i++) + "]";
+      if (!a.IsMap()) fail(where, key, "expected {name, set, values}");
+      checkKeys(a, {"name", "set", "flag", "values"}, where, key + ".");
+      for (const char* k : {"name", "values"})
+        if (!a[k]) fail(where, key + "." + k, "missing");
+      if (!a["set"] == !a["flag"]) fail(where, key, "give exactly one of 'set' and 'flag'");
+      StudyAxis axis{a["name"].as<std::string>(), a["set"] ? a["set"].as<std::string>() : "",
+                     a["flag"] ? a["flag"].as<std::string>() : "",
+                     scalarList(a["values"], where, key + ".values")};
+      if (!axis.flag.empty() && !isStudyFlag(axis.flag))
+        fail(where, key + ".flag", "'" + axis.flag +
+                                       "' (expected --gap-length, --gap-start or --gap-period)");
+      if (!axis.set_key.empty()) {
+        try {
+          parseSetOverride(axis.set_key + "=0");
+        } catch (const std::invalid_argument& e) {
+          fail(where, key + ".set", e.what());
+        }
+      }
+      if (!names.insert(axis.name).second || axis.name == "seed" || axis.name == "method")
+        fail(where, key + ".name", "'" + axis.name + "' is reserved or used twice");
+      s.axes.push_back(std::move(axis));
+    }
+  }
+  if (root["fixed"]) {
+    if (!root["fixed"].IsMap()) fail(where, "fixed", "expected a mapping BLOCK.KEY: value");
+    for (const auto& kv : root["fixed"]) {
+      const std::string key = kv.first.as<std::string>();
+      YAML::Emitter value;
+      value << YAML::Flow << kv.second;
+      if (key.rfind("--", 0) == 0) {
+        if (!isStudyFlag(key)) fail(where, "fixed." + key, "not a flag a study may pass");
+        s.fixed_flags.push_back(key);
+        s.fixed_flags.push_back(value.c_str());
+        continue;
+      }
+      const std::string set = key + "=" + value.c_str();
+      try {
+        parseSetOverride(set);
+      } catch (const std::invalid_argument& e) {
+        fail(where, "fixed." + key, e.what());
+      }
+      s.fixed.push_back(set);
+    }
+  }
+  if (root["curve_axis"]) {
+    s.curve_axis = root["curve_axis"].as<std::string>();
+    bool found = false;
+    for (const auto& a : s.axes) found = found || a.name == s.curve_axis;
+    if (!found) fail(where, "curve_axis", "'" + s.curve_axis + "' is not an axis name");
+  }
+  return s;
+}
+
+Study loadStudy(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read study file " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Study s = parseStudy(ss.str(), path);
+  s.name = std::filesystem::path(path).stem().string();
+  return s;
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,112 @@
+#include "eval/sweep/sweep_command.hpp"
+
+#include <unistd.h>
+
+#include <ctime>
+#include <ostream>
+#include <stdexcept>
+
+#include "eval/report/report.hpp"
+#include "eval/run/progress_bar.hpp"
+#include "eval/run_paths.hpp"
+#include "eval/sweep/process_pool.hpp"
+#include "eval/sweep/study.hpp"
+#include "eval/sweep/sweep_jobs.hpp"
+#include "eval/sweep/sweep_merge.hpp"
+
+namespace fs = std::filesystem;
+
+namespace slammot::eval {
+namespace {
+
+std::string selfExecutable() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) throw std::runtime_error("cannot find the slammot executable (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+std::string mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) {
+  const SweepMerge merge = mergeSweep(dir);
+  writeFileAtomic(dir / "sweep_runs.csv", sweepRunsCsv(merge));
+  writeFileAtomic(dir / "sweep_curve.csv", sweepCurveCsv(merge));
+  const std::string table = formatSweepTable(merge);
+  if (report) {
+    const ReportOutcome r = writeSweepReport(dir, table);
+    if (!r.warning.empty()) err << "slammot sweep: warning: " << r.warning << "\n";
+  }
+  return table;
+}
+
+int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.merge_dir.empty()) {
+    try {
+      out << mergeAndWrite(o.merge_dir, o.report, err);
+      out << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
+      return 0;
+    } catch (const std::exception& e) {
+      err << "slammot sweep: error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  Study study;
+  try {
+    if (o.study.empty()) throw std::invalid_argument("give a STUDY.yaml or --merge DIR");
+    if (o.jobs < 1) throw std::invalid_argument("--jobs must be at least 1");
+    study = loadStudy(o.study);
+  } catch (const std::exception& e) {
+    err << "slammot sweep: error: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path dir = o.out_dir.empty() ? defaultRunDir(fs::current_path(), "sweep-" + study.name,
+                                                         std::time(nullptr))
+                                         : o.out_dir;
+  try {
+    const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;
+    const std::vector<SweepJob> jobs = expandJobs(study, dir);
+    writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
+    std::string lines;
+    for (const auto& job : jobs) {
+      writeFileAtomic(job.out_dir / "job.json", jobJson(job, binary).dump(2) + "\n");
+      lines += jobCommandLine(binary, job) + "\n";
+    }
+    writeFileAtomic(dir / "jobs.txt", lines);
+    if (!o.emit_jobs.empty()) {
+      writeFileAtomic(o.emit_jobs, lines);
+      out << jobs.size() << " jobs written to " << o.emit_jobs.string()
+          << " (one command per line), e.g.\n  parallel -j " << o.jobs << " < "
+          << o.emit_jobs.string() << "\nthen merge with\n  " << binary << " sweep --merge "
+          << dir.string() << "\n";
+      return 0;
+    }
+    std::vector<ProcessSpec> specs;
+    for (const auto& job : jobs) {
+      std::vector<std::string> argv{binary};
+      argv.insert(argv.end(), job.args.begin(), job.args.end());
+      specs.push_back({argv, job.out_dir / "log.txt"});
+    }
+    ProgressBar bar("sweep " + study.name, "jobs", !o.quiet);
+    int failed_count = 0;
+    const std::vector<int> status =
+        runProcessPool(specs, o.jobs, [&](int done, int total, int failed) {
+          failed_count = failed;
+          bar.update(done, total);
+        });
+    bar.finish();
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      if (status[i] != 0)
+        err << "slammot sweep: " << jobs[i].id << " failed (exit " << status[i] << "), see "
+            << (jobs[i].out_dir / "log.txt").string() << "\n";
+    out << mergeAndWrite(dir, o.report, err);
+    out << "sweep folder: " << dir.string() << " (" << jobs.size() - failed_count << "/"
+        << jobs.size() << " jobs ok)\n";
+    return failed_count == 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    err << "slammot sweep: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,30 @@
+# Three-lane arterial: the ego pulls out from behind a truck and overtakes a column of trucks in
+# the middle lane; cars in the far lane beside the trucks drop out of view behind them one by one
+# and reappear in the gaps. Oncoming trucks do the same to the cars beyond them.
+name: multilane-trucks
+description: 3-lane arterial; trucks in the middle lane hide cars in the far lane while the ego overtakes.
+sumo:
+  net: arterial.net.xml
+  routes: arterial.rou.xml
+ego: ego
+duration_s: 40
+seed: 23
+sensor: hdl64e
+scene:
+  buildings:
+    polygons: {file: arterial.poly.xml, type: building}
+detector: {profile: pvrcnn}
+evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
+
+# BEGIN expected (written by scripts/measure-expected; the regression test reads it)
+# Regression figures of the first 200 frames, measured 2026-12-13 with
+# `slammot run multilane-trucks --method all --frames 200` (seed 23) (LiDAR odometry):
+# measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
+expected:
+  frames: 200
+  conf:      {mota_min: 0.88, hota_min: 0.68, idsw_max: 13, ate_rmse_max_m: 0.41}  # measured 0.9316 / 0.7360 / 7 / 0.161
+  conf-pred: {mota_min: 0.88, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.47}  # measured 0.9333 / 0.7493 / 4 / 0.201
+  fg3dmot:   {mota_min: 0.87, hota_min: 0.68, idsw_max: 10, ate_rmse_max_m: 0.46}  # measured 0.9290 / 0.7399 / 5 / 0.199
+  ab3dmot:   {mota_min: 0.83, hota_min: 0.53, idsw_max: 27, ate_rmse_max_m: 0.25}  # measured 0.8866 / 0.5803 / 18 / 0.032
+  separate:  {mota_min: 0.87, hota_min: 0.68, idsw_max: 13, ate_rmse_max_m: 0.25}  # measured 0.9299 / 0.7341 / 7 / 0.033
+# END expected

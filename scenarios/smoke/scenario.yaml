@@ -1,0 +1,33 @@
+# Smoke test: 10 s on a straight road, a few vehicles, one occluder (the truck ahead of the ego).
+name: smoke
+description: Ego follows a truck that hides the car ahead; one overtaker, two oncoming vehicles.
+sumo:
+  net: smoke.net.xml
+  routes: smoke.rou.xml
+ego: ego
+duration_s: 10
+seed: 7
+sensor: hdl64e
+scene:
+  buildings:
+    list:
+      - {footprint: [[-60, 14], [40, 14], [40, 30], [-60, 30]], height_m: 12}
+  obstacles:
+    - {position: [30, -9], size: [3.0, 0.6, 1.0], yaw_deg: 0}
+  parked:
+    - {name: parked_van, class: van, position: [-60, -8.2], size: [5.2, 2.0, 2.2], yaw_deg: 0}
+detector: {profile: pvrcnn}
+evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
+
+# BEGIN expected (written by scripts/measure-expected; the regression test reads it)
+# Regression figures of the first 100 frames, measured 2026-12-13 with
+# `slammot run smoke --method all --frames 100` (seed 7) (LiDAR odometry):
+# measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
+expected:
+  frames: 100
+  conf:      {mota_min: 0.52, hota_min: 0.26, idsw_max: 16, ate_rmse_max_m: 176.58}  # measured 0.5791 / 0.3136 / 10 / 135.670
+  conf-pred: {mota_min: 0.60, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 159.99}  # measured 0.6507 / 0.4328 / 3 / 122.915
+  fg3dmot:   {mota_min: 0.59, hota_min: 0.37, idsw_max: 11, ate_rmse_max_m: 160.00}  # measured 0.6418 / 0.4222 / 6 / 122.916
+  ab3dmot:   {mota_min: 0.60, hota_min: 0.45, idsw_max: 19, ate_rmse_max_m: 131.03}  # measured 0.6597 / 0.5037 / 12 / 100.636
+  separate:  {mota_min: 0.56, hota_min: 0.44, idsw_max: 15, ate_rmse_max_m: 112.91}  # measured 0.6149 / 0.4912 / 9 / 86.695
+# END expected

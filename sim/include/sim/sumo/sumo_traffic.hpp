@@ -1,0 +1,64 @@
+#pragma once
+// SUMO in-process through libsumo (one simulation per process: libsumo is global state, DESIGN 2).
+// Starts with the options the design requires, follows the ego with a context subscription, and
+// reports every vehicle near it as SUMO sees it (front bumper, navigation angle).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.hpp"
+#include "slammot/core/conversions.hpp"
+#include "slammot/core/object_class.hpp"
+
+namespace slammot::sim {
+
+struct VehicleState {
+  std::string sumo_id;
+  SumoVehiclePose pose;          ///< As libsumo reports it (front bumper, navigation angle).
+  double speed_mps = 0.0;
+  ObjectClass cls = ObjectClass::kCar;
+  bool parked = false;           ///< Stopped in a parking place (off the lane).
+};
+
+struct TrafficSnapshot {
+  double time_s = 0.0;
+  std::optional<VehicleState> ego;     ///< Empty once the ego has arrived.
+  std::vector<VehicleState> others;    ///< Within the subscription radius, ego excluded, by id.
+};
+
+/// Vehicle class of a SUMO vClass ("passenger" -> car, "delivery" -> van, "truck"/"trailer" ->
+/// truck, "bus"/"coach" -> bus, "motorcycle"/"moped" -> motorcycle, "bicycle", "pedestrian").
+ObjectClass classFromVClass(const std::string& vclass);
+
+/// The sumo command line for a scenario (binary name first), as passed to Simulation::start.
+std::vector<std::string> sumoCommandLine(const Scenario& scenario);
+
+class SumoTraffic {
+ public:
+  /// Starts SUMO; throws std::logic_error if another SumoTraffic is alive in this process.
+  explicit SumoTraffic(const Scenario& scenario);
+  ~SumoTraffic();
+  SumoTraffic(const SumoTraffic&) = delete;
+  SumoTraffic& operator=(const SumoTraffic&) = delete;
+
+  /// Steps until the ego is on the network and subscribes around it. Throws ScenarioError naming
+  /// the scenario file and key `ego` when it has not departed within `max_wait_s`.
+  void waitForEgo(double max_wait_s);
+  /// One 0.1 s step.
+  void step();
+  double time_s() const;
+  /// Current state of the ego and its surroundings (after the last step).
+  TrafficSnapshot snapshot();
+
+ private:
+  ObjectClass classOfType(const std::string& type_id);
+
+  Scenario scenario_;
+  double radius_m_ = 130.0;
+  bool subscribed_ = false;
+  std::vector<std::string> parked_ids_;
+  std::vector<std::pair<std::string, ObjectClass>> type_classes_;
+};
+
+}  // namespace slammot::sim

@@ -1,0 +1,165 @@
+#include "sim/detector/detector_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace slammot::sim {
+namespace {
+
+// Sources (M = measured by matching AB3DMOT's PointRCNN KITTI val detections to label_02 at 3D
+// IoU >= 0.5, 11 val sequences, 3908 frames, 9550 GT cars; the method is in
+// scenarios/detectors/pointrcnn.yaml):
+//  M: recall 0.91; FP 2.77/frame above PointRCNN's output floor; raw scores: TP median 8.86, FP
+//     median 0.42, FP - floor ~ Exponential(mean 1.83), floor -0.85, max 15.7; Spearman(score,
+//     IoU) over TPs 0.63; pi flips 1.8 %; centre sigma along the ray 0.077/0.115/0.183/0.278 m and
+//     across 0.062/0.078/0.092/0.114 m at 0-15/15-30/30-45/45-90 m; lag-1 autocorrelation of the
+//     centre error 0.71 (along) / 0.58 (across); unoccluded cars < 40 m missed 2.1 % of frames.
+//  AB3DMOT get_threshold(): PointRCNN KITTI Car operating point 3.240738 (raw) -> confidence 0.5.
+//  OpenPCDet kitti_models/{pv_rcnn,second}.yaml: POST_PROCESSING.SCORE_THRESH 0.1 -> floor.
+//  KITTI car 3D AP (moderate, test): PV-RCNN 81.43, PointRCNN 75.76, SECOND 73.66, which orders
+//  recall and noise of the two profiles without measured data (their scaling is an assumption).
+//  simulation-stack.md 4.2: n50 ~ 5-10 points, saturation above ~50-100 points.
+
+DetectorProfile pvrcnnProfile() { return DetectorProfile{}; }
+
+DetectorProfile pointrcnnProfile() {
+  DetectorProfile p;
+  p.name = "pointrcnn";
+  p.recall_max = 0.95;
+  p.points_at_half_recall = 8.0;
+  p.center_sigma_across_m = 0.055;  // M: fit of the across-ray sigmas above
+  p.center_sigma_across_per_m = 0.0011;
+  p.center_sigma_along_m = 0.04;    // M: fit of the along-ray sigmas above
+  p.center_sigma_along_per_m = 0.0042;
+  p.center_sigma_z_m = 0.055;       // M: 0.064 .. 0.113 m
+  p.center_sigma_z_per_m = 0.001;
+  p.length_sigma_m = 0.19;          // M: 0.22 .. 0.38 m
+  p.length_sigma_per_m = 0.003;
+  p.width_sigma_m = 0.10;           // M: 0.10 m at every range
+  p.height_sigma_m = 0.075;         // M: 0.073 .. 0.114 m
+  p.yaw_sigma_rad = 0.015;          // M: 0.021 .. 0.054 rad
+  p.yaw_sigma_per_m = 0.0007;
+  p.yaw_flip_rate = 0.018;          // M
+  p.center_error_corr = 0.7;        // M
+  p.score_offset = 2.7;             // with gain and noise: TP raw 5/50/95 % 2.4/8.5/13.3 and
+  p.score_iou_gain = 8.0;           // Spearman 0.61 on the synthetic stream (M: 2.4/8.9/13.3,
+  p.score_noise_sigma = 1.1;        // 0.63)
+  p.score_floor = -2.045;           // M: raw floor -0.85 = 2 s + 3.24
+  p.raw_score_kind = RawScoreKind::kLinear;
+  p.raw_score_scale = 2.0;          // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
+  p.raw_score_offset = 3.240738;    // AB3DMOT operating point
+  p.fp_rate_per_frame = 2.8;        // M (camera field of view only)
+  p.fp_score_mean_excess = 0.915;   // M: 1.83 raw / scale 2
+  return p;
+}
+
+DetectorProfile secondProfile() {
+  DetectorProfile p;
+  p.name = "second";
+  p.recall_max = 0.93;
+  p.points_at_half_recall = 10.0;
+  p.center_sigma_across_m = 0.06;   // PointRCNN measurement x 1.1 (assumption)
+  p.center_sigma_across_per_m = 0.0012;
+  p.center_sigma_along_m = 0.045;
+  p.center_sigma_along_per_m = 0.0046;
+  p.center_sigma_z_m = 0.06;
+  p.center_sigma_z_per_m = 0.0011;
+  p.length_sigma_m = 0.21;
+  p.length_sigma_per_m = 0.0033;
+  p.width_sigma_m = 0.11;
+  p.height_sigma_m = 0.08;
+  p.yaw_sigma_rad = 0.017;
+  p.yaw_sigma_per_m = 0.0008;
+  p.yaw_flip_rate = 0.03;           // single-stage, coarser direction classifier (assumption)
+  p.score_offset = 1.8;
+  p.score_iou_gain = 5.5;           // classification-only score: flatter quality relation than
+  p.score_noise_sigma = 1.1;        // the IoU-guided heads of PV-RCNN / PointRCNN (assumption)
+  p.raw_score_scale = 0.8;
+  p.raw_score_offset = -0.2;
+  p.score_floor = -2.496;           // sigmoid(0.8 s - 0.2) = 0.1 (OpenPCDet SCORE_THRESH)
+  p.fp_rate_per_frame = 2.5;
+  p.fp_score_mean_excess = 1.1;
+  return p;
+}
+
+}  // namespace
+
+const std::vector<DetectorProfileField>& detectorProfileFields() {
+  using P = DetectorProfile;
+  static const std::vector<DetectorProfileField> fields = {
+      {"recall_max", &P::recall_max},
+      {"points_at_half_recall", &P::points_at_half_recall},
+      {"recall_slope", &P::recall_slope},
+      {"occlusion_recall_drop", &P::occlusion_recall_drop},
+      {"detection_latent_corr", &P::detection_latent_corr},
+      {"max_range_m", &P::max_range_m},
+      {"center_sigma_across_m", &P::center_sigma_across_m},
+      {"center_sigma_across_per_m", &P::center_sigma_across_per_m},
+      {"center_sigma_along_m", &P::center_sigma_along_m},
+      {"center_sigma_along_per_m", &P::center_sigma_along_per_m},
+      {"center_sigma_z_m", &P::center_sigma_z_m},
+      {"center_sigma_z_per_m", &P::center_sigma_z_per_m},
+      {"occlusion_sigma_gain", &P::occlusion_sigma_gain},
+      {"occlusion_bias_fraction", &P::occlusion_bias_fraction},
+      {"occlusion_bias_below_visible", &P::occlusion_bias_below_visible},
+      {"center_error_corr", &P::center_error_corr},
+      {"length_sigma_m", &P::length_sigma_m},
+      {"length_sigma_per_m", &P::length_sigma_per_m},
+      {"width_sigma_m", &P::width_sigma_m},
+      {"height_sigma_m", &P::height_sigma_m},
+      {"size_error_corr", &P::size_error_corr},
+      {"yaw_sigma_rad", &P::yaw_sigma_rad},
+      {"yaw_sigma_per_m", &P::yaw_sigma_per_m},
+      {"yaw_error_corr", &P::yaw_error_corr},
+      {"yaw_flip_rate", &P::yaw_flip_rate},
+      {"yaw_flip_mean_run_frames", &P::yaw_flip_mean_run_frames},
+      {"score_offset", &P::score_offset},
+      {"score_iou_gain", &P::score_iou_gain},
+      {"score_iou_ref", &P::score_iou_ref},
+      {"score_points_gain", &P::score_points_gain},
+      {"score_points_saturation", &P::score_points_saturation},
+      {"score_noise_sigma", &P::score_noise_sigma},
+      {"score_noise_corr", &P::score_noise_corr},
+      {"score_floor", &P::score_floor},
+      {"raw_score_scale", &P::raw_score_scale},
+      {"raw_score_offset", &P::raw_score_offset},
+      {"fp_rate_per_frame", &P::fp_rate_per_frame},
+      {"fp_on_clutter_fraction", &P::fp_on_clutter_fraction},
+      {"fp_score_mean_excess", &P::fp_score_mean_excess},
+      {"fp_min_range_m", &P::fp_min_range_m},
+      {"fp_max_range_m", &P::fp_max_range_m},
+      {"duplicate_rate", &P::duplicate_rate},
+      {"duplicate_score_drop", &P::duplicate_score_drop},
+      {"duplicate_sigma_m", &P::duplicate_sigma_m},
+  };
+  return fields;
+}
+
+std::vector<std::string> detectorProfileNames() { return {"pvrcnn", "pointrcnn", "second"}; }
+
+DetectorProfile detectorProfileByName(const std::string& name) {
+  if (name == "pvrcnn") return pvrcnnProfile();
+  if (name == "pointrcnn") return pointrcnnProfile();
+  if (name == "second") return secondProfile();
+  std::string valid;
+  for (const auto& n : detectorProfileNames()) valid += (valid.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown detector profile '" + name + "' (valid: " + valid + ")");
+}
+
+double rawScoreFromLatent(const DetectorProfile& p, double latent_logit) {
+  const double linear = p.raw_score_scale * latent_logit + p.raw_score_offset;
+  return p.raw_score_kind == RawScoreKind::kSigmoid ? 1.0 / (1.0 + std::exp(-linear)) : linear;
+}
+
+double confidenceFromRawScore(const DetectorProfile& p, double raw_score) {
+  double linear = raw_score;
+  if (p.raw_score_kind == RawScoreKind::kSigmoid) {
+    const double r = std::clamp(raw_score, 1e-12, 1.0 - 1e-12);
+    linear = std::log(r / (1.0 - r));
+  }
+  const double s = (linear - p.raw_score_offset) / p.raw_score_scale;
+  return 1.0 / (1.0 + std::exp(-s));
+}
+
+}  // namespace slammot::sim

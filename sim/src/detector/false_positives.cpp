@@ -1,0 +1,121 @@
+#include "false_positives.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "sim/detector/detector_model.hpp"
+#include "slammot/core/angles.hpp"
+
+namespace slammot::sim::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Car-like size: KITTI car mean (3.88, 1.63, 1.53) m (the Frustum-PointNet class mean sizes), with
+// a spread about the width of KITTI's car size distribution; clamped to plausible cars.
+Box3 plausibleCarSize(std::mt19937_64& rng) {
+  std::normal_distribution<double> n01;
+  Box3 b;
+  b.length_m = std::clamp(3.88 + 0.35 * n01(rng), 2.8, 5.5);
+  b.width_m = std::clamp(1.63 + 0.12 * n01(rng), 1.3, 2.1);
+  b.height_m = std::clamp(1.53 + 0.12 * n01(rng), 1.2, 2.0);
+  return b;
+}
+
+/// Mean z of ground returns within 30 m, the height false positives stand on.
+double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m) {
+  if (gt.point_hit_id.size() != frame.points.size()) return fallback_z_m;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < frame.points.size(); ++i) {
+    if (gt.point_hit_id[i] != kHitGround) continue;
+    const Eigen::Vector3f& p = frame.points.xyz_m[i];
+    if (p.x() * p.x() + p.y() * p.y() > 900.0f) continue;
+    sum += p.z();
+    ++n;
+  }
+  return n > 0 ? sum / static_cast<double>(n) : fallback_z_m;
+}
+
+}  // namespace
+
+std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
+                                          const GroundTruthFrame& gt,
+                                          const std::vector<Box3>& boxes_sensor,
+                                          std::mt19937_64& rng) {
+  const DetectorProfile& p = config.profile;
+  std::vector<Detection> out;
+  if (p.fp_rate_per_frame <= 0.0) return out;
+  std::poisson_distribution<int> count_dist(p.fp_rate_per_frame);
+  const int count = count_dist(rng);
+  if (count == 0) return out;
+
+  // Clutter candidates: building/obstacle returns and parked-vehicle returns in the FP range.
+  std::unordered_map<int, std::size_t> parked_index;
+  for (std::size_t k = 0; k < gt.objects.size(); ++k) {
+    if (gt.objects[k].parked) parked_index[gt.objects[k].id] = k;
+  }
+  std::vector<std::size_t> clutter;
+  if (gt.point_hit_id.size() == frame.points.size()) {
+    const double r_min2 = p.fp_min_range_m * p.fp_min_range_m;
+    const double r_max2 = p.fp_max_range_m * p.fp_max_range_m;
+    for (std::size_t i = 0; i < frame.points.size(); ++i) {
+      const std::int32_t id = gt.point_hit_id[i];
+      const bool wall = id == kHitBuilding || id == kHitObstacle;
+      if (!wall && (id < 0 || parked_index.count(id) == 0)) continue;
+      const Eigen::Vector3f& q = frame.points.xyz_m[i];
+      const double r2 = static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y();
+      if (r2 >= r_min2 && r2 <= r_max2) clutter.push_back(i);
+    }
+  }
+  const double ground_z = groundZ(frame, gt, config.ground_z_sensor_m);
+
+  std::uniform_real_distribution<double> u01;
+  std::exponential_distribution<double> excess(1.0 / std::max(p.fp_score_mean_excess, 1e-6));
+  for (int k = 0; k < count; ++k) {
+    Detection d;
+    d.cls = ObjectClass::kCar;
+    Box3 b = plausibleCarSize(rng);
+    const double u_place = u01(rng);
+    const double u_pick = u01(rng);
+    const double u_a = u01(rng);
+    const double u_b = u01(rng);
+    if (!clutter.empty() && u_place < p.fp_on_clutter_fraction) {
+      const std::size_t i = clutter[std::min(clutter.size() - 1,
+                                             static_cast<std::size_t>(u_pick * clutter.size()))];
+      const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
+      const std::int32_t id = gt.point_hit_id[i];
+      if (id >= 0) {
+        // The next slot of the parked row: one car length plus a gap ahead of or behind it.
+        const Box3& parked = boxes_sensor[parked_index.at(id)];
+        const double side = u_a < 0.5 ? -1.0 : 1.0;
+        const double offset = 0.5 * (parked.length_m + b.length_m) + 0.3 + 1.2 * u_b;
+        b.center_m = parked.center_m + side * offset * parked.heading();
+        b.center_m.z() = parked.center_m.z() - 0.5 * parked.height_m + 0.5 * b.height_m;
+        b.yaw_rad = parked.yaw_rad;
+      } else {
+        // Straddling the wall: centre between the return and half a width toward the sensor.
+        const Eigen::Vector2d dir = q.head<2>().normalized();
+        b.center_m.head<2>() = q.head<2>() - dir * (0.5 * b.width_m * u_a);
+        b.center_m.z() = ground_z + 0.5 * b.height_m;
+        b.yaw_rad = wrapAngle(2.0 * kPi * u_b);
+      }
+    } else {
+      const double r2_min = p.fp_min_range_m * p.fp_min_range_m;
+      const double r2_max = p.fp_max_range_m * p.fp_max_range_m;
+      const double r = std::sqrt(r2_min + (r2_max - r2_min) * u_a);
+      const double az = 2.0 * kPi * u_b;
+      b.center_m = Eigen::Vector3d(r * std::cos(az), r * std::sin(az), ground_z + 0.5 * b.height_m);
+      b.yaw_rad = wrapAngle(2.0 * kPi * u_pick);
+    }
+    d.box_sensor = b;
+    const double s = p.score_floor + excess(rng);
+    d.raw_score = rawScoreFromLatent(p, s);
+    d.confidence = logistic(s);
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace slammot::sim::detail

@@ -1,0 +1,23 @@
+#pragma once
+// False positives of the detector emulator (internal to sim/src/detector).
+
+#include <random>
+#include <vector>
+
+#include "sim/detector/detector_config.hpp"
+#include "slammot/core/detection.hpp"
+#include "slammot/core/frame.hpp"
+#include "slammot/core/ground_truth.hpp"
+
+namespace slammot::sim::detail {
+
+/// Poisson(profile.fp_rate_per_frame) car-sized boxes with low scores, a share
+/// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
+/// the next slot of a parked row; the rest anywhere in the fp range annulus. `parked_boxes_sensor`
+/// holds the sensor-frame box of each gt object (index-aligned with gt.objects).
+std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
+                                          const GroundTruthFrame& gt,
+                                          const std::vector<Box3>& boxes_sensor,
+                                          std::mt19937_64& rng);
+
+}  // namespace slammot::sim::detail

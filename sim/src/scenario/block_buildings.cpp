@@ -1,0 +1,78 @@
+#include "block_buildings.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+#include <utility>
+
+namespace slammot::sim {
+namespace {
+
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+std::vector<Building> blockBuildings(const NetInfo& net, const BlockBuildings& params,
+                                     std::uint64_t seed) {
+  std::vector<Building> out;
+  if (!params.enabled) return out;
+  const Eigen::Vector2d lo = net.boundary_min_m, hi = net.boundary_max_m;
+  const double cell = params.cell_m;
+  const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / cell));
+  const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / cell));
+  if (nx <= 0 || ny <= 0) return out;
+
+  auto built = [&](int ix, int iy) {
+    const Eigen::Vector2d p = lo + cell * Eigen::Vector2d(ix + 0.5, iy + 0.5);
+    for (const LaneShape& lane : net.lanes) {
+      const double clear = 0.5 * lane.width_m + params.setback_m + 0.5 * cell;
+      for (std::size_t i = 0; i + 1 < lane.points_m.size(); ++i)
+        if (segmentDistance(p, lane.points_m[i], lane.points_m[i + 1]) < clear) return false;
+    }
+    return true;
+  };
+
+  // Runs of built cells per row, merged with identical runs of the rows above into rectangles.
+  struct Open { int y0; };
+  std::map<std::pair<int, int>, Open> open;  // (x0, x1) -> first row
+  std::vector<std::array<int, 4>> rects;     // x0, x1, y0, y1 (cells, half-open)
+  for (int iy = 0; iy <= ny; ++iy) {
+    std::map<std::pair<int, int>, Open> next;
+    if (iy < ny) {
+      int ix = 0;
+      while (ix < nx) {
+        if (!built(ix, iy)) { ++ix; continue; }
+        const int x0 = ix;
+        while (ix < nx && built(ix, iy)) ++ix;
+        const auto key = std::make_pair(x0, ix);
+        auto it = open.find(key);
+        next[key] = it != open.end() ? it->second : Open{iy};
+      }
+    }
+    for (const auto& [key, o] : open)
+      if (!next.count(key)) rects.push_back({key.first, key.second, o.y0, iy});
+    open = std::move(next);
+  }
+
+  std::mt19937_64 rng(seed ^ 0xB10C5ull);
+  std::uniform_real_distribution<double> height(params.min_height_m, params.max_height_m);
+  for (const auto& r : rects) {
+    const double x0 = lo.x() + cell * r[0], x1 = lo.x() + cell * r[1];
+    const double y0 = lo.y() + cell * r[2], y1 = lo.y() + cell * r[3];
+    if ((x1 - x0) * (y1 - y0) < params.min_area_m2) continue;
+    Building b;
+    b.footprint_m = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    b.height_m = height(rng);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace slammot::sim

@@ -1,0 +1,250 @@
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "../lidar/lidar_yaml.hpp"
+#include "block_buildings.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sumo_xml.hpp"
+
+namespace slammot::sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// Reading context: the file and the dotted key path, for error messages.
+struct Ctx {
+  std::string file;
+  std::string key;
+  Ctx operator/(const std::string& k) const { return {file, key.empty() ? k : key + "." + k}; }
+  Ctx at(std::size_t i) const { return {file, key + "[" + std::to_string(i) + "]"}; }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw ScenarioError(file + ": " + key + ": " + why);
+  }
+};
+
+void checkKeys(const YAML::Node& node, const Ctx& ctx, const std::set<std::string>& allowed) {
+  if (!node.IsMap()) ctx.fail("expected a map");
+  for (const auto& kv : node) {
+    const auto k = kv.first.as<std::string>();
+    if (!allowed.count(k)) (ctx / k).fail("unknown key");
+  }
+}
+
+template <typename T>
+T get(const YAML::Node& node, const std::string& key, const Ctx& ctx) {
+  if (!node[key]) (ctx / key).fail("missing");
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception& e) {
+    (ctx / key).fail("bad value (" + e.msg + ")");
+  }
+}
+
+template <typename T>
+T getOr(const YAML::Node& node, const std::string& key, const Ctx& ctx, T fallback) {
+  return node[key] ? get<T>(node, key, ctx) : fallback;
+}
+
+fs::path existingFile(const fs::path& dir, const std::string& rel, const Ctx& ctx) {
+  const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
+  if (!fs::is_regular_file(p)) ctx.fail("file not found: " + p.string());
+  return p;
+}
+
+Eigen::Vector2d vec2(const YAML::Node& node, const std::string& key, const Ctx& ctx) {
+  const auto v = get<std::vector<double>>(node, key, ctx);
+  if (v.size() != 2) (ctx / key).fail("expected [x, y]");
+  return {v[0], v[1]};
+}
+
+/// A placed box: position [x, y] (bottom centre), size [l, w, h], yaw_deg (ENU, CCW from east),
+/// z_m (base height, default ground).
+Box3 placedBox(const YAML::Node& node, const Ctx& ctx, double ground_z, std::set<std::string> keys) {
+  keys.insert({"position", "size", "yaw_deg", "z_m"});
+  checkKeys(node, ctx, keys);
+  const Eigen::Vector2d xy = vec2(node, "position", ctx);
+  const auto size = get<std::vector<double>>(node, "size", ctx);
+  if (size.size() != 3 || !(size[0] > 0 && size[1] > 0 && size[2] > 0))
+    (ctx / "size").fail("expected [l, w, h], all > 0");
+  Box3 b;
+  b.length_m = size[0];
+  b.width_m = size[1];
+  b.height_m = size[2];
+  b.yaw_rad = getOr<double>(node, "yaw_deg", ctx, 0.0) * kDeg;
+  b.center_m = {xy.x(), xy.y(), getOr<double>(node, "z_m", ctx, ground_z) + 0.5 * size[2]};
+  return b;
+}
+
+std::string rawYaml(const YAML::Node& node) {
+  if (!node) return "";
+  YAML::Emitter out;
+  out << node;
+  return out.c_str();
+}
+
+void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
+                   const NetInfo& net, Scenario& s) {
+  checkKeys(node, ctx, {"polygons", "from_blocks", "list"});
+  if (const auto poly = node["polygons"]) {
+    const Ctx pc = ctx / "polygons";
+    std::string file, type;
+    double height = 12.0;
+    if (poly.IsScalar()) {
+      file = poly.as<std::string>();
+    } else {
+      checkKeys(poly, pc, {"file", "type", "height_m"});
+      file = get<std::string>(poly, "file", pc);
+      type = getOr<std::string>(poly, "type", pc, "");
+      height = getOr<double>(poly, "height_m", pc, height);
+    }
+    const auto found = readPolygonBuildings(existingFile(dir, file, pc), height, type);
+    s.world.buildings.insert(s.world.buildings.end(), found.begin(), found.end());
+  }
+  if (const auto blocks = node["from_blocks"]) {
+    const Ctx bc = ctx / "from_blocks";
+    BlockBuildings& p = s.block_buildings;
+    p.enabled = true;
+    if (!blocks.IsScalar() || blocks.as<std::string>() != "true") {
+      checkKeys(blocks, bc, {"setback_m", "min_height_m", "max_height_m", "cell_m", "min_area_m2"});
+      p.setback_m = getOr(blocks, "setback_m", bc, p.setback_m);
+      p.min_height_m = getOr(blocks, "min_height_m", bc, p.min_height_m);
+      p.max_height_m = getOr(blocks, "max_height_m", bc, p.max_height_m);
+      p.cell_m = getOr(blocks, "cell_m", bc, p.cell_m);
+      p.min_area_m2 = getOr(blocks, "min_area_m2", bc, p.min_area_m2);
+    }
+    if (!(p.cell_m > 0.1) || !(p.min_height_m > 0) || p.max_height_m < p.min_height_m)
+      bc.fail("need cell_m > 0.1 and 0 < min_height_m <= max_height_m");
+    const auto found = blockBuildings(net, p, s.seed);
+    s.world.buildings.insert(s.world.buildings.end(), found.begin(), found.end());
+  }
+  if (const auto list = node["list"]) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Ctx ic = (ctx / "list").at(i);
+      checkKeys(list[i], ic, {"footprint", "height_m", "z_m"});
+      Building b;
+      for (const auto& p : get<std::vector<std::vector<double>>>(list[i], "footprint", ic)) {
+        if (p.size() != 2) (ic / "footprint").fail("expected [[x, y], ...]");
+        b.footprint_m.emplace_back(p[0], p[1]);
+      }
+      if (b.footprint_m.size() < 3) (ic / "footprint").fail("needs at least 3 points");
+      b.height_m = get<double>(list[i], "height_m", ic);
+      b.base_z_m = getOr<double>(list[i], "z_m", ic, s.world.ground_z_m);
+      s.world.buildings.push_back(std::move(b));
+    }
+  }
+}
+
+void readScene(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, const NetInfo& net,
+               Scenario& s) {
+  checkKeys(node, ctx, {"ground_margin_m", "ground_z_m", "buildings", "obstacles", "parked"});
+  const double margin = getOr<double>(node, "ground_margin_m", ctx, s.sensor.max_range_m + 30.0);
+  s.world.ground_z_m = getOr<double>(node, "ground_z_m", ctx, 0.0);
+  s.world.ground_min_m = net.boundary_min_m - Eigen::Vector2d::Constant(margin);
+  s.world.ground_max_m = net.boundary_max_m + Eigen::Vector2d::Constant(margin);
+  if (node["buildings"]) readBuildings(node["buildings"], ctx / "buildings", dir, net, s);
+  if (const auto obs = node["obstacles"]) {
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      s.world.obstacles.push_back(placedBox(obs[i], (ctx / "obstacles").at(i), s.world.ground_z_m, {}));
+  }
+  if (const auto parked = node["parked"]) {
+    for (std::size_t i = 0; i < parked.size(); ++i) {
+      const Ctx pc = (ctx / "parked").at(i);
+      ParkedVehicle v;
+      v.box_world = placedBox(parked[i], pc, s.world.ground_z_m, {"name", "class"});
+      v.name = getOr<std::string>(parked[i], "name", pc, "parked_" + std::to_string(i));
+      const auto cls = parseObjectClass(getOr<std::string>(parked[i], "class", pc, "car"));
+      if (!cls) (pc / "class").fail("unknown class");
+      v.cls = *cls;
+      s.parked.push_back(std::move(v));
+    }
+  }
+}
+
+}  // namespace
+
+fs::path scenariosDir() {
+  if (const char* env = std::getenv("SLAMMOT_SCENARIOS_DIR")) return env;
+  return fs::path(SLAMMOT_SOURCE_DIR) / "scenarios";
+}
+
+fs::path resolveScenarioPath(const fs::path& name_or_path) {
+  const std::string s = name_or_path.string();
+  if (s.find('/') != std::string::npos || name_or_path.extension() == ".yaml") return name_or_path;
+  return scenariosDir() / name_or_path / "scenario.yaml";
+}
+
+Scenario loadScenario(const fs::path& name_or_path) {
+  const fs::path file = resolveScenarioPath(name_or_path);
+  if (!fs::is_regular_file(file))
+    throw ScenarioError(file.string() + ": scenario file not found (from '" +
+                        name_or_path.string() + "')");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ": " + e.what());
+  }
+  const Ctx ctx{file.string(), ""};
+  checkKeys(root, ctx, {"name", "description", "sumo", "ego", "duration_s", "seed", "sensor",
+                        "scene", "detector", "evaluation", "expected", "methods"});
+  const fs::path dir = file.parent_path();
+  Scenario s;
+  s.file = file;
+  s.name = getOr<std::string>(root, "name", ctx, dir.filename().string());
+  s.description = getOr<std::string>(root, "description", ctx, "");
+  s.ego_id = get<std::string>(root, "ego", ctx);
+  s.duration_s = get<double>(root, "duration_s", ctx);
+  if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s)) (ctx / "duration_s").fail("must be > 0");
+  s.seed = getOr<std::uint64_t>(root, "seed", ctx, 1);
+
+  const Ctx sc = ctx / "sumo";
+  if (!root["sumo"]) sc.fail("missing");
+  const YAML::Node sumo = root["sumo"];
+  checkKeys(sumo, sc, {"net", "routes", "additional", "lanechange_duration_s",
+                       "lateral_resolution_m", "context_margin_m"});
+  s.sumo.net_file = existingFile(dir, get<std::string>(sumo, "net", sc), sc / "net");
+  s.sumo.routes_file = existingFile(dir, get<std::string>(sumo, "routes", sc), sc / "routes");
+  for (const auto& a : getOr<std::vector<std::string>>(sumo, "additional", sc, {}))
+    s.sumo.additional_files.push_back(existingFile(dir, a, sc / "additional"));
+  s.sumo.lanechange_duration_s = getOr(sumo, "lanechange_duration_s", sc, s.sumo.lanechange_duration_s);
+  s.sumo.lateral_resolution_m = getOr(sumo, "lateral_resolution_m", sc, s.sumo.lateral_resolution_m);
+  s.sumo.context_margin_m = getOr(sumo, "context_margin_m", sc, s.sumo.context_margin_m);
+  if (!(s.sumo.lanechange_duration_s > 0.0) && !(s.sumo.lateral_resolution_m > 0.0))
+    (sc / "lanechange_duration_s").fail("instant lane changes make ground truth jump; set > 0");
+
+  const NetInfo net = readNet(s.sumo.net_file);
+  for (const auto& [edge, line] : routeEdgeRefs(s.sumo.routes_file))
+    if (!net.edges.count(edge))
+      throw ScenarioError(s.sumo.routes_file.string() + ":" + std::to_string(line) +
+                          ": sumo.routes: edge '" + edge + "' is not in " + s.sumo.net_file.string());
+
+  checkDepartureOrder(s.sumo.routes_file);
+
+  try {
+    s.sensor = root["sensor"] ? parseLidarNode(root["sensor"], file.string() + ": sensor")
+                              : hdl64eConfig();
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    throw ScenarioError(msg.find(file.string()) == 0 ? msg : file.string() + ": sensor: " + msg);
+  }
+  if (std::abs(s.sensor.sweepPeriod_s() - 0.1) > 1e-9)
+    (ctx / "sensor").fail("rotation_rate_hz must be 10 (one sweep per 0.1 s SUMO step)");
+
+  s.world.ground_min_m = net.boundary_min_m - Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
+  s.world.ground_max_m = net.boundary_max_m + Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
+  if (root["scene"]) readScene(root["scene"], ctx / "scene", dir, net, s);
+
+  s.detector_yaml = rawYaml(root["detector"]);
+  s.evaluation_yaml = rawYaml(root["evaluation"]);
+  s.expected_yaml = rawYaml(root["expected"]);
+  s.methods_yaml = rawYaml(root["methods"]);
+  return s;
+}
+
+}  // namespace slammot::sim

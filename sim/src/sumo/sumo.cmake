@@ -1,0 +1,3 @@
+target_sources(slammot_sim PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/sumo_traffic.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/simulation.cpp)

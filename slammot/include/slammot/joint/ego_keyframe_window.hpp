@@ -1,0 +1,83 @@
+#pragma once
+// The ego half of the joint graph (Sec. III-E, Eq. 9 and 13): keyframe poses X_E,k* as double[7]
+// blocks (ego_pose_block.hpp), odometry factors between consecutive keyframes, the gauge prior on
+// the first keyframe, and a fixed lag: only the last `window_keyframes` keyframes are states, the
+// oldest of them held constant (older states are fixed at their last estimate; no marginalisation).
+//
+// Every frame is tied to a keyframe block: a keyframe to its own, a non-keyframe to the latest
+// keyframe through the odometry's relative pose T_kf_ego (asynchronous estimation), so its
+// detections become virtual measurements in that keyframe.
+
+#include <deque>
+#include <vector>
+
+#include <ceres/problem.h>
+#include <Eigen/Geometry>
+
+#include "slammot/joint/joint_config.hpp"
+#include "slammot/odometry/odometry_result.hpp"
+#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/tracking/object_window.hpp"
+
+namespace slammot {
+
+struct EgoKeyframe {
+  EgoPoseBlock pose{};                  ///< Estimated T_world_kf (the joint graph's world).
+  Eigen::Isometry3d T_odom_kf = Eigen::Isometry3d::Identity();  ///< The odometry's own pose of it.
+  int odometry_keyframe = -1;           ///< OdometryResult::keyframe_index; -1: given pose.
+  int serial = 0;                       ///< 0, 1, 2, ... in order of creation.
+  int frame_index = 0;
+  double stamp_s = 0.0;
+  bool given = false;       ///< Pose given from outside (tracking-only replay): always constant.
+  bool has_prior = false;   ///< First keyframe: carries the gauge prior.
+  /// Odometry factor from the previous keyframe of the deque (when there is one).
+  bool has_odometry = false;
+  Eigen::Isometry3d T_prevkf_kf = Eigen::Isometry3d::Identity();
+  Matrix6d sqrt_information = Matrix6d::Identity();
+};
+
+/// Where a frame's detections live: the keyframe block and the frame relative to it.
+struct EgoAnchor {
+  double* block = nullptr;
+  int keyframe_serial = -1;
+  Eigen::Isometry3d T_kf_ego = Eigen::Isometry3d::Identity();
+  bool new_keyframe = false;
+  bool odometry_valid = true;  ///< False: the input was unusable and a prediction was used.
+};
+
+class EgoKeyframeWindow {
+ public:
+  explicit EgoKeyframeWindow(const JointConfig& config, int min_keyframes);
+
+  /// Adds the frame of an odometry result. `T_world_ego_predicted` (this graph's world) is used
+  /// when the result is unusable (non-finite pose) or comes before the odometry's first keyframe.
+  EgoAnchor addOdometry(const OdometryResult& odometry, int frame_index,
+                        const Eigen::Isometry3d& T_world_ego_predicted);
+  /// Adds a frame whose pose is given (held constant): a keyframe of its own.
+  EgoAnchor addGivenPose(const Eigen::Isometry3d& T_world_ego, int frame_index, double stamp_s);
+
+  /// Adds every keyframe block (with its manifold), the odometry factors and the prior. The oldest
+  /// keyframe is constant unless it carries the prior; given poses are always constant.
+  /// `hold_all`: every keyframe constant (objects-only fallback solve).
+  void addToProblem(ceres::Problem& problem, bool hold_all = false);
+  /// Drops the oldest keyframes beyond the window that no frame of `frames` refers to; appends
+  /// them to `dropped` when given (history for the batch pass).
+  void prune(const std::deque<WindowFrame>& frames, std::vector<EgoKeyframe>* dropped = nullptr);
+
+  const std::deque<EgoKeyframe>& keyframes() const { return keyframes_; }
+  bool empty() const { return keyframes_.empty(); }
+  const EgoKeyframe& latest() const { return keyframes_.back(); }
+
+ private:
+  EgoAnchor pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3d& T_world_kf);
+  Matrix6d sqrtInformation(const Matrix6d& covariance) const;
+  Matrix6d fallbackSqrtInformation() const;
+
+  JointConfig config_;
+  int max_keyframes_;
+  std::deque<EgoKeyframe> keyframes_;  ///< Oldest first; references stay valid across push/pop.
+  bool prior_used_ = false;
+  int next_serial_ = 0;
+};
+
+}  // namespace slammot

@@ -1,0 +1,46 @@
+#pragma once
+// Configuration of the joint ego-object factor graph (paper Sec. III-E, Eq. 8-13; DESIGN 4.7).
+// The object half (window length, noise, association) is the tracker's TrackerConfig; this struct
+// holds what the joint graph adds on top: the ego keyframe window, the prior, and the solve guard.
+
+namespace slammot {
+
+struct JointConfig {
+  // --- ego keyframe window (fixed lag) ---
+  /// Ego keyframes kept as states; the oldest is held constant (older states are fixed, not
+  /// marginalised). Raised to the tracker's window_frames so every window frame has its keyframe.
+  int window_keyframes = 8;
+
+  // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
+  double prior_sigma_translation_m = 1e-3;
+  double prior_sigma_rotation_rad = 1e-4;
+
+  // --- odometry factor (Eq. 9) ---
+  /// Floors added to the odometry covariance so an over-confident (or zero) covariance never
+  /// makes the graph stiff or singular.
+  double min_odometry_sigma_translation_m = 2e-3;
+  double min_odometry_sigma_rotation_rad = 2e-4;
+  /// Covariance used when the odometry gives no usable one (non-finite, not SPD).
+  double fallback_odometry_sigma_translation_m = 0.5;
+  double fallback_odometry_sigma_rotation_rad = 0.05;
+
+  // --- solver ---
+  int solver_max_iterations = 10;       ///< Per association round.
+  /// A solve is rejected (state kept as predicted) when it moves the current keyframe farther
+  /// than this from where the odometry put it, ...
+  double max_ego_correction_m = 2.0;
+  double max_ego_correction_rad = 0.2;
+  /// ... or when its final cost exceeds the initial one by this factor.
+  double max_cost_increase_ratio = 1.0 + 1e-6;
+
+  // --- offline full-batch smoothing ---
+  /// Keep every keyframe, odometry factor, object state and association for smoothedTrajectory().
+  /// Memory then grows with the sequence; the online per-frame cost does not.
+  bool keep_history_for_batch = false;
+  int batch_max_iterations = 30;
+};
+
+/// Throws std::invalid_argument naming the first unusable field.
+void validateJointConfig(const JointConfig& config);
+
+}  // namespace slammot

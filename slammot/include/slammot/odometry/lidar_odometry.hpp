@@ -1,0 +1,82 @@
+#pragma once
+// LiDAR odometry and mapping (paper Sec. III-B; DESIGN 4.1): per scan, filter and downsample,
+// drop points inside dynamic boxes, deskew with the constant-velocity motion, register to the
+// local voxel-hash map from the constant-velocity prediction, update the map, pick keyframes.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "slammot/core/box3.hpp"
+#include "slammot/core/point_cloud.hpp"
+#include "slammot/core/se3.hpp"
+#include "slammot/odometry/adaptive_threshold.hpp"
+#include "slammot/odometry/keyframe_tracker.hpp"
+#include "slammot/odometry/odometry_config.hpp"
+#include "slammot/odometry/odometry_result.hpp"
+#include "slammot/odometry/static_map.hpp"
+#include "slammot/odometry/voxel_downsample.hpp"
+#include "slammot/odometry/voxel_hash_map.hpp"
+
+namespace slammot {
+
+/// Throws std::invalid_argument naming the first unusable field.
+void validateOdometryConfig(const OdometryConfig& config);
+
+class LidarOdometry {
+ public:
+  /// `T_world_ego_initial`: the pose given to the first scan (e.g. a known start).
+  explicit LidarOdometry(const OdometryConfig& config = {},
+                         const Eigen::Isometry3d& T_world_ego_initial = Eigen::Isometry3d::Identity());
+
+  /// Registers one sweep. `scan` is in the sensor frame, each point at its firing time
+  /// (time_offset_s from the sweep start; no times = already compensated). `stamp_s` is the sweep
+  /// start. `dynamic_boxes_sensor` (sensor frame, e.g. this scan's detections) are ignored unless
+  /// config.remove_dynamic. Never throws on bad data: degenerate scans give converged = false and
+  /// the predicted pose.
+  OdometryResult registerScan(const PointCloud& scan, double stamp_s,
+                              const std::vector<Box3>& dynamic_boxes_sensor = {});
+
+  /// The accumulated static map (keyframes' static points, world frame, config.output_map_voxel_m).
+  const std::vector<Eigen::Vector3f>& mapPoints() const { return output_map_.points(); }
+  /// The local registration map (world frame).
+  std::vector<Eigen::Vector3f> localMapPoints() const { return local_map_.points(); }
+  const OdometryConfig& config() const { return config_; }
+  /// Pose of the last scan (the initial pose before any).
+  const Eigen::Isometry3d& lastPose() const { return T_world_prev_; }
+  int numKeyframes() const { return keyframes_.numKeyframes(); }
+
+ private:
+  void selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes, OdometryResult* result);
+  void prepareSource(const PointCloud& scan, const Vector6d& twist_per_s);
+  void restartMapFromFirstScan(const Vector6d& twist_per_s);
+  void insertIntoMaps(const PointCloud& scan, const Eigen::Isometry3d& T_world_ego, bool keyframe);
+  Matrix6d stepCovariance(const Matrix6d& icp_covariance, bool registered) const;
+
+  OdometryConfig config_;
+  VoxelHashMap local_map_;
+  StaticMap output_map_;
+  AdaptiveThreshold threshold_;
+  KeyframeTracker keyframes_;
+  VoxelDownsampler downsampler_;
+
+  int scans_ = 0;  // scans seen
+  double prev_stamp_s_ = 0.0;
+  Eigen::Isometry3d T_world_prev_;
+  Vector6d twist_per_s_ = Vector6d::Zero();   // body twist of the last step
+  Vector6d deskew_twist_ = Vector6d::Zero();  // twist the current scan was deskewed with
+
+  // Per-scan buffers (kept to avoid allocations).
+  std::vector<int> valid_idx_;
+  std::vector<int> frame_idx_;
+  std::vector<Eigen::Vector3f> frame_ego_;
+  std::vector<Eigen::Vector3f> source_ego_;
+  std::vector<Eigen::Vector3f> world_buffer_;
+
+  // The first scan, kept until the second one gives a velocity to deskew it with.
+  std::vector<Eigen::Vector3f> first_raw_;
+  std::vector<float> first_times_s_;
+  Eigen::Isometry3d T_world_first_;
+};
+
+}  // namespace slammot

@@ -1,0 +1,49 @@
+#pragma once
+// Tracking-only mode of the factor-graph tracker (methods conf, conf-pred, fg3dmot): owns the
+// Ceres problem of each frame, with the ego poses held constant (from ground truth, odometry or any
+// pose stream), and runs association rounds, solve and track management.
+
+#include <deque>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "slammot/core/detection.hpp"
+#include "slammot/core/trajectory.hpp"
+#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/tracking/object_window.hpp"
+#include "slammot/tracking/track_management.hpp"
+#include "slammot/tracking/tracker_config.hpp"
+#include "slammot/tracking/tracker_timings.hpp"
+
+namespace slammot {
+
+/// Detections with a finite box and c_det >= min_detection_confidence (the low-score discard).
+std::vector<Detection> filterDetections(const TrackerConfig& config,
+                                        const std::vector<Detection>& detections);
+
+/// Output record of a track (id, world box, velocity, c_pre, score = c_pre * last c_det).
+TrackOutput toTrackOutput(const Track& track);
+
+/// Whether a confirmed track's output goes into the reported set: at most
+/// config.max_reported_misses consecutive misses (predicted-only boxes beyond are not reported).
+bool isReported(const TrackerConfig& config, const TrackOutput& track);
+
+class FactorGraphTracker {
+ public:
+  explicit FactorGraphTracker(const TrackerConfig& config);
+  std::vector<TrackOutput> update(const std::vector<Detection>& detections_sensor,
+                                  const Eigen::Isometry3d& T_world_ego, double stamp_s);
+  const TrackerTimings& lastTimings() const { return timings_; }
+  const ObjectWindow& window() const { return window_; }
+
+ private:
+  TrackerConfig config_;
+  ObjectWindow window_;
+  TrackManager manager_;
+  std::deque<EgoPoseBlock> ego_blocks_;  ///< One per window frame, oldest first.
+  int frame_index_ = 0;
+  TrackerTimings timings_;
+};
+
+}  // namespace slammot

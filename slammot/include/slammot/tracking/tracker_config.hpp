@@ -1,0 +1,101 @@
+#pragma once
+// Configuration of the tracker (Sec. III-C..III-E) and of the baselines built from its parts.
+// Every field carries its unit; trackerConfigFor() gives each method's documented defaults.
+
+#include <optional>
+#include <string_view>
+
+namespace slammot {
+
+/// The tracking methods compared in every table (DESIGN 4.8).
+enum class TrackerMethod {
+  kConf,      ///< Full method: prediction confidence + detection covariance from c_det.
+  kConfPred,  ///< Prediction confidence only, Sigma_j = Gamma (the paper's Conf SLAMMOT#).
+  kFg3dmot,   ///< Max-mixture factor graph without any confidence (Poschmann et al. 2020).
+  kAb3dmot,   ///< CV Kalman + Hungarian on 3D IoU (Weng et al. 2020).
+};
+
+/// "conf", "conf-pred", "fg3dmot", "ab3dmot"; nullopt for anything else.
+std::optional<TrackerMethod> parseTrackerMethod(std::string_view name);
+std::string_view toString(TrackerMethod method);
+
+/// Gamma: the detector's base covariance, expressed along/across the sensor ray of each detection
+/// (box centre noise is larger along the ray; see notes/simulation-stack.md section 4).
+struct DetectionNoiseConfig {
+  double sigma_along_ray_m = 0.30;
+  double sigma_across_ray_m = 0.20;
+  double sigma_z_m = 0.20;
+  double sigma_yaw_rad = 0.20;
+};
+
+/// Process noise of the CTRV model as random walks: variances grow linearly with the step dt.
+struct CtrvNoiseConfig {
+  double sigma_xy_m_per_sqrt_s = 0.5;      ///< Position model error (lateral slip, mismatch).
+  double sigma_z_m_per_sqrt_s = 0.2;
+  double sigma_yaw_rad_per_sqrt_s = 0.15;
+  double sigma_v_mps_per_sqrt_s = 1.5;     ///< Speed random walk (longitudinal acceleration).
+  /// Turn-rate random walk. A car entering a roundabout goes from 0 to ~0.8 rad/s within ~1 s;
+  /// 0.3 made the fixed-lag window too stiff to follow that (track lost in the curve, roundabout
+  /// MOTA 0.27 vs 0.79 for ab3dmot; tests/tracking/curved_motion_test.cpp).
+  double sigma_omega_radps_per_sqrt_s = 1.0;
+};
+
+/// AB3DMOT's parameters (Weng et al., IROS 2020, Sec. IV: IoU_min = 0.01, Age_max = 2, F_min = 3;
+/// github.com/xinshuoweng/AB3DMOT configs/KITTI.yml max_age 2, min_hits 3; Kalman P, Q, R as in
+/// AB3DMOT_libs/kalman_filter.py).
+struct Ab3dmotConfig {
+  int min_hits = 3;              ///< Hits before a track is reported (all tracks in the first frames).
+  int max_age_frames = 2;        ///< A track is deleted after this many frames without update.
+  double iou_threshold = 0.01;   ///< Minimum 3D IoU of an accepted Hungarian pair.
+  double init_pos_variance = 10.0;      ///< P of (x,y,z,yaw,l,w,h).
+  double init_vel_variance = 10000.0;   ///< P of (vx,vy,vz), per frame^2.
+  double process_pos_variance = 1.0;    ///< Q of (x,y,z,yaw,l,w,h).
+  double process_vel_variance = 0.01;   ///< Q of (vx,vy,vz).
+  double measurement_variance = 1.0;    ///< R, all seven measured components.
+};
+
+struct TrackerConfig {
+  TrackerMethod method = TrackerMethod::kConf;
+
+  // Confidence (Eq. 1, 5, 7; DESIGN 4.3-4.5).
+  double alpha = 0.03;                  ///< Prediction-confidence filter rate.
+  double beta = 80.0;                   ///< Sigma_j = Gamma (1 - c_det) beta.
+  double gate_sigma = 6.5;              ///< Association when c_pre ||.||^2 < gate_sigma (Eq. 7).
+  double min_covariance_scale = 0.5;    ///< Clamp of (1 - c_det) beta: Sigma never collapses.
+  double max_covariance_scale = 80.0;   ///< Clamp from above (c_det = 0).
+  bool use_prediction_confidence = true;   ///< c_pre scales the gate (false: c_pre := 1 in Eq. 7).
+  bool use_detection_covariance = true;    ///< Sigma_j from c_det (false: Sigma_j = Gamma).
+  bool weight_by_detection_confidence = true;  ///< Mixture weight w_j = c_det (false: w_j = 1).
+  DetectionNoiseConfig detection_noise;
+  CtrvNoiseConfig process_noise;
+
+  // Track management (Sec. III-D, last paragraph).
+  double min_detection_confidence = 0.1;  ///< Detections below are discarded before anything else.
+  double birth_min_confidence = 0.5;      ///< Unmatched detections at or above start a track.
+  int confirm_hits = 3;                   ///< Hits before a track is reported.
+  int tentative_max_missed_frames = 0;    ///< An unconfirmed track dies after more misses than this.
+  int max_missed_frames = 12;             ///< N: a confirmed track dies after more misses than this.
+  /// A confirmed track is reported (as a box in the output) while it has at most this many
+  /// consecutive misses. It keeps predicting, and can be re-associated with its identity, for
+  /// up to max_missed_frames; only the reporting stops. Reporting the whole N = 12 frame coast
+  /// made every ended or lost track 12 false positives (roundabout: ~870 predicted-only boxes,
+  /// precision 0.61). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
+  int max_reported_misses = 2;
+  double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
+  double size_smoothing = 0.3;            ///< Weight of a new detection in the box-size average.
+  bool class_aware = true;                ///< Only detections of the track's KITTI class associate.
+  bool correct_yaw_flips = true;          ///< Flip a detection's yaw by pi when it opposes the track.
+
+  // Fixed-lag factor graph (Sec. III-E, Eq. 11-13).
+  int window_frames = 5;                  ///< Object states per track kept; the oldest is fixed.
+  int solver_max_iterations = 10;
+  int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
+
+  Ab3dmotConfig ab3dmot;
+};
+
+/// The method's documented defaults: conf = all of the above; conf-pred = Sigma_j = Gamma and
+/// uniform weights; fg3dmot = additionally c_pre := 1 in the gate; ab3dmot = the Kalman baseline.
+TrackerConfig trackerConfigFor(TrackerMethod method);
+
+}  // namespace slammot

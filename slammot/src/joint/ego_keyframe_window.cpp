@@ -1,0 +1,146 @@
+#include "slammot/joint/ego_keyframe_window.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "slammot/core/se3.hpp"
+#include "slammot/joint/ego_pose_prior_factor.hpp"
+#include "slammot/joint/odometry_factor.hpp"
+#include "slammot/joint/pose_error.hpp"
+
+namespace slammot {
+
+EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframes)
+    : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
+
+Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
+  return poseSqrtInformation(covariance, config_.min_odometry_sigma_translation_m,
+                             config_.min_odometry_sigma_rotation_rad,
+                             config_.fallback_odometry_sigma_translation_m,
+                             config_.fallback_odometry_sigma_rotation_rad);
+}
+
+Matrix6d EgoKeyframeWindow::fallbackSqrtInformation() const {
+  Matrix6d nan_cov = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return sqrtInformation(nan_cov);
+}
+
+EgoAnchor EgoKeyframeWindow::pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3d& T_world_kf) {
+  kf.pose = toEgoPoseBlock(T_world_kf);
+  kf.serial = next_serial_++;
+  keyframes_.push_back(std::move(kf));
+  EgoAnchor a;
+  a.block = keyframes_.back().pose.data();
+  a.keyframe_serial = keyframes_.back().serial;
+  a.new_keyframe = true;
+  return a;
+}
+
+EgoAnchor EgoKeyframeWindow::addOdometry(const OdometryResult& odo, int frame_index,
+                                         const Eigen::Isometry3d& T_world_ego_predicted) {
+  EgoKeyframe kf;
+  kf.frame_index = frame_index;
+  kf.stamp_s = odo.stamp_s;
+  if (!isValidPose(odo.T_world_ego)) {
+    // Unusable odometry: the frame is placed by the prediction, relative to the latest keyframe.
+    EgoAnchor a;
+    a.odometry_valid = false;
+    if (keyframes_.empty()) {
+      kf.given = true;
+      kf.T_odom_kf = T_world_ego_predicted;
+      a = pushKeyframe(std::move(kf), T_world_ego_predicted);
+      a.odometry_valid = false;
+      return a;
+    }
+    a.block = keyframes_.back().pose.data();
+    a.keyframe_serial = keyframes_.back().serial;
+    a.T_kf_ego = fromEgoPoseBlock(a.block).inverse() * T_world_ego_predicted;
+    return a;
+  }
+  if (odo.keyframe_index < 0) {
+    // Before the odometry's first keyframe (no registered scan yet): a constant stand-in block at
+    // the odometry's pose, which is still this graph's world (the prior is not placed yet).
+    kf.given = true;
+    kf.T_odom_kf = odo.T_world_ego;
+    return pushKeyframe(std::move(kf), prior_used_ ? T_world_ego_predicted : odo.T_world_ego);
+  }
+  const bool chained = !keyframes_.empty() &&
+                       keyframes_.back().odometry_keyframe == odo.keyframe_index - (odo.is_keyframe ? 1 : 0);
+  if (odo.is_keyframe) {
+    kf.odometry_keyframe = odo.keyframe_index;
+    kf.T_odom_kf = odo.T_world_ego;
+    if (!prior_used_) {  // Eq. 13's e_p: the world is the odometry's world at its first keyframe
+      prior_used_ = true;
+      kf.has_prior = true;
+      return pushKeyframe(std::move(kf), odo.T_world_ego);
+    }
+    const EgoKeyframe& prev = keyframes_.back();
+    kf.has_odometry = true;
+    if (chained && isValidPose(odo.T_prevkf_kf)) {
+      kf.T_prevkf_kf = odo.T_prevkf_kf;
+      kf.sqrt_information = sqrtInformation(odo.covariance_prevkf_kf);
+    } else {  // chain broken: relative pose from the odometry's absolute poses, loosely weighted
+      kf.T_prevkf_kf = prev.T_odom_kf.inverse() * odo.T_world_ego;
+      kf.sqrt_information = fallbackSqrtInformation();
+    }
+    // Initialised from the latest estimate, so earlier corrections carry forward (Eq. 9).
+    const Eigen::Isometry3d T_world_kf = fromEgoPoseBlock(prev.pose.data()) * kf.T_prevkf_kf;
+    return pushKeyframe(std::move(kf), T_world_kf);
+  }
+  // Non-keyframe: a virtual measurement in the latest keyframe via T_kf_ego (Sec. III-E).
+  EgoAnchor a;
+  if (keyframes_.empty()) {
+    kf.given = true;
+    kf.T_odom_kf = odo.T_world_ego;
+    return pushKeyframe(std::move(kf), odo.T_world_ego);
+  }
+  const EgoKeyframe& latest = keyframes_.back();
+  a.block = keyframes_.back().pose.data();
+  a.keyframe_serial = latest.serial;
+  a.T_kf_ego = chained && isValidPose(odo.T_kf_ego) ? odo.T_kf_ego
+                                                    : latest.T_odom_kf.inverse() * odo.T_world_ego;
+  return a;
+}
+
+EgoAnchor EgoKeyframeWindow::addGivenPose(const Eigen::Isometry3d& T_world_ego, int frame_index,
+                                          double stamp_s) {
+  EgoKeyframe kf;
+  kf.frame_index = frame_index;
+  kf.stamp_s = stamp_s;
+  kf.given = true;
+  kf.T_odom_kf = T_world_ego;
+  return pushKeyframe(std::move(kf), T_world_ego);
+}
+
+void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all) {
+  for (std::size_t i = 0; i < keyframes_.size(); ++i) {
+    EgoKeyframe& kf = keyframes_[i];
+    problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
+    if (hold_all || kf.given || (i == 0 && !kf.has_prior)) {  // fixed lag: the oldest is held
+      problem.SetParameterBlockConstant(kf.pose.data());
+    }
+    if (kf.has_prior) {
+      problem.AddResidualBlock(EgoPosePriorFactor::Create(kf.T_odom_kf, config_.prior_sigma_translation_m,
+                                                          config_.prior_sigma_rotation_rad),
+                               nullptr, kf.pose.data());  // Eq. 13, e_p
+    }
+    if (kf.has_odometry && i > 0) {
+      problem.AddResidualBlock(OdometryFactor::Create(kf.T_prevkf_kf, kf.sqrt_information), nullptr,
+                               keyframes_[i - 1].pose.data(), kf.pose.data());  // Eq. 9
+    }
+  }
+}
+
+void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames, std::vector<EgoKeyframe>* dropped) {
+  while (static_cast<int>(keyframes_.size()) > max_keyframes_) {
+    const double* front = keyframes_.front().pose.data();
+    const bool in_use = std::any_of(frames.begin(), frames.end(),
+                                    [&](const WindowFrame& f) { return f.ego_block == front; });
+    if (in_use) break;
+    if (dropped != nullptr) dropped->push_back(keyframes_.front());
+    keyframes_.pop_front();
+  }
+}
+
+}  // namespace slammot

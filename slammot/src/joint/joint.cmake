@@ -1,0 +1,13 @@
+# Joint area of the core (issue 7): the tightly coupled ego-object factor graph and the pipeline.
+target_sources(slammot PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/batch_history.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dynamic_boxes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ego_keyframe_window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ego_prediction.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_backend.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pose_error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/slam_mot.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/slam_mot_config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/solve_guard.cpp
+)

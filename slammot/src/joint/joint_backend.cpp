@@ -1,0 +1,158 @@
+#include "slammot/joint/joint_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include "slammot/core/se3.hpp"
+#include "slammot/joint/ego_prediction.hpp"
+#include "slammot/joint/solve_guard.hpp"
+#include "slammot/tracking/factor_graph_tracker.hpp"
+
+namespace slammot {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+const TrackerConfig& checkedTracker(const TrackerConfig& c) {
+  if (c.method == TrackerMethod::kAb3dmot) {
+    throw std::invalid_argument("JointBackend: ab3dmot is a filter, not a factor-graph tracker");
+  }
+  return c;
+}
+
+}  // namespace
+
+JointBackend::JointBackend(const TrackerConfig& tracker, const JointConfig& joint)
+    : tracker_config_(checkedTracker(tracker)),
+      config_((validateJointConfig(joint), joint)),
+      ego_(joint, std::max(tracker.window_frames, 2) + 1),
+      objects_(tracker),
+      manager_(tracker) {
+  if (config_.keep_history_for_batch) history_ = std::make_unique<BatchHistory>();
+}
+
+void JointBackend::checkStamp(double stamp_s) const {
+  if (!std::isfinite(stamp_s)) throw std::invalid_argument("JointBackend: non-finite stamp_s");
+  if (!last_poses_.empty() && !(stamp_s > last_poses_.back().stamp_s)) {
+    throw std::invalid_argument("JointBackend: stamp_s must increase (got " + std::to_string(stamp_s) +
+                                " after " + std::to_string(last_poses_.back().stamp_s) + ")");
+  }
+}
+
+Eigen::Isometry3d JointBackend::predictEgo(double stamp_s) const {
+  if (last_poses_.empty()) return Eigen::Isometry3d::Identity();
+  if (last_poses_.size() < 2) return last_poses_.back().T_world_ego;
+  return predictEgoConstantVelocity(last_poses_.front(), last_poses_.back(), stamp_s);
+}
+
+JointStepResult JointBackend::step(const OdometryResult& odometry,
+                                   const std::vector<Detection>& detections_sensor, int frame_index) {
+  checkStamp(odometry.stamp_s);
+  const EgoAnchor anchor = ego_.addOdometry(odometry, frame_index, predictEgo(odometry.stamp_s));
+  return run(anchor, detections_sensor, frame_index, odometry.stamp_s);
+}
+
+JointStepResult JointBackend::stepWithGivenPose(const Eigen::Isometry3d& T_world_ego,
+                                                const std::vector<Detection>& detections_sensor,
+                                                int frame_index, double stamp_s) {
+  checkStamp(stamp_s);
+  if (!isValidPose(T_world_ego)) throw std::invalid_argument("JointBackend: invalid given T_world_ego");
+  const EgoAnchor anchor = ego_.addGivenPose(T_world_ego, frame_index, stamp_s);
+  return run(anchor, detections_sensor, frame_index, stamp_s);
+}
+
+JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                                  int frame_index, double stamp_s) {
+  const auto t_start = Clock::now();
+  JointStepResult out;
+  out.odometry_valid = anchor.odometry_valid;
+  out.is_keyframe = anchor.new_keyframe;
+  out.keyframe_serial = anchor.keyframe_serial;
+
+  // Asynchronous estimation: detections of this frame become virtual measurements in the
+  // keyframe it is tied to, Z' = T_kf_ego Z (identity for a keyframe itself).
+  std::vector<Detection> detections_kf = filterDetections(tracker_config_, detections_sensor);
+  for (Detection& d : detections_kf) d.box_sensor = transformBox(anchor.T_kf_ego, d.box_sensor);
+  if (history_) history_->recordFrame(frame_index, stamp_s, anchor.keyframe_serial, anchor.T_kf_ego, detections_kf);
+  objects_.beginFrame(frame_index, stamp_s, std::move(detections_kf), anchor.block);
+  std::vector<EgoKeyframe> dropped;
+  ego_.prune(objects_.frames(), history_ ? &dropped : nullptr);
+  if (history_) history_->recordKeyframes(dropped);
+
+  // Where the odometry put the keyframes before this frame's solves: the reference of the
+  // divergence check.
+  std::vector<Eigen::Isometry3d> before;
+  for (const EgoKeyframe& kf : ego_.keyframes()) before.push_back(fromEgoPoseBlock(kf.pose.data()));
+  const SolutionCheck ego_moved_too_far = [&]() -> std::string {
+    const auto& kfs = ego_.keyframes();
+    for (std::size_t i = 0; i < kfs.size(); ++i) {
+      const Eigen::Isometry3d d = before[i].inverse() * fromEgoPoseBlock(kfs[i].pose.data());
+      if (d.translation().norm() > config_.max_ego_correction_m ||
+          rotationAngle(d) > config_.max_ego_correction_rad) {
+        return "ego keyframe " + std::to_string(kfs[i].serial) + " moved beyond max_ego_correction";
+      }
+    }
+    return {};
+  };
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = config_.solver_max_iterations;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  // A rejected joint solve (failed, non-finite, cost up, ego moved implausibly) is undone; the
+  // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
+  // goes on. Should that fail too, the objects keep their predicted state.
+  bool hold_ego = false;
+  for (int round = 0; round < std::max(1, tracker_config_.max_association_rounds); ++round) {
+    ceres::Problem problem;
+    ego_.addToProblem(problem, hold_ego);
+    objects_.addToProblem(problem);  // Eq. 10-12 (needs the ego blocks already in)
+    const auto t_solve = Clock::now();
+    const GuardedSolveResult g =
+        guardedSolve(options, problem, config_.max_cost_increase_ratio, hold_ego ? SolutionCheck{} : ego_moved_too_far);
+    out.solve_ms += msSince(t_solve);
+    ++out.solve_rounds;
+    if (!g.ok) {
+      out.solve_ok = false;
+      out.solve_message = g.reason;
+      if (!hold_ego) {
+        hold_ego = true;
+        objects_.resolveAssociations();  // drops the factor pointers; the round is redone
+        --round;
+        continue;
+      }
+    }
+    const bool changed = objects_.resolveAssociations();  // before `problem` goes away
+    if (!changed || !g.ok) break;
+  }
+  manager_.step(objects_);
+  if (history_) history_->recordTracks(objects_.tracks());
+
+  out.T_world_ego = fromEgoPoseBlock(anchor.block) * anchor.T_kf_ego;
+  for (const Track& t : objects_.tracks()) {
+    if (t.confirmed) out.tracks.push_back(toTrackOutput(t));
+  }
+  last_poses_.push_back({stamp_s, out.T_world_ego});
+  if (last_poses_.size() > 2) last_poses_.erase(last_poses_.begin());
+  out.association_ms = msSince(t_start) - out.solve_ms;
+  return out;
+}
+
+Trajectory JointBackend::smoothedTrajectory() const {
+  if (!history_) return {};
+  return history_->smooth(tracker_config_, config_, ego_.keyframes());
+}
+
+}  // namespace slammot

@@ -1,0 +1,257 @@
+#include "slammot/odometry/lidar_odometry.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "slammot/core/se3.hpp"
+#include "slammot/odometry/deskew.hpp"
+#include "slammot/odometry/scan_filter.hpp"
+#include "slammot/odometry/scan_to_map_icp.hpp"
+
+namespace slammot {
+namespace {
+
+void require(bool ok, const char* field, const char* rule) {
+  if (!ok) throw std::invalid_argument(std::string("OdometryConfig.") + field + " " + rule);
+}
+
+// Range at which a rotation-rate change is turned into a displacement for the refinement test.
+constexpr double kTypicalRange_m = 30.0;
+
+OdometryStatus statusOf(IcpStatus s) {
+  switch (s) {
+    case IcpStatus::kConverged:
+      return OdometryStatus::kOk;
+    case IcpStatus::kMaxIterations:
+      return OdometryStatus::kMaxIterations;
+    case IcpStatus::kTooFewCorrespondences:
+      return OdometryStatus::kTooFewCorrespondences;
+    case IcpStatus::kNumericalFailure:
+      return OdometryStatus::kNumericalFailure;
+  }
+  return OdometryStatus::kNumericalFailure;
+}
+
+}  // namespace
+
+void validateOdometryConfig(const OdometryConfig& c) {
+  require(c.min_range_m >= 0.0 && std::isfinite(c.min_range_m), "min_range_m", "must be >= 0");
+  require(c.max_range_m > c.min_range_m && std::isfinite(c.max_range_m), "max_range_m",
+          "must exceed min_range_m");
+  require(c.voxel_size_m > 0.0 && std::isfinite(c.voxel_size_m), "voxel_size_m", "must be > 0");
+  require(c.frame_voxel_ratio > 0.0, "frame_voxel_ratio", "must be > 0");
+  require(c.source_voxel_ratio > 0.0, "source_voxel_ratio", "must be > 0");
+  require(c.max_points_per_voxel >= 1 && c.max_points_per_voxel <= 255, "max_points_per_voxel",
+          "must be in [1, 255]");
+  require(c.min_map_point_spacing_m >= 0.0, "min_map_point_spacing_m", "must be >= 0");
+  require(c.sweep_period_s > 0.0, "sweep_period_s", "must be > 0");
+  require(std::isfinite(c.reference_time_offset_s), "reference_time_offset_s", "must be finite");
+  require(c.deskew_refinements >= 0, "deskew_refinements", "must be >= 0");
+  require(c.deskew_refine_min_change_m >= 0.0, "deskew_refine_min_change_m", "must be >= 0");
+  require(c.dynamic_box_margin_m >= 0.0, "dynamic_box_margin_m", "must be >= 0");
+  require(c.max_iterations >= 1, "max_iterations", "must be >= 1");
+  require(c.convergence_tolerance > 0.0, "convergence_tolerance", "must be > 0");
+  require(c.min_correspondences >= 6, "min_correspondences", "must be >= 6");
+  require(c.initial_threshold_m > 0.0, "initial_threshold_m", "must be > 0");
+  require(c.min_motion_m >= 0.0, "min_motion_m", "must be >= 0");
+  require(c.min_threshold_m > 0.0, "min_threshold_m", "must be > 0");
+  require(c.kernel_ratio > 0.0 && c.min_kernel_m > 0.0, "kernel_ratio/min_kernel_m", "must be > 0");
+  require(c.threshold_ratio > 0.0, "threshold_ratio", "must be > 0");
+  require(c.fine_kernel_m >= 0.0, "fine_kernel_m", "must be >= 0 (0 = off)");
+  require(c.fine_threshold_m > 0.0, "fine_threshold_m", "must be > 0");
+  require(c.keyframe_distance_m > 0.0, "keyframe_distance_m", "must be > 0");
+  require(c.keyframe_angle_rad > 0.0, "keyframe_angle_rad", "must be > 0");
+  require(c.keyframe_max_interval_s >= 0.0, "keyframe_max_interval_s", "must be >= 0");
+  require(c.covariance_floor_translation_m > 0.0, "covariance_floor_translation_m", "must be > 0");
+  require(c.covariance_floor_rotation_rad > 0.0, "covariance_floor_rotation_rad", "must be > 0");
+  require(c.prediction_sigma_translation_m > 0.0, "prediction_sigma_translation_m", "must be > 0");
+  require(c.prediction_sigma_rotation_rad > 0.0, "prediction_sigma_rotation_rad", "must be > 0");
+  require(c.output_map_voxel_m > 0.0, "output_map_voxel_m", "must be > 0");
+  require(c.plane_sample_stride >= 1, "plane_sample_stride", "must be >= 1");
+}
+
+LidarOdometry::LidarOdometry(const OdometryConfig& config, const Eigen::Isometry3d& T_world_ego_initial)
+    : config_((validateOdometryConfig(config), config)),
+      local_map_(config.voxel_size_m, config.max_points_per_voxel, config.min_map_point_spacing_m),
+      output_map_(config.output_map_voxel_m),
+      threshold_(config.initial_threshold_m, config.min_motion_m, config.max_range_m, config.min_threshold_m),
+      keyframes_({config.keyframe_distance_m, config.keyframe_angle_rad, config.keyframe_max_interval_s}),
+      T_world_prev_(isValidPose(T_world_ego_initial) ? T_world_ego_initial : Eigen::Isometry3d::Identity()),
+      T_world_first_(Eigen::Isometry3d::Identity()) {}
+
+void LidarOdometry::selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes,
+                                       OdometryResult* result) {
+  selectValidPoints(scan, config_.min_range_m, config_.max_range_m, &valid_idx_);
+  if (config_.remove_dynamic && !boxes.empty()) {
+    result->points_dynamic =
+        removePointsInBoxes(scan.xyz_m, BoxSetFilter(boxes, config_.dynamic_box_margin_m), &valid_idx_);
+  }
+  downsampler_.select(scan.xyz_m, valid_idx_, config_.frame_voxel_ratio * config_.voxel_size_m, &frame_idx_);
+}
+
+void LidarOdometry::prepareSource(const PointCloud& scan, const Vector6d& twist_per_s) {
+  const Vector6d twist = config_.deskew ? twist_per_s : Vector6d::Zero();
+  deskew_twist_ = twist;
+  deskewPoints(scan.xyz_m, frame_idx_, scan.time_offset_s, twist, config_.reference_time_offset_s,
+               &frame_ego_);
+  source_ego_ = downsampler_.downsample(frame_ego_, config_.source_voxel_ratio * config_.voxel_size_m);
+}
+
+void LidarOdometry::restartMapFromFirstScan(const Vector6d& twist_per_s) {
+  std::vector<int> all(first_raw_.size());
+  std::iota(all.begin(), all.end(), 0);
+  std::vector<Eigen::Vector3f> first_world;
+  deskewPoints(first_raw_, all, first_times_s_, twist_per_s, config_.reference_time_offset_s, &first_world,
+               T_world_first_);
+  const std::vector<Eigen::Vector3f> samples =
+      downsampler_.downsample(first_world, config_.frame_voxel_ratio * config_.voxel_size_m);
+  local_map_.clear();
+  local_map_.addPoints(samples, !config_.point_to_plane);
+  if (config_.point_to_plane) local_map_.addPlaneSamples(first_world);
+  if (config_.build_output_map) {
+    output_map_.clear();
+    output_map_.add(samples);
+  }
+}
+
+void LidarOdometry::insertIntoMaps(const PointCloud& scan, const Eigen::Isometry3d& T_world_ego,
+                                   bool keyframe) {
+  const Eigen::Matrix3f R = T_world_ego.linear().cast<float>();
+  const Eigen::Vector3f t = T_world_ego.translation().cast<float>();
+  world_buffer_.resize(frame_ego_.size());
+  for (std::size_t k = 0; k < frame_ego_.size(); ++k) world_buffer_[k] = R * frame_ego_[k] + t;
+  local_map_.addPoints(world_buffer_, !config_.point_to_plane);
+  if (keyframe && config_.build_output_map) output_map_.add(world_buffer_);
+  if (config_.point_to_plane) {
+    // Static points at full density (every plane_sample_stride-th) sharpen the voxel planes.
+    deskewPoints(scan.xyz_m, valid_idx_, scan.time_offset_s, deskew_twist_, config_.reference_time_offset_s,
+                 &world_buffer_, T_world_ego, config_.plane_sample_stride);
+    local_map_.addPlaneSamples(world_buffer_);
+  }
+  local_map_.removeFarFrom(T_world_ego.translation(), config_.max_range_m);
+}
+
+Matrix6d LidarOdometry::stepCovariance(const Matrix6d& icp_covariance, bool registered) const {
+  Vector6d floor_sigma;
+  if (registered) {
+    floor_sigma << Eigen::Vector3d::Constant(config_.covariance_floor_translation_m),
+        Eigen::Vector3d::Constant(config_.covariance_floor_rotation_rad);
+  } else {
+    floor_sigma << Eigen::Vector3d::Constant(config_.prediction_sigma_translation_m),
+        Eigen::Vector3d::Constant(config_.prediction_sigma_rotation_rad);
+  }
+  Matrix6d cov = floor_sigma.cwiseAbs2().asDiagonal();
+  if (registered) cov += icp_covariance;
+  return cov;
+}
+
+OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_s,
+                                           const std::vector<Box3>& dynamic_boxes_sensor) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OdometryResult result;
+  result.stamp_s = stamp_s;
+  result.points_in = static_cast<int>(scan.size());
+
+  // Constant-velocity prediction over the time since the last scan.
+  double dt = scans_ > 0 ? stamp_s - prev_stamp_s_ : config_.sweep_period_s;
+  if (!(dt > 0.0 && dt <= 1.0)) dt = config_.sweep_period_s;
+  const Eigen::Isometry3d T_pred = scans_ > 0 ? T_world_prev_ * expSE3(twist_per_s_ * dt) : T_world_prev_;
+
+  const bool consistent = scan.consistent();
+  if (consistent) selectStaticPoints(scan, dynamic_boxes_sensor, &result);
+  if (!consistent) {
+    valid_idx_.clear();
+    frame_idx_.clear();
+  }
+  result.points_used = static_cast<int>(frame_idx_.size());
+
+  Eigen::Isometry3d T = T_pred;
+  Matrix6d icp_cov = Matrix6d::Zero();
+  bool registered = false;
+  bool update_map = false;
+  const double sigma = threshold_.sigma();
+  result.threshold_m = config_.threshold_ratio * sigma;
+  if (frame_idx_.empty()) {
+    result.status = OdometryStatus::kEmptyScan;
+  } else if (local_map_.empty()) {
+    // First scan (or the map was lost): it defines the map at the predicted pose.
+    prepareSource(scan, twist_per_s_);
+    result.status = OdometryStatus::kFirstScan;
+    update_map = true;
+    registered = true;
+    if (scans_ == 0) {
+      first_raw_.clear();
+      first_times_s_.clear();
+      for (const int i : valid_idx_) {
+        first_raw_.push_back(scan.xyz_m[static_cast<std::size_t>(i)]);
+        if (scan.time_offset_s.size() == scan.size())
+          first_times_s_.push_back(scan.time_offset_s[static_cast<std::size_t>(i)]);
+      }
+      T_world_first_ = T_pred;
+    }
+  } else {
+    prepareSource(scan, twist_per_s_);
+    IcpOptions options;
+    options.max_iterations = config_.max_iterations;
+    options.point_to_plane = config_.point_to_plane;
+    options.convergence_tolerance = config_.convergence_tolerance;
+    options.min_correspondences = config_.min_correspondences;
+    options.max_correspondence_m = result.threshold_m;
+    options.kernel_m = std::max(config_.kernel_ratio * sigma, config_.min_kernel_m);
+    options.fine_kernel_m = config_.fine_kernel_m;
+    options.fine_max_correspondence_m = config_.fine_threshold_m;
+    IcpResult icp = alignScanToMap(source_ego_, local_map_, T_pred, options);
+    result.iterations = icp.iterations;
+    const bool timed = config_.deskew && scan.time_offset_s.size() == scan.size();
+    // Refinement passes start at the estimate, so only the narrow stage runs.
+    IcpOptions fine = options;
+    if (config_.fine_kernel_m > 0.0) {
+      fine.kernel_m = std::min(options.kernel_m, config_.fine_kernel_m);
+      fine.max_correspondence_m = std::min(options.max_correspondence_m, config_.fine_threshold_m);
+    }
+    for (int pass = 0; pass < config_.deskew_refinements && timed && icp.registered(); ++pass) {
+      // Re-deskew with the velocity this registration implies, then refine from its estimate,
+      // unless the velocity barely changed (the sweep would move by under the set distance).
+      const Vector6d twist = logSE3(T_world_prev_.inverse() * icp.T_world_ego) / dt;
+      const Vector6d change = twist - deskew_twist_;
+      const double smear_m =
+          config_.sweep_period_s * (change.head<3>().norm() + kTypicalRange_m * change.tail<3>().norm());
+      const bool restart = scans_ == 1 && !first_times_s_.empty();
+      if (!restart && smear_m < config_.deskew_refine_min_change_m) break;
+      if (restart) restartMapFromFirstScan(twist);
+      prepareSource(scan, twist);
+      icp = alignScanToMap(source_ego_, local_map_, icp.T_world_ego, fine);
+      result.iterations += icp.iterations;
+    }
+    result.inliers = icp.inliers;
+    result.status = statusOf(icp.status);
+    registered = icp.registered();
+    update_map = registered;
+    if (registered) {
+      T = icp.T_world_ego;
+      icp_cov = icp.covariance_ego;
+      threshold_.update(T_pred.inverse() * T, (T_world_prev_.inverse() * T).translation().norm());
+    }
+  }
+  result.converged = result.status == OdometryStatus::kOk || result.status == OdometryStatus::kFirstScan;
+  result.T_world_ego = T;
+
+  keyframes_.addFrame(T, stepCovariance(icp_cov, registered), stamp_s, registered, &result);
+  if (update_map) insertIntoMaps(scan, T, result.is_keyframe);
+  if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / dt;
+  if (!twist_per_s_.allFinite()) twist_per_s_.setZero();
+  if (scans_ >= 1) {
+    first_raw_.clear();
+    first_times_s_.clear();
+  }
+  T_world_prev_ = T;
+  prev_stamp_s_ = stamp_s;
+  ++scans_;
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace slammot

@@ -1,0 +1,167 @@
+#include "slammot/odometry/scan_to_map_icp.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "slammot/core/se3.hpp"
+
+namespace slammot {
+namespace {
+
+Eigen::Matrix3d hat(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+struct NormalEquations {
+  Matrix6d H = Matrix6d::Zero();
+  Vector6d b = Vector6d::Zero();
+  double weighted_sq_sum = 0.0;
+  double dof = 0.0;  // residual dimensions: 1 per plane term, 3 per point term
+  int count = 0;
+};
+
+// One linearisation at T: correspondences, weights, and the normal equations.
+NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const VoxelHashMap& map,
+                          const Eigen::Isometry3d& T, float tau, double kappa_sq, bool use_planes) {
+  NormalEquations ne;
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  // Point-to-point terms, J = [I, -P] (P = [p]x): J^T J = [I, -P; P, P^T P], J^T r = [r; p x r],
+  // accumulated as sums so J is never formed.
+  double w_sum = 0.0;
+  Eigen::Vector3d wp_sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d wPP = Eigen::Matrix3d::Zero();  // sum w P^T P = sum w (|p|^2 I - p p^T)
+  Eigen::Vector3d wr_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wpxr_sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3f& s : source) {
+    const Eigen::Vector3f pf = R * s + t;
+    // A planar voxel under the point itself answers with one probe; otherwise search the
+    // neighbourhood for the nearest stored point.
+    const VoxelPlane* own = use_planes ? map.planeAt(pf) : nullptr;
+    const bool own_plane =
+        own != nullptr && own->planar() && std::abs(own->normal.dot(pf - own->centroid)) < tau;
+    MapNeighbor nb;
+    if (own_plane) {
+      nb.plane = own;
+    } else {
+      if (!map.nearest(pf, tau, &nb)) continue;
+      if (use_planes && (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown))
+        continue;
+    }
+    const Eigen::Vector3d p = pf.cast<double>();
+    ++ne.count;
+    if (use_planes && nb.plane->planar()) {
+      // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
+      const Eigen::Vector3d n = nb.plane->normal.cast<double>();
+      const double r = n.dot(p - nb.plane->centroid.cast<double>());
+      const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
+      Vector6d J;
+      J << n, p.cross(n);
+      ne.H.noalias() += (w * J) * J.transpose();
+      ne.b.noalias() += (w * r) * J;
+      ne.weighted_sq_sum += w * r * r;
+      ne.dof += 1.0;
+      continue;
+    }
+    const double w = std::pow(kappa_sq / (kappa_sq + nb.squared_distance), 2);
+    const Eigen::Vector3d r = (pf - nb.point).cast<double>();
+    w_sum += w;
+    wp_sum += w * p;
+    wPP.noalias() += w * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    wr_sum += w * r;
+    wpxr_sum += w * p.cross(r);
+    ne.weighted_sq_sum += w * static_cast<double>(nb.squared_distance);
+    ne.dof += 3.0;
+  }
+  const Eigen::Matrix3d P = hat(wp_sum);  // sum w P (P is linear in p)
+  ne.H.topLeftCorner<3, 3>() += w_sum * Eigen::Matrix3d::Identity();
+  ne.H.topRightCorner<3, 3>() -= P;
+  ne.H.bottomLeftCorner<3, 3>() += P;
+  ne.H.bottomRightCorner<3, 3>() += wPP;
+  ne.b.head<3>() += wr_sum;
+  ne.b.tail<3>() += wpxr_sum;
+  return ne;
+}
+
+}  // namespace
+
+Matrix6d adjointSE3(const Eigen::Isometry3d& T) {
+  Matrix6d ad = Matrix6d::Zero();
+  const Eigen::Matrix3d R = T.linear();
+  ad.topLeftCorner<3, 3>() = R;
+  ad.topRightCorner<3, 3>() = hat(T.translation()) * R;
+  ad.bottomRightCorner<3, 3>() = R;
+  return ad;
+}
+
+IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const VoxelHashMap& map,
+                         const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options) {
+  IcpResult result;
+  result.T_world_ego = T_world_ego_init;
+  if (map.empty() || source_ego.empty() || !T_world_ego_init.matrix().allFinite()) return result;
+  Eigen::Isometry3d T = T_world_ego_init;
+  NormalEquations ne;
+  const bool refine = options.fine_kernel_m > 0.0 && options.fine_kernel_m < options.kernel_m;
+  for (int stage = 0; stage < (refine ? 2 : 1); ++stage) {
+    const float tau = static_cast<float>(
+        stage == 0 ? options.max_correspondence_m
+                   : std::min(options.max_correspondence_m, options.fine_max_correspondence_m));
+    const double kappa = stage == 0 ? options.kernel_m : options.fine_kernel_m;
+    const double kappa_sq = kappa * kappa;
+    result.status = IcpStatus::kMaxIterations;
+    // Correspondences flipping between voxels can leave a limit cycle just above the tolerance;
+    // steps that stop shrinking while within 10x of it count as converged.
+    double best_step = std::numeric_limits<double>::infinity();
+    int stalled = 0;
+    for (int it = 0; it < options.max_iterations; ++it) {
+      ne = linearise(source_ego, map, T, tau, kappa_sq, options.point_to_plane);
+      ++result.iterations;
+      result.inliers = ne.count;
+      if (ne.count < std::max(options.min_correspondences, 6)) {
+        result.status = IcpStatus::kTooFewCorrespondences;
+        break;
+      }
+      const Eigen::LDLT<Matrix6d> ldlt(ne.H);
+      const Vector6d delta = ldlt.solve(-ne.b);
+      if (ldlt.info() != Eigen::Success || !delta.allFinite()) {
+        result.status = IcpStatus::kNumericalFailure;
+        break;
+      }
+      T = expSE3(delta) * T;
+      const double step = delta.norm();
+      stalled = step < 0.9 * best_step ? 0 : stalled + 1;
+      best_step = std::min(best_step, step);
+      if (step < options.convergence_tolerance ||
+          (stalled >= 5 && best_step < 10.0 * options.convergence_tolerance)) {
+        result.status = IcpStatus::kConverged;
+        break;
+      }
+    }
+    if (result.status == IcpStatus::kTooFewCorrespondences || result.status == IcpStatus::kNumericalFailure)
+      break;
+  }
+  if (!result.registered() || !isValidPose(T)) {
+    if (result.registered()) result.status = IcpStatus::kNumericalFailure;
+    result.T_world_ego = T_world_ego_init;
+    return result;
+  }
+  result.T_world_ego = T;
+  // Weighted residual variance per residual dimension (6 parameters).
+  const double dof = std::max(1.0, ne.dof - 6.0);
+  const double s2 = ne.weighted_sq_sum / dof;
+  const Eigen::FullPivLU<Matrix6d> lu(ne.H);
+  if (lu.isInvertible()) {
+    const Matrix6d ad_inv = adjointSE3(T.inverse());
+    const Matrix6d cov_left = s2 * lu.inverse();
+    Matrix6d cov = ad_inv * cov_left * ad_inv.transpose();
+    result.covariance_ego = 0.5 * (cov + cov.transpose());
+  }
+  if (!result.covariance_ego.allFinite()) result.covariance_ego.setZero();
+  return result;
+}
+
+}  // namespace slammot

@@ -1,0 +1,107 @@
+#include "slammot/tracking/factor_graph_tracker.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include "slammot/core/se3.hpp"
+
+namespace slammot {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<Detection> filterDetections(const TrackerConfig& config,
+                                        const std::vector<Detection>& detections) {
+  std::vector<Detection> out;
+  out.reserve(detections.size());
+  for (const Detection& d : detections) {
+    if (!d.box_sensor.allFinite() || !std::isfinite(d.confidence)) continue;
+    if (d.confidence < config.min_detection_confidence) continue;
+    out.push_back(d);
+  }
+  return out;
+}
+
+TrackOutput toTrackOutput(const Track& track) {
+  TrackOutput o;
+  o.id = track.id;
+  o.cls = track.cls;
+  o.box_world = track.boxWorld();
+  o.speed_mps = track.current().velocity[0];
+  o.yaw_rate_radps = track.current().velocity[1];
+  o.confidence = track.c_pre;
+  o.score = track.c_pre * track.last_det_confidence;
+  o.updated = track.misses == 0;
+  o.age_frames = track.age_frames;
+  o.misses = track.misses;
+  return o;
+}
+
+bool isReported(const TrackerConfig& config, const TrackOutput& track) {
+  return track.misses <= config.max_reported_misses;
+}
+
+FactorGraphTracker::FactorGraphTracker(const TrackerConfig& config)
+    : config_(config), window_(config), manager_(config) {}
+
+std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>& detections_sensor,
+                                                    const Eigen::Isometry3d& T_world_ego,
+                                                    double stamp_s) {
+  if (!isValidPose(T_world_ego)) throw std::invalid_argument("Tracker::update: invalid T_world_ego");
+  if (!std::isfinite(stamp_s)) throw std::invalid_argument("Tracker::update: non-finite stamp_s");
+  if (!window_.empty() && !(stamp_s > window_.currentFrame().stamp_s)) {
+    throw std::invalid_argument("Tracker::update: stamp_s must increase");
+  }
+  timings_ = TrackerTimings{};
+  const auto t_start = Clock::now();
+  ego_blocks_.push_back(toEgoPoseBlock(T_world_ego));
+  window_.beginFrame(frame_index_++, stamp_s, filterDetections(config_, detections_sensor),
+                     ego_blocks_.back().data());
+  while (ego_blocks_.size() > window_.frames().size()) ego_blocks_.pop_front();
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = config_.solver_max_iterations;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  for (int round = 0; round < std::max(1, config_.max_association_rounds); ++round) {
+    ceres::Problem problem;
+    for (EgoPoseBlock& ego : ego_blocks_) {
+      problem.AddParameterBlock(ego.data(), kEgoPoseSize);
+      problem.SetParameterBlockConstant(ego.data());  // tracking-only: the pose stream is given
+    }
+    window_.addToProblem(problem);
+    if (problem.NumResidualBlocks() == 0) break;
+    const auto t_solve = Clock::now();
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    timings_.solve_ms += msSince(t_solve);
+    ++timings_.solve_rounds;
+    if (!window_.resolveAssociations()) break;
+  }
+  manager_.step(window_);
+
+  std::vector<TrackOutput> out;
+  for (const Track& t : window_.tracks()) {
+    if (!t.confirmed) continue;
+    TrackOutput o = toTrackOutput(t);
+    if (isReported(config_, o)) out.push_back(std::move(o));
+  }
+  timings_.association_ms = msSince(t_start) - timings_.solve_ms;
+  return out;
+}
+
+}  // namespace slammot

@@ -1,0 +1,147 @@
+#include "slammot/tracking/track_management.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "slammot/core/angles.hpp"
+#include "slammot/tracking/ctrv.hpp"
+#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/tracking/prediction_confidence.hpp"
+
+namespace slammot {
+namespace {
+
+Box3 detectionWorld(const WindowFrame& frame, int j) {
+  return transformBox(fromEgoPoseBlock(frame.ego_block), frame.detections[j].box_sensor);
+}
+
+void absorbDetection(const TrackerConfig& config, Track& t, const Detection& d, int j) {
+  t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.alpha);  // Eq. 7
+  t.last_det_confidence = d.confidence;
+  ++t.hits;
+  t.misses = 0;
+  t.current().detection_index = j;
+  t.size_m = (1.0 - config.size_smoothing) * t.size_m + config.size_smoothing * d.box_sensor.size_m();
+}
+
+void miss(Track& t) {
+  t.c_pre = t.c_hat;  // Eq. 1 only
+  ++t.misses;
+}
+
+}  // namespace
+
+void TrackManager::step(ObjectWindow& window) {
+  if (window.empty()) return;
+  const WindowFrame& frame = window.currentFrame();
+  std::vector<char> used(frame.detections.size(), 0);
+  auto& tracks = window.tracks();
+  const auto& assoc = window.currentAssociations();
+  for (std::size_t ti = 0; ti < tracks.size(); ++ti) {
+    Track& t = tracks[ti];
+    if (!t.velocity_initialised) continue;
+    const int j = ti < assoc.size() ? assoc[ti] : -1;
+    if (j >= 0 && !used[j]) {
+      absorbDetection(config_, t, frame.detections[j], j);
+      used[j] = 1;
+      continue;
+    }
+    miss(t);
+    if (t.nodes.size() >= 2) {  // unmatched: the motion model alone decides the current state
+      const ObjectNode& prev = t.nodes[t.nodes.size() - 2];
+      const CtrvState p = predictCtrv({prev.pose, prev.velocity}, t.current().stamp_s - prev.stamp_s);
+      t.current().pose = p.pose;
+      t.current().velocity = p.velocity;
+    }
+  }
+  initialiseSecondHits(window, used);
+  for (Track& t : tracks) {
+    if (t.hits >= config_.confirm_hits) t.confirmed = true;
+  }
+  tracks.erase(std::remove_if(tracks.begin(), tracks.end(),
+                              [&](const Track& t) {
+                                const int limit = t.confirmed ? config_.max_missed_frames
+                                                              : config_.tentative_max_missed_frames;
+                                return t.misses > limit;
+                              }),
+               tracks.end());
+  birth(window, used);
+}
+
+void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>& used) {
+  const WindowFrame& frame = window.currentFrame();
+  auto& tracks = window.tracks();
+  // (distance, track id, track index, detection) of every admissible pair.
+  std::vector<std::tuple<double, int, std::size_t, int>> pairs;
+  for (std::size_t ti = 0; ti < tracks.size(); ++ti) {
+    const Track& t = tracks[ti];
+    if (t.velocity_initialised || t.nodes.size() < 2) continue;
+    const ObjectNode& first = t.nodes[t.nodes.size() - 2];
+    const double dt = t.current().stamp_s - first.stamp_s;
+    const double gate = config_.birth_max_speed_mps * dt;
+    for (std::size_t j = 0; j < frame.detections.size(); ++j) {
+      const Detection& d = frame.detections[j];
+      if (used[j]) continue;
+      if (config_.class_aware && kittiEvalClass(d.cls) != kittiEvalClass(t.cls)) continue;
+      const Box3 b = detectionWorld(frame, static_cast<int>(j));
+      const double dist = std::hypot(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
+      if (dist <= gate) pairs.emplace_back(dist, t.id, ti, static_cast<int>(j));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> track_done(tracks.size(), 0);
+  for (const auto& [dist, id, ti, j] : pairs) {
+    (void)dist;
+    (void)id;
+    if (track_done[ti] || used[j]) continue;
+    track_done[ti] = 1;
+    used[j] = 1;
+    Track& t = tracks[ti];
+    ObjectNode& first = t.nodes[t.nodes.size() - 2];
+    ObjectNode& second = t.current();
+    const Box3 b = detectionWorld(frame, j);
+    double yaw = b.yaw_rad;
+    if (std::abs(angleDiff(yaw, first.pose[3])) > M_PI / 2.0) yaw = wrapAngle(yaw + M_PI);
+    const double dt = second.stamp_s - first.stamp_s;
+    const Eigen::Vector2d step(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
+    double v = step.dot(Eigen::Vector2d(std::cos(first.pose[3]), std::sin(first.pose[3]))) / dt;
+    if (v < 0.0 && step.norm() / dt > 1.0) {  // the box heading was backwards: cars drive forward
+      first.pose[3] = wrapAngle(first.pose[3] + M_PI);
+      yaw = wrapAngle(yaw + M_PI);
+      v = -v;
+    }
+    second.pose = {b.center_m.x(), b.center_m.y(), b.center_m.z(), yaw};
+    first.velocity = {v, 0.0};
+    second.velocity = {v, 0.0};
+    t.velocity_initialised = true;
+    absorbDetection(config_, t, frame.detections[j], j);
+  }
+  for (std::size_t ti = 0; ti < tracks.size(); ++ti) {
+    Track& t = tracks[ti];
+    if (!t.velocity_initialised && !track_done[ti] && t.nodes.size() >= 2) miss(t);
+  }
+}
+
+void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
+  const WindowFrame& frame = window.currentFrame();
+  for (std::size_t j = 0; j < frame.detections.size(); ++j) {
+    const Detection& d = frame.detections[j];
+    if (used[j] || d.confidence < config_.birth_min_confidence) continue;
+    const Box3 b = detectionWorld(frame, static_cast<int>(j));
+    Track t;
+    t.id = next_id_++;
+    t.cls = d.cls;
+    t.size_m = d.box_sensor.size_m();
+    t.c_pre = t.c_hat = kNewTrackConfidence;  // Eq. 7, first case
+    t.last_det_confidence = d.confidence;
+    t.hits = 1;
+    t.confirmed = config_.confirm_hits <= 1;
+    t.nodes.push_back({frame.frame_index, frame.stamp_s,
+                       {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad}, {0.0, 0.0},
+                       static_cast<int>(j)});
+    window.tracks().push_back(std::move(t));
+  }
+}
+
+}  // namespace slammot

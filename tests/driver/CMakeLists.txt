@@ -1,0 +1,20 @@
+# The product layer: run driver outputs, atomic writes, sweep jobs and merge, CLI errors.
+slammot_add_test(NAME test_driver
+  SOURCES
+    cli_errors_test.cpp
+    driver_test_stream.cpp
+    process_pool_test.cpp
+    results_json_test.cpp
+    run_outputs_test.cpp
+    sweep_test.cpp
+    yaml_overrides_test.cpp
+  LIBS slammot_driver
+  LABELS unit)
+add_dependencies(test_driver slammot_cli)
+target_compile_definitions(test_driver PRIVATE SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
+
+# Renders report.html with matplotlib from a synthetic run (a few seconds of Python).
+slammot_add_test(NAME test_driver_report
+  SOURCES report_test.cpp driver_test_stream.cpp
+  LIBS slammot_driver
+  LABELS integration)

@@ -1,0 +1,71 @@
+// The `slammot` binary's error paths: unknown method, unknown flag, missing scenario or study,
+// merge of a missing folder. Each must exit non-zero with a message naming the culprit.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "driver_test_stream.hpp"
+
+namespace {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+CliResult runCli(const std::string& args) {
+  const std::string cmd = std::string(SLAMMOT_CLI_PATH) + " " + args + " 2>&1";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+TEST(Cli, UnknownMethodExitsTwoAndNamesIt) {
+  const auto r = runCli("run smoke --method kalman --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown method 'kalman'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownFlagIsRejected) {
+  const auto r = runCli("run smoke --bogus-flag");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("bogus-flag"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingScenarioIsNamed) {
+  const auto r = runCli("run /nonexistent/scenario.yaml --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/scenario.yaml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadSetOverrideIsNamed) {
+  const auto r = runCli("run smoke --set sumo.seed=1 --quiet");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("sumo"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SweepErrors) {
+  const auto missing = runCli("sweep /nonexistent/study.yaml");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/study.yaml"), std::string::npos);
+  const auto merge = runCli("sweep --merge /nonexistent/sweep");
+  EXPECT_EQ(merge.exit_code, 1) << merge.output;
+  EXPECT_NE(merge.output.find("/nonexistent/sweep"), std::string::npos);
+}
+
+TEST(Cli, HelpListsTheFlags) {
+  const auto r = runCli("run --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* flag : {"--method", "--seed", "--out", "--frames", "--set", "--gap-length"})
+    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+}
+
+}  // namespace

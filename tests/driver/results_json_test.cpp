@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "eval/run/results_json.hpp"
+#include "eval/run/results_table.hpp"
+
+namespace slammot::eval {
+namespace {
+
+std::set<std::string> keysOf(const nlohmann::json& j) {
+  std::set<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.insert(k);
+  return keys;
+}
+
+MethodScores sampleScores() {
+  MethodScores s;
+  s.method = "conf";
+  s.mota = 0.81;
+  s.motp = 0.7;
+  s.hota = 0.66;
+  s.deta = 0.6;
+  s.assa = 0.72;
+  s.idsw = 3;
+  s.frag = 5;
+  s.recall = 0.9;
+  s.precision = 0.95;
+  s.id_recovery = {{1, 1.0}, {4, 0.5}};
+  s.id_recovery_gaps = {{1, 10}, {4, 2}};
+  s.ate_rmse = 0.21;
+  s.ate_mean = 0.18;
+  s.timing = {3.5, 1.25, 2.0, 7.0, 9.5};
+  return s;
+}
+
+TEST(ResultsJson, KeysAreExactlyThoseOfDesignSection7) {
+  const RunResults r{"intersection-occlusion", 42, {sampleScores()}};
+  const nlohmann::json j = toJson(r);
+  EXPECT_EQ(keysOf(j), (std::set<std::string>{"scenario", "seed", "methods"}));
+  ASSERT_EQ(j.at("methods").size(), 1u);
+  const auto& m = j.at("methods")[0];
+  EXPECT_EQ(keysOf(m), (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa",
+                                               "idsw", "frag", "recall", "precision",
+                                               "id_recovery", "ate_rmse", "ate_mean",
+                                               "timing_ms"}));
+  EXPECT_EQ(keysOf(m.at("timing_ms")),
+            (std::set<std::string>{"odometry_ms", "association_ms", "solve_ms", "core_ms",
+                                   "sim_ms"}));
+  EXPECT_EQ(keysOf(m.at("id_recovery")), (std::set<std::string>{"1", "4"}));
+  EXPECT_EQ(m.at("idsw").get<int>(), 3);
+  EXPECT_DOUBLE_EQ(m.at("id_recovery").at("4").get<double>(), 0.5);
+  EXPECT_EQ(j.at("seed").get<int>(), 42);
+}
+
+TEST(ResultsJson, RoundTripsAndWritesNaNAsNull) {
+  MethodScores s = sampleScores();
+  s.hota = MethodScores::kNaN;
+  const nlohmann::json j = toJson(RunResults{"smoke", 1, {s}});
+  EXPECT_TRUE(j.at("methods")[0].at("hota").is_null());
+  const RunResults back = runResultsFromJson(nlohmann::json::parse(j.dump()), "mem");
+  ASSERT_EQ(back.methods.size(), 1u);
+  EXPECT_TRUE(std::isnan(back.methods[0].hota));
+  EXPECT_DOUBLE_EQ(back.methods[0].mota, 0.81);
+  EXPECT_EQ(back.methods[0].frag, 5);
+  EXPECT_DOUBLE_EQ(back.methods[0].timing.sim_ms, 9.5);
+  EXPECT_EQ(back.methods[0].id_recovery.at(4), 0.5);
+}
+
+TEST(ResultsJson, MissingKeyIsNamed) {
+  nlohmann::json j = toJson(RunResults{"smoke", 1, {sampleScores()}});
+  j["methods"][0].erase("assa");
+  try {
+    runResultsFromJson(j, "x/results.json");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("x/results.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("'assa'"), std::string::npos);
+  }
+}
+
+TEST(ResultsJson, PooledRecoveryWeightsByGapCount) {
+  const MethodScores s = sampleScores();
+  EXPECT_DOUBLE_EQ(s.pooledIdRecovery(), (10 * 1.0 + 2 * 0.5) / 12.0);
+  MethodScores none;
+  EXPECT_TRUE(std::isnan(none.pooledIdRecovery()));
+}
+
+TEST(ResultsTable, OneRowPerMethodWithTheFigures) {
+  MethodScores a = sampleScores(), b = sampleScores();
+  b.method = "ab3dmot";
+  b.idsw = 17;
+  const std::string table = formatResultsTable("smoke", 100, {a, b});
+  EXPECT_NE(table.find("MOTA"), std::string::npos);
+  EXPECT_NE(table.find("IDSW"), std::string::npos);
+  EXPECT_NE(table.find("0.8100"), std::string::npos);
+  EXPECT_NE(table.find("ab3dmot"), std::string::npos);
+  EXPECT_NE(table.find(" 17 "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace slammot::eval

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "eval/run/eval_settings.hpp"
+#include "eval/run/method_names.hpp"
+#include "eval/run/run_command.hpp"
+#include "eval/run/yaml_overrides.hpp"
+#include "sim/detector/detector_config.hpp"
+
+namespace slammot::eval {
+namespace {
+
+TEST(YamlOverrides, DeepMergeKeepsUntouchedKeys) {
+  const std::string merged = mergeYamlOverride(
+      "profile: pvrcnn\noverrides: {recall_max: 0.9, fp_rate_per_frame: 1}\n",
+      "overrides: {recall_max: 0.5}\nseed: 3\n", "test");
+  const YAML::Node n = YAML::Load(merged);
+  EXPECT_EQ(n["profile"].as<std::string>(), "pvrcnn");
+  EXPECT_DOUBLE_EQ(n["overrides"]["recall_max"].as<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(n["overrides"]["fp_rate_per_frame"].as<double>(), 1.0);
+  EXPECT_EQ(n["seed"].as<int>(), 3);
+}
+
+TEST(YamlOverrides, SetDottedKeyCreatesMaps) {
+  const YAML::Node n = YAML::Load(setYamlKey("", "overrides.recall_max", "0.7", "test"));
+  EXPECT_DOUBLE_EQ(n["overrides"]["recall_max"].as<double>(), 0.7);
+  const YAML::Node list = YAML::Load(setYamlKey("a: 1\n", "b", "[1, 2]", "test"));
+  EXPECT_EQ(list["b"].size(), 2u);
+  EXPECT_EQ(list["a"].as<int>(), 1);
+}
+
+TEST(YamlOverrides, BadInputIsNamed) {
+  EXPECT_THROW(mergeYamlOverride("a: 1\n", "[1, 2]", "--detector-override"), std::invalid_argument);
+  EXPECT_THROW(mergeYamlOverride("a: 1\n", "{unclosed", "--detector-override"),
+               std::invalid_argument);
+  EXPECT_THROW(setYamlKey("", "a..b", "1", "--set"), std::invalid_argument);
+  EXPECT_THROW(parseSetOverride("detector.profile"), std::invalid_argument);
+  EXPECT_THROW(parseSetOverride("sumo.seed=3"), std::invalid_argument);
+  EXPECT_THROW(parseSetOverride("detector=3"), std::invalid_argument);
+  const SetOverride s = parseSetOverride("evaluation.iou_threshold=0.25");
+  EXPECT_EQ(s.block, "evaluation");
+  EXPECT_EQ(s.path, "iou_threshold");
+  EXPECT_EQ(s.value, "0.25");
+}
+
+TEST(ForcedGaps, YamlListTheDetectorAccepts) {
+  const std::string gaps = forcedGapsYaml(5, 30, 0, 200);  // period 45: starts 30, 75, 120, 165
+  const sim::DetectorConfig c =
+      sim::detectorConfigFromYaml(setYamlKey("", "forced_gaps", gaps, "t"), "test");
+  ASSERT_EQ(c.forced_gaps.size(), 4u);
+  EXPECT_EQ(c.forced_gaps[1].start_frame, 75);
+  EXPECT_EQ(c.forced_gaps[3].length_frames, 5);
+  EXPECT_EQ(c.forced_gaps[0].object_id, -1);
+  EXPECT_EQ(forcedGapsYaml(5, 30, 0, 20), "[]");
+}
+
+TEST(EvalSettings, ParsesKnownKeysAndRejectsOthers) {
+  const EvalSettings s =
+      evalSettingsFromYaml("iou_threshold: 0.25\nsimilarity: iou_bev\nmin_points_on_object: 10\n",
+                           "scen.yaml");
+  EXPECT_DOUBLE_EQ(s.iou_threshold, 0.25);
+  EXPECT_EQ(s.similarity.kind, SimilarityKind::kIouBev);
+  EXPECT_EQ(s.min_points_on_object, 10);
+  EXPECT_EQ(evalSettingsFromYaml("", "x").max_recovery_gap, 20);
+  try {
+    evalSettingsFromYaml("iou_treshold: 0.3\n", "scen.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("evaluation.iou_treshold"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("scen.yaml"), std::string::npos);
+  }
+  EXPECT_THROW(evalSettingsFromYaml("iou_threshold: 2\n", "x"), std::invalid_argument);
+}
+
+TEST(MethodNames, SelectionSyntax) {
+  EXPECT_EQ(parseMethodSelection("all").size(), 5u);
+  EXPECT_EQ(parseMethodSelection("conf,ab3dmot,conf"),
+            (std::vector<std::string>{"conf", "ab3dmot"}));
+  try {
+    parseMethodSelection("conf,kalman");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'kalman'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("conf-pred"), std::string::npos);
+  }
+  EXPECT_THROW(parseMethodSelection(""), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace slammot::eval

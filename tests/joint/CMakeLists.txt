@@ -1,0 +1,8 @@
+slammot_add_test(NAME test_joint
+  SOURCES
+    factors_test.cpp
+    solve_guard_test.cpp
+    ego_keyframe_window_test.cpp
+    joint_backend_test.cpp
+    slam_mot_test.cpp
+  LIBS slammot slammot_odometry_testsupport)

@@ -1,0 +1,80 @@
+#include "eval/kitti/velodyne.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "kitti_test_util.hpp"
+#include "test_paths.hpp"
+
+namespace slammot::eval {
+namespace {
+
+using slammot::test::expectParseError;
+
+TEST(KittiVelodyne, ReadsTheTrackingScan) {
+  SLAMMOT_REQUIRE_KITTI();
+  const PointCloud cloud = readVelodyneBin(test::kittiDir() / "velodyne/0000/000000.bin");
+  ASSERT_EQ(cloud.size(), 123397u);  // PROVENANCE.md
+  ASSERT_TRUE(cloud.consistent());
+  ASSERT_EQ(cloud.intensity.size(), cloud.size());
+  double max_range = 0.0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    max_range = std::max(max_range, static_cast<double>(cloud.xyz_m[i].norm()));
+    EXPECT_GE(cloud.intensity[i], 0.0f);
+    EXPECT_LE(cloud.intensity[i], 1.0f);
+  }
+  EXPECT_GT(max_range, 50.0);  // HDL-64E reaches ~120 m
+  EXPECT_LT(max_range, 130.0);
+}
+
+TEST(KittiVelodyne, ReadsOdometryAndObjectScans) {
+  SLAMMOT_REQUIRE_KITTI();
+  for (int f = 0; f <= 5; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.bin", f);
+    const auto path = test::kittiDir() / "odometry/sequences/00/velodyne" / name;
+    EXPECT_EQ(readVelodyneBin(path).size() * 16, std::filesystem::file_size(path));
+  }
+  for (const char* name : {"000000.bin", "000001.bin", "000002.bin"})
+    EXPECT_GT(readVelodyneBin(test::kittiDir() / "object/training/velodyne" / name).size(), 100000u);
+}
+
+TEST(KittiVelodyne, RoundTripIsBitExact) {
+  PointCloud cloud;
+  for (int i = 0; i < 100; ++i) {
+    cloud.xyz_m.emplace_back(0.25f * i, -1.5f + i, 1e-3f * i * i);
+    cloud.intensity.push_back(static_cast<float>(i) / 100.0f);
+  }
+  test::TempDir dir("velo_rt");
+  writeVelodyneBin(dir.path() / "a.bin", cloud);
+  const PointCloud back = readVelodyneBin(dir.path() / "a.bin");
+  ASSERT_EQ(back.size(), cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    EXPECT_EQ(back.xyz_m[i], cloud.xyz_m[i]);
+    EXPECT_EQ(back.intensity[i], cloud.intensity[i]);
+  }
+  EXPECT_EQ(std::filesystem::file_size(dir.path() / "a.bin"), 1600u);
+}
+
+TEST(KittiVelodyne, CorruptScansAreNamedErrors) {
+  PointCloud cloud;
+  cloud.xyz_m = {{1, 2, 3}, {4, 5, 6}};
+  const std::string bytes = formatVelodyneBin(cloud);
+  expectParseError([&] { parseVelodyneBin(bytes.substr(0, 31), "cut.bin"); }, "cut.bin", 0, 0,
+                   "not a multiple of 16");
+  expectParseError([&] { parseVelodyneBin("", "empty.bin"); }, "empty.bin", 0, 0, "empty scan");
+  std::string nan_bytes = bytes;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nan_bytes.data() + 20, &nan, 4);
+  expectParseError([&] { parseVelodyneBin(nan_bytes, "nan.bin"); }, "nan.bin", 0, 0,
+                   "point 1 (byte 20)");
+  EXPECT_THROW(readVelodyneBin("/nonexistent/x.bin"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace slammot::eval

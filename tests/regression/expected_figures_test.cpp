@@ -1,0 +1,91 @@
+// The `expected:` block parser and the figure check (fast; no simulation).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "expected_figures.hpp"
+
+namespace slammot::test {
+namespace {
+
+TEST(ExpectedFigures, ParsesFramesAndBounds) {
+  const ExpectedFigures f = parseExpectedFigures(
+      "frames: 150\n"
+      "conf: {mota_min: 0.8, hota_min: 0.55, idsw_max: 12, ate_rmse_max_m: 0.5}\n"
+      "ab3dmot: {idsw_max: 3}\n",
+      "s.yaml");
+  EXPECT_EQ(f.frames, 150);
+  ASSERT_EQ(f.methods.size(), 2u);
+  const MethodBounds& c = f.methods.at("conf");
+  EXPECT_DOUBLE_EQ(*c.mota_min, 0.8);
+  EXPECT_DOUBLE_EQ(*c.hota_min, 0.55);
+  EXPECT_EQ(*c.idsw_max, 12);
+  EXPECT_DOUBLE_EQ(*c.ate_rmse_max_m, 0.5);
+  const MethodBounds& a = f.methods.at("ab3dmot");
+  EXPECT_FALSE(a.mota_min.has_value());
+  EXPECT_EQ(*a.idsw_max, 3);
+}
+
+void expectError(const std::string& yaml, const std::string& fragment) {
+  try {
+    parseExpectedFigures(yaml, "scenarios/x/scenario.yaml");
+    ADD_FAILURE() << "no error for: " << yaml;
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("scenarios/x/scenario.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+  }
+}
+
+TEST(ExpectedFigures, RejectsBadBlocks) {
+  expectError("", "missing");
+  expectError("conf: {mota_min: 0.5}", "expected.frames");
+  expectError("frames: 0\nconf: {mota_min: 0.5}", "expected.frames");
+  expectError("frames: 100", "no method figures");
+  expectError("frames: 100\nconfx: {mota_min: 0.5}", "expected.confx: unknown key");
+  expectError("frames: 100\nconf: {mota_mn: 0.5}", "expected.conf.mota_mn: unknown key");
+  expectError("frames: 100\nconf: {idsw_max: 2.5}", "expected.conf.idsw_max");
+  expectError("frames: 100\nconf: {idsw_max: -1}", "expected.conf.idsw_max");
+  expectError("frames: 100\nconf: {mota_min: high}", "expected.conf.mota_min");
+  expectError("frames: 100\nconf: {ate_rmse_max_m: .nan}", "expected.conf.ate_rmse_max_m");
+  expectError("frames: 100\nconf: 0.5", "expected.conf");
+  expectError("frames: [100", "does not parse");
+}
+
+eval::MethodScores scores(double mota, double hota, int idsw, double ate) {
+  eval::MethodScores s;
+  s.method = "conf";
+  s.mota = mota;
+  s.hota = hota;
+  s.idsw = idsw;
+  s.ate_rmse = ate;
+  return s;
+}
+
+TEST(ExpectedFigures, CheckPassesWithinBounds) {
+  MethodBounds b{0.8, 0.5, 10, 0.5};
+  EXPECT_TRUE(checkFigures("smoke", scores(0.8, 0.6, 10, 0.5), b).empty());
+  EXPECT_TRUE(checkFigures("smoke", scores(0.1, 0.0, 99, 9.0), MethodBounds{}).empty());
+}
+
+TEST(ExpectedFigures, CheckNamesEveryBrokenBound) {
+  const MethodBounds b{0.8, 0.5, 10, 0.5};
+  const auto broken = checkFigures("roundabout", scores(0.7123, 0.4, 11, 0.75), b);
+  ASSERT_EQ(broken.size(), 4u);
+  EXPECT_EQ(broken[0], "roundabout / conf: MOTA 0.7123 < mota_min 0.8000");
+  EXPECT_EQ(broken[1], "roundabout / conf: HOTA 0.4000 < hota_min 0.5000");
+  EXPECT_EQ(broken[2], "roundabout / conf: IDSW 11 > idsw_max 10");
+  EXPECT_EQ(broken[3], "roundabout / conf: ATE RMSE 0.750 m > ate_rmse_max_m 0.500 m");
+}
+
+TEST(ExpectedFigures, NaNFigureBreaksItsBound) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto broken = checkFigures("smoke", scores(nan, 0.9, 0, nan), MethodBounds{0.5, {}, {}, 1.0});
+  EXPECT_EQ(broken.size(), 2u);
+}
+
+}  // namespace
+}  // namespace slammot::test

@@ -1,0 +1,65 @@
+// Scenario regression: every committed scenario, shortened to its `expected.frames`, through the
+// whole pipeline (SUMO -> LiDAR -> detector -> every method in lockstep -> evaluation), must meet
+// the figures its scenario.yaml states. One test per scenario, so CTest runs each in its own
+// process (libsumo allows one simulation per process) and `ctest -j` runs them in parallel.
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../scenarios/scenario_list.hpp"
+#include "eval/run/eval_settings.hpp"
+#include "eval/run/method_evaluation.hpp"
+#include "eval/run/method_names.hpp"
+#include "eval/run/run_loop.hpp"
+#include "eval/run/sim_frame_source.hpp"
+#include "expected_figures.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace slammot::test {
+namespace {
+
+class ScenarioRegression : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
+  const sim::Scenario scenario = sim::loadScenario(GetParam());
+  const std::string where = scenario.file.string();
+  const ExpectedFigures expected = parseExpectedFigures(scenario.expected_yaml, where);
+  const eval::EvalSettings settings = eval::evalSettingsFromYaml(scenario.evaluation_yaml, where);
+
+  // Every method must have figures: a method without them could regress unnoticed.
+  for (const auto& m : eval::allMethodNames())
+    ASSERT_TRUE(expected.methods.count(m)) << where << ": expected: no figures for method " << m;
+  ASSERT_LE(expected.frames, eval::scenarioFrameCount(scenario))
+      << where << ": expected.frames is longer than the scenario";
+
+  std::vector<std::unique_ptr<eval::MethodRunner>> runners;
+  for (const auto& m : eval::allMethodNames()) runners.push_back(eval::makeMethodRunner(m, false));
+  auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
+  eval::RunRecord record = eval::runLockstep(*source, nullptr, runners, expected.frames);
+  ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
+      << scenario.name << ": the stream ended before expected.frames";
+  record.stream.scenario = scenario.name;
+  record.stream.seed = scenario.seed;
+
+  const eval::RunEvaluation evaluation = eval::evaluateRun(record, settings);
+  ASSERT_EQ(evaluation.methods.size(), runners.size());
+  for (const auto& method : evaluation.methods) {
+    const eval::MethodScores& s = method.scores;
+    // The measured figures, so a log shows the margin left even when every bound holds.
+    std::printf("%s / %s (%d frames): MOTA %.4f HOTA %.4f IDSW %d ATE RMSE %.3f m\n",
+                scenario.name.c_str(), s.method.c_str(), expected.frames, s.mota, s.hota, s.idsw,
+                s.ate_rmse);
+    for (const auto& broken : checkFigures(scenario.name, s, expected.methods.at(s.method)))
+      ADD_FAILURE() << broken << " (first " << expected.frames << " frames, " << where << ")";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioRegression,
+                         ::testing::ValuesIn(committedScenarios()), scenarioParamName);
+
+}  // namespace
+}  // namespace slammot::test

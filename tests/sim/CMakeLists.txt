@@ -1,0 +1,18 @@
+find_package(SUMO CONFIG REQUIRED)
+
+slammot_add_test(NAME test_sim_unit
+  SOURCES lidar_scanner_test.cpp visibility_test.cpp scenario_test.cpp
+  LIBS slammot_sim
+  LABELS unit)
+
+# Runs SUMO (libsumo, one simulation per process at a time); reads SUMO directly to cross-check.
+slammot_add_test(NAME test_sim_run
+  SOURCES simulation_test.cpp
+  LIBS slammot_sim SUMO::libsumocpp
+  LABELS integration)
+
+# `slammot export` round trip through the project's KITTI readers (runs SUMO).
+slammot_add_test(NAME test_sim_export
+  SOURCES export_test.cpp
+  LIBS slammot_driver
+  LABELS integration)

@@ -1,0 +1,89 @@
+// `slammot export` round trip: a short smoke run written in KITTI layout and read back with the
+// project's KITTI readers gives the simulator's boxes, scans and poses within print precision.
+
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "eval/export/kitti_export.hpp"
+#include "eval/kitti/calib.hpp"
+#include "eval/kitti/poses.hpp"
+#include "eval/kitti/tracking_file.hpp"
+#include "eval/kitti/velodyne.hpp"
+#include "sim/simulation.hpp"
+#include "slammot/core/angles.hpp"
+#include "slammot/core/conversions.hpp"
+
+namespace slammot {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(KittiExport, RoundTripThroughTheProjectReaders) {
+  const fs::path out = fs::temp_directory_path() / "slammot_export_test";
+  fs::remove_all(out);
+  eval::ExportOptions options;
+  options.scenario = "smoke";
+  options.out_dir = out;
+  options.sequence = "0003";
+  options.frames = 12;
+  std::ostringstream log;
+  const eval::ExportSummary summary = eval::exportKittiDataset(options, log);
+  ASSERT_EQ(summary.frames, 12);
+  ASSERT_GT(summary.label_rows, 12);
+
+  const eval::KittiCalib calib = eval::readKittiCalib(out / "calib" / "0003.txt");
+  const Eigen::Affine3d T_rect_velo = eval::rectFromVelo(calib);
+  const auto labels = eval::readKittiTrackingFile(out / "label_02" / "0003.txt",
+                                                  eval::KittiTrackingKind::kLabels);
+  const auto velo_poses = eval::posesOfMountedSensor(
+      eval::readKittiPoses(out / "poses" / "0003.txt"), T_rect_velo);
+  ASSERT_EQ(velo_poses.size(), 12u);
+  std::map<std::pair<int, int>, eval::KittiTrackingRow> by_key;
+  for (const auto& row : labels) by_key[{row.frame, row.track_id}] = row;
+
+  // The same run again (deterministic), compared with what was read back.
+  sim::SimulatedRun run(sim::loadScenario("smoke"));
+  sim::SimFrame f;
+  Eigen::Isometry3d T_world_velo0 = Eigen::Isometry3d::Identity();
+  int compared = 0;
+  for (int k = 0; k < 12; ++k) {
+    ASSERT_TRUE(run.next(f));
+    if (k == 0) T_world_velo0 = f.gt.T_world_ego;
+    const Eigen::Isometry3d T_v0_vk = T_world_velo0.inverse() * f.gt.T_world_ego;
+    EXPECT_LT((velo_poses[k].matrix() - T_v0_vk.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.bin", k);
+    const PointCloud scan = eval::readVelodyneBin(out / "velodyne" / "0003" / name);
+    ASSERT_EQ(scan.size(), f.frame.points.size());
+    EXPECT_EQ(scan.xyz_m, f.frame.points.xyz_m);
+    for (const GroundTruthObject& o : f.gt.objects) {
+      auto it = by_key.find({k, o.id});
+      ASSERT_EQ(it != by_key.end(), o.points_on_object > 0) << o.name << " frame " << k;
+      if (it == by_key.end()) continue;
+      const eval::KittiTrackingRow& row = it->second;
+      KittiCameraBox cam;
+      cam.bottom_center_rect_m = row.location;
+      cam.h_m = row.h;
+      cam.w_m = row.w;
+      cam.l_m = row.l;
+      cam.rotation_y_rad = row.rotation_y;
+      const Box3 read = kittiCameraToLidar(cam, T_rect_velo);
+      const Box3 truth = transformBox(f.gt.T_world_ego.inverse(), o.box_world);
+      EXPECT_LT((read.center_m - truth.center_m).norm(), 1e-5) << o.name;
+      EXPECT_NEAR(read.length_m, truth.length_m, 1e-5);
+      EXPECT_NEAR(read.width_m, truth.width_m, 1e-5);
+      EXPECT_NEAR(read.height_m, truth.height_m, 1e-5);
+      EXPECT_NEAR(angleDiff(read.yaw_rad, truth.yaw_rad), 0.0, 1e-5);
+      EXPECT_EQ(row.type, eval::kittiTypeName(o.cls));
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, summary.label_rows);
+  EXPECT_TRUE(fs::exists(out / "sim_gt" / "0003.csv"));
+}
+
+}  // namespace
+}  // namespace slammot

@@ -1,0 +1,12 @@
+slammot_add_test(NAME test_tracking
+  SOURCES
+    ab3dmot_test.cpp
+    confidence_test.cpp
+    ctrv_test.cpp
+    curved_motion_test.cpp
+    hungarian_test.cpp
+    max_mixture_factor_test.cpp
+    motion_factors_test.cpp
+    object_window_test.cpp
+    tracker_test.cpp
+  LIBS slammot)
