@@ -8,6 +8,7 @@
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/image_projection.hpp"
 #include "eval/kitti/poses.hpp"
+#include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
 #include "eval/run_paths.hpp"
@@ -61,19 +62,8 @@ KittiCalib syntheticKittiCalib() {
   return c;
 }
 
-std::string kittiTypeName(ObjectClass cls) {
-  switch (cls) {
-    case ObjectClass::kCar: return "Car";
-    case ObjectClass::kVan: return "Van";
-    case ObjectClass::kTruck: return "Truck";
-    case ObjectClass::kBus: return "Tram";
-    case ObjectClass::kPedestrian: return "Pedestrian";
-    case ObjectClass::kMotorcycle:
-    case ObjectClass::kBicycle:
-    case ObjectClass::kCyclist: return "Cyclist";
-    default: return "Misc";
-  }
-}
+// Labels and results spell classes the same way; one table for both.
+std::string kittiTypeName(ObjectClass cls) { return kittiResultType(cls); }
 
 KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
                                const KittiCalib& calib, int frame) {
