@@ -13,7 +13,8 @@ seed: 51
 sensor: hdl64e
 scene:
   buildings:
-    from_blocks: {setback_m: 5, min_height_m: 10, max_height_m: 28}
+    from_blocks: {setback_m: 5, min_height_m: 10, max_height_m: 28, lot_length_m: 16}
+  street_furniture: {pole_spacing_m: 18}
 detector: {profile: pvrcnn}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 

@@ -13,7 +13,8 @@ seed: 11
 sensor: hdl64e
 scene:
   buildings:
-    from_blocks: {setback_m: 9, min_height_m: 8, max_height_m: 22}
+    from_blocks: {setback_m: 9, min_height_m: 8, max_height_m: 22, lot_length_m: 16}
+  street_furniture: {pole_spacing_m: 18}
   parked:
     - {name: corner_bus, class: bus, position: [8.9, -18.0], size: [12.0, 2.5, 3.2], yaw_deg: 90}
 detector: {profile: pvrcnn}

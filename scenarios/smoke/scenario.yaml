@@ -12,6 +12,11 @@ scene:
   buildings:
     list:
       - {footprint: [[-60, 14], [40, 14], [40, 30], [-60, 30]], height_m: 12}
+      - {footprint: [[-150, -16], [-118, -16], [-118, -30], [-150, -30]], height_m: 9}
+      - {footprint: [[-112, -14], [-80, -14], [-80, -28], [-112, -28]], height_m: 15}
+      - {footprint: [[-72, -17], [-30, -17], [-30, -30], [-72, -30]], height_m: 7}
+      - {footprint: [[-22, -15], [20, -15], [20, -32], [-22, -32]], height_m: 11}
+  street_furniture: {pole_spacing_m: 18}
   obstacles:
     - {position: [30, -9], size: [3.0, 0.6, 1.0], yaw_deg: 0}
   parked:

@@ -20,3 +20,9 @@ slammot_add_test(NAME test_odometry_integration
     synthetic_drive_test.cpp
   LIBS slammot slammot_eval slammot_odometry_testsupport
   LABELS integration)
+
+# Raw simulated sweeps of the smoke scenario (libsumo + Embree; integration).
+slammot_add_test(NAME test_odometry_sim
+  SOURCES sim_drive_test.cpp
+  LIBS slammot slammot_sim slammot_driver
+  LABELS integration)

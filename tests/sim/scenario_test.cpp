@@ -51,15 +51,35 @@ TEST(Scenario, SmokeLoadsByName) {
   EXPECT_EQ(s.sensor.rings(), 64);
   EXPECT_TRUE(fs::exists(s.sumo.net_file));
   EXPECT_EQ(s.parked.size(), 1u);
-  EXPECT_EQ(s.world.obstacles.size(), 1u);
-  EXPECT_EQ(s.world.buildings.size(), 1u);
+  EXPECT_EQ(s.world.buildings.size(), 5u);
+  // One obstacle listed, the rest street poles along both sides of the 400 m road.
+  EXPECT_GT(s.world.obstacles.size(), 30u);
+  EXPECT_TRUE(s.street_furniture.enabled);
   EXPECT_NE(s.detector_yaml.find("pvrcnn"), std::string::npos);
   EXPECT_NE(s.evaluation_yaml.find("iou_threshold"), std::string::npos);
 }
 
+TEST(Scenario, StreetPolesStandBesideTheRoadNeverOnIt) {
+  const Scenario s = loadScenario("smoke");
+  // smoke: two 2-lane edges along y = 0 (lanes 3.2 m wide), so the road spans |y| <= 6.4 m.
+  int poles = 0;
+  for (const Box3& b : s.world.obstacles) {
+    if (b.height_m != s.street_furniture.pole_height_m) continue;
+    ++poles;
+    EXPECT_GE(std::abs(b.center_m.y()), 6.4 + s.street_furniture.curb_offset_m - 0.1) << b.center_m.transpose();
+    EXPECT_DOUBLE_EQ(b.center_m.z(), 0.5 * s.street_furniture.pole_height_m);
+  }
+  EXPECT_GT(poles, 30);
+  // Deterministic from the seed.
+  const Scenario again = loadScenario("smoke");
+  ASSERT_EQ(again.world.obstacles.size(), s.world.obstacles.size());
+  for (std::size_t i = 0; i < s.world.obstacles.size(); ++i)
+    EXPECT_EQ(again.world.obstacles[i].center_m, s.world.obstacles[i].center_m);
+}
+
 TEST(Scenario, IntersectionLoadsWithBlockBuildings) {
   const Scenario s = loadScenario("intersection-occlusion");
-  EXPECT_GE(s.world.buildings.size(), 4u);  // one block per quadrant at least
+  EXPECT_GE(s.world.buildings.size(), 16u);  // blocks split into lots of ~16 m frontage
   EXPECT_FALSE(s.parked.empty());
   for (const Building& b : s.world.buildings) EXPECT_GE(b.height_m, s.block_buildings.min_height_m);
 }

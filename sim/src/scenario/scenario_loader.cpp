@@ -6,6 +6,7 @@
 
 #include "../lidar/lidar_yaml.hpp"
 #include "block_buildings.hpp"
+#include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sumo_xml.hpp"
 
@@ -109,7 +110,10 @@ void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
     BlockBuildings& p = s.block_buildings;
     p.enabled = true;
     if (!blocks.IsScalar() || blocks.as<std::string>() != "true") {
-      checkKeys(blocks, bc, {"setback_m", "min_height_m", "max_height_m", "cell_m", "min_area_m2"});
+      checkKeys(blocks, bc, {"setback_m", "min_height_m", "max_height_m", "cell_m", "min_area_m2",
+                             "lot_length_m", "lot_max_inset_m"});
+      p.lot_length_m = getOr(blocks, "lot_length_m", bc, p.lot_length_m);
+      p.lot_max_inset_m = getOr(blocks, "lot_max_inset_m", bc, p.lot_max_inset_m);
       p.setback_m = getOr(blocks, "setback_m", bc, p.setback_m);
       p.min_height_m = getOr(blocks, "min_height_m", bc, p.min_height_m);
       p.max_height_m = getOr(blocks, "max_height_m", bc, p.max_height_m);
@@ -118,6 +122,8 @@ void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
     }
     if (!(p.cell_m > 0.1) || !(p.min_height_m > 0) || p.max_height_m < p.min_height_m)
       bc.fail("need cell_m > 0.1 and 0 < min_height_m <= max_height_m");
+    if (!(p.lot_length_m >= 0) || !(p.lot_max_inset_m >= 0.3))
+      bc.fail("need lot_length_m >= 0 and lot_max_inset_m >= 0.3");
     const auto found = blockBuildings(net, p, s.seed);
     s.world.buildings.insert(s.world.buildings.end(), found.begin(), found.end());
   }
@@ -140,7 +146,8 @@ void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
 
 void readScene(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, const NetInfo& net,
                Scenario& s) {
-  checkKeys(node, ctx, {"ground_margin_m", "ground_z_m", "buildings", "obstacles", "parked"});
+  checkKeys(node, ctx,
+            {"ground_margin_m", "ground_z_m", "buildings", "obstacles", "parked", "street_furniture"});
   const double margin = getOr<double>(node, "ground_margin_m", ctx, s.sensor.max_range_m + 30.0);
   s.world.ground_z_m = getOr<double>(node, "ground_z_m", ctx, 0.0);
   s.world.ground_min_m = net.boundary_min_m - Eigen::Vector2d::Constant(margin);
@@ -149,6 +156,24 @@ void readScene(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, cons
   if (const auto obs = node["obstacles"]) {
     for (std::size_t i = 0; i < obs.size(); ++i)
       s.world.obstacles.push_back(placedBox(obs[i], (ctx / "obstacles").at(i), s.world.ground_z_m, {}));
+  }
+  if (const auto sf = node["street_furniture"]) {
+    const Ctx fc = ctx / "street_furniture";
+    StreetFurniture& f = s.street_furniture;
+    f.enabled = true;
+    if (!sf.IsScalar() || sf.as<std::string>() != "true") {
+      checkKeys(sf, fc, {"pole_spacing_m", "spacing_jitter_m", "curb_offset_m", "pole_width_m", "pole_height_m"});
+      f.pole_spacing_m = getOr(sf, "pole_spacing_m", fc, f.pole_spacing_m);
+      f.spacing_jitter_m = getOr(sf, "spacing_jitter_m", fc, f.spacing_jitter_m);
+      f.curb_offset_m = getOr(sf, "curb_offset_m", fc, f.curb_offset_m);
+      f.pole_width_m = getOr(sf, "pole_width_m", fc, f.pole_width_m);
+      f.pole_height_m = getOr(sf, "pole_height_m", fc, f.pole_height_m);
+    }
+    if (!(f.pole_spacing_m >= 2.0) || !(f.spacing_jitter_m >= 0) || !(f.curb_offset_m > 0) ||
+        !(f.pole_width_m > 0) || !(f.pole_height_m > 0))
+      fc.fail("need pole_spacing_m >= 2, spacing_jitter_m >= 0 and positive offsets and sizes");
+    const auto poles = streetPoles(net, f, s.world.ground_z_m, s.seed);
+    s.world.obstacles.insert(s.world.obstacles.end(), poles.begin(), poles.end());
   }
   if (const auto parked = node["parked"]) {
     for (std::size_t i = 0; i < parked.size(); ++i) {

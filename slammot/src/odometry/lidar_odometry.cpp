@@ -70,6 +70,9 @@ void validateOdometryConfig(const OdometryConfig& c) {
   require(c.prediction_sigma_translation_m > 0.0, "prediction_sigma_translation_m", "must be > 0");
   require(c.prediction_sigma_rotation_rad > 0.0, "prediction_sigma_rotation_rad", "must be > 0");
   require(c.output_map_voxel_m > 0.0, "output_map_voxel_m", "must be > 0");
+  require(c.motion_prior_weight >= 0.0 && std::isfinite(c.motion_prior_weight), "motion_prior_weight",
+          "must be >= 0");
+  require(c.motion_prior_lever_m > 0.0, "motion_prior_lever_m", "must be > 0");
   require(c.plane_sample_stride >= 1, "plane_sample_stride", "must be >= 1");
 }
 
@@ -203,6 +206,9 @@ OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_
     options.kernel_m = std::max(config_.kernel_ratio * sigma, config_.min_kernel_m);
     options.fine_kernel_m = config_.fine_kernel_m;
     options.fine_max_correspondence_m = config_.fine_threshold_m;
+    // The prior needs a velocity measured between two registered scans.
+    options.motion_prior_weight = twist_measured_ ? config_.motion_prior_weight : 0.0;
+    options.motion_prior_lever_m = config_.motion_prior_lever_m;
     IcpResult icp = alignScanToMap(source_ego_, local_map_, T_pred, options);
     result.iterations = icp.iterations;
     const bool timed = config_.deskew && scan.time_offset_s.size() == scan.size();
@@ -223,7 +229,7 @@ OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_
       if (!restart && smear_m < config_.deskew_refine_min_change_m) break;
       if (restart) restartMapFromFirstScan(twist);
       prepareSource(scan, twist);
-      icp = alignScanToMap(source_ego_, local_map_, icp.T_world_ego, fine);
+      icp = alignScanToMap(source_ego_, local_map_, icp.T_world_ego, fine, &T_pred);
       result.iterations += icp.iterations;
     }
     result.inliers = icp.inliers;
@@ -242,6 +248,9 @@ OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_
   keyframes_.addFrame(T, stepCovariance(icp_cov, registered), stamp_s, registered, &result);
   if (update_map) insertIntoMaps(scan, T, result.is_keyframe);
   if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / dt;
+  twist_measured_ = scans_ > 0 && registered && prev_registered_ &&
+                    result.status != OdometryStatus::kFirstScan;
+  prev_registered_ = registered;
   if (!twist_per_s_.allFinite()) twist_per_s_.setZero();
   if (scans_ >= 1) {
     first_raw_.clear();

@@ -24,9 +24,12 @@ struct NormalEquations {
   int count = 0;
 };
 
-// One linearisation at T: correspondences, weights, and the normal equations.
+// One linearisation at T: correspondences, weights, and the normal equations, with rotations
+// about the sensor position c (lever arms p - c), so that the rotation and translation blocks stay
+// decoupled however far the sensor is from the world origin.
 NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const VoxelHashMap& map,
                           const Eigen::Isometry3d& T, float tau, double kappa_sq, bool use_planes) {
+  const Eigen::Vector3d c = T.translation();
   NormalEquations ne;
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
@@ -52,12 +55,12 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Voxe
       if (use_planes && (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown))
         continue;
     }
-    const Eigen::Vector3d p = pf.cast<double>();
+    const Eigen::Vector3d p = pf.cast<double>() - c;
     ++ne.count;
     if (use_planes && nb.plane->planar()) {
       // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
       const Eigen::Vector3d n = nb.plane->normal.cast<double>();
-      const double r = n.dot(p - nb.plane->centroid.cast<double>());
+      const double r = n.dot(pf.cast<double>() - nb.plane->centroid.cast<double>());
       const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
       Vector6d J;
       J << n, p.cross(n);
@@ -87,6 +90,31 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Voxe
   return ne;
 }
 
+// Left update about c: T <- Tr(c) exp(delta) Tr(-c) T.
+Eigen::Isometry3d applyAbout(const Eigen::Vector3d& c, const Vector6d& delta, const Eigen::Isometry3d& T) {
+  return Eigen::Translation3d(c) * expSE3(delta) * Eigen::Translation3d(-c) * T;
+}
+
+// Constant-velocity prior (CT-ICP's idea of regularising scan-to-map ICP by the motion model):
+// r = log(Tr(-c) T T_prior^-1 Tr(c)) ~ delta + r0 in the update's tangent, with information
+// weight * N * diag(1, 1, 1, L^2, L^2, L^2) (N correspondences, L the lever arm): a direction
+// that fewer than about weight * N correspondences constrain (a straight corridor along its
+// axis) follows the prediction instead of sliding.
+void addMotionPrior(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_prior, const IcpOptions& o,
+                    NormalEquations* ne) {
+  if (o.motion_prior_weight <= 0.0) return;
+  const Eigen::Vector3d c = T.translation();
+  const Vector6d r0 =
+      logSE3(Eigen::Translation3d(-c) * T * T_prior.inverse() * Eigen::Translation3d(c));
+  if (!r0.allFinite()) return;
+  const double info = o.motion_prior_weight * ne->count;
+  const double lever_sq = o.motion_prior_lever_m * o.motion_prior_lever_m;
+  Vector6d lambda;
+  lambda << Eigen::Vector3d::Constant(info), Eigen::Vector3d::Constant(info * lever_sq);
+  ne->H.diagonal() += lambda;
+  ne->b += lambda.cwiseProduct(r0);
+}
+
 }  // namespace
 
 Matrix6d adjointSE3(const Eigen::Isometry3d& T) {
@@ -99,12 +127,14 @@ Matrix6d adjointSE3(const Eigen::Isometry3d& T) {
 }
 
 IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const VoxelHashMap& map,
-                         const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options) {
+                         const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options,
+                         const Eigen::Isometry3d* T_world_ego_prior) {
   IcpResult result;
   result.T_world_ego = T_world_ego_init;
   if (map.empty() || source_ego.empty() || !T_world_ego_init.matrix().allFinite()) return result;
   Eigen::Isometry3d T = T_world_ego_init;
   NormalEquations ne;
+  Eigen::Vector3d c = T.translation();  // centre of the last linearisation
   const bool refine = options.fine_kernel_m > 0.0 && options.fine_kernel_m < options.kernel_m;
   for (int stage = 0; stage < (refine ? 2 : 1); ++stage) {
     const float tau = static_cast<float>(
@@ -125,13 +155,15 @@ IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const V
         result.status = IcpStatus::kTooFewCorrespondences;
         break;
       }
+      c = T.translation();
+      addMotionPrior(T, T_world_ego_prior ? *T_world_ego_prior : T_world_ego_init, options, &ne);
       const Eigen::LDLT<Matrix6d> ldlt(ne.H);
       const Vector6d delta = ldlt.solve(-ne.b);
       if (ldlt.info() != Eigen::Success || !delta.allFinite()) {
         result.status = IcpStatus::kNumericalFailure;
         break;
       }
-      T = expSE3(delta) * T;
+      T = applyAbout(c, delta, T);
       const double step = delta.norm();
       stalled = step < 0.9 * best_step ? 0 : stalled + 1;
       best_step = std::min(best_step, step);
@@ -155,7 +187,8 @@ IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const V
   const double s2 = ne.weighted_sq_sum / dof;
   const Eigen::FullPivLU<Matrix6d> lu(ne.H);
   if (lu.isInvertible()) {
-    const Matrix6d ad_inv = adjointSE3(T.inverse());
+    // The last step's tangent is the left one of Tr(-c) T; the ego covariance is its right one.
+    const Matrix6d ad_inv = adjointSE3((Eigen::Translation3d(-c) * T).inverse());
     const Matrix6d cov_left = s2 * lu.inverse();
     Matrix6d cov = ad_inv * cov_left * ad_inv.transpose();
     result.covariance_ego = 0.5 * (cov + cov.transpose());

@@ -45,6 +45,19 @@ struct BlockBuildings {
   double max_height_m = 20.0;
   double cell_m = 1.0;           ///< Raster resolution of the block finder.
   double min_area_m2 = 30.0;     ///< Smaller blocks are left empty.
+  /// Blocks split into lots of about this frontage, each its own height and set back by a random
+  /// inset, so facades have steps and gaps as real streets do (0 = one building per block).
+  double lot_length_m = 0.0;
+  double lot_max_inset_m = 2.0;  ///< Each lot shrinks by a random 0.3 .. this on every side.
+};
+
+struct StreetFurniture {  ///< key scene.street_furniture
+  bool enabled = false;
+  double pole_spacing_m = 20.0;   ///< Along each road side.
+  double spacing_jitter_m = 4.0;  ///< Uniform +- along the road (from the seed).
+  double curb_offset_m = 1.5;     ///< Beyond the outermost lane edge.
+  double pole_width_m = 0.3;
+  double pole_height_m = 5.0;
 };
 
 struct Scenario {
@@ -58,6 +71,7 @@ struct Scenario {
   LidarConfig sensor;
   StaticWorld world;             ///< Ground (from the net boundary), buildings, obstacles.
   BlockBuildings block_buildings;
+  StreetFurniture street_furniture;
   std::vector<ParkedVehicle> parked;
   /// Raw YAML text of pass-through sections ("" when absent).
   std::string detector_yaml;     ///< key detector (detector emulator module).

@@ -61,6 +61,8 @@ class LidarOdometry {
   VoxelDownsampler downsampler_;
 
   int scans_ = 0;  // scans seen
+  bool prev_registered_ = false;  // the last scan registered (or started the map)
+  bool twist_measured_ = false;   // twist_per_s_ comes from two registered scans
   double prev_stamp_s_ = 0.0;
   Eigen::Isometry3d T_world_prev_;
   Vector6d twist_per_s_ = Vector6d::Zero();   // body twist of the last step

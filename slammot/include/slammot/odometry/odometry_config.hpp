@@ -55,6 +55,11 @@ struct OdometryConfig {
   /// Refinement stage after convergence (when narrower): kernel and correspondence distance.
   double fine_kernel_m = 0.1;
   double fine_threshold_m = 0.5;
+  /// Constant-velocity prior in ICP, as a fraction of the correspondence count (0 = off): keeps
+  /// a direction that the scene barely constrains (a corridor along its axis) on the prediction.
+  /// Not applied before the velocity is known (the first two scans).
+  double motion_prior_weight = 0.01;
+  double motion_prior_lever_m = 10.0;  ///< Lever arm scaling the rotation prior (m).
 
   // --- keyframes and the odometry factor's covariance ---
   double keyframe_distance_m = 1.0;      ///< New keyframe after this travel since the last one ...

@@ -5,11 +5,13 @@
 // pattern, which moves with the sensor).
 //
 // For source point s (ego frame) at the estimate T, p = T s, nearest map point q within tau, and
-// the left update T <- exp(delta) T (delta = [rho; phi]):
-//   point-to-point: r = p - q,          J = [I, -[p]x]
-//   point-to-plane: r = n^T (p - c),    J = [n^T, (p x n)^T]   (voxel plane: normal n, centroid c)
+// the left update about the sensor position o = T.translation(), T <- Tr(o) exp(delta) Tr(-o) T
+// (delta = [rho; phi]), and lever arm l = p - o:
+//   point-to-point: r = p - q,          J = [I, -[l]x]
+//   point-to-plane: r = n^T (p - c),    J = [n^T, (l x n)^T]   (voxel plane: normal n, centroid c)
 // weight w = (kappa^2 / (kappa^2 + |r|^2))^2 (Geman-McClure IRLS, w(0) = 1), and the step solves
-//   (sum w J^T J) delta = -sum w J^T r.
+//   (sum w J^T J + Lambda) delta = -(sum w J^T r + Lambda r_prior)
+// with Lambda, r_prior the constant-velocity prior (see motion_prior_weight).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -32,6 +34,12 @@ struct IcpOptions {
   /// residuals from the wrong surface (a ground point near a wall) from biasing the result.
   double fine_kernel_m = 0.1;  ///< 0 = no refinement.
   double fine_max_correspondence_m = 0.5;
+  /// Information of the prior on the predicted pose, as a fraction of the correspondence count:
+  /// directions constrained by fewer correspondences than this fraction follow the prediction
+  /// (0 = off, KISS-ICP).
+  double motion_prior_weight = 0.0;
+  /// Lever arm turning the rotation prior into the translation scale (m).
+  double motion_prior_lever_m = 10.0;
 };
 
 enum class IcpStatus { kConverged, kMaxIterations, kTooFewCorrespondences, kNumericalFailure };
@@ -47,8 +55,10 @@ struct IcpResult {
   bool registered() const { return status == IcpStatus::kConverged || status == IcpStatus::kMaxIterations; }
 };
 
+/// `T_world_ego_prior`: the pose the motion prior pulls toward (nullptr: T_world_ego_init).
 IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const VoxelHashMap& map,
-                         const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options);
+                         const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options,
+                         const Eigen::Isometry3d* T_world_ego_prior = nullptr);
 
 /// Adjoint of T for twists ordered [rho; phi]: Ad(T) = [R, [t]x R; 0, R].
 Matrix6d adjointSE3(const Eigen::Isometry3d& T);
