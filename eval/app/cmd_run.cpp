@@ -36,6 +36,8 @@ void setupRun(CLI::App& app, int& exit_code) {
                   "Frames between forced-gap starts (0: gap length + 40)");
   cmd->add_flag("--gt-ego", opts->ego_from_gt,
                 "Track on ground-truth ego poses instead of LiDAR odometry");
+  cmd->add_flag("--keep-dynamic-points", opts->keep_dynamic_points,
+                "Odometry keeps the points of detected and tracked objects (paper's X* rows)");
   cmd->add_flag("--quiet", opts->quiet, "No progress bar and no table (sweep jobs)");
   auto no_report = std::make_shared<bool>(false);
   cmd->add_flag("--no-report", *no_report, "Skip report.html (plots)");

@@ -77,7 +77,7 @@ TEST_P(SimDrive, DriftUnderHalfPercentOnRawSweeps) {
 
 INSTANTIATE_TEST_SUITE_P(Odometry, SimDrive,
                          ::testing::Values(DriveParam{"smoke", 100, true}, DriveParam{"smoke", 100, false},
-                                           DriveParam{"intersection-occlusion", 150, true},
+                                           DriveParam{"intersection-occlusion", 360, true},
                                            DriveParam{"intersection-occlusion", 150, false}));
 
 TEST(SimDrivePipeline, SeparateDriftUnderHalfPercent) {

@@ -10,8 +10,8 @@ namespace {
 
 class SlamMotRunner : public MethodRunner {
  public:
-  SlamMotRunner(std::string name, PipelineMethod method, bool poses_given)
-      : name_(std::move(name)), poses_given_(poses_given), pipeline_(slamMotConfigFor(method)) {}
+  SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given)
+      : name_(std::move(name)), poses_given_(poses_given), pipeline_(std::move(config)) {}
 
   const std::string& name() const override { return name_; }
   bool usesSharedPose() const override { return poses_given_; }
@@ -40,11 +40,14 @@ class SlamMotRunner : public MethodRunner {
 
 }  // namespace
 
-std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given) {
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
+                                               bool remove_dynamic_points) {
   const auto pipeline_method = parsePipelineMethod(method);
   if (!isMethodName(method) || !pipeline_method)
     throw std::invalid_argument("unknown method '" + method + "'");
-  return std::make_unique<SlamMotRunner>(method, *pipeline_method, poses_given);
+  SlamMotConfig config = slamMotConfigFor(*pipeline_method);
+  config.remove_dynamic_points = remove_dynamic_points;
+  return std::make_unique<SlamMotRunner>(method, std::move(config), poses_given);
 }
 
 }  // namespace slammot::eval

@@ -67,6 +67,7 @@ nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
           {"methods", methods},
           {"frames", frames},
           {"ego", o.ego_from_gt ? "ground_truth" : "lidar_odometry"},
+          {"dynamic_point_removal", !o.keep_dynamic_points},
           {"detector_overrides", o.detector_overrides},
           {"sets", o.sets},
           {"gap_length", o.gap_length},
@@ -103,7 +104,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
                            : o.out_dir;
   try {
     std::vector<std::unique_ptr<MethodRunner>> runners;
-    for (const auto& m : methods) runners.push_back(makeMethodRunner(m, o.ego_from_gt));
+    for (const auto& m : methods) runners.push_back(makeMethodRunner(m, o.ego_from_gt, !o.keep_dynamic_points));
     auto poses = o.ego_from_gt ? makeGroundTruthPoseStage() : nullptr;
     auto source = makeSimFrameSource(in.scenario, in.detector_yaml);
 

@@ -48,7 +48,9 @@ class PoseStage {
 /// The SLAMMOT pipeline of the given method (conf, conf-pred, fg3dmot: joint graph; ab3dmot,
 /// separate: tracking on the odometry poses). With `poses_given` it uses the shared stage's poses
 /// instead of registering scans. Throws std::invalid_argument on an unknown method name.
-std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given);
+/// `remove_dynamic_points`: the odometry leaves out the points of detections and tracks.
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
+                                               bool remove_dynamic_points = true);
 
 /// Replays the ground-truth ego pose (tracking-only evaluation, synthetic streams without points).
 std::unique_ptr<PoseStage> makeGroundTruthPoseStage();

@@ -23,6 +23,8 @@ struct RunOptions {
   int gap_start = 30;        ///< ... the first starting at this frame ...
   int gap_period = 0;        ///< ... then every this many frames (0: gap_length + 40).
   bool ego_from_gt = false;  ///< Track on ground-truth ego poses instead of LiDAR odometry.
+  /// The odometry keeps the points of detected/tracked objects (the paper's X* rows).
+  bool keep_dynamic_points = false;
   bool quiet = false;        ///< No progress bar and no table (sweep jobs).
   bool report = true;        ///< Make report.html (needs /usr/bin/python3 for the plots).
 };

@@ -46,7 +46,8 @@ struct OdometryConfig {
   int min_correspondences = 30;         ///< Fewer -> registration rejected, pose = prediction.
   double initial_threshold_m = 2.0;     ///< Adaptive threshold sigma before any motion sample.
   double min_motion_m = 0.1;            ///< Frames moving less do not update the threshold model.
-  double min_threshold_m = 0.05;        ///< Floor on the adaptive sigma.
+  double min_threshold_m = 0.5;  ///< Floor on the adaptive sigma: after a long stop the model
+                                 ///< shrinks, and a turn's onset would escape 3 sigma.
   /// Geman-McClure scale kappa = kernel_ratio * sigma (sigma: adaptive threshold), floored.
   double kernel_ratio = 1.0;
   double min_kernel_m = 0.1;
