@@ -67,8 +67,8 @@ struct OdometryConfig {
   double keyframe_angle_rad = 0.1745;    ///< ... or this rotation (10 deg) ...
   double keyframe_max_interval_s = 2.0;  ///< ... or this time (0 = off), so standing still is anchored.
   /// Per-frame covariance = ICP Hessian inverse * residual variance + diag(floor^2).
-  double covariance_floor_translation_m = 0.01;
-  double covariance_floor_rotation_rad = 0.001;
+  double covariance_floor_translation_m = 0.003;
+  double covariance_floor_rotation_rad = 0.0002;
   /// Per-frame sigmas used when a frame fell back to the prediction.
   double prediction_sigma_translation_m = 0.5;
   double prediction_sigma_rotation_rad = 0.05;
