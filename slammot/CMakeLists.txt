@@ -13,10 +13,12 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
+# TBB parallelises the ICP correspondence search (compute only; the core stays free of I/O).
+find_package(TBB REQUIRED)
 
 add_library(slammot)
 target_include_directories(slammot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slammot PUBLIC Eigen3::Eigen Ceres::ceres)
+target_link_libraries(slammot PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE TBB::tbb)
 target_compile_features(slammot PUBLIC cxx_std_17)
 slammot_set_warnings(slammot)
 

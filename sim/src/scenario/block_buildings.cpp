@@ -7,17 +7,9 @@
 #include <random>
 #include <utility>
 
+#include "lane_geometry.hpp"
+
 namespace slammot::sim {
-namespace {
-
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-}  // namespace
 
 std::vector<Building> blockBuildings(const NetInfo& net, const BlockBuildings& params,
                                      std::uint64_t seed) {
@@ -31,12 +23,7 @@ std::vector<Building> blockBuildings(const NetInfo& net, const BlockBuildings& p
 
   auto built = [&](int ix, int iy) {
     const Eigen::Vector2d p = lo + cell * Eigen::Vector2d(ix + 0.5, iy + 0.5);
-    for (const LaneShape& lane : net.lanes) {
-      const double clear = 0.5 * lane.width_m + params.setback_m + 0.5 * cell;
-      for (std::size_t i = 0; i + 1 < lane.points_m.size(); ++i)
-        if (segmentDistance(p, lane.points_m[i], lane.points_m[i + 1]) < clear) return false;
-    }
-    return true;
+    return laneClearance(p, net) >= params.setback_m + 0.5 * cell;
   };
 
   // Runs of built cells per row, merged with identical runs of the rows above into rectangles.

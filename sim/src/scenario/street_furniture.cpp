@@ -4,26 +4,9 @@
 #include <cmath>
 #include <random>
 
+#include "lane_geometry.hpp"
+
 namespace slammot::sim {
-namespace {
-
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-// Distance from p to the nearest lane edge (negative inside a lane).
-double clearance(const Eigen::Vector2d& p, const NetInfo& net) {
-  double best = 1e300;
-  for (const LaneShape& lane : net.lanes)
-    for (std::size_t i = 0; i + 1 < lane.points_m.size(); ++i)
-      best = std::min(best, segmentDistance(p, lane.points_m[i], lane.points_m[i + 1]) - 0.5 * lane.width_m);
-  return best;
-}
-
-}  // namespace
 
 std::vector<Box3> streetPoles(const NetInfo& net, const StreetFurniture& params, double ground_z_m,
                               std::uint64_t seed) {
@@ -45,7 +28,7 @@ std::vector<Box3> streetPoles(const NetInfo& net, const StreetFurniture& params,
         for (const double side : {1.0, -1.0}) {
           const Eigen::Vector2d p = a + std::clamp(s + jitter(rng), 0.0, len) * dir + side * offset * normal;
           // Beside the outermost lane only, and never where a pole already stands.
-          if (clearance(p, net) < params.curb_offset_m - 0.05) continue;
+          if (laneClearance(p, net) < params.curb_offset_m - 0.05) continue;
           const bool crowded = std::any_of(placed.begin(), placed.end(),
                                            [&](const Eigen::Vector2d& q) { return (q - p).norm() < min_gap; });
           if (crowded) continue;

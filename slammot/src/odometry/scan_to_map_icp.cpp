@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include "slammot/core/se3.hpp"
 
 namespace slammot {
@@ -24,69 +27,98 @@ struct NormalEquations {
   int count = 0;
 };
 
-// One linearisation at T: correspondences, weights, and the normal equations, with rotations
-// about the sensor position c (lever arms p - c), so that the rotation and translation blocks stay
-// decoupled however far the sensor is from the world origin.
-NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const VoxelHashMap& map,
-                          const Eigen::Isometry3d& T, float tau, double kappa_sq, bool use_planes) {
-  const Eigen::Vector3d c = T.translation();
+// Partial sums over a range of source points. Point-to-point terms, J = [I, -P] (P = [p]x):
+// J^T J = [I, -P; P, P^T P], J^T r = [r; p x r], accumulated as sums so J is never formed.
+struct Accumulator {
   NormalEquations ne;
-  const Eigen::Matrix3f R = T.linear().cast<float>();
-  const Eigen::Vector3f t = T.translation().cast<float>();
-  // Point-to-point terms, J = [I, -P] (P = [p]x): J^T J = [I, -P; P, P^T P], J^T r = [r; p x r],
-  // accumulated as sums so J is never formed.
   double w_sum = 0.0;
   Eigen::Vector3d wp_sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d wPP = Eigen::Matrix3d::Zero();  // sum w P^T P = sum w (|p|^2 I - p p^T)
   Eigen::Vector3d wr_sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d wpxr_sum = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3f& s : source) {
-    const Eigen::Vector3f pf = R * s + t;
-    // A planar voxel under the point itself answers with one probe; otherwise search the
-    // neighbourhood for the nearest stored point.
-    const VoxelPlane* own = use_planes ? map.planeAt(pf) : nullptr;
-    const bool own_plane =
-        own != nullptr && own->planar() && std::abs(own->normal.dot(pf - own->centroid)) < tau;
-    MapNeighbor nb;
-    if (own_plane) {
-      nb.plane = own;
-    } else {
-      if (!map.nearest(pf, tau, &nb)) continue;
-      if (use_planes && (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown))
-        continue;
-    }
-    const Eigen::Vector3d p = pf.cast<double>() - c;
-    ++ne.count;
-    if (use_planes && nb.plane->planar()) {
-      // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
-      const Eigen::Vector3d n = nb.plane->normal.cast<double>();
-      const double r = n.dot(pf.cast<double>() - nb.plane->centroid.cast<double>());
-      const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
-      Vector6d J;
-      J << n, p.cross(n);
-      ne.H.noalias() += (w * J) * J.transpose();
-      ne.b.noalias() += (w * r) * J;
-      ne.weighted_sq_sum += w * r * r;
-      ne.dof += 1.0;
-      continue;
-    }
-    const double w = std::pow(kappa_sq / (kappa_sq + nb.squared_distance), 2);
-    const Eigen::Vector3d r = (pf - nb.point).cast<double>();
-    w_sum += w;
-    wp_sum += w * p;
-    wPP.noalias() += w * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
-    wr_sum += w * r;
-    wpxr_sum += w * p.cross(r);
-    ne.weighted_sq_sum += w * static_cast<double>(nb.squared_distance);
-    ne.dof += 3.0;
+
+  void join(const Accumulator& o) {
+    ne.H += o.ne.H;
+    ne.b += o.ne.b;
+    ne.weighted_sq_sum += o.ne.weighted_sq_sum;
+    ne.dof += o.ne.dof;
+    ne.count += o.ne.count;
+    w_sum += o.w_sum;
+    wp_sum += o.wp_sum;
+    wPP += o.wPP;
+    wr_sum += o.wr_sum;
+    wpxr_sum += o.wpxr_sum;
   }
-  const Eigen::Matrix3d P = hat(wp_sum);  // sum w P (P is linear in p)
-  ne.H.topLeftCorner<3, 3>() += w_sum * Eigen::Matrix3d::Identity();
+};
+
+// One linearisation at T: correspondences, weights, and the normal equations, with rotations
+// about the sensor position c (lever arms p - c), so that the rotation and translation blocks stay
+// decoupled however far the sensor is from the world origin. Parallel over the source points with
+// a deterministic reduction (fixed chunks, fixed join order): same input, same bits.
+NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const VoxelHashMap& map,
+                          const Eigen::Isometry3d& T, float tau, double kappa_sq, bool use_planes) {
+  const Eigen::Vector3d c = T.translation();
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  auto body = [&](const tbb::blocked_range<std::size_t>& range, Accumulator acc) {
+    NormalEquations& ne = acc.ne;
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Eigen::Vector3f pf = R * source[i] + t;
+      // A planar voxel under the point itself answers with one probe; otherwise search the
+      // neighbourhood for the nearest stored point.
+      const VoxelPlane* own = use_planes ? map.planeAt(pf) : nullptr;
+      const bool own_plane =
+          own != nullptr && own->planar() && std::abs(own->normal.dot(pf - own->centroid)) < tau;
+      MapNeighbor nb;
+      if (own_plane) {
+        nb.plane = own;
+      } else {
+        if (!map.nearest(pf, tau, &nb)) continue;
+        if (use_planes && (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown))
+          continue;
+      }
+      const Eigen::Vector3d p = pf.cast<double>() - c;
+      ++ne.count;
+      if (use_planes && nb.plane->planar()) {
+        // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
+        const Eigen::Vector3d n = nb.plane->normal.cast<double>();
+        const double r = n.dot(pf.cast<double>() - nb.plane->centroid.cast<double>());
+        const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
+        Vector6d J;
+        J << n, p.cross(n);
+        ne.H.noalias() += (w * J) * J.transpose();
+        ne.b.noalias() += (w * r) * J;
+        ne.weighted_sq_sum += w * r * r;
+        ne.dof += 1.0;
+        continue;
+      }
+      const double w = std::pow(kappa_sq / (kappa_sq + nb.squared_distance), 2);
+      const Eigen::Vector3d r = (pf - nb.point).cast<double>();
+      acc.w_sum += w;
+      acc.wp_sum += w * p;
+      acc.wPP.noalias() += w * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+      acc.wr_sum += w * r;
+      acc.wpxr_sum += w * p.cross(r);
+      ne.weighted_sq_sum += w * static_cast<double>(nb.squared_distance);
+      ne.dof += 3.0;
+    }
+    return acc;
+  };
+  constexpr std::size_t kGrain = 256;
+  const Accumulator acc = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, source.size(), kGrain), Accumulator{}, body,
+      [](Accumulator a, const Accumulator& b) {
+        a.join(b);
+        return a;
+      });
+  NormalEquations ne = acc.ne;
+  const Eigen::Matrix3d P = hat(acc.wp_sum);  // sum w P (P is linear in p)
+  ne.H.topLeftCorner<3, 3>() += acc.w_sum * Eigen::Matrix3d::Identity();
   ne.H.topRightCorner<3, 3>() -= P;
   ne.H.bottomLeftCorner<3, 3>() += P;
-  ne.H.bottomRightCorner<3, 3>() += wPP;
-  ne.b.head<3>() += wr_sum;
-  ne.b.tail<3>() += wpxr_sum;
+  ne.H.bottomRightCorner<3, 3>() += acc.wPP;
+  ne.b.head<3>() += acc.wr_sum;
+  ne.b.tail<3>() += acc.wpxr_sum;
   return ne;
 }
 
