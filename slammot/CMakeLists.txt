@@ -1,4 +1,4 @@
-# The pure core: Eigen + Ceres only. Configures on its own (`cmake -S slammot`) as well as from the
+# The pure core: Eigen, Ceres and TBB only. Configures on its own (`cmake -S slammot`) as well as from the
 # top level, which proves it needs nothing from sim/ or eval/.
 cmake_minimum_required(VERSION 3.16)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
