@@ -6,6 +6,7 @@ slammot_add_test(NAME test_driver
     process_pool_test.cpp
     results_json_test.cpp
     run_outputs_test.cpp
+    static_map_pcd_test.cpp
     sweep_test.cpp
     yaml_overrides_test.cpp
   LIBS slammot_driver

@@ -32,6 +32,10 @@ class SlamMotRunner : public MethodRunner {
     return out;
   }
 
+  std::vector<Eigen::Vector3f> staticMap() const override {
+    return poses_given_ ? std::vector<Eigen::Vector3f>{} : pipeline_.staticMapPoints();
+  }
+
  private:
   std::string name_;
   bool poses_given_;

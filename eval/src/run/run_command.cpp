@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/map/static_map_pcd.hpp"
 #include "eval/report/report.hpp"
 #include "eval/run/eval_settings.hpp"
 #include "eval/run/method_evaluation.hpp"
@@ -104,6 +105,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
                            : o.out_dir;
   try {
     std::vector<std::unique_ptr<MethodRunner>> runners;
+    std::string static_map_method;
     for (const auto& m : methods) runners.push_back(makeMethodRunner(m, o.ego_from_gt, !o.keep_dynamic_points));
     auto poses = o.ego_from_gt ? makeGroundTruthPoseStage() : nullptr;
     auto source = makeSimFrameSource(in.scenario, in.detector_yaml);
@@ -118,8 +120,21 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
 
     const RunEvaluation evaluation = evaluateRun(record, in.settings);
     writeRunOutputs(dir, record, evaluation);
-    writeFileAtomic(dir / "run_config.json",
-                    runConfigJson(o, in, methods, record.frameCount()).dump(2) + "\n");
+    // One static map (every method's odometry builds the same one), moved by the known start into
+    // the scenario's world frame like the trajectories.
+    for (std::size_t i = 0; i < runners.size(); ++i) {
+      std::vector<Eigen::Vector3f> map = runners[i]->staticMap();
+      if (map.empty()) continue;
+      const Eigen::Isometry3f T = knownStartAlignment(record, record.methods[i]).cast<float>();
+      for (Eigen::Vector3f& p : map) p = T * p;
+      writeStaticMapPcd(dir / "static_map.pcd", map);
+      static_map_method = runners[i]->name();
+      break;
+    }
+    nlohmann::json config = runConfigJson(o, in, methods, record.frameCount());
+    config["static_map"] = static_map_method.empty() ? nlohmann::json() : nlohmann::json{
+        {"file", "static_map.pcd"}, {"method", static_map_method}};
+    writeFileAtomic(dir / "run_config.json", config.dump(2) + "\n");
     const RunResults results = runResults(record, evaluation);
     if (!o.quiet)
       out << formatResultsTable(in.scenario.name, static_cast<int>(record.frameCount()),

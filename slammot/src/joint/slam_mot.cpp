@@ -139,5 +139,6 @@ std::vector<StampedPose> SlamMot::smoothedTrajectory() const {
 
 const std::optional<OdometryResult>& SlamMot::lastOdometry() const { return impl_->last_odometry; }
 const SlamMotConfig& SlamMot::config() const { return impl_->config; }
+const std::vector<Eigen::Vector3f>& SlamMot::staticMapPoints() const { return impl_->odometry.mapPoints(); }
 
 }  // namespace slammot

@@ -35,6 +35,8 @@ class MethodRunner {
   /// True when the runner tracks on the shared stage's poses instead of registering scans.
   virtual bool usesSharedPose() const = 0;
   virtual MethodStep step(const Frame& frame, const SharedPose& poses) = 0;
+  /// The static map the method's odometry built, in its world frame (empty: none).
+  virtual std::vector<Eigen::Vector3f> staticMap() const { return {}; }
 };
 
 /// Produces the shared ego pose per frame (e.g. ground truth).

@@ -55,6 +55,8 @@ class SlamMot {
 
   /// The odometry result of the last registered frame (nothing before the first).
   const std::optional<OdometryResult>& lastOdometry() const;
+  /// The odometry's accumulated static map (keyframe points, world frame of this pipeline).
+  const std::vector<Eigen::Vector3f>& staticMapPoints() const;
   const SlamMotConfig& config() const;
 
  private:
