@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace slammot {
 
 void deskewPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
@@ -41,18 +44,21 @@ void deskewPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<
     rotations[static_cast<std::size_t>(b)] = T_out_t.linear().cast<float>();
     translations[static_cast<std::size_t>(b)] = T_out_t.translation().cast<float>();
   }
-  for (std::size_t k = 0, o = 0; k < idx.size(); k += step, ++o) {
-    const std::size_t i = static_cast<std::size_t>(idx[k]);
-    const float t = time_offset_s[i];
-    // A point without a usable time is taken as fired at the reference time.
-    if (!std::isfinite(t)) {
-      (*out)[o] = R_out * points[i] + t_out;
-      continue;
+  // Each output depends on its own input only: a parallel loop gives the same bits.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out->size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t o = range.begin(); o != range.end(); ++o) {
+      const std::size_t i = static_cast<std::size_t>(idx[o * step]);
+      const float t = time_offset_s[i];
+      // A point without a usable time is taken as fired at the reference time.
+      if (!std::isfinite(t)) {
+        (*out)[o] = R_out * points[i] + t_out;
+        continue;
+      }
+      const int b = std::clamp(static_cast<int>((t - t_min) / kBin_s), 0, bins - 1);
+      (*out)[o] = rotations[static_cast<std::size_t>(b)] * points[i] + translations[static_cast<std::size_t>(b)];
     }
-    const int b = std::clamp(static_cast<int>((t - t_min) / kBin_s), 0, bins - 1);
-    (*out)[o] =
-        rotations[static_cast<std::size_t>(b)] * points[i] + translations[static_cast<std::size_t>(b)];
-  }
+  });
 }
 
 }  // namespace slammot
