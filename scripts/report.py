@@ -105,8 +105,39 @@ def bev_limits(ego, gt):
     return x0, x1, y0, y1
 
 
+def read_static_map(run_dir):
+    """x, y of the static map's structure (0.3-4 m above the ego start), or None: static_map.pcd
+    is PCL binary with FIELDS x y z (float32)."""
+    path = os.path.join(run_dir, "static_map.pcd")
+    if not os.path.exists(path):
+        return None
+    try:
+        import numpy as np
+        with open(path, "rb") as f:
+            header = {}
+            while True:
+                line = f.readline()
+                if not line:
+                    raise ValueError("no DATA line")
+                key, _, value = line.decode("ascii", "replace").strip().partition(" ")
+                header[key] = value
+                if key == "DATA":
+                    break
+            if header.get("FIELDS") != "x y z" or header.get("TYPE") != "F F F" or header["DATA"] != "binary":
+                raise ValueError("expected binary float x y z")
+            n = int(header["POINTS"])
+            xyz = np.frombuffer(f.read(12 * n), dtype="<f4", count=3 * n).reshape(n, 3)
+    except (OSError, ValueError, KeyError) as e:
+        warn(f"static_map.pcd not drawn: {e}")
+        return None
+    ground = float(np.percentile(xyz[:, 2], 5)) if len(xyz) else 0.0
+    keep = (xyz[:, 2] > ground + 0.3) & (xyz[:, 2] < ground + 4.0)
+    return xyz[keep, 0], xyz[keep, 1]
+
+
 def plot_bev(run_dir, methods, ego, tracks, gt):
     ego_m, tracks_m = by_method(ego), by_method(tracks)
+    static_map = read_static_map(run_dir)
     x0, x1, y0, y1 = bev_limits(ego_m.get(methods[0], []) if methods else [], gt)
     ratio = (x1 - x0) / (y1 - y0)
     n = len(methods)
@@ -124,6 +155,9 @@ def plot_bev(run_dir, methods, ego, tracks, gt):
         gt_paths[r["gt_id"]][1].append(fnum(r["y"]))
     for i, m in enumerate(methods):
         ax = axes[i // cols][i % cols]
+        if static_map is not None:
+            ax.scatter(static_map[0], static_map[1], s=1.0, c="0.55", marker=".", linewidths=0,
+                       zorder=0, rasterized=True)
         for xs, ys in gt_paths.values():
             ax.plot(xs, ys, color="0.82", lw=3.0, zorder=1)
         paths = {}
@@ -151,7 +185,8 @@ def plot_bev(run_dir, methods, ego, tracks, gt):
         ax.legend(loc="best", fontsize=8)
     for j in range(n, rows * cols):
         axes[j // cols][j % cols].axis("off")
-    fig.suptitle("Bird's-eye view: ego trajectory and object tracks (grey: GT objects)")
+    fig.suptitle("Bird's-eye view: ego trajectory and object tracks (grey: GT objects"
+                 + ("; dots: static map" if static_map is not None else "") + ")")
     save_fig(fig, os.path.join(run_dir, "bev.png"))
     return "bev.png"
 
