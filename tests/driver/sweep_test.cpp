@@ -40,6 +40,12 @@ TEST(Study, ParsesAxesSeedsAndFixedOverrides) {
   EXPECT_EQ(s.curve_axis, "gap_length");
 }
 
+TEST(Study, FixedSwitchesPassOnlyWhenTrue) {
+  const Study s = parseStudy("scenario: x\nfixed: {--gt-ego: true, --keep-dynamic-points: false}\n", "m");
+  EXPECT_EQ(s.fixed_flags, (std::vector<std::string>{"--gt-ego"}));
+  EXPECT_THROW(parseStudy("scenario: x\nfixed: {--gt-ego: 3}\n", "m"), std::invalid_argument);
+}
+
 TEST(Study, RangesExpand) {
   const Study s = parseStudy(
       "scenario: x\naxes: [{name: k, set: detector.a, values: {from: 0, to: 20}}]\n", "m");

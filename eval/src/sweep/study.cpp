@@ -61,6 +61,8 @@ bool isStudyFlag(const std::string& flag) {
   return flag == "--gap-length" || flag == "--gap-start" || flag == "--gap-period";
 }
 
+bool isStudySwitch(const std::string& flag) { return flag == "--gt-ego" || flag == "--keep-dynamic-points"; }
+
 Study parseStudy(const std::string& yaml_text, const std::string& where) {
   YAML::Node root;
   try {
@@ -137,6 +139,12 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
       const std::string key = kv.first.as<std::string>();
       YAML::Emitter value;
       value << YAML::Flow << kv.second;
+      if (isStudySwitch(key)) {
+        if (!kv.second.IsScalar() || (value.c_str() != std::string("true") && value.c_str() != std::string("false")))
+          fail(where, "fixed." + key, "expected true or false");
+        if (value.c_str() == std::string("true")) s.fixed_flags.push_back(key);
+        continue;
+      }
       if (key.rfind("--", 0) == 0) {
         if (!isStudyFlag(key)) fail(where, "fixed." + key, "not a flag a study may pass");
         s.fixed_flags.push_back(key);

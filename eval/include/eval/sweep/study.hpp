@@ -41,6 +41,8 @@ struct Study {
 
 /// The run flags an axis or `fixed` may pass.
 bool isStudyFlag(const std::string& flag);
+/// Run switches a study may set in `fixed:` (value true or false): --gt-ego, --keep-dynamic-points.
+bool isStudySwitch(const std::string& flag);
 
 /// Parses a study file; every error names the file and the key. Unknown keys are errors.
 Study loadStudy(const std::string& path);
