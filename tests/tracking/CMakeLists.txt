@@ -8,5 +8,6 @@ slammot_add_test(NAME test_tracking
     max_mixture_factor_test.cpp
     motion_factors_test.cpp
     object_window_test.cpp
+    prediction_gate_test.cpp
     tracker_test.cpp
   LIBS slammot)

@@ -3,7 +3,6 @@
 #include "eval/run/method_names.hpp"
 #include "eval/run/method_runner.hpp"
 #include "slammot/joint/slam_mot.hpp"
-#include "slammot/tracking/factor_graph_tracker.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -21,10 +20,7 @@ class SlamMotRunner : public MethodRunner {
         pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
     MethodStep out;
     out.T_world_ego = r.T_world_ego;
-    // The joint backend returns every confirmed track, coasting ones included; what is reported
-    // follows the tracker's own rule (max_reported_misses), the same for every method.
-    for (const TrackOutput& t : r.tracks)
-      if (isReported(pipeline_.config().tracker, t)) out.tracks.push_back(t);
+    out.tracks = r.tracks;  // reported tracks only (SlamMot applies max_reported_misses)
     out.timings.odometry_ms = r.timings.odometry_ms;
     out.timings.association_ms = r.timings.association_ms;
     out.timings.solve_ms = r.timings.solve_ms;

@@ -1,5 +1,6 @@
 #include "slammot/joint/slam_mot.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/joint_backend.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
+#include "slammot/tracking/factor_graph_tracker.hpp"
 #include "slammot/tracking/tracker.hpp"
 
 namespace slammot {
@@ -127,8 +129,14 @@ SlamMotFrameResult SlamMot::process(const Frame& frame, const Eigen::Isometry3d*
   }
   m.poses.push_back({frame.stamp_s, out.T_world_ego});
   if (m.poses.size() > 2) m.poses.erase(m.poses.begin());
+  // Every confirmed track (coasting ones too) keeps its points out of the odometry; what is
+  // reported follows the tracker's own rule (max_reported_misses), for every method and caller.
   m.last_tracks = out.tracks;
   m.last_tracks_stamp_s = frame.stamp_s;
+  const TrackerConfig& tracker_config = m.config.tracker;
+  out.tracks.erase(std::remove_if(out.tracks.begin(), out.tracks.end(),
+                                  [&](const TrackOutput& t) { return !isReported(tracker_config, t); }),
+                   out.tracks.end());
   out.timings.core_ms = msSince(t_start);
   return out;
 }

@@ -95,6 +95,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     if (k >= 0 && -cost(i, k) >= config_.ab3dmot.iou_threshold) {
       correct(tracks_[k], boxes[i]);
       tracks_[k].score = dets[i].confidence;
+      tracks_[k].raw_score = dets[i].raw_score;
       continue;
     }
     KalmanTrack t;  // birth from every unmatched detection
@@ -104,6 +105,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     t.P.topLeftCorner<7, 7>() *= config_.ab3dmot.init_pos_variance;
     t.P.bottomRightCorner<3, 3>() *= config_.ab3dmot.init_vel_variance;
     t.score = dets[i].confidence;
+    t.raw_score = dets[i].raw_score;
     tracks_.push_back(t);
   }
 
@@ -119,7 +121,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     o.box_world = boxOf(t.x);
     o.speed_mps = dt > 0.0 ? t.x.segment<2>(7).norm() / dt : 0.0;
     o.confidence = t.score;
-    o.score = t.score;
+    o.score = t.raw_score;
     o.updated = t.time_since_update == 0;
     o.age_frames = t.age;
     o.misses = t.time_since_update;

@@ -42,7 +42,7 @@ TrackOutput toTrackOutput(const Track& track) {
   o.speed_mps = track.current().velocity[0];
   o.yaw_rate_radps = track.current().velocity[1];
   o.confidence = track.c_pre;
-  o.score = track.c_pre * track.last_det_confidence;
+  o.score = track.last_det_raw_score;  // the detector's ranking, as AB3DMOT writes it
   o.updated = track.misses == 0;
   o.age_frames = track.age_frames;
   o.misses = track.misses;

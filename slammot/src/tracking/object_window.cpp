@@ -15,6 +15,7 @@
 #include "slammot/tracking/detection_covariance.hpp"
 #include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/prediction_confidence.hpp"
+#include "slammot/tracking/prediction_gate.hpp"
 
 namespace slammot {
 namespace {
@@ -66,6 +67,18 @@ void ObjectWindow::beginFrame(int frame_index, double stamp_s, std::vector<Detec
   }
   const std::size_t n_det = frames_.back().detections.size();
   excluded_.assign(tracks_.size(), std::vector<char>(n_det, 0));
+  prediction_gate_costs_.assign(tracks_.size(), {});
+  if (config_.gate_with_prediction_covariance) {
+    const WindowFrame& f = frames_.back();
+    for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
+      auto& costs = prediction_gate_costs_[ti];
+      costs.assign(n_det, std::numeric_limits<double>::infinity());
+      for (std::size_t j = 0; j < n_det; ++j) {
+        if (!sameClass(config_, f.detections[j].cls, tracks_[ti].cls)) continue;
+        costs[j] = predictionGateCost(config_, tracks_[ti], f.detections[j], f.ego_block);  // Eq. 7'
+      }
+    }
+  }
   associations_.assign(tracks_.size(), -1);
   gated_costs_.assign(tracks_.size(), 0.0);
   current_factors_.assign(tracks_.size(), nullptr);
@@ -86,11 +99,13 @@ const WindowFrame* ObjectWindow::frameByIndex(int frame_index) const {
 
 std::vector<PerceptionComponent> ObjectWindow::componentsFor(const Track& track,
                                                              const WindowFrame& frame,
-                                                             const std::vector<char>* excluded) const {
+                                                             const std::vector<char>* excluded,
+                                                             const std::vector<double>* gate_costs) const {
   std::vector<PerceptionComponent> out;
   out.reserve(frame.detections.size());
   for (std::size_t j = 0; j < frame.detections.size(); ++j) {
     if (excluded != nullptr && (*excluded)[j]) continue;
+    if (gate_costs != nullptr && !((*gate_costs)[j] < config_.prediction_gate_chi2)) continue;
     const Detection& d = frame.detections[j];
     if (!sameClass(config_, d.cls, track.cls)) continue;
     out.push_back(perceptionComponentFor(config_, track, d, static_cast<int>(j), frame.ego_block));
@@ -133,10 +148,14 @@ void ObjectWindow::addToProblem(ceres::Problem& problem) {
       blocks += 2;
       const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;
       if (is_current) {
-        auto components = componentsFor(t, current, &excluded_[ti]);
+        const bool pre_gated = config_.gate_with_prediction_covariance;
+        auto components =
+            componentsFor(t, current, &excluded_[ti], pre_gated ? &prediction_gate_costs_[ti] : nullptr);
         if (components.empty()) continue;
         const double c_gate = config_.use_prediction_confidence ? t.c_hat : 1.0;
-        auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, config_.gate_sigma);
+        // Pre-gated components are all admissible: no null component in the mixture.
+        const double sigma = pre_gated ? std::numeric_limits<double>::infinity() : config_.gate_sigma;
+        auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, sigma);
         problem.AddResidualBlock(factor, nullptr, n.pose.data(), current.ego_block);  // Eq. 10
         current_factors_[ti] = factor;
         ++blocks;
@@ -166,7 +185,10 @@ bool ObjectWindow::resolveAssociations() {
     if (f == nullptr) continue;
     const auto s = f->select(tracks_[ti].current().pose.data(), ego);
     if (s.component < 0) continue;
-    claims.emplace_back(f->components()[s.component].detection_index, s.gated_cost, tracks_[ti].id, ti);
+    const int det = f->components()[s.component].detection_index;
+    const double cost =
+        config_.gate_with_prediction_covariance ? prediction_gate_costs_[ti][det] : s.gated_cost;
+    claims.emplace_back(det, cost, tracks_[ti].id, ti);
   }
   std::sort(claims.begin(), claims.end());
   bool changed = false;

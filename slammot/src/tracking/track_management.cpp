@@ -8,6 +8,7 @@
 #include "slammot/tracking/ctrv.hpp"
 #include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/prediction_confidence.hpp"
+#include "slammot/tracking/prediction_gate.hpp"
 
 namespace slammot {
 namespace {
@@ -16,9 +17,14 @@ Box3 detectionWorld(const WindowFrame& frame, int j) {
   return transformBox(fromEgoPoseBlock(frame.ego_block), frame.detections[j].box_sensor);
 }
 
-void absorbDetection(const TrackerConfig& config, Track& t, const Detection& d, int j) {
+void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
+  const Detection& d = frame.detections[j];
+  t.P_post_world = fusedCovariance(trackPriorCovariance(config, t),
+                                   detectionCovarianceWorld(config, d, frame.ego_block));
   t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.alpha);  // Eq. 7
   t.last_det_confidence = d.confidence;
+  t.last_det_raw_score = d.raw_score;
+  t.last_update_stamp_s = t.current().stamp_s;
   ++t.hits;
   t.misses = 0;
   t.current().detection_index = j;
@@ -43,7 +49,7 @@ void TrackManager::step(ObjectWindow& window) {
     if (!t.velocity_initialised) continue;
     const int j = ti < assoc.size() ? assoc[ti] : -1;
     if (j >= 0 && !used[j]) {
-      absorbDetection(config_, t, frame.detections[j], j);
+      absorbDetection(config_, t, frame, j);
       used[j] = 1;
       continue;
     }
@@ -115,7 +121,7 @@ void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>&
     first.velocity = {v, 0.0};
     second.velocity = {v, 0.0};
     t.velocity_initialised = true;
-    absorbDetection(config_, t, frame.detections[j], j);
+    absorbDetection(config_, t, frame, j);
   }
   for (std::size_t ti = 0; ti < tracks.size(); ++ti) {
     Track& t = tracks[ti];
@@ -135,6 +141,9 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
     t.size_m = d.box_sensor.size_m();
     t.c_pre = t.c_hat = kNewTrackConfidence;  // Eq. 7, first case
     t.last_det_confidence = d.confidence;
+    t.last_det_raw_score = d.raw_score;
+    t.last_update_stamp_s = frame.stamp_s;
+    t.P_post_world = detectionCovarianceWorld(config_, d, frame.ego_block);
     t.hits = 1;
     t.confirmed = config_.confirm_hits <= 1;
     t.nodes.push_back({frame.frame_index, frame.stamp_s,

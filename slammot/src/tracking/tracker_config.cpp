@@ -34,6 +34,7 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
       c.use_prediction_confidence = false;
+      c.gate_with_prediction_covariance = false;  // as published: Eq. 7 gate on Gamma
       break;
     case TrackerMethod::kAb3dmot:
       c.use_detection_covariance = false;

@@ -9,6 +9,7 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/max_mixture_perception_factor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prediction_confidence.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/prediction_gate.cpp
   ${CMAKE_CURRENT_LIST_DIR}/track.cpp
   ${CMAKE_CURRENT_LIST_DIR}/track_management.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp

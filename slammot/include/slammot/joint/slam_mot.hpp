@@ -31,7 +31,7 @@ struct SlamMotFrameResult {
   bool odometry_converged = false;  ///< True as well when the pose was given.
   bool solve_ok = true;             ///< False: the joint solve was rejected this frame.
   bool is_keyframe = false;
-  std::vector<TrackOutput> tracks;
+  std::vector<TrackOutput> tracks;  ///< Reported tracks (TrackerConfig::max_reported_misses).
   StageTimings timings;
 };
 

@@ -36,7 +36,8 @@ class Ab3dmotTracker {
     int hits = 1;
     int time_since_update = 0;
     int age = 0;
-    double score = 0.0;
+    double score = 0.0;      ///< c_det of the last associated detection.
+    double raw_score = 0.0;  ///< Its raw detector score: the KITTI result score, as AB3DMOT writes.
   };
 
   void predict(KalmanTrack& t) const;

@@ -22,7 +22,10 @@ namespace slammot {
 std::vector<Detection> filterDetections(const TrackerConfig& config,
                                         const std::vector<Detection>& detections);
 
-/// Output record of a track (id, world box, velocity, c_pre, score = c_pre * last c_det).
+/// Output record of a track (id, world box, velocity, c_pre). score = the raw detector score of
+/// its last associated detection: c_det (a sigmoid of PointRCNN's logits) saturates near 1 and
+/// c_pre * c_det reorders confident tracks by their coasting history, which spoils the KITTI
+/// devkit's score-threshold sweep (sAMOTA); the raw score keeps the detector's ranking.
 TrackOutput toTrackOutput(const Track& track);
 
 /// Whether a confirmed track's output goes into the reported set: at most

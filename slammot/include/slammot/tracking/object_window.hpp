@@ -40,14 +40,16 @@ class ObjectWindow {
   /// Adds object blocks and factors of every track in the graph (velocity initialised) to
   /// `problem`. The ego blocks of the window's frames must already be in it (constant for
   /// tracking-only). The current frame's perception factor of a track is a max-mixture over the
-  /// frame's detections of its class (minus those taken from it by resolveAssociations); earlier
+  /// frame's detections of its class (minus those taken from it by resolveAssociations, and with
+  /// gate_with_prediction_covariance only those inside the Eq. 7' gate, no null component); earlier
   /// frames keep their associated detection as the single component. Keeps raw pointers to the
   /// current factors: call resolveAssociations before `problem` is destroyed.
   void addToProblem(ceres::Problem& problem);
 
   /// After a solve: each current factor's selection at the solution. A detection claimed by
-  /// several tracks goes to the lowest gated cost (ties: lower track id); the others lose it for
-  /// the next round. Returns true when something was taken away (solve again).
+  /// several tracks goes to the lowest gated cost (Eq. 7' at the prediction when
+  /// gate_with_prediction_covariance, else Eq. 7 at the solution; ties: lower track id); the
+  /// others lose it for the next round. Returns true when something was taken away (solve again).
   bool resolveAssociations();
 
   /// Per track (same order as tracks()), the detection of the current frame it holds, or -1.
@@ -67,13 +69,16 @@ class ObjectWindow {
  private:
   const WindowFrame* frameByIndex(int frame_index) const;
   std::vector<PerceptionComponent> componentsFor(const Track& track, const WindowFrame& frame,
-                                                 const std::vector<char>* excluded) const;
+                                                 const std::vector<char>* excluded,
+                                                 const std::vector<double>* gate_costs) const;
 
   TrackerConfig config_;
   std::deque<WindowFrame> frames_;
   std::vector<Track> tracks_;
   std::vector<MaxMixturePerceptionFactor*> current_factors_;  ///< Owned by the caller's Problem.
   std::vector<std::vector<char>> excluded_;  ///< Per track, detections taken away this frame.
+  /// Per track and detection, Eq. 7' cost at the prediction (gate_with_prediction_covariance).
+  std::vector<std::vector<double>> prediction_gate_costs_;
   std::vector<int> associations_;
   std::vector<double> gated_costs_;
   int last_residual_blocks_ = 0;

@@ -28,6 +28,10 @@ struct Track {
   double c_pre = 1.0;        ///< Prediction confidence after the last committed frame (Eq. 7).
   double c_hat = 1.0;        ///< Eq. 1 value carried into the current frame.
   double last_det_confidence = 0.0;
+  double last_det_raw_score = 0.0;   ///< Detector's own score of the last associated detection.
+  double last_update_stamp_s = 0.0;  ///< Stamp of the last frame with an associated detection.
+  /// Covariance of (x, y, z, yaw), world frame, after the last update (prediction_gate.hpp).
+  Eigen::Matrix4d P_post_world = Eigen::Matrix4d::Identity();
   int hits = 0;              ///< Frames with an associated detection.
   int misses = 0;            ///< Consecutive frames without one.
   int age_frames = 0;

@@ -61,11 +61,19 @@ struct TrackerConfig {
   double alpha = 0.03;                  ///< Prediction-confidence filter rate.
   double beta = 80.0;                   ///< Sigma_j = Gamma (1 - c_det) beta.
   double gate_sigma = 6.5;              ///< Association when c_pre ||.||^2 < gate_sigma (Eq. 7).
-  double min_covariance_scale = 0.5;    ///< Clamp of (1 - c_det) beta: Sigma never collapses.
+  double min_covariance_scale = 1.0;    ///< Clamp of (1 - c_det) beta: Sigma never below Gamma.
   double max_covariance_scale = 80.0;   ///< Clamp from above (c_det = 0).
   bool use_prediction_confidence = true;   ///< c_pre scales the gate (false: c_pre := 1 in Eq. 7).
   bool use_detection_covariance = true;    ///< Sigma_j from c_det (false: Sigma_j = Gamma).
   bool weight_by_detection_confidence = true;  ///< Mixture weight w_j = c_det (false: w_j = 1).
+  /// Gate on the track's covariance (prediction_gate.hpp, Eq. 7') at the predicted state instead
+  /// of Eq. 7's c_pre ||Sigma_j^-1/2 e||^2 < gate_sigma at the solution. On the simulated scenarios
+  /// (GT ego) this cut conf's ID switches (roundabout 67 -> 15, dense-grid 49 -> 7) and raised MOTA.
+  bool gate_with_prediction_covariance = true;
+  double prediction_gate_chi2 = 18.47;        ///< chi^2 of 4 dof at 99.9 % (detector bias is heavy-tailed).
+  double prediction_gate_max_sigma_m = 0.5;   ///< Cap of the track's horizontal sigma in the gate [m].
+  double prediction_gate_min_c_pre = 0.5;     ///< c_pre floor in Eq. 7': a ghost's decaying c_pre
+                                              ///< must not widen the gate without bound.
   DetectionNoiseConfig detection_noise;
   CtrvNoiseConfig process_noise;
 

@@ -1,0 +1,99 @@
+#include "slammot/tracking/prediction_gate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "slammot/core/angles.hpp"
+#include "slammot/tracking/detection_covariance.hpp"
+#include "slammot/tracking/ego_pose_block.hpp"
+
+namespace slammot {
+namespace {
+
+/// Maps a covariance of (x, y, z, yaw) in the ego frame of T_world_ego into the world frame.
+Eigen::Matrix4d egoToWorld(const Eigen::Isometry3d& T_world_ego, const Eigen::Matrix4d& C_ego) {
+  Eigen::Matrix4d R4 = Eigen::Matrix4d::Identity();
+  R4.topLeftCorner<3, 3>() = T_world_ego.linear();
+  return R4 * C_ego * R4.transpose();
+}
+
+/// Eigenvalues of the xy block clamped to max_var (the block's principal axes kept).
+void capHorizontal(Eigen::Matrix4d& P, double max_var) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(P.topLeftCorner<2, 2>());
+  const Eigen::Vector2d ev = es.eigenvalues().cwiseMin(max_var);
+  P.topLeftCorner<2, 2>() = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+}
+
+}  // namespace
+
+Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
+                                         double yaw_rad, double max_sigma_m) {
+  const double tau = std::max(tau_s, 0.0);
+  const double q_xy = noise.sigma_xy_m_per_sqrt_s * noise.sigma_xy_m_per_sqrt_s;
+  const double q_z = noise.sigma_z_m_per_sqrt_s * noise.sigma_z_m_per_sqrt_s;
+  const double q_yaw = noise.sigma_yaw_rad_per_sqrt_s * noise.sigma_yaw_rad_per_sqrt_s;
+  const double q_v = noise.sigma_v_mps_per_sqrt_s * noise.sigma_v_mps_per_sqrt_s;
+  const double q_omega = noise.sigma_omega_radps_per_sqrt_s * noise.sigma_omega_radps_per_sqrt_s;
+  const double tau3 = tau * tau * tau;
+  const double tau5 = tau3 * tau * tau;
+  const double max_var = max_sigma_m * max_sigma_m;
+  const double along = std::min(q_xy * tau + q_v * tau3 / 3.0, max_var);
+  const double across =
+      std::min(q_xy * tau + speed_mps * speed_mps * (q_yaw * tau3 / 3.0 + q_omega * tau5 / 20.0), max_var);
+  const Eigen::Vector2d h(std::cos(yaw_rad), std::sin(yaw_rad));
+  const Eigen::Vector2d n(-h.y(), h.x());
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P.topLeftCorner<2, 2>() = along * h * h.transpose() + across * n * n.transpose();
+  P(2, 2) = q_z * tau;
+  P(3, 3) = q_yaw * tau + q_omega * tau3 / 3.0;
+  return P;
+}
+
+Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track) {
+  const ObjectNode& n = track.current();
+  Eigen::Matrix4d P = track.P_post_world +
+                      ctrvPredictionCovariance(config.process_noise, n.stamp_s - track.last_update_stamp_s,
+                                               n.velocity[0], n.pose[3], config.prediction_gate_max_sigma_m);
+  capHorizontal(P, config.prediction_gate_max_sigma_m * config.prediction_gate_max_sigma_m);
+  return P;
+}
+
+Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config, const Detection& detection_ego,
+                                         const double* ego_block) {
+  return egoToWorld(fromEgoPoseBlock(ego_block),
+                    detectionCovariance(config, detection_ego.box_sensor.center_m, detection_ego.confidence));
+}
+
+Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Matrix4d& Sigma) {
+  const Eigen::Matrix4d info = P_prior.inverse() + Sigma.inverse();
+  return info.inverse();
+}
+
+double predictionGateCost(const TrackerConfig& config, const Track& track,
+                          const Detection& detection_ego, const double* ego_block) {
+  const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(ego_block);
+  const Eigen::Matrix3d R = T_world_ego.linear();
+  const double ego_yaw = std::atan2(R(1, 0), R(0, 0));
+  const ObjectNode& n = track.current();
+  // Innovation in the ego frame, where Gamma is defined (along/across the sensor ray).
+  Eigen::Vector4d e;
+  e.head<3>() = R.transpose() * (Eigen::Vector3d(n.pose[0], n.pose[1], n.pose[2]) - T_world_ego.translation()) -
+                detection_ego.box_sensor.center_m;
+  double yaw_err = angleDiff(n.pose[3], detection_ego.box_sensor.yaw_rad + ego_yaw);
+  if (config.correct_yaw_flips && std::abs(yaw_err) > M_PI / 2.0) yaw_err = angleDiff(yaw_err, M_PI);
+  e(3) = yaw_err;
+  Eigen::Matrix4d R4 = Eigen::Matrix4d::Identity();
+  R4.topLeftCorner<3, 3>() = R.transpose();
+  const Eigen::Matrix4d S = detectorBaseCovariance(config.detection_noise, detection_ego.box_sensor.center_m) +
+                            R4 * trackPriorCovariance(config, track) * R4.transpose();
+  const double d2 = e.dot(Eigen::LLT<Eigen::Matrix4d>(S).solve(e));
+  const double c_gate =
+      config.use_prediction_confidence ? std::max(track.c_hat, config.prediction_gate_min_c_pre) : 1.0;
+  return c_gate * d2 - 2.0 * std::log(std::clamp(detection_ego.confidence, 1e-6, 1.0));  // Eq. 7'
+}
+
+}  // namespace slammot
