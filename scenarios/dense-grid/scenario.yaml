@@ -24,9 +24,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 220
-  conf:      {mota_min: 0.80, hota_min: 0.51, idsw_max: 23, ate_rmse_max_m: 0.84}  # measured 0.8537 / 0.5603 / 15 / 0.486
-  conf-pred: {mota_min: 0.83, hota_min: 0.57, idsw_max: 16, ate_rmse_max_m: 0.83}  # measured 0.8833 / 0.6241 / 10 / 0.483
-  fg3dmot:   {mota_min: 0.83, hota_min: 0.54, idsw_max: 20, ate_rmse_max_m: 1.07}  # measured 0.8805 / 0.5995 / 13 / 0.663
-  ab3dmot:   {mota_min: 0.79, hota_min: 0.48, idsw_max: 18, ate_rmse_max_m: 1.80}  # measured 0.8453 / 0.5360 / 11 / 1.223
-  separate:  {mota_min: 0.81, hota_min: 0.51, idsw_max: 23, ate_rmse_max_m: 0.76}  # measured 0.8608 / 0.5616 / 15 / 0.429
+  conf:      {mota_min: 0.88, hota_min: 0.62, idsw_max: 6, ate_rmse_max_m: 0.22}  # measured 0.9382 / 0.6710 / 2 / 0.015
+  conf-pred: {mota_min: 0.90, hota_min: 0.69, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9598 / 0.7439 / 0 / 0.029
+  fg3dmot:   {mota_min: 0.86, hota_min: 0.59, idsw_max: 31, ate_rmse_max_m: 0.25}  # measured 0.9147 / 0.6411 / 21 / 0.033
+  ab3dmot:   {mota_min: 0.82, hota_min: 0.49, idsw_max: 26, ate_rmse_max_m: 0.22}  # measured 0.8794 / 0.5473 / 17 / 0.014
+  separate:  {mota_min: 0.88, hota_min: 0.62, idsw_max: 6, ate_rmse_max_m: 0.22}  # measured 0.9382 / 0.6708 / 2 / 0.014
 # END expected

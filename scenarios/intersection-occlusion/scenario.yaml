@@ -26,9 +26,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.85, hota_min: 0.57, idsw_max: 19, ate_rmse_max_m: 52.13}  # measured 0.9073 / 0.6228 / 12 / 39.942
-  conf-pred: {mota_min: 0.82, hota_min: 0.58, idsw_max: 33, ate_rmse_max_m: 53.73}  # measured 0.8764 / 0.6356 / 23 / 41.169
-  fg3dmot:   {mota_min: 0.81, hota_min: 0.53, idsw_max: 36, ate_rmse_max_m: 53.73}  # measured 0.8642 / 0.5844 / 25 / 41.170
-  ab3dmot:   {mota_min: 0.78, hota_min: 0.53, idsw_max: 23, ate_rmse_max_m: 55.17}  # measured 0.8300 / 0.5804 / 15 / 42.283
-  separate:  {mota_min: 0.84, hota_min: 0.56, idsw_max: 20, ate_rmse_max_m: 53.74}  # measured 0.8985 / 0.6177 / 13 / 41.184
+  conf:      {mota_min: 0.83, hota_min: 0.65, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured 0.8890 / 0.7056 / 4 / 0.027
+  conf-pred: {mota_min: 0.86, hota_min: 0.68, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.9184 / 0.7367 / 6 / 0.030
+  fg3dmot:   {mota_min: 0.82, hota_min: 0.57, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured 0.8705 / 0.6293 / 19 / 0.030
+  ab3dmot:   {mota_min: 0.75, hota_min: 0.51, idsw_max: 26, ate_rmse_max_m: 0.23}  # measured 0.8074 / 0.5685 / 17 / 0.020
+  separate:  {mota_min: 0.83, hota_min: 0.65, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.8890 / 0.7049 / 4 / 0.019
 # END expected

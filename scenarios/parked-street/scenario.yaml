@@ -180,9 +180,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.71, hota_min: 0.52, idsw_max: 33, ate_rmse_max_m: 0.51}  # measured 0.7620 / 0.5763 / 23 / 0.232
-  conf-pred: {mota_min: 0.75, hota_min: 0.52, idsw_max: 50, ate_rmse_max_m: 0.43}  # measured 0.8002 / 0.5793 / 36 / 0.176
-  fg3dmot:   {mota_min: 0.72, hota_min: 0.51, idsw_max: 58, ate_rmse_max_m: 0.38}  # measured 0.7790 / 0.5608 / 42 / 0.137
-  ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 135, ate_rmse_max_m: 0.23}  # measured 0.7363 / 0.4267 / 101 / 0.019
-  separate:  {mota_min: 0.70, hota_min: 0.52, idsw_max: 36, ate_rmse_max_m: 0.23}  # measured 0.7536 / 0.5753 / 25 / 0.018
+  conf:      {mota_min: 0.76, hota_min: 0.55, idsw_max: 20, ate_rmse_max_m: 0.28}  # measured 0.8178 / 0.6076 / 13 / 0.055
+  conf-pred: {mota_min: 0.79, hota_min: 0.57, idsw_max: 9, ate_rmse_max_m: 0.25}  # measured 0.8500 / 0.6221 / 4 / 0.038
+  fg3dmot:   {mota_min: 0.72, hota_min: 0.50, idsw_max: 62, ate_rmse_max_m: 0.23}  # measured 0.7714 / 0.5581 / 45 / 0.022
+  ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 135, ate_rmse_max_m: 0.23}  # measured 0.7363 / 0.4267 / 101 / 0.020
+  separate:  {mota_min: 0.76, hota_min: 0.55, idsw_max: 20, ate_rmse_max_m: 0.23}  # measured 0.8178 / 0.6079 / 13 / 0.018
 # END expected

@@ -30,9 +30,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 100
-  conf:      {mota_min: 0.52, hota_min: 0.26, idsw_max: 16, ate_rmse_max_m: 176.58}  # measured 0.5791 / 0.3136 / 10 / 135.670
-  conf-pred: {mota_min: 0.60, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 159.99}  # measured 0.6507 / 0.4328 / 3 / 122.915
-  fg3dmot:   {mota_min: 0.59, hota_min: 0.37, idsw_max: 11, ate_rmse_max_m: 160.00}  # measured 0.6418 / 0.4222 / 6 / 122.916
-  ab3dmot:   {mota_min: 0.60, hota_min: 0.45, idsw_max: 19, ate_rmse_max_m: 131.03}  # measured 0.6597 / 0.5037 / 12 / 100.636
-  separate:  {mota_min: 0.56, hota_min: 0.44, idsw_max: 15, ate_rmse_max_m: 112.91}  # measured 0.6149 / 0.4912 / 9 / 86.695
+  conf:      {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8007 / 0 / 0.027
+  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8074 / 0 / 0.029
+  fg3dmot:   {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8074 / 0 / 0.029
+  ab3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.8507 / 0.5829 / 6 / 0.025
+  separate:  {mota_min: 0.89, hota_min: 0.74, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.7999 / 0 / 0.029
 # END expected
