@@ -4,18 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test_boxes.hpp"
+
 namespace slammot {
 namespace {
 
-Box3 makeBox(double x, double y, double z, double l, double w, double h, double yaw) {
-  Box3 b;
-  b.center_m = {x, y, z};
-  b.length_m = l;
-  b.width_m = w;
-  b.height_m = h;
-  b.yaw_rad = yaw;
-  return b;
-}
+using test::makeBox;
 
 TEST(Iou, IdenticalBoxesGiveOne) {
   const Box3 a = makeBox(3, 4, 1, 4.5, 1.8, 1.5, 0.4);

@@ -7,6 +7,7 @@
 #include "sim/lidar/lidar_scanner.hpp"
 #include "sim/lidar/scene.hpp"
 #include "slammot/core/ground_truth.hpp"
+#include "test_boxes.hpp"
 
 namespace slammot::sim {
 namespace {
@@ -26,20 +27,12 @@ LidarConfig exactSensor() {
   return c;
 }
 
-Box3 box(double x, double y, double z, double l, double w, double h, double yaw = 0.0) {
-  Box3 b;
-  b.center_m = {x, y, z};
-  b.length_m = l;
-  b.width_m = w;
-  b.height_m = h;
-  b.yaw_rad = yaw;
-  return b;
-}
+using test::makeBox;
 
 TEST(LidarScanner, BoxFacePointCountAndRangesMatchGeometry) {
   Scene scene(emptyWorld());
   // Front face at x = 10 m, y in [-2, 2], z in [-1, 1] (sensor at the origin).
-  scene.setObjects({{7, box(10.5, 0, 0, 1, 4, 2), box(10.5, 0, 0, 1, 4, 2)}});
+  scene.setObjects({{7, makeBox(10.5, 0, 0, 1, 4, 2), makeBox(10.5, 0, 0, 1, 4, 2)}});
   const LidarScanner scanner(exactSensor());
   ScanResult scan;
   scanner.scan(scene, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), 1, scan);
@@ -84,7 +77,7 @@ TEST(LidarScanner, SameSeedSameScanOtherSeedOtherNoise) {
   LidarConfig noisy = hdl64eConfig();
   StaticWorld w;
   Scene scene(w);
-  scene.setObjects({{0, box(15, 3, 1, 4.5, 1.8, 1.5, 0.3), box(15.5, 3, 1, 4.5, 1.8, 1.5, 0.3)}});
+  scene.setObjects({{0, makeBox(15, 3, 1, 4.5, 1.8, 1.5, 0.3), makeBox(15.5, 3, 1, 4.5, 1.8, 1.5, 0.3)}});
   const LidarScanner scanner(noisy);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation().z() = 1.73;
@@ -107,7 +100,7 @@ TEST(LidarScanner, SameSeedSameScanOtherSeedOtherNoise) {
 
 TEST(LidarScanner, EgoMotionDistortsExactlyAsTheSweepTimeImplies) {
   StaticWorld w = emptyWorld();
-  w.obstacles.push_back(box(30.5, 0, 0, 1, 200, 100));  // wall, face at x = 30
+  w.obstacles.push_back(makeBox(30.5, 0, 0, 1, 200, 100));  // wall, face at x = 30
   Scene scene(w);
   const LidarScanner scanner(exactSensor());
   const double v = 15.0;
@@ -147,7 +140,7 @@ TEST(LidarScanner, EgoMotionDistortsExactlyAsTheSweepTimeImplies) {
 TEST(LidarScanner, MovingObjectIsHitWhereItIsAtTheFiringTime) {
   Scene scene(emptyWorld());
   // A car crossing left to right at 15 m/s, 12 m ahead, during the sweep.
-  const Box3 b0 = box(12, 1.0, 0, 4.5, 1.8, 1.5, -1.5707963), b1 = box(12, -0.5, 0, 4.5, 1.8, 1.5, -1.5707963);
+  const Box3 b0 = makeBox(12, 1.0, 0, 4.5, 1.8, 1.5, -1.5707963), b1 = makeBox(12, -0.5, 0, 4.5, 1.8, 1.5, -1.5707963);
   scene.setObjects({{3, b0, b1}});
   const LidarScanner scanner(exactSensor());
   ScanResult scan;

@@ -6,18 +6,12 @@
 
 #include "sim/lidar/visibility.hpp"
 #include "slammot/core/ground_truth.hpp"
+#include "test_boxes.hpp"
 
 namespace slammot::sim {
 namespace {
 
-Box3 box(double x, double y, double z, double l, double w, double h) {
-  Box3 b;
-  b.center_m = {x, y, z};
-  b.length_m = l;
-  b.width_m = w;
-  b.height_m = h;
-  return b;
-}
+using test::makeBox;
 
 struct Cast {
   ScanResult scan;
@@ -47,7 +41,7 @@ Cast cast(const std::vector<Box3>& boxes, StaticWorld world = {}) {
 }
 
 TEST(Visibility, LoneBoxIsFullyVisible) {
-  const Cast c = cast({box(15, 0, 0.75, 4.5, 1.8, 1.5)});
+  const Cast c = cast({makeBox(15, 0, 0.75, 4.5, 1.8, 1.5)});
   ASSERT_EQ(c.vis.size(), 1u);
   EXPECT_GT(c.vis[0].rays_hit, 200);
   EXPECT_EQ(c.vis[0].rays_hit, c.vis[0].rays_unoccluded);
@@ -56,7 +50,7 @@ TEST(Visibility, LoneBoxIsFullyVisible) {
 
 TEST(Visibility, BoxBehindABiggerBoxGetsNoPointsAndFractionZero) {
   // A 4 m tall, 6 m wide wall-like truck at 10 m hides a car at 20 m completely.
-  const Cast c = cast({box(10, 0, 2.0, 2.5, 6.0, 4.0), box(20, 0, 0.75, 4.5, 1.8, 1.5)});
+  const Cast c = cast({makeBox(10, 0, 2.0, 2.5, 6.0, 4.0), makeBox(20, 0, 0.75, 4.5, 1.8, 1.5)});
   EXPECT_EQ(c.vis[1].rays_hit, 0);
   EXPECT_GT(c.vis[1].rays_unoccluded, 100);
   EXPECT_DOUBLE_EQ(c.vis[1].visible_fraction, 0.0);
@@ -66,8 +60,8 @@ TEST(Visibility, BoxBehindABiggerBoxGetsNoPointsAndFractionZero) {
 
 TEST(Visibility, HalfHiddenBoxIsAboutHalfVisible) {
   // Car broadside at 20 m spanning y in [-2.25, 2.25]; a tall occluder at 10 m covers y >= 0 of it.
-  const Box3 car = box(20, 0, 0.75, 1.8, 4.5, 1.5);
-  const Box3 occluder = box(10, 2.0, 2.0, 0.5, 4.0, 4.0);  // y in [0, 4] at x = 10
+  const Box3 car = makeBox(20, 0, 0.75, 1.8, 4.5, 1.5);
+  const Box3 occluder = makeBox(10, 2.0, 2.0, 0.5, 4.0, 4.0);  // y in [0, 4] at x = 10
   const Cast c = cast({occluder, car});
   EXPECT_NEAR(c.vis[1].visible_fraction, 0.5, 0.06);
   EXPECT_GT(c.vis[1].rays_hit, 50);
@@ -81,7 +75,7 @@ TEST(Visibility, StaticGeometryStillOccludesTheUnoccludedCount) {
   wall.footprint_m = {{9, -5}, {10, -5}, {10, 5}, {9, 5}};
   wall.height_m = 10;
   world.buildings.push_back(wall);
-  const Cast c = cast({box(20, 0, 0.75, 4.5, 1.8, 1.5)}, world);
+  const Cast c = cast({makeBox(20, 0, 0.75, 4.5, 1.8, 1.5)}, world);
   EXPECT_EQ(c.vis[0].rays_hit, 0);
   EXPECT_EQ(c.vis[0].rays_unoccluded, 0);
   EXPECT_DOUBLE_EQ(c.vis[0].visible_fraction, 0.0);

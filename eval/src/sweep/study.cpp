@@ -140,9 +140,9 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
       YAML::Emitter value;
       value << YAML::Flow << kv.second;
       if (isStudySwitch(key)) {
-        if (!kv.second.IsScalar() || (value.c_str() != std::string("true") && value.c_str() != std::string("false")))
-          fail(where, "fixed." + key, "expected true or false");
-        if (value.c_str() == std::string("true")) s.fixed_flags.push_back(key);
+        const std::string on = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
+        if (on != "true" && on != "false") fail(where, "fixed." + key, "expected true or false");
+        if (on == "true") s.fixed_flags.push_back(key);
         continue;
       }
       if (key.rfind("--", 0) == 0) {
