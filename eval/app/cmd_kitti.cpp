@@ -35,6 +35,9 @@ void setupKitti(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--iou", o->iou_thresholds, "3D IoU thresholds of the evaluation")
       ->capture_default_str();
+  cmd->add_option("--set", o->sets,
+                  "tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (e.g. tracker.beta=20; "
+                  "repeatable)");
   cmd->add_flag("!--no-sweep", o->sweep, "Skip the sAMOTA score-threshold sweep");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->callback([o, &exit_code]() { exit_code = eval::kittiCommand(*o, std::cout, std::cerr); });

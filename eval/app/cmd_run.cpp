@@ -26,7 +26,8 @@ void setupRun(CLI::App& app, int& exit_code) {
   cmd->add_option("--detector-override", opts->detector_overrides,
                   "YAML mapping merged into the scenario's detector: block (repeatable)");
   cmd->add_option("--set", opts->sets,
-                  "detector.KEY=VALUE or evaluation.KEY=VALUE (dotted keys, repeatable)");
+                  "BLOCK.KEY=VALUE, BLOCK one of detector, evaluation, tracker, odometry, joint "
+                  "(dotted keys such as tracker.beta=20 or tracker.ab3dmot.min_hits=2; repeatable)");
   cmd->add_option("--gap-length", opts->gap_length,
                   "Force gaps of K missed frames for every object (0: none)")
       ->check(CLI::NonNegativeNumber);

@@ -2,6 +2,7 @@
 slammot_add_test(NAME test_driver
   SOURCES
     cli_errors_test.cpp
+    core_settings_test.cpp
     driver_test_stream.cpp
     process_pool_test.cpp
     results_json_test.cpp

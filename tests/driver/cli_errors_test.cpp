@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <sys/wait.h>
 
 #include "driver_test_stream.hpp"
@@ -50,6 +51,19 @@ TEST(Cli, BadSetOverrideIsNamed) {
   const auto r = runCli("run smoke --set sumo.seed=1 --quiet");
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("sumo"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownCoreKeyExitsTwoBeforeRunning) {
+  const auto dir = std::filesystem::temp_directory_path() / "slammot_cli_betta";
+  std::filesystem::remove_all(dir);
+  const auto r = runCli("run smoke --method conf --frames 3 --gt-ego --quiet --no-report --out " +
+                        dir.string() + " --set tracker.betta=1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("tracker.betta"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));  // nothing was written
+  const auto k = runCli("kitti --root /nonexistent --detections /nonexistent --quiet --set tracker.betta=1");
+  EXPECT_NE(k.exit_code, 0) << k.output;
+  EXPECT_NE(k.output.find("tracker.betta"), std::string::npos) << k.output;
 }
 
 TEST(Cli, SweepErrors) {

@@ -75,5 +75,15 @@ TEST(IdRecovery, GapsAtTheEdgesAreNotJudged) {
   EXPECT_EQ(r.total.gaps, 0);
 }
 
+TEST(IdRecovery, AGapEndingOnAnIgnoredObjectIsNotJudged) {
+  MotSequence seq = makeSequence(perfectSpec(8));
+  for (auto& g : seq.frames[5].gt)
+    if (g.id == 1) g.ignored = true;  // e.g. 3 points after the gap
+  SequenceMatches matches;
+  evaluateClearMot(seq, {}, &matches);
+  EXPECT_EQ(evaluateIdRecovery(seq, matches, {{1, {3, 4}}}).total.gaps, 0);
+  EXPECT_EQ(evaluateIdRecovery(seq, matches, {{1, {2, 3}}}).total.gaps, 1);
+}
+
 }  // namespace
 }  // namespace slammot::eval

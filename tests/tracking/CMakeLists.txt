@@ -9,5 +9,6 @@ slammot_add_test(NAME test_tracking
     motion_factors_test.cpp
     object_window_test.cpp
     prediction_gate_test.cpp
+    reacquisition_test.cpp
     tracker_test.cpp
   LIBS slammot)

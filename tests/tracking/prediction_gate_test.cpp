@@ -39,16 +39,16 @@ Detection detectionAt(double x, double y, double c_det) {
 
 TEST(PredictionCovariance, GrowsWithTheCoastAlongTheHeadingAndIsCapped) {
   const CtrvNoiseConfig q;
-  EXPECT_NEAR(ctrvPredictionCovariance(q, 0.0, 10.0, 0.0, 0.5).norm(), 0.0, 1e-15);
-  const Eigen::Matrix4d p1 = ctrvPredictionCovariance(q, 0.1, 10.0, 0.0, 10.0);
-  const Eigen::Matrix4d p5 = ctrvPredictionCovariance(q, 0.5, 10.0, 0.0, 10.0);
+  EXPECT_NEAR(ctrvPredictionCovariance(q, 0.0, 10.0, 0.0, {0.5, 0.5}).norm(), 0.0, 1e-15);
+  const Eigen::Matrix4d p1 = ctrvPredictionCovariance(q, 0.1, 10.0, 0.0, {10.0, 10.0});
+  const Eigen::Matrix4d p5 = ctrvPredictionCovariance(q, 0.5, 10.0, 0.0, {10.0, 10.0});
   EXPECT_GT(p5(0, 0), 2.0 * p1(0, 0));  // the speed random walk integrates: faster than tau
   EXPECT_GT(p5(3, 3), p1(3, 3));
   // Heading +y: the along-track variance moves from x to y.
-  const Eigen::Matrix4d py = ctrvPredictionCovariance(q, 0.5, 10.0, M_PI / 2.0, 10.0);
+  const Eigen::Matrix4d py = ctrvPredictionCovariance(q, 0.5, 10.0, M_PI / 2.0, {10.0, 10.0});
   EXPECT_NEAR(py(1, 1), p5(0, 0), 1e-12);
   EXPECT_NEAR(py(0, 0), p5(1, 1), 1e-12);
-  const Eigen::Matrix4d capped = ctrvPredictionCovariance(q, 1.2, 20.0, 0.3, 0.5);
+  const Eigen::Matrix4d capped = ctrvPredictionCovariance(q, 1.2, 20.0, 0.3, {0.5, 0.5});
   const Eigen::Matrix2d xy = capped.topLeftCorner<2, 2>();
   EXPECT_LE(xy.eigenvalues().real().maxCoeff(), 0.25 + 1e-12);
 }

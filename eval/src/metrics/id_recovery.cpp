@@ -12,9 +12,11 @@ int matchedTrack(const SequenceMatches& matches, int frame, int gt_id) {
   return -1;
 }
 
-bool present(const MotSequence& seq, int frame, int gt_id) {
+/// In the frame and scored there: an ignored object (too few points, out of range) cannot be
+/// re-identified, so a gap that ends on one is no test of the tracker.
+bool eligible(const MotSequence& seq, int frame, int gt_id) {
   for (const auto& g : seq.frames[frame].gt)
-    if (g.id == gt_id) return true;
+    if (g.id == gt_id) return !g.ignored;
   return false;
 }
 
@@ -39,7 +41,7 @@ IdRecoveryResult evaluateIdRecovery(const MotSequence& seq, const SequenceMatche
       i = j + 1;
       if (first < 1 || last + 1 >= n_frames || first - 1 >= n_frames) continue;
       const int before = matchedTrack(matches, first - 1, gt_id);
-      if (before < 0 || !present(seq, last + 1, gt_id)) continue;
+      if (before < 0 || !eligible(seq, last + 1, gt_id)) continue;
       int after = -1;
       for (int f = last + 1; f < std::min(n_frames, last + 1 + cfg.max_frames_after_gap) && after < 0; ++f)
         after = matchedTrack(matches, f, gt_id);

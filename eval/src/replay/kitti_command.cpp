@@ -6,7 +6,9 @@
 
 #include "eval/replay/kitti_replay.hpp"
 #include "eval/replay/kitti_replay_report.hpp"
+#include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
+#include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot::eval {
@@ -26,6 +28,21 @@ PoseFileFrame parsePoseFrame(const std::string& frame) {
   throw std::invalid_argument("--poses-frame '" + frame + "': use camera or lidar");
 }
 
+CoreSettingsYaml coreSettingsFromSets(const std::vector<std::string>& sets,
+                                      const std::vector<std::string>& methods) {
+  CoreSettingsYaml core;
+  for (const std::string& text : sets) {
+    const SetOverride s = parseSetOverride(text);
+    if (!isCoreBlock(s.block))
+      throw std::invalid_argument("--set '" + text + "': slammot kitti takes tracker.*, odometry.* "
+                                  "or joint.* (no scenario, so no " + s.block + " block)");
+    std::string& block = coreBlockYaml(core, s.block);
+    block = setYamlKey(block, s.path, s.value, "--set " + text);
+  }
+  checkCoreSettings(core, methods, "--set");
+  return core;
+}
+
 }  // namespace
 
 int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -41,6 +58,7 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
     }
     config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
     config.methods = parseMethodSelection(options.methods);
+    config.core = coreSettingsFromSets(options.sets, config.methods);
     config.score_calibration = options.score_calibration;
     if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
     config.mode = parseMode(options.mode);

@@ -109,8 +109,9 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
   r.data_dir = config.out / method / "data";
   r.poses_dir = config.out / method / "poses";
   ProgressBar bar(method, "frames", config.progress);
+  const SlamMotConfig method_config = coreConfigFor(*pipeline_method, config.core, "--set");
   for (const KittiSequenceInput& in : inputs) {
-    SlamMot pipeline(slamMotConfigFor(*pipeline_method));
+    SlamMot pipeline(method_config);
     std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
     std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
     for (int f = 0; f < in.spec.num_frames; ++f) {
@@ -147,6 +148,7 @@ KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& 
   if (config.methods.empty()) throw std::invalid_argument("no method to replay");
   for (const auto& m : config.methods)
     if (!parsePipelineMethod(m)) throw std::invalid_argument("unknown method '" + m + "'");
+  checkCoreSettings(config.core, config.methods, "--set");  // before any input is read
   KittiReplayResult result;
   const auto t_load = Clock::now();
   result.sequences = listKittiSequences(config.inputs);

@@ -41,11 +41,13 @@ class SlamMotRunner : public MethodRunner {
 }  // namespace
 
 std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
-                                               bool remove_dynamic_points) {
+                                               bool remove_dynamic_points,
+                                               const CoreSettingsYaml& core,
+                                               const std::string& where) {
   const auto pipeline_method = parsePipelineMethod(method);
   if (!isMethodName(method) || !pipeline_method)
     throw std::invalid_argument("unknown method '" + method + "'");
-  SlamMotConfig config = slamMotConfigFor(*pipeline_method);
+  SlamMotConfig config = coreConfigFor(*pipeline_method, core, where);
   config.remove_dynamic_points = remove_dynamic_points;
   return std::make_unique<SlamMotRunner>(method, std::move(config), poses_given);
 }

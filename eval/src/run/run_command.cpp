@@ -8,6 +8,7 @@
 
 #include "eval/map/static_map_pcd.hpp"
 #include "eval/report/report.hpp"
+#include "eval/run/core_settings.hpp"
 #include "eval/run/eval_settings.hpp"
 #include "eval/run/method_evaluation.hpp"
 #include "eval/run/method_names.hpp"
@@ -31,15 +32,18 @@ struct ResolvedInputs {
   sim::Scenario scenario;
   std::string detector_yaml;
   std::string evaluation_yaml;
+  CoreSettingsYaml core;  ///< tracker/odometry/joint blocks, applied on every method's defaults.
+  std::string core_where;
   EvalSettings settings;
 };
 
-ResolvedInputs resolveInputs(const RunOptions& o) {
+ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>& methods) {
   ResolvedInputs in;
   in.scenario = sim::loadScenario(o.scenario);
   if (o.seed) in.scenario.seed = *o.seed;
   in.detector_yaml = in.scenario.detector_yaml;
   in.evaluation_yaml = in.scenario.evaluation_yaml;
+  in.core = {in.scenario.tracker_yaml, in.scenario.odometry_yaml, in.scenario.joint_yaml};
   for (const auto& ov : o.detector_overrides)
     in.detector_yaml = mergeYamlOverride(in.detector_yaml, ov, "--detector-override");
   if (o.seed) in.detector_yaml = setYamlKey(in.detector_yaml, "seed", std::to_string(*o.seed), "--seed");
@@ -51,12 +55,16 @@ ResolvedInputs resolveInputs(const RunOptions& o) {
   }
   for (const auto& text : o.sets) {
     const SetOverride s = parseSetOverride(text);
-    std::string& block = s.block == "detector" ? in.detector_yaml : in.evaluation_yaml;
+    std::string& block = isCoreBlock(s.block)    ? coreBlockYaml(in.core, s.block)
+                         : s.block == "detector" ? in.detector_yaml
+                                                 : in.evaluation_yaml;
     block = setYamlKey(block, s.path, s.value, "--set " + text);
   }
   const std::string where = in.scenario.file.string();
   sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
   in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
+  in.core_where = where + " (with overrides)";
+  checkCoreSettings(in.core, methods, in.core_where);
   return in;
 }
 
@@ -73,7 +81,10 @@ nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
           {"sets", o.sets},
           {"gap_length", o.gap_length},
           {"detector_yaml", in.detector_yaml},
-          {"evaluation_yaml", in.evaluation_yaml}};
+          {"evaluation_yaml", in.evaluation_yaml},
+          {"tracker_yaml", in.core.tracker_yaml},
+          {"odometry_yaml", in.core.odometry_yaml},
+          {"joint_yaml", in.core.joint_yaml}};
 }
 
 }  // namespace
@@ -95,7 +106,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
     if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
       throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
-    in = resolveInputs(o);
+    in = resolveInputs(o, methods);
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";
     return 2;
@@ -106,7 +117,9 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   try {
     std::vector<std::unique_ptr<MethodRunner>> runners;
     std::string static_map_method;
-    for (const auto& m : methods) runners.push_back(makeMethodRunner(m, o.ego_from_gt, !o.keep_dynamic_points));
+    for (const auto& m : methods)
+      runners.push_back(
+          makeMethodRunner(m, o.ego_from_gt, !o.keep_dynamic_points, in.core, in.core_where));
     auto poses = o.ego_from_gt ? makeGroundTruthPoseStage() : nullptr;
     auto source = makeSimFrameSource(in.scenario, in.detector_yaml);
 

@@ -84,9 +84,11 @@ SetOverride parseSetOverride(const std::string& text) {
   o.block = key.substr(0, dot);
   o.path = dot == std::string::npos ? "" : key.substr(dot + 1);
   o.value = text.substr(eq + 1);
-  if (o.block != "detector" && o.block != "evaluation")
+  if (o.block != "detector" && o.block != "evaluation" && o.block != "tracker" &&
+      o.block != "odometry" && o.block != "joint")
     throw std::invalid_argument("--set '" + text + "': unknown block '" + o.block +
-                                "' (expected detector.* or evaluation.*)");
+                                "' (expected detector.*, evaluation.*, tracker.*, odometry.* or "
+                                "joint.*)");
   if (o.path.empty()) throw std::invalid_argument("--set '" + text + "': empty key");
   return o;
 }

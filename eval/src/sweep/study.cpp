@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/yaml_overrides.hpp"
 
@@ -53,6 +54,16 @@ std::vector<std::string> scalarList(const YAML::Node& node, const std::string& w
   }
   if (out.empty()) fail(where, key, "no values");
   return out;
+}
+
+/// A tracker/odometry/joint override goes through the core's field table and validators now, on
+/// the study's methods, so a misspelt key or a bad value fails before any job runs.
+void checkCoreSet(const std::string& set, const std::string& methods, const std::string& where) {
+  const SetOverride o = parseSetOverride(set);
+  if (!isCoreBlock(o.block)) return;
+  CoreSettingsYaml core;
+  coreBlockYaml(core, o.block) = setYamlKey("", o.path, o.value, where);
+  checkCoreSettings(core, parseMethodSelection(methods), where);
 }
 
 }  // namespace
@@ -127,6 +138,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
         } catch (const std::invalid_argument& e) {
           fail(where, key + ".set", e.what());
         }
+        for (const auto& v : axis.values) checkCoreSet(axis.set_key + "=" + v, s.methods, where);
       }
       if (!names.insert(axis.name).second || axis.name == "seed" || axis.name == "method")
         fail(where, key + ".name", "'" + axis.name + "' is reserved or used twice");
@@ -157,6 +169,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
       } catch (const std::invalid_argument& e) {
         fail(where, "fixed." + key, e.what());
       }
+      checkCoreSet(set, s.methods, where);
       s.fixed.push_back(set);
     }
   }

@@ -215,7 +215,8 @@ Scenario loadScenario(const fs::path& name_or_path) {
   }
   const Ctx ctx{file.string(), ""};
   checkKeys(root, ctx, {"name", "description", "sumo", "ego", "duration_s", "seed", "sensor",
-                        "scene", "detector", "evaluation", "expected", "methods"});
+                        "scene", "detector", "evaluation", "expected", "methods", "tracker",
+                        "odometry", "joint"});
   const fs::path dir = file.parent_path();
   Scenario s;
   s.file = file;
@@ -267,6 +268,9 @@ Scenario loadScenario(const fs::path& name_or_path) {
 
   s.detector_yaml = rawYaml(root["detector"]);
   s.evaluation_yaml = rawYaml(root["evaluation"]);
+  s.tracker_yaml = rawYaml(root["tracker"]);
+  s.odometry_yaml = rawYaml(root["odometry"]);
+  s.joint_yaml = rawYaml(root["joint"]);
   s.expected_yaml = rawYaml(root["expected"]);
   s.methods_yaml = rawYaml(root["methods"]);
   return s;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -30,8 +31,14 @@ void capHorizontal(Eigen::Matrix4d& P, double max_var) {
 
 }  // namespace
 
+GateSigmaCaps gateSigmaCaps(const TrackerConfig& config, double tau_s) {
+  const double half_tau2 = 0.5 * std::max(tau_s, 0.0) * std::max(tau_s, 0.0);
+  return {config.prediction_gate_max_sigma_m + config.prediction_gate_accel_along_mps2 * half_tau2,
+          config.prediction_gate_max_sigma_m + config.prediction_gate_accel_across_mps2 * half_tau2};
+}
+
 Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
-                                         double yaw_rad, double max_sigma_m) {
+                                         double yaw_rad, const GateSigmaCaps& caps) {
   const double tau = std::max(tau_s, 0.0);
   const double q_xy = noise.sigma_xy_m_per_sqrt_s * noise.sigma_xy_m_per_sqrt_s;
   const double q_z = noise.sigma_z_m_per_sqrt_s * noise.sigma_z_m_per_sqrt_s;
@@ -40,10 +47,10 @@ Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double ta
   const double q_omega = noise.sigma_omega_radps_per_sqrt_s * noise.sigma_omega_radps_per_sqrt_s;
   const double tau3 = tau * tau * tau;
   const double tau5 = tau3 * tau * tau;
-  const double max_var = max_sigma_m * max_sigma_m;
-  const double along = std::min(q_xy * tau + q_v * tau3 / 3.0, max_var);
+  const double along = std::min(q_xy * tau + q_v * tau3 / 3.0, caps.along_m * caps.along_m);
   const double across =
-      std::min(q_xy * tau + speed_mps * speed_mps * (q_yaw * tau3 / 3.0 + q_omega * tau5 / 20.0), max_var);
+      std::min(q_xy * tau + speed_mps * speed_mps * (q_yaw * tau3 / 3.0 + q_omega * tau5 / 20.0),
+               caps.across_m * caps.across_m);
   const Eigen::Vector2d h(std::cos(yaw_rad), std::sin(yaw_rad));
   const Eigen::Vector2d n(-h.y(), h.x());
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
@@ -55,10 +62,12 @@ Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double ta
 
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track) {
   const ObjectNode& n = track.current();
+  const double tau_s = n.stamp_s - track.last_update_stamp_s;
+  const GateSigmaCaps caps = gateSigmaCaps(config, tau_s);
   Eigen::Matrix4d P = track.P_post_world +
-                      ctrvPredictionCovariance(config.process_noise, n.stamp_s - track.last_update_stamp_s,
-                                               n.velocity[0], n.pose[3], config.prediction_gate_max_sigma_m);
-  capHorizontal(P, config.prediction_gate_max_sigma_m * config.prediction_gate_max_sigma_m);
+                      ctrvPredictionCovariance(config.process_noise, tau_s, n.velocity[0], n.pose[3], caps);
+  const double max_sigma_m = std::max(caps.along_m, caps.across_m);
+  capHorizontal(P, max_sigma_m * max_sigma_m);
   return P;
 }
 
@@ -75,6 +84,8 @@ Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Mat
 
 double predictionGateCost(const TrackerConfig& config, const Track& track,
                           const Detection& detection_ego, const double* ego_block) {
+  if (track.misses > config.max_reported_misses && detection_ego.confidence < config.revival_min_confidence)
+    return std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(ego_block);
   const Eigen::Matrix3d R = T_world_ego.linear();
   const double ego_yaw = std::atan2(R(1, 0), R(0, 0));

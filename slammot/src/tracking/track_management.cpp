@@ -17,8 +17,45 @@ Box3 detectionWorld(const WindowFrame& frame, int j) {
   return transformBox(fromEgoPoseBlock(frame.ego_block), frame.detections[j].box_sensor);
 }
 
+/// The detection's world pose with its yaw flipped by pi when it opposes `heading_rad`.
+ObjectPoseBlock detectionPoseWorld(const TrackerConfig& config, const WindowFrame& frame, int j,
+                                   double heading_rad) {
+  const Box3 b = detectionWorld(frame, j);
+  double yaw = b.yaw_rad;
+  if (config.correct_yaw_flips && std::abs(angleDiff(yaw, heading_rad)) > M_PI / 2.0) yaw = wrapAngle(yaw + M_PI);
+  return {b.center_m.x(), b.center_m.y(), b.center_m.z(), yaw};
+}
+
+/// Re-seats a track that takes detection j after a long coast (TrackerConfig::reacquire_min_misses):
+/// the state at the detection, speed and turn rate of the chord from the last update, and a window
+/// restarted from there (its coasted nodes and their fixed anchor are dropped).
+void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
+  ObjectNode& n = t.current();
+  const ObjectPoseBlock z = detectionPoseWorld(config, frame, j, n.pose[3]);
+  const double tau_s = n.stamp_s - t.last_update_stamp_s;
+  const Eigen::Vector2d chord(z[0] - t.last_update_pose[0], z[1] - t.last_update_pose[1]);
+  const Eigen::Vector2d heading(std::cos(z[3]), std::sin(z[3]));
+  const double forward = chord.dot(heading) >= 0.0 ? 1.0 : -1.0;
+  n.pose = z;
+  if (tau_s > 0.0) {
+    // The chord gives the mean speed over the coast; a constant acceleration from the speed at the
+    // last update ends at twice the mean less that speed (exact for a car braking to a light),
+    // not reversing a car that drove forward.
+    const double mean_speed_mps = forward * chord.norm() / tau_s;
+    double speed_mps = 2.0 * mean_speed_mps - t.last_update_speed_mps;
+    if (mean_speed_mps >= 0.0) speed_mps = std::max(speed_mps, 0.0);
+    else speed_mps = std::min(speed_mps, 0.0);
+    n.velocity = {speed_mps, angleDiff(z[3], t.last_update_pose[3]) / tau_s};
+  }
+  ObjectNode kept = n;
+  t.nodes.clear();
+  t.nodes.push_back(kept);
+}
+
 void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
   const Detection& d = frame.detections[j];
+  t.last_update_pose = detectionPoseWorld(config, frame, j, t.current().pose[3]);
+  t.last_update_speed_mps = t.current().velocity[0];
   t.P_post_world = fusedCovariance(trackPriorCovariance(config, t),
                                    detectionCovarianceWorld(config, d, frame.ego_block));
   t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.alpha);  // Eq. 7
@@ -49,6 +86,8 @@ void TrackManager::step(ObjectWindow& window) {
     if (!t.velocity_initialised) continue;
     const int j = ti < assoc.size() ? assoc[ti] : -1;
     if (j >= 0 && !used[j]) {
+      const bool reacquired = config_.reacquire_min_misses > 0 && t.misses >= config_.reacquire_min_misses;
+      if (reacquired) reseat(config_, t, frame, j);  // reads the last update: before absorbing
       absorbDetection(config_, t, frame, j);
       used[j] = 1;
       continue;
@@ -143,6 +182,7 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
     t.last_det_confidence = d.confidence;
     t.last_det_raw_score = d.raw_score;
     t.last_update_stamp_s = frame.stamp_s;
+    t.last_update_pose = {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad};
     t.P_post_world = detectionCovarianceWorld(config_, d, frame.ego_block);
     t.hits = 1;
     t.confirmed = config_.confirm_hits <= 1;

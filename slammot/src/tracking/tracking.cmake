@@ -14,4 +14,5 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/track_management.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tracker_config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tracker_config_validation.cpp
 )

@@ -30,7 +30,8 @@ struct IdRecoveryResult {
 };
 
 /// `undetected_frames[gt_id]`: the frame indices in which that object had no detection. A gap is
-/// judged only when the object is matched in the frame just before it and still exists after it.
+/// judged only when the object is matched in the frame just before it and is in the frame after
+/// it, not ignored there (a gap ending on an object too sparse to score is no test of recovery).
 IdRecoveryResult evaluateIdRecovery(const MotSequence& sequence, const SequenceMatches& matches,
                                     const std::map<int, std::vector<int>>& undetected_frames,
                                     const IdRecoveryConfig& config = {});

@@ -21,6 +21,8 @@ struct KittiCommandOptions {
   std::vector<double> iou_thresholds = {0.25, 0.5};
   bool sweep = true;                ///< sAMOTA / best-threshold MOTA sweep.
   bool quiet = false;               ///< No progress bar.
+  /// tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (core_settings.hpp).
+  std::vector<std::string> sets;
 };
 
 /// Runs the command; returns the exit code (errors are printed to `err`, naming file/line).

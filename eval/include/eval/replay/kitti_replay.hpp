@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eval/replay/kitti_sequence.hpp"
+#include "eval/run/core_settings.hpp"
 #include "slammot/joint/slam_mot.hpp"
 
 namespace slammot::eval {
@@ -26,6 +27,8 @@ struct KittiReplayConfig {
   ReplayMode mode = ReplayMode::kAuto;
   double frame_period_s = 0.1;  ///< KITTI sweeps are 10 Hz.
   bool progress = true;         ///< Progress bar on stderr.
+  /// tracker/odometry/joint settings (`--set tracker.beta=20`), on every method's defaults.
+  CoreSettingsYaml core;
 };
 
 struct MethodReplayResult {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "eval/run/core_settings.hpp"
 #include "eval/run/run_record.hpp"
 #include "slammot/core/frame.hpp"
 #include "slammot/core/trajectory.hpp"
@@ -51,8 +52,12 @@ class PoseStage {
 /// separate: tracking on the odometry poses). With `poses_given` it uses the shared stage's poses
 /// instead of registering scans. Throws std::invalid_argument on an unknown method name.
 /// `remove_dynamic_points`: the odometry leaves out the points of detections and tracks.
+/// `core`: the scenario's tracker/odometry/joint blocks, applied on the method's defaults
+/// (core_settings.hpp; errors name `where`).
 std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
-                                               bool remove_dynamic_points = true);
+                                               bool remove_dynamic_points = true,
+                                               const CoreSettingsYaml& core = {},
+                                               const std::string& where = "core settings");
 
 /// Replays the ground-truth ego pose (tracking-only evaluation, synthetic streams without points).
 std::unique_ptr<PoseStage> makeGroundTruthPoseStage();

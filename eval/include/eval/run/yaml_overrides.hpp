@@ -19,7 +19,8 @@ std::string mergeYamlOverride(const std::string& base_yaml, const std::string& o
 std::string setYamlKey(const std::string& base_yaml, const std::string& dotted_path,
                        const std::string& value_yaml, const std::string& where);
 
-/// One `--set BLOCK.PATH=VALUE`; BLOCK is `detector` or `evaluation`.
+/// One `--set BLOCK.PATH=VALUE`; BLOCK is `detector`, `evaluation` or one of the core's blocks
+/// `tracker`, `odometry`, `joint` (core_settings.hpp: the key itself is checked there).
 struct SetOverride {
   std::string block;
   std::string path;

@@ -11,8 +11,9 @@
 //     - {name: gap_length, flag: --gap-length, values: {from: 0, to: 20}}
 //     - {name: profile, set: detector.profile, values: [pvrcnn, pointrcnn]}
 //   fixed: {detector.random_miss_rate: 0.0, --gap-period: 50}   # what every job gets
-// An axis either sets a scenario key (`set: BLOCK.KEY`) or passes a run flag (`flag:` one of
-// --gap-length, --gap-start, --gap-period).
+// An axis either sets a scenario key (`set: BLOCK.KEY`, BLOCK also tracker/odometry/joint, e.g.
+// tracker.beta; those keys and values are checked on loading) or passes a run flag (`flag:` one
+// of --gap-length, --gap-start, --gap-period).
 
 #include <cstdint>
 #include <string>

@@ -76,6 +76,11 @@ struct Scenario {
   /// Raw YAML text of pass-through sections ("" when absent).
   std::string detector_yaml;     ///< key detector (detector emulator module).
   std::string evaluation_yaml;   ///< key evaluation.
+  /// keys tracker, odometry, joint: the core's configs on top of each method's defaults
+  /// (eval/run/core_settings.hpp turns them into TrackerConfig, OdometryConfig, JointConfig).
+  std::string tracker_yaml;
+  std::string odometry_yaml;
+  std::string joint_yaml;
   std::string expected_yaml;     ///< key expected (regression figures).
   std::string methods_yaml;      ///< key methods (optional).
 };

@@ -15,9 +15,10 @@
 //   P_along  = q_xy tau + q_v tau^3 / 3
 //   P_across = q_xy tau + v^2 (q_yaw tau^3 / 3 + q_omega tau^5 / 20)
 //   P_z = q_z tau,   P_yaw = q_yaw tau + q_omega tau^3 / 3
-// with the horizontal sigma capped (prediction_gate_max_sigma_m): the turn-rate random walk is a
-// stiffness of the window, not a physical bound (it alone gives a 20 m/s track a 7 m cross-track
-// sigma after 12 frames, and such gates fed ghost tracks on clutter).
+// with the horizontal sigmas capped at s_max + a_sigma tau^2 / 2 along and across the heading
+// (tracker_config.hpp): the turn-rate random walk is a stiffness of the window, not a physical
+// bound (it alone gives a 20 m/s track a 7 m cross-track sigma after 12 frames, and such gates
+// fed ghost tracks on clutter), while a bounded acceleration is what a coasting car can do.
 
 #include <Eigen/Core>
 
@@ -27,12 +28,19 @@
 
 namespace slammot {
 
-/// P_pred of (x, y, z, yaw) in the world frame for a coast of tau_s at speed_mps and heading
-/// yaw_rad; the along- and cross-track sigmas capped at max_sigma_m.
-Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
-                                         double yaw_rad, double max_sigma_m);
+/// Caps of the along- and cross-track sigma [m] after a coast of tau_s.
+struct GateSigmaCaps {
+  double along_m;
+  double across_m;
+};
+GateSigmaCaps gateSigmaCaps(const TrackerConfig& config, double tau_s);
 
-/// P_prior of the track at its current (predicted) state, world frame, horizontal sigma capped.
+/// P_pred of (x, y, z, yaw) in the world frame for a coast of tau_s at speed_mps and heading
+/// yaw_rad; the along- and cross-track sigmas capped.
+Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
+                                         double yaw_rad, const GateSigmaCaps& caps);
+
+/// P_prior of the track at its current (predicted) state, world frame, horizontal sigmas capped.
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track);
 
 /// Sigma_j of a detection (ego frame of ego_block, double[7]) rotated into the world frame.

@@ -30,6 +30,8 @@ struct Track {
   double last_det_confidence = 0.0;
   double last_det_raw_score = 0.0;   ///< Detector's own score of the last associated detection.
   double last_update_stamp_s = 0.0;  ///< Stamp of the last frame with an associated detection.
+  ObjectPoseBlock last_update_pose{0.0, 0.0, 0.0, 0.0};  ///< Its detection's pose, world frame.
+  double last_update_speed_mps = 0.0;                    ///< The track's speed then.
   /// Covariance of (x, y, z, yaw), world frame, after the last update (prediction_gate.hpp).
   Eigen::Matrix4d P_post_world = Eigen::Matrix4d::Identity();
   int hits = 0;              ///< Frames with an associated detection.

@@ -33,7 +33,11 @@ struct CtrvNoiseConfig {
   double sigma_xy_m_per_sqrt_s = 0.5;      ///< Position model error (lateral slip, mismatch).
   double sigma_z_m_per_sqrt_s = 0.2;
   double sigma_yaw_rad_per_sqrt_s = 0.15;
-  double sigma_v_mps_per_sqrt_s = 1.5;     ///< Speed random walk (longitudinal acceleration).
+  /// Speed random walk (longitudinal acceleration). SUMO cars brake at up to 4.5 m/s^2 for a red
+  /// light; 1.5 made the window lag 3 m/s behind a braking van, and its 12-frame prediction 8 m
+  /// ahead (intersection-occlusion, GT ego: ID recovery at k = 12 0.93 -> 0.95, roundabout MOTA
+  /// 0.924 -> 0.937, IDSW 13 -> 8).
+  double sigma_v_mps_per_sqrt_s = 4.0;
   /// Turn-rate random walk. A car entering a roundabout goes from 0 to ~0.8 rad/s within ~1 s;
   /// 0.3 made the fixed-lag window too stiff to follow that (track lost in the curve, roundabout
   /// MOTA 0.27 vs 0.79 for ab3dmot; tests/tracking/curved_motion_test.cpp).
@@ -71,7 +75,14 @@ struct TrackerConfig {
   /// (GT ego) this cut conf's ID switches (roundabout 67 -> 15, dense-grid 49 -> 7) and raised MOTA.
   bool gate_with_prediction_covariance = true;
   double prediction_gate_chi2 = 18.47;        ///< chi^2 of 4 dof at 99.9 % (detector bias is heavy-tailed).
-  double prediction_gate_max_sigma_m = 0.5;   ///< Cap of the track's horizontal sigma in the gate [m].
+  /// Cap of the track's horizontal sigma in the gate [m] at tau = 0; while the track coasts the
+  /// cap grows by a_sigma tau^2 / 2, the position error of an acceleration of one sigma a_sigma
+  /// over the coast (a car braking for a red light, pulling away, curving), along and across the
+  /// heading. A fixed 0.5 m cap lost the cars that braked or pulled away during a 12-frame gap
+  /// (1-6 m from the prediction; intersection-occlusion ID recovery at k = 12: 0.81).
+  double prediction_gate_max_sigma_m = 0.5;
+  double prediction_gate_accel_along_mps2 = 1.0;   ///< a_sigma along the heading [m/s^2].
+  double prediction_gate_accel_across_mps2 = 0.5;  ///< a_sigma across the heading [m/s^2].
   double prediction_gate_min_c_pre = 0.5;     ///< c_pre floor in Eq. 7': a ghost's decaying c_pre
                                               ///< must not widen the gate without bound.
   DetectionNoiseConfig detection_noise;
@@ -89,6 +100,18 @@ struct TrackerConfig {
   /// made every ended or lost track 12 false positives (roundabout: ~870 predicted-only boxes,
   /// precision 0.61). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
   int max_reported_misses = 2;
+  /// A track that takes a detection after at least this many consecutive misses is re-seated:
+  /// its window's nodes are all predictions then, the fixed-lag anchor among them, so the solve
+  /// cannot move the state to where the object went (a car braking for a red light during a
+  /// 12-frame gap ends 3-4 m behind the prediction; held, its box missed the object and a new
+  /// track took over). The current state becomes the Kalman fusion of the prediction and the
+  /// detection, the speed and turn rate those of the chord from the last update, and the window
+  /// restarts from it. 0 disables.
+  int reacquire_min_misses = 4;
+  /// A track past max_reported_misses (no longer reported) is revived only by a detection at
+  /// least this confident, as a birth needs: the gate that widens while it coasts must not let
+  /// clutter keep a lost track alive.
+  double revival_min_confidence = 0.3;
   double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
   double size_smoothing = 0.3;            ///< Weight of a new detection in the box-size average.
   bool class_aware = true;                ///< Only detections of the track's KITTI class associate.
@@ -105,5 +128,8 @@ struct TrackerConfig {
 /// The method's documented defaults: conf = all of the above; conf-pred = Sigma_j = Gamma and
 /// uniform weights; fg3dmot = additionally c_pre := 1 in the gate; ab3dmot = the Kalman baseline.
 TrackerConfig trackerConfigFor(TrackerMethod method);
+
+/// Throws std::invalid_argument naming the first unusable field (tracker_config_validation.cpp).
+void validateTrackerConfig(const TrackerConfig& config);
 
 }  // namespace slammot

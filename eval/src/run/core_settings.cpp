@@ -1,0 +1,256 @@
+#include "eval/run/core_settings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core_setting_fields.hpp"
+#include "slammot/odometry/lidar_odometry.hpp"
+
+namespace slammot::eval {
+namespace {
+
+using namespace core_fields;
+
+std::string nodeText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.as<std::string>();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+[[noreturn]] void badValue(const std::string& where, const std::string& key, const YAML::Node& v,
+                           const char* expected) {
+  throw std::invalid_argument(where + ": key '" + key + "': expected " + expected + ", got '" +
+                              nodeText(v) + "'");
+}
+
+template <typename T>
+T scalarAs(const YAML::Node& v, const std::string& where, const std::string& key,
+           const char* expected) {
+  if (!v.IsScalar()) badValue(where, key, v, expected);
+  try {
+    return v.as<T>();
+  } catch (const YAML::Exception&) {
+    badValue(where, key, v, expected);
+  }
+}
+
+template <typename S>
+void setField(const Field<S>& f, const YAML::Node& v, const std::string& where,
+              const std::string& key, S& target) {
+  if (const auto* d = std::get_if<double S::*>(&f.member)) {
+    const double x = scalarAs<double>(v, where, key, "a number");
+    if (!std::isfinite(x)) badValue(where, key, v, "a finite number");
+    target.*(*d) = x;
+  } else if (const auto* i = std::get_if<int S::*>(&f.member)) {
+    target.*(*i) = scalarAs<int>(v, where, key, "an integer");
+  } else {
+    target.*std::get<bool S::*>(f.member) = scalarAs<bool>(v, where, key, "true or false");
+  }
+}
+
+template <typename S>
+bool trySet(const Table<S>& table, const std::string& name, const YAML::Node& v,
+            const std::string& where, const std::string& key, S& target) {
+  for (const Field<S>& f : table) {
+    if (name != f.name) continue;
+    setField(f, v, where, key, target);
+    return true;
+  }
+  return false;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The names a block accepts, dotted below it (`detection_noise.sigma_z_m`), for "did you mean".
+template <typename S>
+void addNames(const Table<S>& table, const std::string& prefix, std::vector<std::string>& out) {
+  for (const Field<S>& f : table) out.push_back(prefix + f.name);
+}
+
+[[noreturn]] void unknownKey(const std::string& where, const std::string& block,
+                             const std::string& key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = editDistance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  throw std::invalid_argument(
+      where + ": unknown key '" + block + "." + key + "'" +
+      (best.empty() ? "" : " (did you mean '" + block + "." + best + "'?)"));
+}
+
+YAML::Node parseBlock(const std::string& text, const std::string& where, const std::string& block) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": key '" + block + "' does not parse: " + e.what());
+  }
+  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) throw std::invalid_argument(where + ": key '" + block + "' is not a mapping");
+  return node;
+}
+
+/// One field of the tracker's nested block `head` (detection_noise, process_noise, ab3dmot).
+bool setNested(const std::string& head, const std::string& name, const YAML::Node& v,
+               const std::string& where, TrackerConfig& c) {
+  const std::string key = "tracker." + head + "." + name;
+  if (head == "detection_noise")
+    return trySet(detectionNoiseFields(), name, v, where, key, c.detection_noise);
+  if (head == "process_noise")
+    return trySet(processNoiseFields(), name, v, where, key, c.process_noise);
+  return trySet(ab3dmotFields(), name, v, where, key, c.ab3dmot);
+}
+
+/// Applies one tracker key (a field, or a field of a nested block as `block.field`).
+void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::string& where,
+                     TrackerConfig& c, std::set<std::string>& seen) {
+  static const std::vector<std::string> known = [] {
+    std::vector<std::string> k;
+    addNames(trackerFields(), "", k);
+    addNames(detectionNoiseFields(), "detection_noise.", k);
+    addNames(processNoiseFields(), "process_noise.", k);
+    addNames(ab3dmotFields(), "ab3dmot.", k);
+    return k;
+  }();
+  const std::string full = "tracker." + key;
+  if (key == "method")
+    throw std::invalid_argument(where + ": key 'tracker.method' is not settable (use --method)");
+  const auto dot = key.find('.');
+  const std::string head = key.substr(0, dot);
+  if (head == "detection_noise" || head == "process_noise" || head == "ab3dmot") {
+    // `detection_noise: {sigma_z_m: 0.3}`, or the one field `detection_noise.sigma_z_m: 0.3`.
+    YAML::Node sub(YAML::NodeType::Map);
+    if (dot != std::string::npos) {
+      sub[key.substr(dot + 1)] = v;
+    } else if (v.IsMap()) {
+      sub = v;
+    } else {
+      badValue(where, full, v, "a mapping");
+    }
+    for (const auto& kv : sub) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string rel = head + "." + name;
+      if (!setNested(head, name, kv.second, where, c)) unknownKey(where, "tracker", rel, known);
+      seen.insert(rel);
+    }
+    return;
+  }
+  if (!trySet(trackerFields(), key, v, where, full, c)) unknownKey(where, "tracker", key, known);
+  seen.insert(key);
+}
+
+template <typename S>
+void applyFlat(const YAML::Node& block, const Table<S>& table, const std::string& name,
+               const std::string& where, S& target, const char* not_settable, const char* instead) {
+  std::vector<std::string> known;
+  addNames(table, "", known);
+  for (const auto& kv : block) {
+    const std::string key = kv.first.as<std::string>();
+    if (not_settable && key == not_settable)
+      throw std::invalid_argument(where + ": key '" + name + "." + key + "' is not settable (use " +
+                                  instead + ")");
+    if (!trySet(table, key, kv.second, where, name + "." + key, target))
+      unknownKey(where, name, key, known);
+  }
+}
+
+/// The core's validators name fields as "OdometryConfig.x"; say "odometry.x" like the YAML.
+[[noreturn]] void rethrowValidation(const std::string& where, std::string msg) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"OdometryConfig.", "odometry."},
+        {"JointConfig.", "joint."}})
+    if (msg.rfind(from, 0) == 0) msg = to + msg.substr(from.size());
+  throw std::invalid_argument(where + ": " + msg);
+}
+
+}  // namespace
+
+bool isCoreBlock(const std::string& block) {
+  return block == "tracker" || block == "odometry" || block == "joint";
+}
+
+std::string& coreBlockYaml(CoreSettingsYaml& settings, const std::string& block) {
+  if (block == "tracker") return settings.tracker_yaml;
+  if (block == "odometry") return settings.odometry_yaml;
+  if (block == "joint") return settings.joint_yaml;
+  throw std::invalid_argument("'" + block + "' is not a core block (tracker, odometry, joint)");
+}
+
+void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& where,
+                       SlamMotConfig& config) {
+  std::set<std::string> seen;
+  for (const auto& kv : parseBlock(settings.tracker_yaml, where, "tracker"))
+    applyTrackerKey(kv.first.as<std::string>(), kv.second, where, config.tracker, seen);
+  applyFlat(parseBlock(settings.odometry_yaml, where, "odometry"), odometryFields(), "odometry",
+            where, config.odometry, "remove_dynamic", "--keep-dynamic-points");
+  applyFlat(parseBlock(settings.joint_yaml, where, "joint"), jointFields(), "joint", where,
+            config.joint, nullptr, nullptr);
+  // AB3DMOT reports up to max_age - 1 predicted frames (trackerConfigFor); keep that rule.
+  const bool ab3dmot =
+      config.method == PipelineMethod::kAb3dmot || config.tracker.method == TrackerMethod::kAb3dmot;
+  if (ab3dmot && seen.count("ab3dmot.max_age_frames") && !seen.count("max_reported_misses"))
+    config.tracker.max_reported_misses = config.tracker.ab3dmot.max_age_frames - 1;
+  try {
+    validateTrackerConfig(config.tracker);
+    validateOdometryConfig(config.odometry);
+    validateJointConfig(config.joint);
+  } catch (const std::invalid_argument& e) {
+    rethrowValidation(where, e.what());
+  }
+}
+
+void applyCoreSettings(const std::string& tracker_yaml, const std::string& odometry_yaml,
+                       const std::string& joint_yaml, const std::string& where,
+                       SlamMotConfig& config) {
+  applyCoreSettings(CoreSettingsYaml{tracker_yaml, odometry_yaml, joint_yaml}, where, config);
+}
+
+SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& settings,
+                            const std::string& where) {
+  SlamMotConfig config = slamMotConfigFor(method);
+  applyCoreSettings(settings, where, config);
+  return config;
+}
+
+void checkCoreSettings(const CoreSettingsYaml& settings, const std::vector<std::string>& methods,
+                       const std::string& where) {
+  std::vector<PipelineMethod> list;
+  for (const std::string& m : methods) {
+    const auto pm = parsePipelineMethod(m);
+    if (!pm) throw std::invalid_argument("unknown method '" + m + "'");
+    list.push_back(*pm);
+  }
+  if (list.empty())
+    list = {PipelineMethod::kConf, PipelineMethod::kConfPred, PipelineMethod::kFg3dmot,
+            PipelineMethod::kAb3dmot, PipelineMethod::kSeparate};
+  for (const PipelineMethod m : list) coreConfigFor(m, settings, where);
+}
+
+}  // namespace slammot::eval

@@ -1,0 +1,102 @@
+// validateTrackerConfig: the ranges inside which the tracker's equations are defined. Called where
+// a config is built from user input (eval's core settings), so a bad value is named before a run.
+
+#include "slammot/tracking/tracker_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace slammot {
+namespace {
+
+template <typename T>
+void require(bool ok, const char* field, const char* rule, T value) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "tracker." << field << " must be " << rule << " (got " << value << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+void requirePositive(double v, const char* field) {
+  require(std::isfinite(v) && v > 0.0, field, "finite and > 0", v);
+}
+
+void requireNonNegative(double v, const char* field) {
+  require(std::isfinite(v) && v >= 0.0, field, "finite and >= 0", v);
+}
+
+void requireUnit(double v, const char* field) {
+  require(v >= 0.0 && v <= 1.0, field, "in [0, 1]", v);  // false for NaN
+}
+
+void validateDetectionNoise(const DetectionNoiseConfig& n) {
+  requirePositive(n.sigma_along_ray_m, "detection_noise.sigma_along_ray_m");
+  requirePositive(n.sigma_across_ray_m, "detection_noise.sigma_across_ray_m");
+  requirePositive(n.sigma_z_m, "detection_noise.sigma_z_m");
+  requirePositive(n.sigma_yaw_rad, "detection_noise.sigma_yaw_rad");
+}
+
+void validateProcessNoise(const CtrvNoiseConfig& n) {
+  requirePositive(n.sigma_xy_m_per_sqrt_s, "process_noise.sigma_xy_m_per_sqrt_s");
+  requirePositive(n.sigma_z_m_per_sqrt_s, "process_noise.sigma_z_m_per_sqrt_s");
+  requirePositive(n.sigma_yaw_rad_per_sqrt_s, "process_noise.sigma_yaw_rad_per_sqrt_s");
+  requirePositive(n.sigma_v_mps_per_sqrt_s, "process_noise.sigma_v_mps_per_sqrt_s");
+  requirePositive(n.sigma_omega_radps_per_sqrt_s, "process_noise.sigma_omega_radps_per_sqrt_s");
+}
+
+void validateAb3dmot(const Ab3dmotConfig& a) {
+  require(a.min_hits >= 1, "ab3dmot.min_hits", ">= 1", a.min_hits);
+  require(a.max_age_frames >= 1, "ab3dmot.max_age_frames", ">= 1", a.max_age_frames);
+  require(a.iou_threshold >= 0.0 && a.iou_threshold < 1.0, "ab3dmot.iou_threshold", "in [0, 1)",
+          a.iou_threshold);
+  requirePositive(a.init_pos_variance, "ab3dmot.init_pos_variance");
+  requirePositive(a.init_vel_variance, "ab3dmot.init_vel_variance");
+  requirePositive(a.process_pos_variance, "ab3dmot.process_pos_variance");
+  requirePositive(a.process_vel_variance, "ab3dmot.process_vel_variance");
+  requirePositive(a.measurement_variance, "ab3dmot.measurement_variance");
+}
+
+}  // namespace
+
+void validateTrackerConfig(const TrackerConfig& c) {
+  // Confidences (Eq. 1, 5, 7).
+  requireUnit(c.alpha, "alpha");
+  requireNonNegative(c.beta, "beta");
+  requirePositive(c.gate_sigma, "gate_sigma");
+  requirePositive(c.min_covariance_scale, "min_covariance_scale");
+  requirePositive(c.max_covariance_scale, "max_covariance_scale");
+  require(c.min_covariance_scale <= c.max_covariance_scale, "min_covariance_scale",
+          "<= max_covariance_scale", c.min_covariance_scale);
+  // Prediction gate (Eq. 7').
+  requirePositive(c.prediction_gate_chi2, "prediction_gate_chi2");
+  requirePositive(c.prediction_gate_max_sigma_m, "prediction_gate_max_sigma_m");
+  requireNonNegative(c.prediction_gate_accel_along_mps2, "prediction_gate_accel_along_mps2");
+  requireNonNegative(c.prediction_gate_accel_across_mps2, "prediction_gate_accel_across_mps2");
+  require(c.prediction_gate_min_c_pre > 0.0 && c.prediction_gate_min_c_pre <= 1.0,
+          "prediction_gate_min_c_pre", "in (0, 1]", c.prediction_gate_min_c_pre);
+  validateDetectionNoise(c.detection_noise);
+  validateProcessNoise(c.process_noise);
+  // Track management.
+  requireUnit(c.min_detection_confidence, "min_detection_confidence");
+  requireUnit(c.birth_min_confidence, "birth_min_confidence");
+  requireUnit(c.revival_min_confidence, "revival_min_confidence");
+  require(c.confirm_hits >= 1, "confirm_hits", ">= 1", c.confirm_hits);
+  require(c.tentative_max_missed_frames >= 0, "tentative_max_missed_frames", ">= 0",
+          c.tentative_max_missed_frames);
+  require(c.max_missed_frames >= 0, "max_missed_frames", ">= 0", c.max_missed_frames);
+  require(c.max_reported_misses >= 0, "max_reported_misses", ">= 0", c.max_reported_misses);
+  require(c.reacquire_min_misses >= 0, "reacquire_min_misses", ">= 0 (0 = off)",
+          c.reacquire_min_misses);
+  requirePositive(c.birth_max_speed_mps, "birth_max_speed_mps");
+  requireUnit(c.size_smoothing, "size_smoothing");
+  // Fixed-lag window (Eq. 11-13).
+  require(c.window_frames >= 2, "window_frames", ">= 2", c.window_frames);
+  require(c.solver_max_iterations >= 1, "solver_max_iterations", ">= 1", c.solver_max_iterations);
+  require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
+          c.max_association_rounds);
+  validateAb3dmot(c.ab3dmot);
+}
+
+}  // namespace slammot

@@ -1,0 +1,268 @@
+// The core's configs from YAML (eval/run/core_settings.hpp): the field table, its errors, the
+// validators behind it, and the paths that feed it (scenario blocks, --set, studies).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "eval/run/core_settings.hpp"
+#include "eval/run/yaml_overrides.hpp"
+#include "eval/sweep/study.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "test_paths.hpp"
+
+namespace slammot::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The message of the std::invalid_argument `f` throws ("" when it does not throw).
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+SlamMotConfig applied(const std::string& tracker, const std::string& odometry = "",
+                      const std::string& joint = "", PipelineMethod m = PipelineMethod::kConf) {
+  SlamMotConfig c = slamMotConfigFor(m);
+  applyCoreSettings(tracker, odometry, joint, "test.yaml", c);
+  return c;
+}
+
+TEST(CoreSettings, EmptyBlocksKeepTheMethodDefaults) {
+  const SlamMotConfig c = applied("", "", "", PipelineMethod::kConfPred);
+  const SlamMotConfig d = slamMotConfigFor(PipelineMethod::kConfPred);
+  EXPECT_EQ(c.tracker.beta, d.tracker.beta);
+  EXPECT_FALSE(c.tracker.use_detection_covariance);  // conf-pred's default survives
+  EXPECT_EQ(c.odometry.voxel_size_m, d.odometry.voxel_size_m);
+  EXPECT_EQ(c.joint.window_keyframes, d.joint.window_keyframes);
+}
+
+TEST(CoreSettings, FieldsOfEveryTypeAndNestedBlocksLand) {
+  const SlamMotConfig c = applied(
+      "beta: 20\nconfirm_hits: 2\nclass_aware: false\n"
+      "detection_noise: {sigma_along_ray_m: 0.45}\n"
+      "process_noise.sigma_omega_radps_per_sqrt_s: 0.7\n"
+      "ab3dmot: {min_hits: 1, iou_threshold: 0.1}\n",
+      "voxel_size_m: 0.8\ndeskew: false\n", "window_keyframes: 12\n");
+  EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
+  EXPECT_EQ(c.tracker.confirm_hits, 2);
+  EXPECT_FALSE(c.tracker.class_aware);
+  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_along_ray_m, 0.45);
+  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_across_ray_m, 0.20);  // untouched neighbour
+  EXPECT_DOUBLE_EQ(c.tracker.process_noise.sigma_omega_radps_per_sqrt_s, 0.7);
+  EXPECT_EQ(c.tracker.ab3dmot.min_hits, 1);
+  EXPECT_DOUBLE_EQ(c.tracker.ab3dmot.iou_threshold, 0.1);
+  EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.8);
+  EXPECT_FALSE(c.odometry.deskew);
+  EXPECT_EQ(c.joint.window_keyframes, 12);
+}
+
+/// The `double|int|bool name = ...;` members of each struct in a core header, keyed by struct.
+std::map<std::string, std::vector<std::string>> headerFields(const std::string& header) {
+  std::ifstream in(slammot::test::sourceDir() / "slammot" / "include" / "slammot" / header);
+  std::stringstream text;
+  text << in.rdbuf();
+  static const std::regex kStruct(R"(^struct (\w+) \{)"), kField(R"(^\s+(double|int|bool) (\w+) =)");
+  std::map<std::string, std::vector<std::string>> out;
+  std::string current;
+  std::smatch m;
+  for (std::string line; std::getline(text, line);) {
+    if (std::regex_search(line, m, kStruct)) current = m[1];
+    else if (std::regex_search(line, m, kField)) out[current].push_back(m[2]);
+  }
+  return out;
+}
+
+// A field added to a config struct must be added to the table (core_setting_fields.cpp) too.
+TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
+  const std::map<std::string, std::pair<std::string, std::string>> blocks = {
+      {"TrackerConfig", {"tracker", ""}},
+      {"DetectionNoiseConfig", {"tracker", "detection_noise."}},
+      {"CtrvNoiseConfig", {"tracker", "process_noise."}},
+      {"Ab3dmotConfig", {"tracker", "ab3dmot."}},
+      {"OdometryConfig", {"odometry", ""}},
+      {"JointConfig", {"joint", ""}}};
+  std::size_t checked = 0;
+  for (const char* header : {"tracking/tracker_config.hpp", "odometry/odometry_config.hpp",
+                             "joint/joint_config.hpp"}) {
+    for (const auto& [name, fields] : headerFields(header)) {
+      ASSERT_TRUE(blocks.count(name)) << header << ": struct " << name;
+      const auto& [block, prefix] = blocks.at(name);
+      for (const std::string& f : fields) {
+        if (block == "odometry" && f == "remove_dynamic") continue;  // --keep-dynamic-points
+        CoreSettingsYaml core;
+        coreBlockYaml(core, block) = prefix + f + ": 1\n";  // a value error is fine, not unknown
+        SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
+        const std::string e = errorOf([&] { applyCoreSettings(core, "t", c); });
+        EXPECT_EQ(e.find("unknown key"), std::string::npos) << e;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 90u);
+}
+
+TEST(CoreSettings, UnknownKeyNamesTheDottedKeyAndTheNearestName) {
+  const std::string e = errorOf([] { applied("betta: 1\n"); });
+  EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'tracker.betta'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'tracker.beta'"), std::string::npos) << e;
+  const std::string nested = errorOf([] { applied("detection_noise: {sigma_z: 1}\n"); });
+  EXPECT_NE(nested.find("'tracker.detection_noise.sigma_z'"), std::string::npos) << nested;
+  const std::string far = errorOf([] { applied("", "", "completely_different_key: 1\n"); });
+  EXPECT_NE(far.find("'joint.completely_different_key'"), std::string::npos) << far;
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+  EXPECT_NE(errorOf([] { applied("", "voxel: 1\n"); }).find("'odometry.voxel'"), std::string::npos);
+}
+
+TEST(CoreSettings, WrongTypesNameKeyAndValue) {
+  const std::string e = errorOf([] { applied("beta: high\n"); });
+  EXPECT_NE(e.find("tracker.beta"), std::string::npos) << e;
+  EXPECT_NE(e.find("'high'"), std::string::npos) << e;
+  const std::string i = errorOf([] { applied("confirm_hits: 2.5\n"); });
+  EXPECT_NE(i.find("tracker.confirm_hits"), std::string::npos) << i;
+  EXPECT_NE(i.find("integer"), std::string::npos) << i;
+  EXPECT_NE(errorOf([] { applied("class_aware: 3\n"); }).find("true or false"), std::string::npos);
+  EXPECT_NE(errorOf([] { applied("beta: .inf\n"); }).find("finite"), std::string::npos);
+  EXPECT_NE(errorOf([] { applied("beta: [1, 2]\n"); }).find("'[1, 2]'"), std::string::npos);
+  EXPECT_NE(errorOf([] { applied("ab3dmot: 3\n"); }).find("a mapping"), std::string::npos);
+  EXPECT_NE(errorOf([] { applied("[1, 2]\n"); }).find("not a mapping"), std::string::npos);
+}
+
+TEST(CoreSettings, MethodAndDynamicRemovalAreNotSettable) {
+  EXPECT_NE(errorOf([] { applied("method: ab3dmot\n"); }).find("--method"), std::string::npos);
+  EXPECT_NE(errorOf([] { applied("", "remove_dynamic: false\n"); }).find("--keep-dynamic-points"),
+            std::string::npos);
+}
+
+TEST(CoreSettings, ValuesOutOfRangeAreRejectedOnce) {
+  const std::string e = errorOf([] { applied("alpha: 2\n"); });
+  EXPECT_NE(e.find("test.yaml: tracker.alpha must be in [0, 1] (got 2)"), std::string::npos) << e;
+  EXPECT_NE(errorOf([] { applied("", "voxel_size_m: -1\n"); }).find("odometry.voxel_size_m"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { applied("", "", "window_keyframes: 1\n"); }).find("joint.window_keyframes"),
+      std::string::npos);
+}
+
+TEST(CoreSettings, Ab3dmotReportingFollowsItsMaxAge) {
+  const SlamMotConfig ab =
+      applied("ab3dmot: {max_age_frames: 4}\n", "", "", PipelineMethod::kAb3dmot);
+  EXPECT_EQ(ab.tracker.max_reported_misses, 3);
+  const SlamMotConfig both = applied("ab3dmot: {max_age_frames: 4}\nmax_reported_misses: 0\n", "",
+                                     "", PipelineMethod::kAb3dmot);
+  EXPECT_EQ(both.tracker.max_reported_misses, 0);
+  const SlamMotConfig conf = applied("ab3dmot: {max_age_frames: 4}\n");
+  EXPECT_EQ(conf.tracker.max_reported_misses,
+            slamMotConfigFor(PipelineMethod::kConf).tracker.max_reported_misses);
+}
+
+TEST(ValidateTrackerConfig, DefaultsPassAndEachRuleNamesItsField) {
+  for (const TrackerMethod m : {TrackerMethod::kConf, TrackerMethod::kConfPred,
+                                TrackerMethod::kFg3dmot, TrackerMethod::kAb3dmot})
+    EXPECT_NO_THROW(validateTrackerConfig(trackerConfigFor(m)));
+  TrackerConfig c = trackerConfigFor(TrackerMethod::kConf);
+  c.alpha = 2.0;
+  EXPECT_EQ(errorOf([&] { validateTrackerConfig(c); }), "tracker.alpha must be in [0, 1] (got 2)");
+  c = trackerConfigFor(TrackerMethod::kConf);
+  c.min_covariance_scale = 100.0;
+  EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("max_covariance_scale"),
+            std::string::npos);
+  c = trackerConfigFor(TrackerMethod::kConf);
+  c.window_frames = 1;
+  EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("tracker.window_frames"),
+            std::string::npos);
+  c = trackerConfigFor(TrackerMethod::kConf);
+  c.process_noise.sigma_v_mps_per_sqrt_s = 0.0;
+  EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("process_noise.sigma_v_mps_per_sqrt_s"),
+            std::string::npos);
+  c = trackerConfigFor(TrackerMethod::kAb3dmot);
+  c.ab3dmot.min_hits = 0;
+  EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("ab3dmot.min_hits"), std::string::npos);
+}
+
+TEST(CoreSettings, SetOverridesReachTheBlocks) {
+  const SetOverride s = parseSetOverride("tracker.beta=20");
+  EXPECT_EQ(s.block, "tracker");
+  EXPECT_EQ(s.path, "beta");
+  EXPECT_EQ(s.value, "20");
+  EXPECT_NO_THROW(parseSetOverride("odometry.voxel_size_m=0.8"));
+  EXPECT_NO_THROW(parseSetOverride("joint.window_keyframes=10"));
+  CoreSettingsYaml core;
+  const SetOverride nested = parseSetOverride("tracker.detection_noise.sigma_along_ray_m=0.5");
+  coreBlockYaml(core, nested.block) = setYamlKey("beta: 10\n", nested.path, nested.value, "--set");
+  SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
+  applyCoreSettings(core, "--set", c);
+  EXPECT_DOUBLE_EQ(c.tracker.beta, 10.0);
+  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_along_ray_m, 0.5);
+  EXPECT_FALSE(isCoreBlock("detector"));
+  EXPECT_THROW(coreBlockYaml(core, "detector"), std::invalid_argument);
+}
+
+TEST(CoreSettings, CheckRunsOnTheSelectedMethods) {
+  EXPECT_NO_THROW(checkCoreSettings({"beta: 20\n", "", ""}, {"conf", "ab3dmot"}, "w"));
+  EXPECT_NE(errorOf([] {
+              checkCoreSettings({"betta: 20\n", "", ""}, {}, "w");
+            }).find("tracker.betta"),
+            std::string::npos);
+  EXPECT_THROW(checkCoreSettings({}, {"kalman"}, "w"), std::invalid_argument);
+}
+
+TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
+  const fs::path dir = fs::temp_directory_path() / "slammot_core_settings_test";
+  fs::create_directories(dir);
+  const fs::path smoke = slammot::test::sourceDir() / "scenarios" / "smoke";
+  std::ofstream(dir / "scenario.yaml")
+      << "sumo:\n  net: " << (smoke / "smoke.net.xml").string()
+      << "\n  routes: " << (smoke / "smoke.rou.xml").string() << "\nego: ego\nduration_s: 5\n"
+      << "tracker:\n  beta: 20\n  ab3dmot: {min_hits: 2}\nodometry: {voxel_size_m: 0.9}\n"
+      << "joint: {window_keyframes: 9}\n";
+  const sim::Scenario s = sim::loadScenario(dir / "scenario.yaml");
+  const SlamMotConfig c = coreConfigFor(
+      PipelineMethod::kConf, {s.tracker_yaml, s.odometry_yaml, s.joint_yaml}, s.file.string());
+  EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
+  EXPECT_EQ(c.tracker.ab3dmot.min_hits, 2);
+  EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.9);
+  EXPECT_EQ(c.joint.window_keyframes, 9);
+  EXPECT_TRUE(sim::loadScenario("smoke").tracker_yaml.empty());
+}
+
+TEST(CoreSettings, StudiesCheckCoreKeysOnLoading) {
+  const Study ok = parseStudy(
+      "scenario: x\nmethods: conf\naxes:\n  - {name: beta, set: tracker.beta, values: [5, 20]}\n"
+      "fixed: {joint.window_keyframes: 9}\n",
+      "mem.yaml");
+  ASSERT_EQ(ok.axes.size(), 1u);
+  EXPECT_EQ(ok.axes[0].set_key, "tracker.beta");
+  EXPECT_EQ(ok.fixed.front(), "joint.window_keyframes=9");
+  const std::string typo = errorOf([] {
+    parseStudy("scenario: x\naxes:\n  - {name: b, set: tracker.betta, values: [5]}\n", "mem.yaml");
+  });
+  EXPECT_NE(typo.find("mem.yaml"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("tracker.betta"), std::string::npos) << typo;
+  EXPECT_NE(errorOf([] {
+              parseStudy("scenario: x\nfixed: {tracker.alpha: 3}\n", "m");
+            }).find("tracker.alpha"),
+            std::string::npos);
+  const Study beta =
+      loadStudy((slammot::test::sourceDir() / "scenarios" / "studies" / "beta.yaml").string());
+  ASSERT_EQ(beta.axes.size(), 1u);
+  EXPECT_EQ(beta.axes[0].values.size(), 5u);
+  EXPECT_EQ(beta.methods, "conf,conf-pred");
+  EXPECT_EQ(beta.fixed_flags, std::vector<std::string>{"--gt-ego"});
+}
+
+}  // namespace
+}  // namespace slammot::eval
