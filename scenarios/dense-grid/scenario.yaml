@@ -16,6 +16,10 @@ scene:
     from_blocks: {setback_m: 5, min_height_m: 10, max_height_m: 28, lot_length_m: 16}
   street_furniture: {pole_spacing_m: 18}
 detector: {profile: pvrcnn}
+# beta of Sigma_j = Gamma (1 - c_det) beta: the paper's 80 suits its detector on KITTI, and beta
+# "can vary depending on the detector and the dataset" (Sec. III-D); the emulator's confidences
+# (median 0.93 on true positives) want 20 (scenarios/studies/beta.yaml, eval/BENCHMARKS.md).
+tracker: {beta: 20}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
