@@ -28,9 +28,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 220
-  conf:      {mota_min: 0.88, hota_min: 0.62, idsw_max: 6, ate_rmse_max_m: 0.22}  # measured 0.9382 / 0.6710 / 2 / 0.015
-  conf-pred: {mota_min: 0.90, hota_min: 0.69, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9598 / 0.7439 / 0 / 0.029
-  fg3dmot:   {mota_min: 0.86, hota_min: 0.59, idsw_max: 31, ate_rmse_max_m: 0.25}  # measured 0.9147 / 0.6411 / 21 / 0.033
+  conf:      {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.23}  # measured 0.9578 / 0.7575 / 1 / 0.022
+  conf-pred: {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.28}  # measured 0.9539 / 0.7505 / 1 / 0.061
+  fg3dmot:   {mota_min: 0.88, hota_min: 0.62, idsw_max: 16, ate_rmse_max_m: 0.24}  # measured 0.9343 / 0.6795 / 10 / 0.030
   ab3dmot:   {mota_min: 0.82, hota_min: 0.49, idsw_max: 26, ate_rmse_max_m: 0.22}  # measured 0.8794 / 0.5473 / 17 / 0.014
-  separate:  {mota_min: 0.88, hota_min: 0.62, idsw_max: 6, ate_rmse_max_m: 0.22}  # measured 0.9382 / 0.6708 / 2 / 0.014
+  separate:  {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9578 / 0.7584 / 1 / 0.014
 # END expected
