@@ -26,9 +26,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.89, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.26}  # measured 0.9429 / 0.7536 / 3 / 0.040
-  conf-pred: {mota_min: 0.89, hota_min: 0.69, idsw_max: 7, ate_rmse_max_m: 0.27}  # measured 0.9429 / 0.7489 / 3 / 0.053
-  fg3dmot:   {mota_min: 0.88, hota_min: 0.68, idsw_max: 10, ate_rmse_max_m: 0.28}  # measured 0.9385 / 0.7352 / 5 / 0.057
+  conf:      {mota_min: 0.89, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.26}  # measured 0.9429 / 0.7524 / 3 / 0.041
+  conf-pred: {mota_min: 0.89, hota_min: 0.69, idsw_max: 7, ate_rmse_max_m: 0.26}  # measured 0.9429 / 0.7487 / 3 / 0.040
+  fg3dmot:   {mota_min: 0.88, hota_min: 0.68, idsw_max: 10, ate_rmse_max_m: 0.26}  # measured 0.9385 / 0.7354 / 5 / 0.043
   ab3dmot:   {mota_min: 0.83, hota_min: 0.53, idsw_max: 27, ate_rmse_max_m: 0.25}  # measured 0.8866 / 0.5801 / 18 / 0.033
   separate:  {mota_min: 0.89, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured 0.9429 / 0.7535 / 3 / 0.032
 # END expected

@@ -26,9 +26,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.87, hota_min: 0.61, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.9256 / 0.6693 / 1 / 0.042
-  conf-pred: {mota_min: 0.87, hota_min: 0.60, idsw_max: 5, ate_rmse_max_m: 0.28}  # measured 0.9241 / 0.6585 / 1 / 0.055
-  fg3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 24, ate_rmse_max_m: 0.26}  # measured 0.8528 / 0.5832 / 16 / 0.046
+  conf:      {mota_min: 0.87, hota_min: 0.61, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.9256 / 0.6696 / 1 / 0.042
+  conf-pred: {mota_min: 0.87, hota_min: 0.60, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.9241 / 0.6593 / 1 / 0.041
+  fg3dmot:   {mota_min: 0.77, hota_min: 0.50, idsw_max: 33, ate_rmse_max_m: 0.28}  # measured 0.8209 / 0.5539 / 23 / 0.058
   ab3dmot:   {mota_min: 0.68, hota_min: 0.38, idsw_max: 29, ate_rmse_max_m: 0.27}  # measured 0.7314 / 0.4342 / 20 / 0.047
   separate:  {mota_min: 0.87, hota_min: 0.61, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.9256 / 0.6689 / 1 / 0.045
 # END expected

@@ -34,9 +34,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 100
-  conf:      {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8055 / 0 / 0.028
-  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8065 / 0 / 0.026
-  fg3dmot:   {mota_min: 0.89, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.7938 / 1 / 0.027
+  conf:      {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8050 / 0 / 0.027
+  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8070 / 0 / 0.025
+  fg3dmot:   {mota_min: 0.89, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.7941 / 1 / 0.026
   ab3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.8507 / 0.5829 / 6 / 0.025
   separate:  {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8051 / 0 / 0.026
 # END expected

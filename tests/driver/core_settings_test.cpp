@@ -236,7 +236,7 @@ TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
   EXPECT_EQ(c.tracker.ab3dmot.min_hits, 2);
   EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.9);
   EXPECT_EQ(c.joint.window_keyframes, 9);
-  EXPECT_TRUE(sim::loadScenario("smoke").tracker_yaml.empty());
+  EXPECT_TRUE(sim::loadScenario("smoke").odometry_yaml.empty());  // no block: the defaults
 }
 
 TEST(CoreSettings, StudiesCheckCoreKeysOnLoading) {
