@@ -67,6 +67,31 @@ TEST(Reacquisition, WithoutReseatingTheBoxTrailsTheCar) {
   EXPECT_GT(runGap(cfg).max_error_m, 1.0);
 }
 
+/// Speed of the track after a parked car, seen for 1 s, unseen for 5 frames, is re-acquired on a
+/// detection 2 m on (the next car of a row, or a box that slid with the viewpoint).
+double speedAfterAHop(const TrackerConfig& cfg) {
+  Tracker tracker(cfg);
+  std::mt19937 rng(4);
+  std::vector<TrackOutput> out;
+  for (int k = 0; k < 16; ++k) {
+    test::SyntheticTarget parked{[k](double) { return test::carBox(k < 15 ? 10.0 : 12.0, 6.0, 0.0); }};
+    parked.confidence = 0.9;
+    parked.visible = [](int f) { return f < 10 || f == 15; };
+    out = tracker.update(test::detectTargets({parked}, k, 0.1, Eigen::Isometry3d::Identity(), rng, 0.02),
+                         Eigen::Isometry3d::Identity(), 0.1 * k);
+  }
+  return out.size() == 1 ? std::abs(out[0].speed_mps) : -1.0;
+}
+
+TEST(Reacquisition, TheReseatedSpeedChangeIsBounded) {
+  TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
+  // 2 m over the 0.6 s chord from a standstill: the constant-acceleration end speed is 6.7 m/s.
+  EXPECT_LE(speedAfterAHop(cfg), cfg.reacquire_max_accel_mps2 * 0.6 + 1e-9);
+  EXPECT_GE(speedAfterAHop(cfg), 0.0);  // still tracked
+  cfg.reacquire_max_accel_mps2 = 100.0;
+  EXPECT_GT(speedAfterAHop(cfg), 5.0);
+}
+
 TEST(Reacquisition, TheGateCapGrowsWithTheCoast) {
   const TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
   const GateSigmaCaps fresh = gateSigmaCaps(cfg, 0.1);

@@ -47,6 +47,7 @@ const Table<TrackerConfig>& trackerFields() {
       SLAMMOT_FIELD(S, birth_min_confidence), SLAMMOT_FIELD(S, confirm_hits),
       SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
       SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, reacquire_min_misses),
+      SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
       SLAMMOT_FIELD(S, revival_min_confidence),
       SLAMMOT_FIELD(S, birth_max_speed_mps),
       SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),

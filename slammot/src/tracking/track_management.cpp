@@ -45,6 +45,9 @@ void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int
     double speed_mps = 2.0 * mean_speed_mps - t.last_update_speed_mps;
     if (mean_speed_mps >= 0.0) speed_mps = std::max(speed_mps, 0.0);
     else speed_mps = std::min(speed_mps, 0.0);
+    const double max_change_mps = config.reacquire_max_accel_mps2 * tau_s;
+    speed_mps = std::clamp(speed_mps, t.last_update_speed_mps - max_change_mps,
+                           t.last_update_speed_mps + max_change_mps);
     n.velocity = {speed_mps, angleDiff(z[3], t.last_update_pose[3]) / tau_s};
   }
   ObjectNode kept = n;

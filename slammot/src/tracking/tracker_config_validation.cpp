@@ -89,6 +89,7 @@ void validateTrackerConfig(const TrackerConfig& c) {
   require(c.max_reported_misses >= 0, "max_reported_misses", ">= 0", c.max_reported_misses);
   require(c.reacquire_min_misses >= 0, "reacquire_min_misses", ">= 0 (0 = off)",
           c.reacquire_min_misses);
+  requirePositive(c.reacquire_max_accel_mps2, "reacquire_max_accel_mps2");
   requirePositive(c.birth_max_speed_mps, "birth_max_speed_mps");
   requireUnit(c.size_smoothing, "size_smoothing");
   // Fixed-lag window (Eq. 11-13).
