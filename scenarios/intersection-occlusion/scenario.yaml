@@ -30,9 +30,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7542 / 3 / 0.020
-  conf-pred: {mota_min: 0.86, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9195 / 0.7437 / 4 / 0.021
+  conf:      {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7536 / 3 / 0.020
+  conf-pred: {mota_min: 0.86, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9195 / 0.7435 / 4 / 0.021
   fg3dmot:   {mota_min: 0.81, hota_min: 0.62, idsw_max: 28, ate_rmse_max_m: 0.23}  # measured 0.8651 / 0.6759 / 19 / 0.021
   ab3dmot:   {mota_min: 0.75, hota_min: 0.51, idsw_max: 26, ate_rmse_max_m: 0.23}  # measured 0.8074 / 0.5685 / 17 / 0.020
-  separate:  {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7541 / 3 / 0.019
+  separate:  {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7536 / 3 / 0.019
 # END expected

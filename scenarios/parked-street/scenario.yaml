@@ -184,9 +184,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.78, hota_min: 0.57, idsw_max: 9, ate_rmse_max_m: 0.25}  # measured 0.8396 / 0.6273 / 4 / 0.037
-  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 9, ate_rmse_max_m: 0.25}  # measured 0.8418 / 0.6174 / 4 / 0.036
-  fg3dmot:   {mota_min: 0.71, hota_min: 0.47, idsw_max: 66, ate_rmse_max_m: 0.22}  # measured 0.7666 / 0.5292 / 48 / 0.011
+  conf:      {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.25}  # measured 0.8330 / 0.6245 / 6 / 0.035
+  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 9, ate_rmse_max_m: 0.25}  # measured 0.8418 / 0.6171 / 4 / 0.037
+  fg3dmot:   {mota_min: 0.71, hota_min: 0.47, idsw_max: 66, ate_rmse_max_m: 0.22}  # measured 0.7666 / 0.5291 / 48 / 0.010
   ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 135, ate_rmse_max_m: 0.23}  # measured 0.7363 / 0.4267 / 101 / 0.020
-  separate:  {mota_min: 0.78, hota_min: 0.57, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.8390 / 0.6264 / 4 / 0.018
+  separate:  {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8330 / 0.6245 / 6 / 0.018
 # END expected

@@ -35,8 +35,8 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 expected:
   frames: 100
   conf:      {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8050 / 0 / 0.027
-  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8068 / 0 / 0.026
+  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8070 / 0 / 0.025
   fg3dmot:   {mota_min: 0.89, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.7941 / 1 / 0.026
   ab3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.8507 / 0.5829 / 6 / 0.025
-  separate:  {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8052 / 0 / 0.027
+  separate:  {mota_min: 0.89, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.8051 / 0 / 0.026
 # END expected

@@ -109,10 +109,11 @@ struct TrackerConfig {
   /// restarts from it. 0 disables.
   int reacquire_min_misses = 4;
   /// The re-seated speed differs from the speed at the last update by at most this times the
-  /// coast [m/s^2] (SUMO's default deceleration): a track that re-acquires the next car of a
-  /// parked row 5 m on after half a second must not leave at 20 m/s and hop along the row
-  /// (parked-street, GT ego: conf MOTA/IDSW .853/24 unbounded, .861/13 bounded).
-  double reacquire_max_accel_mps2 = 4.5;
+  /// coast [m/s^2] (0.6 g, a hard stop): a track that re-acquires the next car of a parked row 5 m
+  /// on after half a second must not leave at 20 m/s and hop along the row (parked-street, GT ego:
+  /// conf MOTA/IDSW .853/24 unbounded, .858/15 at 6, .861/13 at 4.5; KITTI val best MOTA .8699
+  /// unbounded, .8710 at 6, .8653 at 4.5).
+  double reacquire_max_accel_mps2 = 6.0;
   /// A track past max_reported_misses (no longer reported) is revived only by a detection at
   /// least this confident, as a birth needs: the gate that widens while it coasts must not let
   /// clutter keep a lost track alive.
