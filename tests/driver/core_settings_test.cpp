@@ -36,7 +36,7 @@ std::string errorOf(F&& f) {
 SlamMotConfig applied(const std::string& tracker, const std::string& odometry = "",
                       const std::string& joint = "", PipelineMethod m = PipelineMethod::kConf) {
   SlamMotConfig c = slamMotConfigFor(m);
-  applyCoreSettings(tracker, odometry, joint, "test.yaml", c);
+  applyCoreSettings({tracker, odometry, joint}, "test.yaml", c);
   return c;
 }
 

@@ -36,8 +36,7 @@ CoreSettingsYaml coreSettingsFromSets(const std::vector<std::string>& sets,
     if (!isCoreBlock(s.block))
       throw std::invalid_argument("--set '" + text + "': slammot kitti takes tracker.*, odometry.* "
                                   "or joint.* (no scenario, so no " + s.block + " block)");
-    std::string& block = coreBlockYaml(core, s.block);
-    block = setYamlKey(block, s.path, s.value, "--set " + text);
+    setCoreKey(core, s, "--set " + text);
   }
   checkCoreSettings(core, methods, "--set");
   return core;

@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core_setting_fields.hpp"
+#include "yaml_mapping.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
 
 namespace slammot::eval {
@@ -106,15 +107,7 @@ void addNames(const Table<S>& table, const std::string& prefix, std::vector<std:
 }
 
 YAML::Node parseBlock(const std::string& text, const std::string& where, const std::string& block) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(where + ": key '" + block + "' does not parse: " + e.what());
-  }
-  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  if (!node.IsMap()) throw std::invalid_argument(where + ": key '" + block + "' is not a mapping");
-  return node;
+  return parseYamlMapping(text, where, "key '" + block + "'");
 }
 
 /// One field of the tracker's nested block `head` (detection_noise, process_noise, ab3dmot).
@@ -226,10 +219,9 @@ void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& wher
   }
 }
 
-void applyCoreSettings(const std::string& tracker_yaml, const std::string& odometry_yaml,
-                       const std::string& joint_yaml, const std::string& where,
-                       SlamMotConfig& config) {
-  applyCoreSettings(CoreSettingsYaml{tracker_yaml, odometry_yaml, joint_yaml}, where, config);
+void setCoreKey(CoreSettingsYaml& settings, const SetOverride& set, const std::string& where) {
+  std::string& block = coreBlockYaml(settings, set.block);
+  block = setYamlKey(block, set.path, set.value, where);
 }
 
 SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& settings,

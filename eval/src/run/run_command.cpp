@@ -55,9 +55,11 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
   }
   for (const auto& text : o.sets) {
     const SetOverride s = parseSetOverride(text);
-    std::string& block = isCoreBlock(s.block)    ? coreBlockYaml(in.core, s.block)
-                         : s.block == "detector" ? in.detector_yaml
-                                                 : in.evaluation_yaml;
+    if (isCoreBlock(s.block)) {
+      setCoreKey(in.core, s, "--set " + text);
+      continue;
+    }
+    std::string& block = s.block == "detector" ? in.detector_yaml : in.evaluation_yaml;
     block = setYamlKey(block, s.path, s.value, "--set " + text);
   }
   const std::string where = in.scenario.file.string();

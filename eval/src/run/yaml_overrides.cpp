@@ -6,20 +6,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "eval/run/core_settings.hpp"
+#include "yaml_mapping.hpp"
+
 namespace slammot::eval {
 namespace {
-
-YAML::Node parseMapping(const std::string& text, const std::string& where, const char* what) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(where + ": " + what + " does not parse: " + e.what());
-  }
-  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  if (!node.IsMap()) throw std::invalid_argument(where + ": " + what + " is not a YAML mapping");
-  return node;
-}
 
 // yaml-cpp nodes share storage; Clone keeps the base untouched while merging.
 void merge(YAML::Node base, const YAML::Node& over) {
@@ -41,10 +32,22 @@ std::string emit(const YAML::Node& node) {
 
 }  // namespace
 
+YAML::Node parseYamlMapping(const std::string& text, const std::string& where, const std::string& what) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": " + what + " does not parse: " + e.what());
+  }
+  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) throw std::invalid_argument(where + ": " + what + " is not a mapping");
+  return node;
+}
+
 std::string mergeYamlOverride(const std::string& base_yaml, const std::string& override_yaml,
                               const std::string& where) {
-  YAML::Node base = YAML::Clone(parseMapping(base_yaml, where, "base block"));
-  merge(base, parseMapping(override_yaml, where, "override"));
+  YAML::Node base = YAML::Clone(parseYamlMapping(base_yaml, where, "base block"));
+  merge(base, parseYamlMapping(override_yaml, where, "override"));
   return emit(base);
 }
 
@@ -84,8 +87,7 @@ SetOverride parseSetOverride(const std::string& text) {
   o.block = key.substr(0, dot);
   o.path = dot == std::string::npos ? "" : key.substr(dot + 1);
   o.value = text.substr(eq + 1);
-  if (o.block != "detector" && o.block != "evaluation" && o.block != "tracker" &&
-      o.block != "odometry" && o.block != "joint")
+  if (o.block != "detector" && o.block != "evaluation" && !isCoreBlock(o.block))
     throw std::invalid_argument("--set '" + text + "': unknown block '" + o.block +
                                 "' (expected detector.*, evaluation.*, tracker.*, odometry.* or "
                                 "joint.*)");

@@ -62,7 +62,7 @@ void checkCoreSet(const std::string& set, const std::string& methods, const std:
   const SetOverride o = parseSetOverride(set);
   if (!isCoreBlock(o.block)) return;
   CoreSettingsYaml core;
-  coreBlockYaml(core, o.block) = setYamlKey("", o.path, o.value, where);
+  setCoreKey(core, o, where);
   checkCoreSettings(core, parseMethodSelection(methods), where);
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/run/yaml_overrides.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
 namespace slammot::eval {
@@ -40,9 +41,10 @@ std::string& coreBlockYaml(CoreSettingsYaml& settings, const std::string& block)
 /// ab3dmot.max_age_frames (its own output rule) unless the block sets it too.
 void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& where,
                        SlamMotConfig& config);
-void applyCoreSettings(const std::string& tracker_yaml, const std::string& odometry_yaml,
-                       const std::string& joint_yaml, const std::string& where,
-                       SlamMotConfig& config);
+
+/// Writes one `--set tracker.KEY=VALUE` (or odometry./joint.) into its block's YAML; `where`
+/// names it in a parse error. Checked by applyCoreSettings / checkCoreSettings.
+void setCoreKey(CoreSettingsYaml& settings, const SetOverride& set, const std::string& where);
 
 /// slamMotConfigFor(method) with the settings applied.
 SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& settings,

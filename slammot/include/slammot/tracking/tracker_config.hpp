@@ -115,8 +115,8 @@ struct TrackerConfig {
   /// unbounded, .8710 at 6, .8653 at 4.5).
   double reacquire_max_accel_mps2 = 6.0;
   /// A track past max_reported_misses (no longer reported) is revived only by a detection at
-  /// least this confident, as a birth needs: the gate that widens while it coasts must not let
-  /// clutter keep a lost track alive.
+  /// least this confident (in the Eq. 7' gate, gate_with_prediction_covariance): the gate that
+  /// widens while it coasts must not let clutter keep a lost track alive.
   double revival_min_confidence = 0.3;
   double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
   double size_smoothing = 0.3;            ///< Weight of a new detection in the box-size average.
