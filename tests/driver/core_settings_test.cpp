@@ -57,11 +57,11 @@ TEST(CoreSettings, FieldsOfEveryTypeAndNestedBlocksLand) {
       "ab3dmot: {min_hits: 1, iou_threshold: 0.1}\n",
       "voxel_size_m: 0.8\ndeskew: false\n", "window_keyframes: 12\n");
   EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
-  EXPECT_EQ(c.tracker.confirm_hits, 2);
+  EXPECT_EQ(c.tracker.classes.car.confirm_hits, 2);
   EXPECT_FALSE(c.tracker.class_aware);
-  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_along_ray_m, 0.45);
-  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_across_ray_m, 0.20);  // untouched neighbour
-  EXPECT_DOUBLE_EQ(c.tracker.process_noise.sigma_omega_radps_per_sqrt_s, 0.7);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.45);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_across_ray_m, 0.20);  // untouched neighbour
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.process_noise.sigma_omega_radps_per_sqrt_s, 0.7);
   EXPECT_EQ(c.tracker.ab3dmot.min_hits, 1);
   EXPECT_DOUBLE_EQ(c.tracker.ab3dmot.iou_threshold, 0.1);
   EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.8);
@@ -91,6 +91,7 @@ TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
       {"TrackerConfig", {"tracker", ""}},
       {"DetectionNoiseConfig", {"tracker", "detection_noise."}},
       {"CtrvNoiseConfig", {"tracker", "process_noise."}},
+      {"ClassModel", {"tracker", "classes.cyclist."}},
       {"Ab3dmotConfig", {"tracker", "ab3dmot."}},
       {"OdometryConfig", {"odometry", ""}},
       {"JointConfig", {"joint", ""}}};
@@ -160,13 +161,13 @@ TEST(CoreSettings, ValuesOutOfRangeAreRejectedOnce) {
 TEST(CoreSettings, Ab3dmotReportingFollowsItsMaxAge) {
   const SlamMotConfig ab =
       applied("ab3dmot: {max_age_frames: 4}\n", "", "", PipelineMethod::kAb3dmot);
-  EXPECT_EQ(ab.tracker.max_reported_misses, 3);
+  EXPECT_EQ(ab.tracker.classes.car.max_reported_misses, 3);
   const SlamMotConfig both = applied("ab3dmot: {max_age_frames: 4}\nmax_reported_misses: 0\n", "",
                                      "", PipelineMethod::kAb3dmot);
-  EXPECT_EQ(both.tracker.max_reported_misses, 0);
+  EXPECT_EQ(both.tracker.classes.car.max_reported_misses, 0);
   const SlamMotConfig conf = applied("ab3dmot: {max_age_frames: 4}\n");
-  EXPECT_EQ(conf.tracker.max_reported_misses,
-            slamMotConfigFor(PipelineMethod::kConf).tracker.max_reported_misses);
+  EXPECT_EQ(conf.tracker.classes.car.max_reported_misses,
+            slamMotConfigFor(PipelineMethod::kConf).tracker.classes.car.max_reported_misses);
 }
 
 TEST(ValidateTrackerConfig, DefaultsPassAndEachRuleNamesItsField) {
@@ -185,7 +186,7 @@ TEST(ValidateTrackerConfig, DefaultsPassAndEachRuleNamesItsField) {
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("tracker.window_frames"),
             std::string::npos);
   c = trackerConfigFor(TrackerMethod::kConf);
-  c.process_noise.sigma_v_mps_per_sqrt_s = 0.0;
+  c.classes.car.process_noise.sigma_v_mps_per_sqrt_s = 0.0;
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("process_noise.sigma_v_mps_per_sqrt_s"),
             std::string::npos);
   c = trackerConfigFor(TrackerMethod::kAb3dmot);
@@ -206,7 +207,7 @@ TEST(CoreSettings, SetOverridesReachTheBlocks) {
   SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
   applyCoreSettings(core, "--set", c);
   EXPECT_DOUBLE_EQ(c.tracker.beta, 10.0);
-  EXPECT_DOUBLE_EQ(c.tracker.detection_noise.sigma_along_ray_m, 0.5);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.5);
   EXPECT_FALSE(isCoreBlock("detector"));
   EXPECT_THROW(coreBlockYaml(core, "detector"), std::invalid_argument);
 }
@@ -262,6 +263,26 @@ TEST(CoreSettings, StudiesCheckCoreKeysOnLoading) {
   EXPECT_EQ(beta.axes[0].values.size(), 5u);
   EXPECT_EQ(beta.methods, "conf,conf-pred");
   EXPECT_EQ(beta.fixed_flags, std::vector<std::string>{"--gt-ego"});
+}
+
+TEST(CoreSettings, ClassModelsTakeTopLevelKeysForEveryClassAndClassKeysForOne) {
+  const SlamMotConfig c = applied(
+      "confirm_hits: 4\nclasses: {pedestrian: {confirm_hits: 2, process_noise: "
+      "{sigma_xy_m_per_sqrt_s: 0.9}}}\nclasses.cyclist.detection_noise.sigma_z_m: 0.3\n");
+  EXPECT_EQ(c.tracker.classes.car.confirm_hits, 4);
+  EXPECT_EQ(c.tracker.classes.cyclist.confirm_hits, 4);
+  EXPECT_EQ(c.tracker.classes.pedestrian.confirm_hits, 2);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.pedestrian.process_noise.sigma_xy_m_per_sqrt_s, 0.9);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.cyclist.detection_noise.sigma_z_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_z_m,
+                   slamMotConfigFor(PipelineMethod::kConf).tracker.classes.car.detection_noise.sigma_z_m);
+  EXPECT_EQ(&c.tracker.model(ObjectClass::kVan), &c.tracker.classes.car);
+  EXPECT_EQ(&c.tracker.model(ObjectClass::kBicycle), &c.tracker.classes.cyclist);
+  const std::string typo = errorOf([] { applied("classes.pedestrain.confirm_hits: 2\n"); });
+  EXPECT_NE(typo.find("did you mean 'tracker.classes.pedestrian.confirm_hits'"), std::string::npos)
+      << typo;
+  const std::string range = errorOf([] { applied("classes.cyclist.confirm_hits: 0\n"); });
+  EXPECT_NE(range.find("tracker.classes.cyclist.confirm_hits"), std::string::npos) << range;
 }
 
 }  // namespace

@@ -51,8 +51,8 @@ TEST(DetectionCovariance, BaseCovarianceIsAlignedWithTheRay) {
   const Eigen::Matrix4d diag = detectorBaseCovariance(n, {10.0, 10.0, 0.0});
   EXPECT_NEAR(diag(0, 1), 0.5 * (0.16 - 0.01), 1e-12);
   const TrackerConfig c = trackerConfigFor(TrackerMethod::kConf);
-  EXPECT_TRUE(detectionCovariance(c, {10, 0, 0}, 0.9).isApprox(
-      detectorBaseCovariance(c.detection_noise, {10, 0, 0}) * 8.0));
+  EXPECT_TRUE(detectionCovariance(c, ObjectClass::kCar, {10, 0, 0}, 0.9).isApprox(
+      detectorBaseCovariance(c.classes.car.detection_noise, {10, 0, 0}) * 8.0));
 }
 
 TEST(TrackerMethods, NamesRoundTripAndPresetsDiffer) {
@@ -67,7 +67,7 @@ TEST(TrackerMethods, NamesRoundTripAndPresetsDiffer) {
   EXPECT_DOUBLE_EQ(conf.alpha, 0.03);
   EXPECT_DOUBLE_EQ(conf.beta, 80.0);
   EXPECT_DOUBLE_EQ(conf.gate_sigma, 6.5);
-  EXPECT_EQ(conf.max_missed_frames, 12);
+  EXPECT_EQ(conf.classes.car.max_missed_frames, 12);
   const auto pred = trackerConfigFor(TrackerMethod::kConfPred);
   EXPECT_TRUE(pred.use_prediction_confidence && !pred.use_detection_covariance);
   const auto fg = trackerConfigFor(TrackerMethod::kFg3dmot);

@@ -82,7 +82,7 @@ TEST(TrackReporting, CoastingTrackIsReportedOnlyForItsFirstMissesAndKeepsItsIden
       }
       if (k >= 20 && k < 26) {
         const int misses = k - 19;
-        const bool reported = misses <= cfg.max_reported_misses;
+        const bool reported = misses <= cfg.classes.car.max_reported_misses;
         ASSERT_EQ(out.size(), reported ? 1u : 0u) << toString(m) << " frame " << k;
         if (reported) {
           EXPECT_FALSE(out[0].updated);
@@ -99,13 +99,13 @@ TEST(TrackReporting, CoastingTrackIsReportedOnlyForItsFirstMissesAndKeepsItsIden
 
 TEST(TrackReporting, IsReportedFollowsMaxReportedMisses) {
   TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
-  cfg.max_reported_misses = 2;
+  cfg.classes.car.max_reported_misses = 2;
   TrackOutput o;
   o.misses = 2;
   EXPECT_TRUE(isReported(cfg, o));
   o.misses = 3;
   EXPECT_FALSE(isReported(cfg, o));
-  EXPECT_EQ(trackerConfigFor(TrackerMethod::kAb3dmot).max_reported_misses,
+  EXPECT_EQ(trackerConfigFor(TrackerMethod::kAb3dmot).classes.car.max_reported_misses,
             trackerConfigFor(TrackerMethod::kAb3dmot).ab3dmot.max_age_frames - 1);
 }
 

@@ -102,7 +102,7 @@ int reportedFramesAfterTheTargetLeft(const TrackerConfig& cfg) {
   int reported = 0;
   for (int k = 0; k < 60; ++k) {
     const auto out = tracker.update(ghostStream(k, rng), Eigen::Isometry3d::Identity(), 0.1 * k);
-    if (k >= 20 + cfg.max_reported_misses + 1 && !out.empty()) ++reported;
+    if (k >= 20 + cfg.classes.car.max_reported_misses + 1 && !out.empty()) ++reported;
   }
   return reported;
 }

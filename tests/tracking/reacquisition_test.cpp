@@ -94,11 +94,11 @@ TEST(Reacquisition, TheReseatedSpeedChangeIsBounded) {
 
 TEST(Reacquisition, TheGateCapGrowsWithTheCoast) {
   const TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
-  const GateSigmaCaps fresh = gateSigmaCaps(cfg, 0.1);
-  const GateSigmaCaps coasted = gateSigmaCaps(cfg, 1.3);
-  EXPECT_NEAR(fresh.along_m, cfg.prediction_gate_max_sigma_m, 0.01);
+  const GateSigmaCaps fresh = gateSigmaCaps(cfg.classes.car, 0.1);
+  const GateSigmaCaps coasted = gateSigmaCaps(cfg.classes.car, 1.3);
+  EXPECT_NEAR(fresh.along_m, cfg.classes.car.prediction_gate_max_sigma_m, 0.01);
   // 1.3 s: a_sigma tau^2 / 2 on top of the base cap.
-  EXPECT_NEAR(coasted.along_m, cfg.prediction_gate_max_sigma_m + cfg.prediction_gate_accel_along_mps2 * 0.845, 1e-12);
+  EXPECT_NEAR(coasted.along_m, cfg.classes.car.prediction_gate_max_sigma_m + cfg.classes.car.prediction_gate_accel_along_mps2 * 0.845, 1e-12);
   EXPECT_GT(coasted.along_m, coasted.across_m);
 }
 

@@ -95,7 +95,7 @@ TEST(Tracker, WithoutConfidenceTheReappearingTargetGetsANewIdentity) {
 /// conf with every coasting frame reported, so the track lifetime is visible in the output.
 TrackerConfig confReportingCoasting() {
   TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
-  cfg.max_reported_misses = cfg.max_missed_frames;
+  cfg.classes.car.max_reported_misses = cfg.classes.car.max_missed_frames;
   return cfg;
 }
 
@@ -186,8 +186,8 @@ TEST(Tracker, BirthNeedsConfidentConsecutiveDetections) {
   SyntheticTarget low{[](double t) { return test::carBox(5.0 * t, -10.0, 0.0); }};
   low.confidence = 0.3;  // above the discard score, below the birth score
   const RunResult r = run(cfg, {a, low}, 10);
-  for (int k = 0; k < cfg.confirm_hits - 1; ++k) EXPECT_TRUE(r.outputs[k].empty()) << k;
-  for (int k = cfg.confirm_hits - 1; k < 10; ++k) EXPECT_EQ(r.outputs[k].size(), 1u) << k;
+  for (int k = 0; k < cfg.classes.car.confirm_hits - 1; ++k) EXPECT_TRUE(r.outputs[k].empty()) << k;
+  for (int k = cfg.classes.car.confirm_hits - 1; k < 10; ++k) EXPECT_EQ(r.outputs[k].size(), 1u) << k;
   EXPECT_EQ(r.ids[1][9], -1);
 }
 

@@ -31,6 +31,19 @@ const Table<Ab3dmotConfig>& ab3dmotFields() {
   return t;
 }
 
+// A class model's own fields (its detection_noise and process_noise have their tables).
+const Table<ClassModel>& classModelFields() {
+  using S = ClassModel;
+  static const Table<S> t{
+      SLAMMOT_FIELD(S, prediction_gate_max_sigma_m),
+      SLAMMOT_FIELD(S, prediction_gate_accel_along_mps2),
+      SLAMMOT_FIELD(S, prediction_gate_accel_across_mps2), SLAMMOT_FIELD(S, birth_min_confidence),
+      SLAMMOT_FIELD(S, confirm_hits), SLAMMOT_FIELD(S, confirm_min_mean_confidence),
+      SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
+      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps)};
+  return t;
+}
+
 // Every field but `method` (the --method selection) and the nested blocks (handled by name).
 const Table<TrackerConfig>& trackerFields() {
   using S = TrackerConfig;
@@ -40,16 +53,9 @@ const Table<TrackerConfig>& trackerFields() {
       SLAMMOT_FIELD(S, use_prediction_confidence), SLAMMOT_FIELD(S, use_detection_covariance),
       SLAMMOT_FIELD(S, weight_by_detection_confidence),
       SLAMMOT_FIELD(S, gate_with_prediction_covariance), SLAMMOT_FIELD(S, prediction_gate_chi2),
-      SLAMMOT_FIELD(S, prediction_gate_max_sigma_m),
-      SLAMMOT_FIELD(S, prediction_gate_accel_along_mps2),
-      SLAMMOT_FIELD(S, prediction_gate_accel_across_mps2),
       SLAMMOT_FIELD(S, prediction_gate_min_c_pre), SLAMMOT_FIELD(S, min_detection_confidence),
-      SLAMMOT_FIELD(S, birth_min_confidence), SLAMMOT_FIELD(S, confirm_hits),
-      SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
-      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, reacquire_min_misses),
-      SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
+      SLAMMOT_FIELD(S, reacquire_min_misses), SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
       SLAMMOT_FIELD(S, revival_min_confidence),
-      SLAMMOT_FIELD(S, birth_max_speed_mps),
       SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),
       SLAMMOT_FIELD(S, correct_yaw_flips), SLAMMOT_FIELD(S, window_frames),
       SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds)};

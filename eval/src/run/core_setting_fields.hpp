@@ -24,6 +24,7 @@ using Table = std::vector<Field<S>>;
 const Table<DetectionNoiseConfig>& detectionNoiseFields();
 const Table<CtrvNoiseConfig>& processNoiseFields();
 const Table<Ab3dmotConfig>& ab3dmotFields();
+const Table<ClassModel>& classModelFields();
 const Table<TrackerConfig>& trackerFields();
 const Table<OdometryConfig>& odometryFields();
 const Table<JointConfig>& jointFields();

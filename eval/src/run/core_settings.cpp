@@ -110,52 +110,78 @@ YAML::Node parseBlock(const std::string& text, const std::string& where, const s
   return parseYamlMapping(text, where, "key '" + block + "'");
 }
 
-/// One field of the tracker's nested block `head` (detection_noise, process_noise, ab3dmot).
-bool setNested(const std::string& head, const std::string& name, const YAML::Node& v,
-               const std::string& where, TrackerConfig& c) {
-  const std::string key = "tracker." + head + "." + name;
+/// One key of a class model: a field, or `detection_noise.x` / `process_noise.x`.
+bool setModelKey(const std::string& rel, const YAML::Node& v, const std::string& where,
+                 const std::string& full, ClassModel& m) {
+  const auto dot = rel.find('.');
+  if (dot == std::string::npos) return trySet(classModelFields(), rel, v, where, full, m);
+  const std::string head = rel.substr(0, dot), name = rel.substr(dot + 1);
   if (head == "detection_noise")
-    return trySet(detectionNoiseFields(), name, v, where, key, c.detection_noise);
+    return trySet(detectionNoiseFields(), name, v, where, full, m.detection_noise);
   if (head == "process_noise")
-    return trySet(processNoiseFields(), name, v, where, key, c.process_noise);
-  return trySet(ab3dmotFields(), name, v, where, key, c.ab3dmot);
+    return trySet(processNoiseFields(), name, v, where, full, m.process_noise);
+  return false;
 }
 
-/// Applies one tracker key (a field, or a field of a nested block as `block.field`).
-void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::string& where,
-                     TrackerConfig& c, std::set<std::string>& seen) {
+const std::vector<std::string>& knownTrackerKeys() {
   static const std::vector<std::string> known = [] {
     std::vector<std::string> k;
     addNames(trackerFields(), "", k);
-    addNames(detectionNoiseFields(), "detection_noise.", k);
-    addNames(processNoiseFields(), "process_noise.", k);
     addNames(ab3dmotFields(), "ab3dmot.", k);
+    for (const std::string p : {"", "classes.car.", "classes.pedestrian.", "classes.cyclist."}) {
+      addNames(classModelFields(), p, k);
+      addNames(detectionNoiseFields(), p + "detection_noise.", k);
+      addNames(processNoiseFields(), p + "process_noise.", k);
+    }
     return k;
   }();
+  return known;
+}
+
+/// Keys whose value is a block: `detection_noise: {sigma_z_m: 0.3}` or `detection_noise.sigma_z_m`.
+bool isBlockKey(const std::string& key) {
+  static const std::set<std::string> blocks = [] {
+    std::set<std::string> b{"ab3dmot", "classes", "detection_noise", "process_noise"};
+    for (const std::string c : {"car", "pedestrian", "cyclist"}) {
+      b.insert("classes." + c);
+      b.insert("classes." + c + ".detection_noise");
+      b.insert("classes." + c + ".process_noise");
+    }
+    return b;
+  }();
+  return blocks.count(key) > 0;
+}
+
+/// Applies one tracker key (a field, or a dotted field of a nested block). A class-model key at
+/// the top level (`confirm_hits`) sets every class; `classes.pedestrian.confirm_hits` one class.
+void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::string& where,
+                     TrackerConfig& c, std::set<std::string>& seen) {
   const std::string full = "tracker." + key;
   if (key == "method")
     throw std::invalid_argument(where + ": key 'tracker.method' is not settable (use --method)");
-  const auto dot = key.find('.');
-  const std::string head = key.substr(0, dot);
-  if (head == "detection_noise" || head == "process_noise" || head == "ab3dmot") {
-    // `detection_noise: {sigma_z_m: 0.3}`, or the one field `detection_noise.sigma_z_m: 0.3`.
-    YAML::Node sub(YAML::NodeType::Map);
-    if (dot != std::string::npos) {
-      sub[key.substr(dot + 1)] = v;
-    } else if (v.IsMap()) {
-      sub = v;
-    } else {
-      badValue(where, full, v, "a mapping");
-    }
-    for (const auto& kv : sub) {
-      const std::string name = kv.first.as<std::string>();
-      const std::string rel = head + "." + name;
-      if (!setNested(head, name, kv.second, where, c)) unknownKey(where, "tracker", rel, known);
-      seen.insert(rel);
-    }
+  if (isBlockKey(key)) {
+    if (!v.IsMap()) badValue(where, full, v, "a mapping");
+    for (const auto& kv : v) applyTrackerKey(key + "." + kv.first.as<std::string>(), kv.second, where, c, seen);
     return;
   }
-  if (!trySet(trackerFields(), key, v, where, full, c)) unknownKey(where, "tracker", key, known);
+  bool known = false;
+  if (key.rfind("classes.", 0) == 0) {
+    const auto dot = key.find('.', 8);
+    const std::string cls = key.substr(8, dot == std::string::npos ? dot : dot - 8);
+    ClassModel* m = cls == "car"          ? &c.classes.car
+                    : cls == "pedestrian" ? &c.classes.pedestrian
+                    : cls == "cyclist"    ? &c.classes.cyclist
+                                          : nullptr;
+    known = m != nullptr && dot != std::string::npos && setModelKey(key.substr(dot + 1), v, where, full, *m);
+  } else if (setModelKey(key, v, where, full, c.classes.car)) {
+    known = setModelKey(key, v, where, full, c.classes.pedestrian) &&
+            setModelKey(key, v, where, full, c.classes.cyclist);
+  } else if (key.rfind("ab3dmot.", 0) == 0) {
+    known = trySet(ab3dmotFields(), key.substr(8), v, where, full, c.ab3dmot);
+  } else {
+    known = trySet(trackerFields(), key, v, where, full, c);
+  }
+  if (!known) unknownKey(where, "tracker", key, knownTrackerKeys());
   seen.insert(key);
 }
 
@@ -208,8 +234,13 @@ void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& wher
   // AB3DMOT reports up to max_age - 1 predicted frames (trackerConfigFor); keep that rule.
   const bool ab3dmot =
       config.method == PipelineMethod::kAb3dmot || config.tracker.method == TrackerMethod::kAb3dmot;
-  if (ab3dmot && seen.count("ab3dmot.max_age_frames") && !seen.count("max_reported_misses"))
-    config.tracker.max_reported_misses = config.tracker.ab3dmot.max_age_frames - 1;
+  if (ab3dmot && seen.count("ab3dmot.max_age_frames") && !seen.count("max_reported_misses")) {
+    for (const std::string cls : {"car", "pedestrian", "cyclist"}) {
+      if (seen.count("classes." + cls + ".max_reported_misses")) continue;
+      config.tracker.model(*parseObjectClass(cls)).max_reported_misses =
+          config.tracker.ab3dmot.max_age_frames - 1;
+    }
+  }
   try {
     validateTrackerConfig(config.tracker);
     validateOdometryConfig(config.odometry);

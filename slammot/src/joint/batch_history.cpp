@@ -64,14 +64,15 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
   const double held_gate = std::numeric_limits<double>::infinity();  // associations are held
   for (auto& [id, rec] : tracks) {
     ObjectNode* prev = nullptr;
+    const CtrvNoiseConfig& q = tracker.model(rec.track.cls).process_noise;
     for (auto& [frame_index, node] : rec.nodes) {
       problem.AddParameterBlock(node.pose.data(), kObjectPoseSize);
       problem.AddParameterBlock(node.velocity.data(), kObjectVelocitySize);
       if (prev != nullptr) {
         const double dt = node.stamp_s - prev->stamp_s;
-        problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(tracker.process_noise, dt)),
+        problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)),
                                  nullptr, prev->pose.data(), prev->velocity.data(), node.pose.data());  // Eq. 11
-        problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(tracker.process_noise, dt)),
+        problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)),
                                  nullptr, prev->velocity.data(), node.velocity.data());  // Eq. 12
       }
       prev = &node;

@@ -25,9 +25,9 @@ double detectionCovarianceScale(const TrackerConfig& config, double c_det) {
   return std::clamp(scale, config.min_covariance_scale, config.max_covariance_scale);
 }
 
-Eigen::Matrix4d detectionCovariance(const TrackerConfig& config,
+Eigen::Matrix4d detectionCovariance(const TrackerConfig& config, ObjectClass cls,
                                     const Eigen::Vector3d& center_sensor_m, double c_det) {
-  return detectorBaseCovariance(config.detection_noise, center_sensor_m) *
+  return detectorBaseCovariance(config.model(cls).detection_noise, center_sensor_m) *
          detectionCovarianceScale(config, c_det);
 }
 

@@ -50,7 +50,7 @@ TrackOutput toTrackOutput(const Track& track) {
 }
 
 bool isReported(const TrackerConfig& config, const TrackOutput& track) {
-  return track.misses <= config.max_reported_misses;
+  return track.misses <= config.model(track.cls).max_reported_misses;
 }
 
 FactorGraphTracker::FactorGraphTracker(const TrackerConfig& config)

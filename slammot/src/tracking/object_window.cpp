@@ -42,7 +42,7 @@ PerceptionComponent perceptionComponentFor(const TrackerConfig& config, const Tr
   const double weight =
       config.weight_by_detection_confidence ? std::max(detection_ego.confidence, 1e-3) : 1.0;
   return makePerceptionComponent(
-      detection_index, box, detectionCovariance(config, box.center_m, detection_ego.confidence), weight);
+      detection_index, box, detectionCovariance(config, detection_ego.cls, box.center_m, detection_ego.confidence), weight);
 }
 
 ObjectWindow::ObjectWindow(const TrackerConfig& config) : config_(config) {
@@ -139,11 +139,12 @@ void ObjectWindow::addToProblem(ceres::Problem& problem) {
       }
       ObjectNode& p = t.nodes[i - 1];
       const double dt = n.stamp_s - p.stamp_s;
+      const CtrvNoiseConfig& q = config_.model(t.cls).process_noise;
       problem.AddResidualBlock(
-          CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(config_.process_noise, dt)), nullptr,
+          CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)), nullptr,
           p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
       problem.AddResidualBlock(
-          ConstantVelocityFactor::Create(velocitySqrtInformation(config_.process_noise, dt)), nullptr,
+          ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)), nullptr,
           p.velocity.data(), n.velocity.data());  // Eq. 12
       blocks += 2;
       const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;

@@ -31,10 +31,10 @@ void capHorizontal(Eigen::Matrix4d& P, double max_var) {
 
 }  // namespace
 
-GateSigmaCaps gateSigmaCaps(const TrackerConfig& config, double tau_s) {
+GateSigmaCaps gateSigmaCaps(const ClassModel& model, double tau_s) {
   const double half_tau2 = 0.5 * std::max(tau_s, 0.0) * std::max(tau_s, 0.0);
-  return {config.prediction_gate_max_sigma_m + config.prediction_gate_accel_along_mps2 * half_tau2,
-          config.prediction_gate_max_sigma_m + config.prediction_gate_accel_across_mps2 * half_tau2};
+  return {model.prediction_gate_max_sigma_m + model.prediction_gate_accel_along_mps2 * half_tau2,
+          model.prediction_gate_max_sigma_m + model.prediction_gate_accel_across_mps2 * half_tau2};
 }
 
 Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
@@ -63,9 +63,10 @@ Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double ta
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track) {
   const ObjectNode& n = track.current();
   const double tau_s = n.stamp_s - track.last_update_stamp_s;
-  const GateSigmaCaps caps = gateSigmaCaps(config, tau_s);
+  const ClassModel& model = config.model(track.cls);
+  const GateSigmaCaps caps = gateSigmaCaps(model, tau_s);
   Eigen::Matrix4d P = track.P_post_world +
-                      ctrvPredictionCovariance(config.process_noise, tau_s, n.velocity[0], n.pose[3], caps);
+                      ctrvPredictionCovariance(model.process_noise, tau_s, n.velocity[0], n.pose[3], caps);
   const double max_sigma_m = std::max(caps.along_m, caps.across_m);
   capHorizontal(P, max_sigma_m * max_sigma_m);
   return P;
@@ -74,7 +75,8 @@ Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& t
 Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config, const Detection& detection_ego,
                                          const double* ego_block) {
   return egoToWorld(fromEgoPoseBlock(ego_block),
-                    detectionCovariance(config, detection_ego.box_sensor.center_m, detection_ego.confidence));
+                    detectionCovariance(config, detection_ego.cls, detection_ego.box_sensor.center_m,
+                                        detection_ego.confidence));
 }
 
 Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Matrix4d& Sigma) {
@@ -84,7 +86,8 @@ Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Mat
 
 double predictionGateCost(const TrackerConfig& config, const Track& track,
                           const Detection& detection_ego, const double* ego_block) {
-  if (track.misses > config.max_reported_misses && detection_ego.confidence < config.revival_min_confidence)
+  if (track.misses > config.model(track.cls).max_reported_misses &&
+      detection_ego.confidence < config.revival_min_confidence)
     return std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(ego_block);
   const Eigen::Matrix3d R = T_world_ego.linear();
@@ -99,7 +102,8 @@ double predictionGateCost(const TrackerConfig& config, const Track& track,
   e(3) = yaw_err;
   Eigen::Matrix4d R4 = Eigen::Matrix4d::Identity();
   R4.topLeftCorner<3, 3>() = R.transpose();
-  const Eigen::Matrix4d S = detectorBaseCovariance(config.detection_noise, detection_ego.box_sensor.center_m) +
+  const Eigen::Matrix4d S = detectorBaseCovariance(config.model(detection_ego.cls).detection_noise,
+                                                   detection_ego.box_sensor.center_m) +
                             R4 * trackPriorCovariance(config, track) * R4.transpose();
   const double d2 = e.dot(Eigen::LLT<Eigen::Matrix4d>(S).solve(e));
   const double c_gate =

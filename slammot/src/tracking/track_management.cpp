@@ -66,9 +66,15 @@ void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& f
   t.last_det_raw_score = d.raw_score;
   t.last_update_stamp_s = t.current().stamp_s;
   ++t.hits;
+  t.confidence_sum += d.confidence;
   t.misses = 0;
   t.current().detection_index = j;
   t.size_m = (1.0 - config.size_smoothing) * t.size_m + config.size_smoothing * d.box_sensor.size_m();
+}
+
+/// Enough hits, and hits confident enough on average (ClassModel::confirm_min_mean_confidence).
+bool confirms(const ClassModel& m, const Track& t) {
+  return t.hits >= m.confirm_hits && t.confidence_sum >= m.confirm_min_mean_confidence * t.hits;
 }
 
 void miss(Track& t) {
@@ -105,12 +111,13 @@ void TrackManager::step(ObjectWindow& window) {
   }
   initialiseSecondHits(window, used);
   for (Track& t : tracks) {
-    if (t.hits >= config_.confirm_hits) t.confirmed = true;
+    if (confirms(config_.model(t.cls), t)) t.confirmed = true;
   }
   tracks.erase(std::remove_if(tracks.begin(), tracks.end(),
                               [&](const Track& t) {
-                                const int limit = t.confirmed ? config_.max_missed_frames
-                                                              : config_.tentative_max_missed_frames;
+                                const ClassModel& m = config_.model(t.cls);
+                                const int limit =
+                                    t.confirmed ? m.max_missed_frames : m.tentative_max_missed_frames;
                                 return t.misses > limit;
                               }),
                tracks.end());
@@ -127,7 +134,7 @@ void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>&
     if (t.velocity_initialised || t.nodes.size() < 2) continue;
     const ObjectNode& first = t.nodes[t.nodes.size() - 2];
     const double dt = t.current().stamp_s - first.stamp_s;
-    const double gate = config_.birth_max_speed_mps * dt;
+    const double gate = config_.model(t.cls).birth_max_speed_mps * dt;
     for (std::size_t j = 0; j < frame.detections.size(); ++j) {
       const Detection& d = frame.detections[j];
       if (used[j]) continue;
@@ -175,7 +182,8 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
   const WindowFrame& frame = window.currentFrame();
   for (std::size_t j = 0; j < frame.detections.size(); ++j) {
     const Detection& d = frame.detections[j];
-    if (used[j] || d.confidence < config_.birth_min_confidence) continue;
+    const ClassModel& m = config_.model(d.cls);
+    if (used[j] || d.confidence < m.birth_min_confidence) continue;
     const Box3 b = detectionWorld(frame, static_cast<int>(j));
     Track t;
     t.id = next_id_++;
@@ -188,7 +196,8 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
     t.last_update_pose = {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad};
     t.P_post_world = detectionCovarianceWorld(config_, d, frame.ego_block);
     t.hits = 1;
-    t.confirmed = config_.confirm_hits <= 1;
+    t.confidence_sum = d.confidence;
+    t.confirmed = confirms(m, t);
     t.nodes.push_back({frame.frame_index, frame.stamp_s,
                        {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad}, {0.0, 0.0},
                        static_cast<int>(j)});

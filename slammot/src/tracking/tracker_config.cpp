@@ -20,6 +20,25 @@ std::string_view toString(TrackerMethod method) {
   return "conf";
 }
 
+ClassModels defaultClassModels() {
+  ClassModels m;  // car: the values tuned on the simulated vehicles
+  m.pedestrian = m.car;
+  m.cyclist = m.car;
+  return m;
+}
+
+const ClassModel& TrackerConfig::model(ObjectClass cls) const {
+  switch (kittiEvalClass(cls)) {
+    case ObjectClass::kPedestrian: return classes.pedestrian;
+    case ObjectClass::kCyclist: return classes.cyclist;
+    default: return classes.car;
+  }
+}
+
+ClassModel& TrackerConfig::model(ObjectClass cls) {
+  return const_cast<ClassModel&>(static_cast<const TrackerConfig&>(*this).model(cls));
+}
+
 TrackerConfig trackerConfigFor(TrackerMethod method) {
   TrackerConfig c;
   c.method = method;
@@ -40,7 +59,8 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
       c.use_prediction_confidence = false;
-      c.max_reported_misses = c.ab3dmot.max_age_frames - 1;  // its own output rule
+      for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
+        m->max_reported_misses = c.ab3dmot.max_age_frames - 1;  // its own output rule
       break;
   }
   return c;

@@ -12,38 +12,55 @@ namespace slammot {
 namespace {
 
 template <typename T>
-void require(bool ok, const char* field, const char* rule, T value) {
+void require(bool ok, const std::string& field, const char* rule, T value) {
   if (ok) return;
   std::ostringstream msg;
   msg << "tracker." << field << " must be " << rule << " (got " << value << ")";
   throw std::invalid_argument(msg.str());
 }
 
-void requirePositive(double v, const char* field) {
+void requirePositive(double v, const std::string& field) {
   require(std::isfinite(v) && v > 0.0, field, "finite and > 0", v);
 }
 
-void requireNonNegative(double v, const char* field) {
+void requireNonNegative(double v, const std::string& field) {
   require(std::isfinite(v) && v >= 0.0, field, "finite and >= 0", v);
 }
 
-void requireUnit(double v, const char* field) {
+void requireUnit(double v, const std::string& field) {
   require(v >= 0.0 && v <= 1.0, field, "in [0, 1]", v);  // false for NaN
 }
 
-void validateDetectionNoise(const DetectionNoiseConfig& n) {
-  requirePositive(n.sigma_along_ray_m, "detection_noise.sigma_along_ray_m");
-  requirePositive(n.sigma_across_ray_m, "detection_noise.sigma_across_ray_m");
-  requirePositive(n.sigma_z_m, "detection_noise.sigma_z_m");
-  requirePositive(n.sigma_yaw_rad, "detection_noise.sigma_yaw_rad");
+void validateDetectionNoise(const DetectionNoiseConfig& n, const std::string& p) {
+  requirePositive(n.sigma_along_ray_m, p + "detection_noise.sigma_along_ray_m");
+  requirePositive(n.sigma_across_ray_m, p + "detection_noise.sigma_across_ray_m");
+  requirePositive(n.sigma_z_m, p + "detection_noise.sigma_z_m");
+  requirePositive(n.sigma_yaw_rad, p + "detection_noise.sigma_yaw_rad");
 }
 
-void validateProcessNoise(const CtrvNoiseConfig& n) {
-  requirePositive(n.sigma_xy_m_per_sqrt_s, "process_noise.sigma_xy_m_per_sqrt_s");
-  requirePositive(n.sigma_z_m_per_sqrt_s, "process_noise.sigma_z_m_per_sqrt_s");
-  requirePositive(n.sigma_yaw_rad_per_sqrt_s, "process_noise.sigma_yaw_rad_per_sqrt_s");
-  requirePositive(n.sigma_v_mps_per_sqrt_s, "process_noise.sigma_v_mps_per_sqrt_s");
-  requirePositive(n.sigma_omega_radps_per_sqrt_s, "process_noise.sigma_omega_radps_per_sqrt_s");
+void validateProcessNoise(const CtrvNoiseConfig& n, const std::string& p) {
+  requirePositive(n.sigma_xy_m_per_sqrt_s, p + "process_noise.sigma_xy_m_per_sqrt_s");
+  requirePositive(n.sigma_z_m_per_sqrt_s, p + "process_noise.sigma_z_m_per_sqrt_s");
+  requirePositive(n.sigma_yaw_rad_per_sqrt_s, p + "process_noise.sigma_yaw_rad_per_sqrt_s");
+  requirePositive(n.sigma_v_mps_per_sqrt_s, p + "process_noise.sigma_v_mps_per_sqrt_s");
+  requirePositive(n.sigma_omega_radps_per_sqrt_s, p + "process_noise.sigma_omega_radps_per_sqrt_s");
+}
+
+/// `p` is the model's dotted prefix ("classes.pedestrian.").
+void validateClassModel(const ClassModel& m, const std::string& p) {
+  validateDetectionNoise(m.detection_noise, p);
+  validateProcessNoise(m.process_noise, p);
+  requirePositive(m.prediction_gate_max_sigma_m, p + "prediction_gate_max_sigma_m");
+  requireNonNegative(m.prediction_gate_accel_along_mps2, p + "prediction_gate_accel_along_mps2");
+  requireNonNegative(m.prediction_gate_accel_across_mps2, p + "prediction_gate_accel_across_mps2");
+  requireUnit(m.birth_min_confidence, p + "birth_min_confidence");
+  require(m.confirm_hits >= 1, p + "confirm_hits", ">= 1", m.confirm_hits);
+  requireUnit(m.confirm_min_mean_confidence, p + "confirm_min_mean_confidence");
+  require(m.tentative_max_missed_frames >= 0, p + "tentative_max_missed_frames", ">= 0",
+          m.tentative_max_missed_frames);
+  require(m.max_missed_frames >= 0, p + "max_missed_frames", ">= 0", m.max_missed_frames);
+  require(m.max_reported_misses >= 0, p + "max_reported_misses", ">= 0", m.max_reported_misses);
+  requirePositive(m.birth_max_speed_mps, p + "birth_max_speed_mps");
 }
 
 void validateAb3dmot(const Ab3dmotConfig& a) {
@@ -71,26 +88,14 @@ void validateTrackerConfig(const TrackerConfig& c) {
           "<= max_covariance_scale", c.min_covariance_scale);
   // Prediction gate (Eq. 7').
   requirePositive(c.prediction_gate_chi2, "prediction_gate_chi2");
-  requirePositive(c.prediction_gate_max_sigma_m, "prediction_gate_max_sigma_m");
-  requireNonNegative(c.prediction_gate_accel_along_mps2, "prediction_gate_accel_along_mps2");
-  requireNonNegative(c.prediction_gate_accel_across_mps2, "prediction_gate_accel_across_mps2");
   require(c.prediction_gate_min_c_pre > 0.0 && c.prediction_gate_min_c_pre <= 1.0,
           "prediction_gate_min_c_pre", "in (0, 1]", c.prediction_gate_min_c_pre);
-  validateDetectionNoise(c.detection_noise);
-  validateProcessNoise(c.process_noise);
   // Track management.
   requireUnit(c.min_detection_confidence, "min_detection_confidence");
-  requireUnit(c.birth_min_confidence, "birth_min_confidence");
   requireUnit(c.revival_min_confidence, "revival_min_confidence");
-  require(c.confirm_hits >= 1, "confirm_hits", ">= 1", c.confirm_hits);
-  require(c.tentative_max_missed_frames >= 0, "tentative_max_missed_frames", ">= 0",
-          c.tentative_max_missed_frames);
-  require(c.max_missed_frames >= 0, "max_missed_frames", ">= 0", c.max_missed_frames);
-  require(c.max_reported_misses >= 0, "max_reported_misses", ">= 0", c.max_reported_misses);
   require(c.reacquire_min_misses >= 0, "reacquire_min_misses", ">= 0 (0 = off)",
           c.reacquire_min_misses);
   requirePositive(c.reacquire_max_accel_mps2, "reacquire_max_accel_mps2");
-  requirePositive(c.birth_max_speed_mps, "birth_max_speed_mps");
   requireUnit(c.size_smoothing, "size_smoothing");
   // Fixed-lag window (Eq. 11-13).
   require(c.window_frames >= 2, "window_frames", ">= 2", c.window_frames);
@@ -98,6 +103,9 @@ void validateTrackerConfig(const TrackerConfig& c) {
   require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
           c.max_association_rounds);
   validateAb3dmot(c.ab3dmot);
+  validateClassModel(c.classes.car, "classes.car.");
+  validateClassModel(c.classes.pedestrian, "classes.pedestrian.");
+  validateClassModel(c.classes.cyclist, "classes.cyclist.");
 }
 
 }  // namespace slammot

@@ -17,8 +17,8 @@ Eigen::Matrix4d detectorBaseCovariance(const DetectionNoiseConfig& noise,
 /// method does not use detection confidence (Sigma_j = Gamma).
 double detectionCovarianceScale(const TrackerConfig& config, double c_det);
 
-/// Sigma_j in the sensor frame.
-Eigen::Matrix4d detectionCovariance(const TrackerConfig& config,
+/// Sigma_j in the sensor frame, Gamma from the class model of `cls`.
+Eigen::Matrix4d detectionCovariance(const TrackerConfig& config, ObjectClass cls,
                                     const Eigen::Vector3d& center_sensor_m, double c_det);
 
 }  // namespace slammot

@@ -33,7 +33,7 @@ struct GateSigmaCaps {
   double along_m;
   double across_m;
 };
-GateSigmaCaps gateSigmaCaps(const TrackerConfig& config, double tau_s);
+GateSigmaCaps gateSigmaCaps(const ClassModel& model, double tau_s);
 
 /// P_pred of (x, y, z, yaw) in the world frame for a coast of tau_s at speed_mps and heading
 /// yaw_rad; the along- and cross-track sigmas capped.

@@ -35,6 +35,8 @@ struct Track {
   /// Covariance of (x, y, z, yaw), world frame, after the last update (prediction_gate.hpp).
   Eigen::Matrix4d P_post_world = Eigen::Matrix4d::Identity();
   int hits = 0;              ///< Frames with an associated detection.
+  double confidence_sum = 0.0;       ///< Sum of c_det over those frames.
+  double raw_score_sum = 0.0;        ///< Sum of the detector's raw scores over those frames.
   int misses = 0;            ///< Consecutive frames without one.
   int age_frames = 0;
   bool confirmed = false;

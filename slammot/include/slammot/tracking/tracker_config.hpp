@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "slammot/core/object_class.hpp"
+
 namespace slammot {
 
 /// The tracking methods compared in every table (DESIGN 4.8).
@@ -58,6 +60,43 @@ struct Ab3dmotConfig {
   double measurement_variance = 1.0;    ///< R, all seven measured components.
 };
 
+/// What differs between a car, a pedestrian and a cyclist: the detector's noise, the motion
+/// model's process noise, the gate's caps and the track life cycle. Every class has one; the
+/// simulated scenarios (vehicles only) use `car`, whose defaults are the values tuned there.
+struct ClassModel {
+  DetectionNoiseConfig detection_noise;
+  CtrvNoiseConfig process_noise;
+  /// Cap of the track's horizontal sigma in the gate [m] at tau = 0; while the track coasts the
+  /// cap grows by a_sigma tau^2 / 2, the position error of an acceleration of one sigma a_sigma
+  /// over the coast (braking, pulling away, curving), along and across the heading: a fixed cap
+  /// lost the cars that braked or pulled away during a long gap.
+  double prediction_gate_max_sigma_m = 0.5;
+  double prediction_gate_accel_along_mps2 = 1.0;   ///< a_sigma along the heading [m/s^2].
+  double prediction_gate_accel_across_mps2 = 0.5;  ///< a_sigma across the heading [m/s^2].
+  double birth_min_confidence = 0.5;      ///< Unmatched detections at or above start a track.
+  int confirm_hits = 3;                   ///< Hits before a track is reported.
+  /// A track is confirmed only once the mean c_det of its hits reaches this: a real detector's
+  /// false positives repeat in place for several frames, with lower scores than true objects.
+  double confirm_min_mean_confidence = 0.0;
+  int tentative_max_missed_frames = 0;    ///< An unconfirmed track dies after more misses than this.
+  int max_missed_frames = 12;             ///< N: a confirmed track dies after more misses than this.
+  /// A confirmed track is reported (as a box in the output) while it has at most this many
+  /// consecutive misses. It keeps predicting, and can be re-associated with its identity, for
+  /// up to max_missed_frames; only the reporting stops (reporting the whole coast made every
+  /// ended track N false positives). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
+  int max_reported_misses = 2;
+  double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
+};
+
+struct ClassModels {
+  ClassModel car;
+  ClassModel pedestrian;
+  ClassModel cyclist;
+};
+
+/// The documented per-class defaults (tracker_config.cpp says where each value comes from).
+ClassModels defaultClassModels();
+
 struct TrackerConfig {
   TrackerMethod method = TrackerMethod::kConf;
 
@@ -75,31 +114,11 @@ struct TrackerConfig {
   /// (GT ego) this cut conf's ID switches (roundabout 67 -> 15, dense-grid 49 -> 7) and raised MOTA.
   bool gate_with_prediction_covariance = true;
   double prediction_gate_chi2 = 18.47;        ///< chi^2 of 4 dof at 99.9 % (detector bias is heavy-tailed).
-  /// Cap of the track's horizontal sigma in the gate [m] at tau = 0; while the track coasts the
-  /// cap grows by a_sigma tau^2 / 2, the position error of an acceleration of one sigma a_sigma
-  /// over the coast (a car braking for a red light, pulling away, curving), along and across the
-  /// heading. A fixed 0.5 m cap lost the cars that braked or pulled away during a 12-frame gap
-  /// (1-6 m from the prediction; intersection-occlusion ID recovery at k = 12: 0.81).
-  double prediction_gate_max_sigma_m = 0.5;
-  double prediction_gate_accel_along_mps2 = 1.0;   ///< a_sigma along the heading [m/s^2].
-  double prediction_gate_accel_across_mps2 = 0.5;  ///< a_sigma across the heading [m/s^2].
   double prediction_gate_min_c_pre = 0.5;     ///< c_pre floor in Eq. 7': a ghost's decaying c_pre
                                               ///< must not widen the gate without bound.
-  DetectionNoiseConfig detection_noise;
-  CtrvNoiseConfig process_noise;
 
   // Track management (Sec. III-D, last paragraph).
   double min_detection_confidence = 0.1;  ///< Detections below are discarded before anything else.
-  double birth_min_confidence = 0.5;      ///< Unmatched detections at or above start a track.
-  int confirm_hits = 3;                   ///< Hits before a track is reported.
-  int tentative_max_missed_frames = 0;    ///< An unconfirmed track dies after more misses than this.
-  int max_missed_frames = 12;             ///< N: a confirmed track dies after more misses than this.
-  /// A confirmed track is reported (as a box in the output) while it has at most this many
-  /// consecutive misses. It keeps predicting, and can be re-associated with its identity, for
-  /// up to max_missed_frames; only the reporting stops. Reporting the whole N = 12 frame coast
-  /// made every ended or lost track 12 false positives (roundabout: ~870 predicted-only boxes,
-  /// precision 0.61). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
-  int max_reported_misses = 2;
   /// A track that takes a detection after at least this many consecutive misses is re-seated:
   /// its window's nodes are all predictions then, the fixed-lag anchor among them, so the solve
   /// cannot move the state to where the object went (a car braking for a red light during a
@@ -118,7 +137,6 @@ struct TrackerConfig {
   /// least this confident (in the Eq. 7' gate, gate_with_prediction_covariance): the gate that
   /// widens while it coasts must not let clutter keep a lost track alive.
   double revival_min_confidence = 0.3;
-  double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
   double size_smoothing = 0.3;            ///< Weight of a new detection in the box-size average.
   bool class_aware = true;                ///< Only detections of the track's KITTI class associate.
   bool correct_yaw_flips = true;          ///< Flip a detection's yaw by pi when it opposes the track.
@@ -129,6 +147,11 @@ struct TrackerConfig {
   int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
 
   Ab3dmotConfig ab3dmot;
+
+  /// Per-class models (car-like, pedestrian, cyclist; kittiEvalClass decides which).
+  ClassModels classes = defaultClassModels();
+  const ClassModel& model(ObjectClass cls) const;
+  ClassModel& model(ObjectClass cls);
 };
 
 /// The method's documented defaults: conf = all of the above; conf-pred = Sigma_j = Gamma and
