@@ -101,12 +101,55 @@ TEST(TrackReporting, IsReportedFollowsMaxReportedMisses) {
   TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
   cfg.classes.car.max_reported_misses = 2;
   TrackOutput o;
+  o.mean_confidence = 0.9;
   o.misses = 2;
   EXPECT_TRUE(isReported(cfg, o));
   o.misses = 3;
   EXPECT_FALSE(isReported(cfg, o));
   EXPECT_EQ(trackerConfigFor(TrackerMethod::kAb3dmot).classes.car.max_reported_misses,
             trackerConfigFor(TrackerMethod::kAb3dmot).ab3dmot.max_age_frames - 1);
+}
+
+// A persistent false positive (middling scores) is kept but not reported; methods without the
+// detection confidence report by the hit rules alone.
+TEST(TrackReporting, ConfReportsOnlyTracksWhoseMeanConfidenceReachesTheClassThreshold) {
+  TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
+  cfg.classes.pedestrian.report_min_mean_confidence = 0.8;
+  TrackOutput o;
+  o.cls = ObjectClass::kPedestrian;
+  o.mean_confidence = 0.79;
+  EXPECT_FALSE(isReported(cfg, o));
+  o.mean_confidence = 0.8;
+  EXPECT_TRUE(isReported(cfg, o));
+  o.cls = ObjectClass::kCar;
+  o.mean_confidence = 0.5;
+  EXPECT_EQ(isReported(cfg, o), 0.5 >= cfg.classes.car.report_min_mean_confidence);
+  for (TrackerMethod m : {TrackerMethod::kConfPred, TrackerMethod::kFg3dmot, TrackerMethod::kAb3dmot})
+    EXPECT_TRUE(isReported(trackerConfigFor(m), o));
+}
+
+TEST(TrackScore, MeanOfTheHitsOrTheLastHitWhicheverIsLarger) {
+  Track t;
+  t.hits = 4;
+  t.raw_score_sum = 8.0;
+  t.last_det_raw_score = 1.0;
+  EXPECT_DOUBLE_EQ(trackScore(t), 2.0);  // one weak frame does not sink a strong track
+  t.last_det_raw_score = 5.0;
+  EXPECT_DOUBLE_EQ(trackScore(t), 5.0);
+}
+
+TEST(UnknownEgoMotion, WidensEveryClassModelToTheFloorsAndKeepsWiderValues) {
+  TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
+  cfg.classes.cyclist.prediction_gate_max_sigma_m = 3.0;
+  const TrackerConfig w = withUnknownEgoMotion(cfg);
+  for (const ClassModel* m : {&w.classes.car, &w.classes.pedestrian, &w.classes.cyclist}) {
+    EXPECT_GE(m->process_noise.sigma_xy_m_per_sqrt_s, cfg.unknown_ego_sigma_xy_m_per_sqrt_s);
+    EXPECT_GE(m->prediction_gate_max_sigma_m, cfg.unknown_ego_gate_max_sigma_m);
+    EXPECT_GE(m->prediction_gate_accel_across_mps2, cfg.unknown_ego_gate_accel_across_mps2);
+  }
+  EXPECT_DOUBLE_EQ(w.classes.cyclist.prediction_gate_max_sigma_m, 3.0);
+  EXPECT_DOUBLE_EQ(w.classes.car.prediction_gate_accel_along_mps2,
+                   cfg.classes.car.prediction_gate_accel_along_mps2);  // untouched
 }
 
 }  // namespace

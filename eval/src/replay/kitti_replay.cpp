@@ -110,8 +110,12 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
   r.poses_dir = config.out / method / "poses";
   ProgressBar bar(method, "frames", config.progress);
   const SlamMotConfig method_config = coreConfigFor(*pipeline_method, config.core, "--set");
+  SlamMotConfig sensor_frame_config = method_config;
+  sensor_frame_config.tracker = withUnknownEgoMotion(method_config.tracker);
   for (const KittiSequenceInput& in : inputs) {
-    SlamMot pipeline(method_config);
+    // Tracking-only without poses runs in the sensor frame: the ego motion is unknown.
+    const bool ego_unknown = !full_mode && in.T_world_ego.empty();
+    SlamMot pipeline(ego_unknown ? sensor_frame_config : method_config);
     std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
     std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
     for (int f = 0; f < in.spec.num_frames; ++f) {

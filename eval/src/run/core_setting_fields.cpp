@@ -38,7 +38,7 @@ const Table<ClassModel>& classModelFields() {
       SLAMMOT_FIELD(S, prediction_gate_max_sigma_m),
       SLAMMOT_FIELD(S, prediction_gate_accel_along_mps2),
       SLAMMOT_FIELD(S, prediction_gate_accel_across_mps2), SLAMMOT_FIELD(S, birth_min_confidence),
-      SLAMMOT_FIELD(S, confirm_hits), SLAMMOT_FIELD(S, confirm_min_mean_confidence),
+      SLAMMOT_FIELD(S, confirm_hits), SLAMMOT_FIELD(S, report_min_mean_confidence),
       SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
       SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps)};
   return t;
@@ -56,6 +56,9 @@ const Table<TrackerConfig>& trackerFields() {
       SLAMMOT_FIELD(S, prediction_gate_min_c_pre), SLAMMOT_FIELD(S, min_detection_confidence),
       SLAMMOT_FIELD(S, reacquire_min_misses), SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
       SLAMMOT_FIELD(S, revival_min_confidence),
+      SLAMMOT_FIELD(S, unknown_ego_sigma_xy_m_per_sqrt_s),
+      SLAMMOT_FIELD(S, unknown_ego_gate_max_sigma_m),
+      SLAMMOT_FIELD(S, unknown_ego_gate_accel_across_mps2),
       SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),
       SLAMMOT_FIELD(S, correct_yaw_flips), SLAMMOT_FIELD(S, window_frames),
       SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds)};

@@ -34,6 +34,11 @@ std::vector<Detection> filterDetections(const TrackerConfig& config,
   return out;
 }
 
+double trackScore(const Track& track) {
+  const double mean = track.raw_score_sum / std::max(track.hits, 1);
+  return std::max(mean, track.last_det_raw_score);
+}
+
 TrackOutput toTrackOutput(const Track& track) {
   TrackOutput o;
   o.id = track.id;
@@ -42,15 +47,19 @@ TrackOutput toTrackOutput(const Track& track) {
   o.speed_mps = track.current().velocity[0];
   o.yaw_rate_radps = track.current().velocity[1];
   o.confidence = track.c_pre;
-  o.score = track.last_det_raw_score;  // the detector's ranking, as AB3DMOT writes it
+  o.score = trackScore(track);
   o.updated = track.misses == 0;
   o.age_frames = track.age_frames;
   o.misses = track.misses;
+  o.hits = track.hits;
+  o.mean_confidence = track.confidence_sum / std::max(track.hits, 1);
   return o;
 }
 
 bool isReported(const TrackerConfig& config, const TrackOutput& track) {
-  return track.misses <= config.model(track.cls).max_reported_misses;
+  const ClassModel& m = config.model(track.cls);
+  return track.misses <= m.max_reported_misses &&
+         track.mean_confidence >= m.report_min_mean_confidence;
 }
 
 FactorGraphTracker::FactorGraphTracker(const TrackerConfig& config)

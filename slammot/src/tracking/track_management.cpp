@@ -64,6 +64,7 @@ void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& f
   t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.alpha);  // Eq. 7
   t.last_det_confidence = d.confidence;
   t.last_det_raw_score = d.raw_score;
+  t.raw_score_sum += d.raw_score;
   t.last_update_stamp_s = t.current().stamp_s;
   ++t.hits;
   t.confidence_sum += d.confidence;
@@ -72,10 +73,7 @@ void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& f
   t.size_m = (1.0 - config.size_smoothing) * t.size_m + config.size_smoothing * d.box_sensor.size_m();
 }
 
-/// Enough hits, and hits confident enough on average (ClassModel::confirm_min_mean_confidence).
-bool confirms(const ClassModel& m, const Track& t) {
-  return t.hits >= m.confirm_hits && t.confidence_sum >= m.confirm_min_mean_confidence * t.hits;
-}
+bool confirms(const ClassModel& m, const Track& t) { return t.hits >= m.confirm_hits; }
 
 void miss(Track& t) {
   t.c_pre = t.c_hat;  // Eq. 1 only
@@ -192,6 +190,7 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
     t.c_pre = t.c_hat = kNewTrackConfidence;  // Eq. 7, first case
     t.last_det_confidence = d.confidence;
     t.last_det_raw_score = d.raw_score;
+    t.raw_score_sum = d.raw_score;
     t.last_update_stamp_s = frame.stamp_s;
     t.last_update_pose = {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad};
     t.P_post_world = detectionCovarianceWorld(config_, d, frame.ego_block);

@@ -1,5 +1,7 @@
 #include "slammot/tracking/tracker_config.hpp"
 
+#include <algorithm>
+
 namespace slammot {
 
 std::optional<TrackerMethod> parseTrackerMethod(std::string_view name) {
@@ -22,10 +24,25 @@ std::string_view toString(TrackerMethod method) {
 
 ClassModels defaultClassModels() {
   ClassModels m;  // car: the values tuned on the simulated vehicles
+  // Tuned on the KITTI training sequences outside val (eval/BENCHMARKS.md): the mean c_det of
+  // a persistent false positive (PointRCNN, sigmoid) stays below that of a true object.
+  m.car.report_min_mean_confidence = 0.7;
+  // Pedestrians and cyclists: the tuning split holds too few of them (23 and 9 true tracks) to
+  // tell any other value from the car's apart, so they start from the car's model.
   m.pedestrian = m.car;
   m.cyclist = m.car;
   return m;
 }
+
+namespace {
+
+/// Methods that do not use the detection confidence report by the hit rules alone.
+void reportWithoutDetectionConfidence(TrackerConfig& c) {
+  for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
+    m->report_min_mean_confidence = 0.0;
+}
+
+}  // namespace
 
 const ClassModel& TrackerConfig::model(ObjectClass cls) const {
   switch (kittiEvalClass(cls)) {
@@ -39,6 +56,17 @@ ClassModel& TrackerConfig::model(ObjectClass cls) {
   return const_cast<ClassModel&>(static_cast<const TrackerConfig&>(*this).model(cls));
 }
 
+TrackerConfig withUnknownEgoMotion(TrackerConfig c) {
+  for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist}) {
+    double& q = m->process_noise.sigma_xy_m_per_sqrt_s;
+    q = std::max(q, c.unknown_ego_sigma_xy_m_per_sqrt_s);
+    m->prediction_gate_max_sigma_m = std::max(m->prediction_gate_max_sigma_m, c.unknown_ego_gate_max_sigma_m);
+    m->prediction_gate_accel_across_mps2 =
+        std::max(m->prediction_gate_accel_across_mps2, c.unknown_ego_gate_accel_across_mps2);
+  }
+  return c;
+}
+
 TrackerConfig trackerConfigFor(TrackerMethod method) {
   TrackerConfig c;
   c.method = method;
@@ -48,17 +76,20 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
     case TrackerMethod::kConfPred:
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
+      reportWithoutDetectionConfidence(c);
       break;
     case TrackerMethod::kFg3dmot:
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
       c.use_prediction_confidence = false;
       c.gate_with_prediction_covariance = false;  // as published: Eq. 7 gate on Gamma
+      reportWithoutDetectionConfidence(c);
       break;
     case TrackerMethod::kAb3dmot:
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
       c.use_prediction_confidence = false;
+      reportWithoutDetectionConfidence(c);
       for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
         m->max_reported_misses = c.ab3dmot.max_age_frames - 1;  // its own output rule
       break;

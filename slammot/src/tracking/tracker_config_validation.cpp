@@ -55,7 +55,7 @@ void validateClassModel(const ClassModel& m, const std::string& p) {
   requireNonNegative(m.prediction_gate_accel_across_mps2, p + "prediction_gate_accel_across_mps2");
   requireUnit(m.birth_min_confidence, p + "birth_min_confidence");
   require(m.confirm_hits >= 1, p + "confirm_hits", ">= 1", m.confirm_hits);
-  requireUnit(m.confirm_min_mean_confidence, p + "confirm_min_mean_confidence");
+  requireUnit(m.report_min_mean_confidence, p + "report_min_mean_confidence");
   require(m.tentative_max_missed_frames >= 0, p + "tentative_max_missed_frames", ">= 0",
           m.tentative_max_missed_frames);
   require(m.max_missed_frames >= 0, p + "max_missed_frames", ">= 0", m.max_missed_frames);
@@ -102,6 +102,9 @@ void validateTrackerConfig(const TrackerConfig& c) {
   require(c.solver_max_iterations >= 1, "solver_max_iterations", ">= 1", c.solver_max_iterations);
   require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
           c.max_association_rounds);
+  requirePositive(c.unknown_ego_sigma_xy_m_per_sqrt_s, "unknown_ego_sigma_xy_m_per_sqrt_s");
+  requirePositive(c.unknown_ego_gate_max_sigma_m, "unknown_ego_gate_max_sigma_m");
+  requireNonNegative(c.unknown_ego_gate_accel_across_mps2, "unknown_ego_gate_accel_across_mps2");
   validateAb3dmot(c.ab3dmot);
   validateClassModel(c.classes.car, "classes.car.");
   validateClassModel(c.classes.pedestrian, "classes.pedestrian.");

@@ -28,6 +28,8 @@ struct TrackOutput {
   bool updated = false;          ///< Matched a detection this frame (false: predicted only).
   int age_frames = 0;
   int misses = 0;                ///< Consecutive frames without a match.
+  int hits = 0;                  ///< Frames with a match over the track's life.
+  double mean_confidence = 0.0;  ///< Mean c_det over the hits.
 };
 
 }  // namespace slammot

@@ -22,14 +22,19 @@ namespace slammot {
 std::vector<Detection> filterDetections(const TrackerConfig& config,
                                         const std::vector<Detection>& detections);
 
-/// Output record of a track (id, world box, velocity, c_pre). score = the raw detector score of
-/// its last associated detection: c_det (a sigmoid of PointRCNN's logits) saturates near 1 and
-/// c_pre * c_det reorders confident tracks by their coasting history, which spoils the KITTI
-/// devkit's score-threshold sweep (sAMOTA); the raw score keeps the detector's ranking.
+/// The score a track's box is written with: the larger of the mean raw detector score over its
+/// hits and the raw score of its last hit. Raw scores keep the detector's ranking (c_det, a sigmoid
+/// of PointRCNN's logits, saturates near 1); the mean ranks a persistent false positive (many
+/// middling scores) below a true object, and the max keeps a box that just became confident.
+/// The devkit's score sweep (sAMOTA) cuts whole tracks instead of fragmenting them.
+double trackScore(const Track& track);
+
+/// Output record of a track (id, world box, velocity, c_pre, trackScore).
 TrackOutput toTrackOutput(const Track& track);
 
-/// Whether a confirmed track's output goes into the reported set: at most
-/// config.max_reported_misses consecutive misses (predicted-only boxes beyond are not reported).
+/// Whether a confirmed track's output goes into the reported set: at most the class model's
+/// max_reported_misses consecutive misses (predicted-only boxes beyond are not reported) and a
+/// mean c_det of at least its report_min_mean_confidence.
 bool isReported(const TrackerConfig& config, const TrackOutput& track);
 
 class FactorGraphTracker {

@@ -75,9 +75,11 @@ struct ClassModel {
   double prediction_gate_accel_across_mps2 = 0.5;  ///< a_sigma across the heading [m/s^2].
   double birth_min_confidence = 0.5;      ///< Unmatched detections at or above start a track.
   int confirm_hits = 3;                   ///< Hits before a track is reported.
-  /// A track is confirmed only once the mean c_det of its hits reaches this: a real detector's
-  /// false positives repeat in place for several frames, with lower scores than true objects.
-  double confirm_min_mean_confidence = 0.0;
+  /// A confirmed track is reported only while the mean c_det of its hits is at least this: a
+  /// real detector's false positives repeat in place for several frames, with lower scores than
+  /// true objects. The track lives on unreported, so a true object whose first detections were
+  /// weak keeps its identity when they grow stronger.
+  double report_min_mean_confidence = 0.0;
   int tentative_max_missed_frames = 0;    ///< An unconfirmed track dies after more misses than this.
   int max_missed_frames = 12;             ///< N: a confirmed track dies after more misses than this.
   /// A confirmed track is reported (as a box in the output) while it has at most this many
@@ -146,6 +148,13 @@ struct TrackerConfig {
   int solver_max_iterations = 10;
   int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
 
+  // A stream without ego poses (sensor frame): the ego's own motion shows as object motion that
+  // CTRV cannot explain (a turn swings every object sideways, braking shifts it along the ray).
+  // withUnknownEgoMotion() raises every class model's position noise and gate caps to these.
+  double unknown_ego_sigma_xy_m_per_sqrt_s = 1.5;
+  double unknown_ego_gate_max_sigma_m = 0.8;
+  double unknown_ego_gate_accel_across_mps2 = 2.0;
+
   Ab3dmotConfig ab3dmot;
 
   /// Per-class models (car-like, pedestrian, cyclist; kittiEvalClass decides which).
@@ -157,6 +166,10 @@ struct TrackerConfig {
 /// The method's documented defaults: conf = all of the above; conf-pred = Sigma_j = Gamma and
 /// uniform weights; fg3dmot = additionally c_pre := 1 in the gate; ab3dmot = the Kalman baseline.
 TrackerConfig trackerConfigFor(TrackerMethod method);
+
+/// `config` for a stream whose ego poses are unknown (identity): each class model's position
+/// process noise and gate caps at least the unknown_ego_* values.
+TrackerConfig withUnknownEgoMotion(TrackerConfig config);
 
 /// Throws std::invalid_argument naming the first unusable field (tracker_config_validation.cpp).
 void validateTrackerConfig(const TrackerConfig& config);
