@@ -1,4 +1,5 @@
-// `slammot sweep STUDY.yaml [--jobs N] [--emit-jobs FILE] [--out DIR]` | `slammot sweep --merge DIR`.
+// `slammot sweep STUDY.yaml [--jobs N] [--emit-jobs FILE] [--out DIR]` | `slammot sweep --merge DIR
+// [--allow-partial]`.
 
 #include <iostream>
 
@@ -23,6 +24,8 @@ void setupSweep(CLI::App& app, int& exit_code) {
   auto* merge = cmd->add_option("--merge", opts->merge_dir,
                                 "Only merge DIR/job-*/results.json into tables and curves");
   merge->excludes(study);
+  cmd->add_flag("--allow-partial", opts->allow_partial,
+                "Exit 0 (with a warning) when jobs are missing or failed; without it that is exit 1");
   cmd->add_flag("--quiet", opts->quiet, "No progress bar");
   cmd->add_flag("--no-report", *no_report, "Skip sweep_report.html");
   cmd->callback([opts, no_report, &exit_code]() {

@@ -75,6 +75,17 @@ TEST(Cli, SweepErrors) {
   EXPECT_NE(merge.output.find("/nonexistent/sweep"), std::string::npos);
 }
 
+TEST(Cli, MergeWithAFailedJobExitsOneUnlessAllowPartial) {
+  const auto dir = slammot::test::freshTempDir("slammot_cli_partial_merge");
+  std::filesystem::create_directories(dir / "job-0001");  // never finished: no results.json
+  const auto strict = runCli("sweep --merge " + dir.string() + " --no-report");
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("job-0001: not run"), std::string::npos) << strict.output;
+  const auto partial = runCli("sweep --merge " + dir.string() + " --no-report --allow-partial");
+  EXPECT_EQ(partial.exit_code, 0) << partial.output;
+  EXPECT_NE(partial.output.find("warning"), std::string::npos) << partial.output;
+}
+
 TEST(Cli, HelpListsTheFlags) {
   const auto r = runCli("run --help");
   EXPECT_EQ(r.exit_code, 0);

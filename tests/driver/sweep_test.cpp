@@ -176,6 +176,66 @@ TEST(SweepMerge, AggregatesFabricatedRuns) {
   EXPECT_NE(table.find("job-0099"), std::string::npos);
 }
 
+/// A sweep folder of two finished jobs, one that failed (log.txt only), one whose run was cut
+/// (status "running") and one that jobs.txt lists but has no folder.
+std::filesystem::path partialSweep(const std::string& name) {
+  const auto dir = test::freshTempDir(name);
+  fabricateJob(dir, 1, 0, 1);
+  fabricateJob(dir, 2, 4, 1);
+  writeFileAtomic(dir / "job-0003" / "log.txt", "slammot run: error: boom\n");
+  fabricateJob(dir, 4, 8, 1);
+  auto cut = nlohmann::json::parse(std::ifstream(dir / "job-0004" / "results.json"));
+  cut["status"] = "running";
+  writeFileAtomic(dir / "job-0004" / "results.json", cut.dump());
+  std::string jobs;
+  for (int n = 1; n <= 5; ++n)
+    jobs += "/opt/slammot run smoke --seed 1 --out '" + dir.string() + "/job-000" +
+            std::to_string(n) + "' --quiet --no-report\n";
+  writeFileAtomic(dir / "jobs.txt", jobs);
+  return dir;
+}
+
+TEST(SweepMerge, NamesFailedCutAndAbsentJobs) {
+  const SweepMerge m = mergeSweep(partialSweep("merge_partial_list"));
+  EXPECT_EQ(m.missing, (std::vector<std::string>{"job-0003", "job-0004", "job-0005"}));
+  ASSERT_EQ(m.missing_why.size(), 3u);
+  EXPECT_NE(m.missing_why[0].find("log.txt"), std::string::npos) << m.missing_why[0];
+  EXPECT_NE(m.missing_why[1].find("running"), std::string::npos) << m.missing_why[1];
+  EXPECT_NE(m.missing_why[2].find("jobs.txt"), std::string::npos) << m.missing_why[2];
+  EXPECT_EQ(m.rows.size(), 2u * 2u) << "the cut job's figures stay out of the tables";
+}
+
+TEST(SweepCommand, PartialMergeExitsOneUnlessAllowed) {
+  const auto dir = partialSweep("merge_partial");
+  SweepOptions o;
+  o.merge_dir = dir;
+  o.report = false;
+  std::ostringstream out, err;
+  EXPECT_EQ(sweepCommand(o, out, err), 1) << err.str();
+  EXPECT_NE(err.str().find("3 job(s) missing or failed"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("job-0003"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("--allow-partial"), std::string::npos) << err.str();
+  EXPECT_TRUE(std::filesystem::exists(dir / "sweep_curve.csv")) << "what merged is written";
+
+  o.allow_partial = true;
+  std::ostringstream out2, err2;
+  EXPECT_EQ(sweepCommand(o, out2, err2), 0) << err2.str();
+  EXPECT_NE(err2.str().find("warning"), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("job-0005"), std::string::npos) << err2.str();
+}
+
+TEST(SweepCommand, CompleteMergeExitsZero) {
+  const auto dir = test::freshTempDir("merge_complete");
+  fabricateJob(dir, 1, 0, 1);
+  fabricateJob(dir, 2, 4, 1);
+  SweepOptions o;
+  o.merge_dir = dir;
+  o.report = false;
+  std::ostringstream out, err;
+  EXPECT_EQ(sweepCommand(o, out, err), 0) << err.str();
+  EXPECT_EQ(err.str(), "");
+}
+
 TEST(SweepMerge, EmptyFolderIsAnError) {
   const auto dir = test::freshTempDir("merge_empty");
   EXPECT_THROW(mergeSweep(dir), std::runtime_error);

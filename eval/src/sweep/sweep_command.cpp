@@ -26,26 +26,43 @@ std::string selfExecutable() {
   return std::string(buf, static_cast<std::size_t>(n));
 }
 
+/// Names every missing job on `err`; a partial merge is an error (1) unless allowed, so a CI step
+/// or script never takes curves with holes for complete ones.
+int partialVerdict(const MergeOutcome& merged, bool allow_partial, std::ostream& err) {
+  if (merged.missing.empty()) return 0;
+  const char* kind = allow_partial ? "warning" : "error";
+  err << "slammot sweep: " << kind << ": " << merged.missing.size()
+      << " job(s) missing or failed:\n";
+  for (const auto& line : merged.missing) err << "  " << line << "\n";
+  if (allow_partial) {
+    err << "slammot sweep: warning: merged the other jobs anyway (--allow-partial)\n";
+    return 0;
+  }
+  err << "slammot sweep: error: the tables hold the other jobs only; rerun the missing ones, or "
+         "pass --allow-partial to accept a partial merge\n";
+  return 1;
+}
+
 }  // namespace
 
-std::string mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) {
+MergeOutcome mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) {
   const SweepMerge merge = mergeSweep(dir);
   writeFileAtomic(dir / "sweep_runs.csv", sweepRunsCsv(merge));
   writeFileAtomic(dir / "sweep_curve.csv", sweepCurveCsv(merge));
-  const std::string table = formatSweepTable(merge);
+  MergeOutcome outcome{formatSweepTable(merge), merge.missing_why};
   if (report) {
-    const ReportOutcome r = writeSweepReport(dir, table);
+    const ReportOutcome r = writeSweepReport(dir, outcome.table);
     if (!r.warning.empty()) err << "slammot sweep: warning: " << r.warning << "\n";
   }
-  return table;
+  return outcome;
 }
 
 int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.merge_dir.empty()) {
     try {
-      out << mergeAndWrite(o.merge_dir, o.report, err);
-      out << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
-      return 0;
+      const MergeOutcome merged = mergeAndWrite(o.merge_dir, o.report, err);
+      out << merged.table << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
+      return partialVerdict(merged, o.allow_partial, err);
     } catch (const std::exception& e) {
       err << "slammot sweep: error: " << e.what() << "\n";
       return 1;
@@ -99,10 +116,12 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
       if (status[i] != 0)
         err << "slammot sweep: " << jobs[i].id << " failed (exit " << status[i] << "), see "
             << (jobs[i].out_dir / "log.txt").string() << "\n";
-    out << mergeAndWrite(dir, o.report, err);
-    out << "sweep folder: " << dir.string() << " (" << jobs.size() - failed_count << "/"
-        << jobs.size() << " jobs ok)\n";
-    return failed_count == 0 ? 0 : 1;
+    const MergeOutcome merged = mergeAndWrite(dir, o.report, err);
+    out << merged.table << "sweep folder: " << dir.string() << " ("
+        << jobs.size() - static_cast<std::size_t>(failed_count) << "/" << jobs.size()
+        << " jobs ok)\n";
+    const int verdict = partialVerdict(merged, o.allow_partial, err);
+    return failed_count != 0 && !o.allow_partial ? 1 : verdict;
   } catch (const std::exception& e) {
     err << "slammot sweep: error: " << e.what() << "\n";
     return 1;

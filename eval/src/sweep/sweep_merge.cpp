@@ -1,6 +1,7 @@
 #include "eval/sweep/sweep_merge.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -101,6 +102,39 @@ std::vector<CurvePoint> curve(const SweepMerge& m) {
   return points;
 }
 
+/// Why a job folder gives no usable results, or "" when it does. A run writes results.json last,
+/// so without it the job failed (its log.txt, written by `sweep`, says why) or never ran.
+std::string jobProblem(const fs::path& job) {
+  const fs::path results = job / "results.json";
+  if (!fs::exists(results))
+    return fs::exists(job / "log.txt")
+               ? "failed or interrupted: no results.json, see " + (job / "log.txt").string()
+               : "not run: no results.json";
+  const auto j = readJson(results);
+  const auto status = j.find("status");
+  if (status != j.end() && status->is_string() && status->get<std::string>() != "complete")
+    return "incomplete: results.json has status \"" + status->get<std::string>() + "\"";
+  return "";
+}
+
+/// Job ids that DIR/jobs.txt lists: the last "job-<digits>" of each line's `--out` argument (the
+/// path may be shell-quoted, so it is not split on blanks).
+std::vector<std::string> listedJobs(const fs::path& dir) {
+  std::vector<std::string> ids;
+  std::ifstream in(dir / "jobs.txt");
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(" --out ");
+    if (at == std::string::npos) continue;
+    const std::string out = line.substr(at + 7, line.find(" --", at + 7) - (at + 7));
+    const auto job = out.rfind("job-");
+    if (job == std::string::npos) continue;
+    auto end = job + 4;
+    while (end < out.size() && std::isdigit(static_cast<unsigned char>(out[end]))) ++end;
+    if (end > job + 4) ids.push_back(out.substr(job, end - job));
+  }
+  return ids;
+}
+
 }  // namespace
 
 SweepMerge mergeSweep(const fs::path& dir) {
@@ -120,8 +154,10 @@ SweepMerge mergeSweep(const fs::path& dir) {
   std::sort(jobs.begin(), jobs.end());
   for (const auto& job : jobs) {
     const std::string id = job.filename().string();
-    if (!fs::exists(job / "results.json")) {
+    const std::string problem = jobProblem(job);
+    if (!problem.empty()) {
       m.missing.push_back(id);
+      m.missing_why.push_back(id + ": " + problem);
       continue;
     }
     const RunResults results = readRunResults((job / "results.json").string());
@@ -141,6 +177,11 @@ SweepMerge mergeSweep(const fs::path& dir) {
       m.rows.push_back(std::move(row));
     }
   }
+  for (const auto& id : listedJobs(dir))
+    if (!fs::is_directory(dir / id)) {
+      m.missing.push_back(id);
+      m.missing_why.push_back(id + ": listed in jobs.txt, no folder");
+    }
   if (m.curve_axis.empty() &&
       std::find(m.axes.begin(), m.axes.end(), "gap_length") != m.axes.end())
     m.curve_axis = "gap_length";

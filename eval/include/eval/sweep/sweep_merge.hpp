@@ -25,9 +25,13 @@ struct SweepMerge {
   std::string curve_axis;            ///< May be empty (then the curve is per axis combination).
   std::vector<SweepRow> rows;
   std::vector<std::string> missing;  ///< Jobs without a readable results.json (failed, not run).
+  /// One line per job in `missing`, saying why ("job-0003: failed or interrupted (...)").
+  std::vector<std::string> missing_why;
 };
 
 /// Reads the sweep folder. Throws when DIR has no job-* folder at all or a file is malformed.
+/// A job is missing when its folder has no results.json, a results.json whose "status" is not
+/// "complete", or (listed in DIR/jobs.txt) no folder at all.
 SweepMerge mergeSweep(const std::filesystem::path& dir);
 
 /// One row per (job, method): job, seed, axes..., method, mota, hota, idsw, frag, id_recovery
