@@ -9,6 +9,7 @@ slammot_add_test(NAME test_driver
     run_outputs_test.cpp
     static_map_pcd_test.cpp
     sweep_test.cpp
+    trajectory_files_test.cpp
     yaml_overrides_test.cpp
   LIBS slammot_driver
   LABELS unit)
@@ -20,3 +21,13 @@ slammot_add_test(NAME test_driver_report
   SOURCES report_test.cpp driver_test_stream.cpp
   LIBS slammot_driver
   LABELS integration)
+
+# A short real run through the CLI: its TUM trajectories read back give results.json's ATE.
+slammot_add_test(NAME test_driver_trajectories
+  SOURCES trajectory_ate_test.cpp driver_test_stream.cpp
+  LIBS slammot_driver
+  LABELS integration)
+add_dependencies(test_driver_trajectories slammot_cli)
+target_compile_definitions(test_driver_trajectories PRIVATE
+  SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
+

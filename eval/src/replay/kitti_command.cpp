@@ -6,6 +6,7 @@
 
 #include "eval/replay/kitti_replay.hpp"
 #include "eval/replay/kitti_replay_report.hpp"
+#include "eval/replay/replay_trajectories.hpp"
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/yaml_overrides.hpp"
@@ -68,6 +69,7 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
 
     const auto t0 = std::chrono::steady_clock::now();
     const KittiReplayResult result = runKittiReplay(config, out);
+    writeReplayTrajectories(config, result);
     std::vector<KittiMethodReport> reports;
     if (canEvaluateKittiReplay(config, result)) {
       KittiReplayReportConfig rc;

@@ -16,4 +16,5 @@ target_sources(slammot_driver PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_outputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_tables.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sim_frame_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory_outputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/yaml_overrides.cpp)

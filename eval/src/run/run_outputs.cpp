@@ -1,6 +1,7 @@
 #include "eval/run/run_outputs.hpp"
 
 #include "eval/run/run_tables.hpp"
+#include "eval/run/trajectory_outputs.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot::eval {
@@ -18,7 +19,9 @@ std::vector<std::string> writeRunOutputs(const std::filesystem::path& dir, const
   std::filesystem::create_directories(dir);
   std::vector<std::string> written;
   // Tables first, results.json last: a results.json present means the run's tables are complete.
-  for (const auto& [name, text] : runTables(run, eval)) {
+  std::vector<std::pair<std::string, std::string>> files = runTrajectoryFiles(run);
+  for (const auto& table : runTables(run, eval)) files.push_back(table);
+  for (const auto& [name, text] : files) {
     writeFileAtomic(dir / name, text);
     written.push_back(name);
   }

@@ -1,0 +1,35 @@
+#include "eval/replay/replay_trajectories.hpp"
+
+#include <string>
+
+#include "eval/kitti/poses.hpp"
+#include "eval/run_paths.hpp"
+#include "eval/trajectory/tum_file.hpp"
+
+namespace slammot::eval {
+namespace {
+
+std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
+  return "Ego poses of the replay, one per frame of the sequence (frame i at t = i * " +
+         std::to_string(frame_period_s) + " s).\n"
+         "Frame: the LiDAR (velodyne) frame, x forward, y left, z up: T_world_lidar, 6-DoF, with\n"
+         "world = the pipeline's world frame. NOT the camera frame of KITTI odometry poses\n"
+         "(those are T_cam0_cami; convert with T_velo = Tr^-1 T_cam Tr before comparing).\n"
+         "  <seq>.txt  KITTI odometry layout: row-major 3x4 [R|t] per line\n"
+         "  <seq>.tum  TUM RGB-D: t x y z qx qy qz qw\n"
+         "Mode: " + result.mode + "\n" +
+         "Ego poses given: " + (result.ego_source.empty() ? "none" : result.ego_source) + "\n";
+}
+
+}  // namespace
+
+void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayResult& result) {
+  for (const MethodReplayResult& m : result.methods) {
+    for (std::size_t s = 0; s < m.T_world_ego.size() && s < result.sequences.size(); ++s)
+      writeTumTrajectory(m.poses_dir / (result.sequences[s].name + ".tum"),
+                         toTrajectory(m.T_world_ego[s], config.frame_period_s));
+    writeFileAtomic(m.poses_dir / "FRAME.txt", frameNote(result, config.frame_period_s));
+  }
+}
+
+}  // namespace slammot::eval
