@@ -4,6 +4,7 @@ slammot_add_test(NAME test_driver
     cli_errors_test.cpp
     core_settings_test.cpp
     driver_test_stream.cpp
+    junit_xml_test.cpp
     process_pool_test.cpp
     results_json_test.cpp
     run_outputs_test.cpp
@@ -31,3 +32,10 @@ add_dependencies(test_driver_trajectories slammot_cli)
 target_compile_definitions(test_driver_trajectories PRIVATE
   SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
 
+# `slammot check` through the binary on smoke (the committed figures, then a tightened copy).
+slammot_add_test(NAME test_driver_check
+  SOURCES check_test.cpp driver_test_stream.cpp
+  LIBS slammot_driver
+  LABELS integration)
+add_dependencies(test_driver_check slammot_cli)
+target_compile_definitions(test_driver_check PRIVATE SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 
 #include "driver_test_stream.hpp"
@@ -84,6 +85,34 @@ TEST(Cli, MergeWithAFailedJobExitsOneUnlessAllowPartial) {
   const auto partial = runCli("sweep --merge " + dir.string() + " --no-report --allow-partial");
   EXPECT_EQ(partial.exit_code, 0) << partial.output;
   EXPECT_NE(partial.output.find("warning"), std::string::npos) << partial.output;
+}
+
+TEST(Cli, CheckUsageErrorsExitTwo) {
+  const auto none = runCli("check");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("--all"), std::string::npos) << none.output;
+  const auto missing = runCli("check /nonexistent/scenario.yaml");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/scenario.yaml"), std::string::npos) << missing.output;
+  // A scenario without an expected: block has nothing to check: an error, not a pass.
+  const auto dir = slammot::test::freshTempDir("slammot_cli_check_noexpected");
+  const auto src = std::filesystem::path(SLAMMOT_SOURCE_DIR) / "scenarios" / "smoke";
+  for (const auto& e : std::filesystem::directory_iterator(src))
+    std::filesystem::copy_file(e.path(), dir / e.path().filename());
+  std::string yaml;
+  {
+    std::ifstream in(dir / "scenario.yaml");
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("expected:", 0) == 0) break;
+      yaml += line + "\n";
+    }
+  }
+  std::ofstream(dir / "scenario.yaml") << yaml;
+  const auto bare = runCli("check " + (dir / "scenario.yaml").string() + " --out " +
+                           (dir / "runs").string());
+  EXPECT_EQ(bare.exit_code, 2) << bare.output;
+  EXPECT_NE(bare.output.find("no expected: block"), std::string::npos) << bare.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "runs")) << "nothing ran";
 }
 
 TEST(Cli, HelpListsTheFlags) {

@@ -1,11 +1,9 @@
 # Scenario regression: each committed scenario, shortened to `expected.frames`, runs the whole
 # pipeline for every method and must meet the figures in its scenario.yaml (a minute or two each;
 # one CTest test, hence one process, per scenario). scripts/measure-expected refreshes the figures.
-find_package(yaml-cpp REQUIRED)
-
-add_library(slammot_regression_figures STATIC expected_figures.cpp)
-target_link_libraries(slammot_regression_figures PUBLIC slammot_driver PRIVATE yaml-cpp)
-slammot_set_warnings(slammot_regression_figures)
+# The figures' parser and check live in slammot_driver (eval/check), shared with `slammot check`.
+add_library(slammot_regression_figures INTERFACE)
+target_link_libraries(slammot_regression_figures INTERFACE slammot_driver)
 
 slammot_add_test(NAME test_regression
   SOURCES regression_test.cpp

@@ -81,6 +81,21 @@ TEST(ExpectedFigures, CheckNamesEveryBrokenBound) {
   EXPECT_EQ(broken[3], "roundabout / conf: ATE RMSE 0.750 m > ate_rmse_max_m 0.500 m");
 }
 
+TEST(ExpectedFigures, CheckBoundsGivesEveryVerdictWithMeasuredAndThreshold) {
+  const auto checks = checkBounds("smoke", scores(0.9, 0.4, 3, 0.2), MethodBounds{0.8, 0.5, {}, 0.5});
+  ASSERT_EQ(checks.size(), 3u) << "idsw_max is not set, so not checked";
+  EXPECT_EQ(checks[0].bound, "mota_min");
+  EXPECT_TRUE(checks[0].passed);
+  EXPECT_DOUBLE_EQ(checks[0].measured, 0.9);
+  EXPECT_DOUBLE_EQ(checks[0].threshold, 0.8);
+  EXPECT_EQ(checks[0].message, "smoke / conf: MOTA 0.9000 >= mota_min 0.8000");
+  EXPECT_FALSE(checks[1].passed);
+  EXPECT_EQ(checks[1].message, "smoke / conf: HOTA 0.4000 < hota_min 0.5000");
+  EXPECT_EQ(checks[2].bound, "ate_rmse_max_m");
+  EXPECT_TRUE(checks[2].passed);
+  EXPECT_EQ(checks[2].message, "smoke / conf: ATE RMSE 0.200 m <= ate_rmse_max_m 0.500 m");
+}
+
 TEST(ExpectedFigures, NaNFigureBreaksItsBound) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto broken = checkFigures("smoke", scores(nan, 0.9, 0, nan), MethodBounds{0.5, {}, {}, 1.0});

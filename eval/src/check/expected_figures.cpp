@@ -1,4 +1,4 @@
-#include "expected_figures.hpp"
+#include "eval/check/expected_figures.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +8,7 @@
 
 #include "eval/run/method_names.hpp"
 
-namespace slammot::test {
+namespace slammot::eval {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& what) {
@@ -71,7 +71,7 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
       fig.frames = nonNegativeInt(kv.second, where, key);
       if (fig.frames == 0) fail(where, key, "must be > 0");
       have_frames = true;
-    } else if (eval::isMethodName(key)) {
+    } else if (isMethodName(key)) {
       fig.methods[key] = parseBounds(kv.second, where, key);
     } else {
       fail(where, key, "unknown key (known: frames and the method names)");
@@ -82,22 +82,34 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
   return fig;
 }
 
-std::vector<std::string> checkFigures(const std::string& scenario, const eval::MethodScores& s,
+std::vector<BoundCheck> checkBounds(const std::string& scenario, const MethodScores& s,
+                                    const MethodBounds& b) {
+  std::vector<BoundCheck> out;
+  const std::string who = scenario + " / " + s.method + ": ";
+  // `passed` is written as ok-comparison so that a NaN figure fails.
+  auto add = [&](const char* bound, const char* label, double measured, double threshold,
+                 bool passed, bool at_least, int digits, const char* unit) {
+    const char* op = at_least ? (passed ? " >= " : " < ") : (passed ? " <= " : " > ");
+    out.push_back({bound, measured, threshold, passed,
+                   who + label + " " + fixed(measured, digits) + unit + op + bound + " " +
+                       fixed(threshold, digits) + unit});
+  };
+  if (b.mota_min) add("mota_min", "MOTA", s.mota, *b.mota_min, s.mota >= *b.mota_min, true, 4, "");
+  if (b.hota_min) add("hota_min", "HOTA", s.hota, *b.hota_min, s.hota >= *b.hota_min, true, 4, "");
+  if (b.idsw_max)
+    add("idsw_max", "IDSW", s.idsw, *b.idsw_max, s.idsw <= *b.idsw_max, false, 0, "");
+  if (b.ate_rmse_max_m)
+    add("ate_rmse_max_m", "ATE RMSE", s.ate_rmse, *b.ate_rmse_max_m,
+        s.ate_rmse <= *b.ate_rmse_max_m, false, 3, " m");
+  return out;
+}
+
+std::vector<std::string> checkFigures(const std::string& scenario, const MethodScores& s,
                                       const MethodBounds& b) {
   std::vector<std::string> broken;
-  const std::string who = scenario + " / " + s.method + ": ";
-  // Written as !(ok) so that a NaN figure fails.
-  if (b.mota_min && !(s.mota >= *b.mota_min))
-    broken.push_back(who + "MOTA " + fixed(s.mota, 4) + " < mota_min " + fixed(*b.mota_min, 4));
-  if (b.hota_min && !(s.hota >= *b.hota_min))
-    broken.push_back(who + "HOTA " + fixed(s.hota, 4) + " < hota_min " + fixed(*b.hota_min, 4));
-  if (b.idsw_max && s.idsw > *b.idsw_max)
-    broken.push_back(who + "IDSW " + std::to_string(s.idsw) + " > idsw_max " +
-                     std::to_string(*b.idsw_max));
-  if (b.ate_rmse_max_m && !(s.ate_rmse <= *b.ate_rmse_max_m))
-    broken.push_back(who + "ATE RMSE " + fixed(s.ate_rmse, 3) + " m > ate_rmse_max_m " +
-                     fixed(*b.ate_rmse_max_m, 3) + " m");
+  for (const BoundCheck& c : checkBounds(scenario, s, b))
+    if (!c.passed) broken.push_back(c.message);
   return broken;
 }
 
-}  // namespace slammot::test
+}  // namespace slammot::eval
