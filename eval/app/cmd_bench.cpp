@@ -41,23 +41,37 @@ int runBench(const BenchOptions& o) {
     return 1;
   }
   const char* names[5] = {"SUMO step", "scene update", "ray cast", "GT / visibility", "whole frame"};
-  const char* targets[5] = {"", "", "<= 5", "", "<= 15"};
+  // DESIGN 6 targets on the mean per frame (0: none); a missed one is marked, not an error, since
+  // a loaded machine misses it without any regression in the code.
+  const double targets[5] = {0, 0, 5, 0, 15};
+  int missed = 0;
   std::printf("slammot bench: %s, %zu frames, sensor %s (%d rays/scan), %.0f points/frame\n",
               scenario.name.c_str(), n, scenario.sensor.name.c_str(),
               scenario.sensor.raysPerScan(), static_cast<double>(points) / n);
-  std::printf("%-16s %9s %9s %9s %9s %8s\n", "stage (ms/frame)", "mean", "p50", "p95", "max",
-              "target");
+  std::printf("%-16s %9s %9s %9s %9s %8s %s\n", "stage (ms/frame)", "mean", "p50", "p95", "max",
+              "target", "verdict (mean)");
   for (int i = 0; i < 5; ++i) {
     double sum = 0;
     for (double x : stages[i]) sum += x;
-    std::printf("%-16s %9.2f %9.2f %9.2f %9.2f %8s\n", names[i], sum / n,
+    const double mean = sum / static_cast<double>(n);
+    char target[16] = "";
+    if (targets[i] > 0) std::snprintf(target, sizeof(target), "<= %g", targets[i]);
+    const bool miss = targets[i] > 0 && !(mean <= targets[i]);
+    missed += miss ? 1 : 0;
+    std::printf("%-16s %9.2f %9.2f %9.2f %9.2f %8s %s\n", names[i], mean,
                 percentile(stages[i], 0.5), percentile(stages[i], 0.95),
-                *std::max_element(stages[i].begin(), stages[i].end()), targets[i]);
+                *std::max_element(stages[i].begin(), stages[i].end()), target,
+                targets[i] > 0 ? (miss ? "MISSED" : "met") : "");
   }
   double ray_sum = 0;
   for (double x : stages[2]) ray_sum += x;
   std::printf("ray throughput: %.1f Mrays/s\n",
               scenario.sensor.raysPerScan() * static_cast<double>(n) / (ray_sum * 1e3));
+  if (missed > 0)
+    std::printf("%d target(s) MISSED (mean over %zu frames; other load on the machine counts)\n",
+                missed, n);
+  else
+    std::printf("every target met\n");
   return 0;
 }
 

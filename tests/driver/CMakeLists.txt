@@ -32,9 +32,10 @@ add_dependencies(test_driver_trajectories slammot_cli)
 target_compile_definitions(test_driver_trajectories PRIVATE
   SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
 
-# `slammot check` through the binary on smoke (the committed figures, then a tightened copy).
+# Verdicts through the binary on smoke: `check` (the committed figures, then a tightened copy)
+# and `bench`'s target marks.
 slammot_add_test(NAME test_driver_check
-  SOURCES check_test.cpp driver_test_stream.cpp
+  SOURCES check_test.cpp bench_verdict_test.cpp driver_test_stream.cpp
   LIBS slammot_driver
   LABELS integration)
 add_dependencies(test_driver_check slammot_cli)
