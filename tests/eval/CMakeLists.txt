@@ -4,6 +4,7 @@ slammot_add_test(NAME test_eval
     hota_test.cpp
     hungarian_test.cpp
     kitti_reference_test.cpp
+    kitti_table_test.cpp
     object_errors_test.cpp
     tracking_file_test.cpp
     trajectory_error_test.cpp

@@ -12,7 +12,7 @@ slammot_add_test(NAME test_kitti
 
 # The replay lives in slammot_driver.
 slammot_add_test(NAME test_kitti_replay
-  SOURCES replay_test.cpp
+  SOURCES replay_test.cpp replay_trajectories_test.cpp
   LIBS slammot_driver)
 
 slammot_add_test(NAME test_kitti_replay_full

@@ -136,15 +136,19 @@ KittiClassReport evaluateKittiClass(const KittiDataset& data, const KittiEvalCon
   return rep;
 }
 
+bool hasGroundTruth(const ClearMotResult& devkit) { return devkit.num_gt > 0; }
+
 nlohmann::json toJson(const KittiClassReport& r) {
   nlohmann::json j;
   j["class"] = std::string(toString(r.cls));
   j["iou_threshold"] = r.threshold;
+  j["has_ground_truth"] = hasGroundTruth(r.devkit);
   j["combined"] = combinedJson(r);
   j["sequences"] = nlohmann::json::array();
   for (std::size_t i = 0; i < r.sequences.size(); ++i) {
     nlohmann::json s = sequenceJson(r, i);
     s["sequence"] = r.sequences[i];
+    s["has_ground_truth"] = hasGroundTruth(r.devkit_per_sequence[i]);
     j["sequences"].push_back(s);
   }
   if (r.sweep) j["sweep"] = toJson(*r.sweep);
@@ -173,6 +177,11 @@ std::string formatTable(const KittiClassReport& r) {
   out += "sequence     MOTA    MOTP   IDSW  FRAG     TP     FP     FN  MT     ML     HOTA   DetA   AssA   IDF1\n";
   auto line = [&](const std::string& name, const ClearMotResult& c, const HotaResult* h,
                   const IdentityResult* id) {
+    if (!hasGroundTruth(c)) {
+      std::snprintf(buf, sizeof(buf), "%-10s no ground truth (FP %ld)\n", name.c_str(), c.fp);
+      out += buf;
+      return;
+    }
     std::snprintf(buf, sizeof(buf), "%-10s %7.4f %7.4f %5ld %5ld %6ld %6ld %6ld %6.3f %6.3f", name.c_str(),
                   c.mota, c.motp, c.idsw, c.frag, c.tp, c.fp, c.fn, c.mt_ratio, c.ml_ratio);
     out += buf;

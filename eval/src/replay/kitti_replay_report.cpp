@@ -121,6 +121,13 @@ std::string kittiReplayTable(const std::vector<KittiMethodReport>& reports) {
   char buf[256];
   for (const KittiMethodReport& r : reports) {
     for (const KittiClassReport& c : r.reports) {
+      if (!hasGroundTruth(c.devkit)) {
+        std::snprintf(buf, sizeof(buf), "%-11s %-10s %4.2f no ground truth (FP %ld)\n",
+                      r.method.c_str(), std::string(toString(c.cls)).c_str(), c.threshold,
+                      c.devkit.fp);
+        out += buf;
+        continue;
+      }
       std::snprintf(buf, sizeof(buf), "%-11s %-10s %4.2f %7.4f %7.4f %5ld %5ld %7.4f %7.4f %7.4f",
                     r.method.c_str(), std::string(toString(c.cls)).c_str(), c.threshold,
                     c.devkit.mota, c.devkit.motp, c.devkit.idsw, c.devkit.frag, c.hota.hota_mean,

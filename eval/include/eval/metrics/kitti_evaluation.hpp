@@ -66,8 +66,13 @@ struct KittiClassReport {
 
 KittiClassReport evaluateKittiClass(const KittiDataset& data, const KittiEvalConfig& config);
 
-/// {"class", "iou_threshold", "combined": {...}, "sequences": [{"sequence", ...}], "sweep": {...}}
-/// where the CLEAR keys are the devkit's and hota/deta/assa/idf1 TrackEval's.
+/// False when the class has no scored (non-ignored) ground-truth box: then MOTA is 1 - FP and
+/// HOTA 0 by the denominators' clamping, figures that mean nothing and tables say so instead.
+bool hasGroundTruth(const ClearMotResult& devkit);
+
+/// {"class", "iou_threshold", "has_ground_truth", "combined": {...}, "sequences": [{"sequence",
+/// "has_ground_truth", ...}], "sweep": {...}} where the CLEAR keys are the devkit's and
+/// hota/deta/assa/idf1 TrackEval's.
 nlohmann::json toJson(const KittiClassReport& report);
 /// One row per sequence plus a "combined" row.
 std::string toCsv(const KittiClassReport& report);
