@@ -132,12 +132,14 @@ std::vector<JunitCase> verdicts(const Target& t, int status, bool quiet, std::os
 
 JunitSuite checkOne(const Target& t, const std::string& binary, bool quiet, std::ostream& out) {
   out << "check " << t.name << ": " << t.expected.frames << " frames, "
-      << methodsOf(t.expected).size() << " methods (run folder " << t.run_dir.string() << ")\n";
+      << methodsOf(t.expected).size() << " methods (run folder " << t.run_dir.string() << ")"
+      << std::endl;  // flushed: a CI log shows which scenario runs during the minutes it takes
   const auto t0 = std::chrono::steady_clock::now();
   const int status = runProcessPool({runSpec(t, binary)}, 1).front();
   JunitSuite suite{t.name, 0.0, {}};
   suite.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   suite.cases = verdicts(t, status, quiet, out);
+  out.flush();
   return suite;
 }
 
