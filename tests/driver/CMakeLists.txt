@@ -4,11 +4,13 @@ slammot_add_test(NAME test_driver
     cli_errors_test.cpp
     core_settings_test.cpp
     driver_test_stream.cpp
+    junit_xml_test.cpp
     process_pool_test.cpp
     results_json_test.cpp
     run_outputs_test.cpp
     static_map_pcd_test.cpp
     sweep_test.cpp
+    trajectory_files_test.cpp
     yaml_overrides_test.cpp
   LIBS slammot_driver
   LABELS unit)
@@ -20,3 +22,21 @@ slammot_add_test(NAME test_driver_report
   SOURCES report_test.cpp driver_test_stream.cpp
   LIBS slammot_driver
   LABELS integration)
+
+# A short real run through the CLI: its TUM trajectories read back give results.json's ATE.
+slammot_add_test(NAME test_driver_trajectories
+  SOURCES trajectory_ate_test.cpp driver_test_stream.cpp
+  LIBS slammot_driver
+  LABELS integration)
+add_dependencies(test_driver_trajectories slammot_cli)
+target_compile_definitions(test_driver_trajectories PRIVATE
+  SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
+
+# Verdicts through the binary on smoke: `check` (the committed figures, then a tightened copy)
+# and `bench`'s target marks.
+slammot_add_test(NAME test_driver_check
+  SOURCES check_test.cpp bench_verdict_test.cpp driver_test_stream.cpp
+  LIBS slammot_driver
+  LABELS integration)
+add_dependencies(test_driver_check slammot_cli)
+target_compile_definitions(test_driver_check PRIVATE SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
