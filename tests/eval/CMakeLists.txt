@@ -6,6 +6,7 @@ slammot_add_test(NAME test_eval
     kitti_reference_test.cpp
     object_errors_test.cpp
     tracking_file_test.cpp
+    seqmap_check_test.cpp
     trajectory_error_test.cpp
   LIBS slammot_eval
   LABELS unit)

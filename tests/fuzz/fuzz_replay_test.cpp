@@ -66,9 +66,10 @@ TEST(KittiFuzzReplay, SeededMutationsNeverCrash) {
       (ok ? accepted : rejected) += 1;
     }
   }
-  // Both outcomes occur: the mutations reach the error paths and the accepting paths.
+  // Both outcomes occur: the mutations reach the error paths and the accepting paths. (Since the
+  // plausibility table, a mutated digit in a calibration rotation is rejected: ~500 accepted.)
   EXPECT_GT(rejected, 1000);
-  EXPECT_GT(accepted, 500);
+  EXPECT_GT(accepted, 400);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ slammot_add_test(NAME test_kitti
     image_projection_test.cpp
     detections_file_test.cpp
     result_writer_test.cpp
+    plausibility_test.cpp
   LIBS slammot_eval)
 
 # The replay lives in slammot_driver.

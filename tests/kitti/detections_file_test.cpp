@@ -159,7 +159,7 @@ TEST(KittiDetections, CorruptFilesAreNamedErrors) {
   expectParseError([&] { parse("0,2,,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
                    "d.txt", 1, 5, "empty field");
   expectParseError([&] { parse("0,2,298.3,165.1,458.2,293.4,8.29,0,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
-                   "d.txt", 1, 34, "size must be positive");
+                   "d.txt", 1, 34, "box size h: 0 is not in (0, 50] m");
   expectParseError(
       [&] { parseKittiObjectDetections("Tank 0 0 0 1 1 2 2 1 1 1 0 0 5 0 0.5\n", "o.txt", 0, T, o, out); },
       "o.txt", 1, 1, "unknown object type 'Tank'");

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "eval/kitti/parse_error.hpp"
+#include "eval/kitti/plausibility.hpp"
 #include "eval/run_paths.hpp"
 #include "slammot/core/conversions.hpp"
 #include "text_table.hpp"
@@ -44,6 +45,50 @@ Eigen::Matrix<double, R, C> rowMajor(const kitti_detail::TextTable& t) {
   return m;
 }
 
+using plausibility::Quantity;
+
+// A zero or sheared extrinsic parses fine and then silently moves every box (an all-zero
+// Tr_velo_cam gives zero tracks); a rigid transform is the only plausible value.
+void checkRigid(const kitti_detail::TextTable& t, const Eigen::Matrix<double, 3, 4>& T,
+                const char* key) {
+  if (const auto why = plausibility::rotationViolation(T.leftCols<3>()))
+    t.failAt(1, std::string(key) + ": " + *why);
+  for (int r = 0; r < 3; ++r) {
+    t.checkPlausible(static_cast<std::size_t>(1 + r * 4 + 3), Quantity::kExtrinsicTranslation,
+                     (std::string(key) + " translation").c_str(), T(r, 3));
+  }
+}
+
+void checkProjection(const kitti_detail::TextTable& t, const Eigen::Matrix<double, 3, 4>& P,
+                     const char* key) {
+  t.checkPlausible(1, Quantity::kFocalLength, (std::string(key) + " fx").c_str(), P(0, 0));
+  t.checkPlausible(6, Quantity::kFocalLength, (std::string(key) + " fy").c_str(), P(1, 1));
+}
+
+void readKey(const kitti_detail::TextTable& t, const KeySpec& spec, KittiCalib& calib) {
+  switch (spec.key) {
+    case CalibKey::kIgnoredProjection: rowMajor<3, 4>(t); break;  // validated, not kept
+    case CalibKey::kP2:
+      calib.P2 = rowMajor<3, 4>(t);
+      checkProjection(t, calib.P2, "P2");
+      break;
+    case CalibKey::kRRect:
+      calib.R_rect = rowMajor<3, 3>(t);
+      if (const auto why = plausibility::rotationViolation(calib.R_rect))
+        t.failAt(1, "R_rect: " + *why);
+      break;
+    case CalibKey::kTrVeloCam:
+      calib.Tr_velo_cam = rowMajor<3, 4>(t);
+      checkRigid(t, calib.Tr_velo_cam, "Tr_velo_cam");
+      break;
+    case CalibKey::kTrImuVelo:
+      calib.Tr_imu_velo = rowMajor<3, 4>(t);
+      // All zero is how formatKittiCalib writes "absent" (hasImuToVelo); anything else is rigid.
+      if (!calib.Tr_imu_velo.isZero(0.0)) checkRigid(t, calib.Tr_imu_velo, "Tr_imu_velo");
+      break;
+  }
+}
+
 template <typename M>
 void appendRow(std::string& out, const char* key, const M& m) {
   out += key;
@@ -76,13 +121,7 @@ KittiCalib parseKittiCalib(std::string_view text, const std::string& source) {
       t.failAt(0, "key " + std::string(spec.canonical) + " repeated (first on line " +
                       std::to_string(prev->second) + ")");
     t.expectColumns(static_cast<std::size_t>(spec.count) + 1, spec.canonical);
-    switch (spec.key) {
-      case CalibKey::kIgnoredProjection: rowMajor<3, 4>(t); break;  // validated, not kept
-      case CalibKey::kP2: calib.P2 = rowMajor<3, 4>(t); break;
-      case CalibKey::kRRect: calib.R_rect = rowMajor<3, 3>(t); break;
-      case CalibKey::kTrVeloCam: calib.Tr_velo_cam = rowMajor<3, 4>(t); break;
-      case CalibKey::kTrImuVelo: calib.Tr_imu_velo = rowMajor<3, 4>(t); break;
-    }
+    readKey(t, spec, calib);
   }
   for (const char* required : {"P2", "R_rect", "Tr_velo_cam"}) {
     if (!seen.count(required))

@@ -14,9 +14,10 @@ namespace slammot::eval {
 
 namespace {
 
-// Without a stated frame count, a frame number past this is a corrupt file, not a long drive
-// (KITTI's longest tracking sequence has 1059 frames); it also bounds the memory a file can claim.
-constexpr int kMaxFramesWithoutCount = 1000000;
+// A frame number past the plausibility bound is a corrupt file, not a long drive; the bound also
+// limits the memory a file can claim.
+const int kMaxFramesWithoutCount = static_cast<int>(
+    plausibility::rule(plausibility::Quantity::kFrame).hi);
 
 constexpr ObjectClass kAb3dmotClasses[] = {ObjectClass::kCar, ObjectClass::kPedestrian,
                                            ObjectClass::kCyclist};
@@ -30,23 +31,25 @@ int ab3dmotTypeCode(ObjectClass cls) {
   }
 }
 
-/// Shared tail of both layouts: camera box fields -> LiDAR detection, calibrated score.
+using plausibility::Quantity;
+
+/// Shared tail of both layouts: camera box fields -> LiDAR detection, calibrated score. Every
+/// field must pass the shared plausibility table (absurd sizes or positions corrupt the scores).
 Detection makeDetection(const kitti_detail::TextTable& t, ObjectClass cls, std::size_t score_col,
                         std::size_t h_col, const Eigen::Affine3d& T_rect_velo,
                         const DetectionReadOptions& options) {
   KittiCameraBox cam;
-  cam.h_m = t.number(h_col);
-  cam.w_m = t.number(h_col + 1);
-  cam.l_m = t.number(h_col + 2);
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (!(t.number(h_col + k) > 0.0)) t.failAt(h_col + k, "box size must be positive");
-  }
-  cam.bottom_center_rect_m = {t.number(h_col + 3), t.number(h_col + 4), t.number(h_col + 5)};
-  cam.rotation_y_rad = t.number(h_col + 6);
+  cam.h_m = t.plausible(h_col, Quantity::kBoxSize, "box size h");
+  cam.w_m = t.plausible(h_col + 1, Quantity::kBoxSize, "box size w");
+  cam.l_m = t.plausible(h_col + 2, Quantity::kBoxSize, "box size l");
+  cam.bottom_center_rect_m = {t.plausible(h_col + 3, Quantity::kPosition, "x"),
+                              t.plausible(h_col + 4, Quantity::kPosition, "y"),
+                              t.plausible(h_col + 5, Quantity::kPosition, "z")};
+  cam.rotation_y_rad = t.plausible(h_col + 6, Quantity::kAngle, "rotation_y");
   Detection det;
   det.box_sensor = kittiCameraToLidar(cam, T_rect_velo);
   det.cls = cls;
-  det.raw_score = t.number(score_col);
+  det.raw_score = t.plausible(score_col, Quantity::kScore, "score");
   const auto c = options.score_calibration.apply(det.raw_score);
   if (!c) {
     t.failAt(score_col, "score " + std::string(t.token(score_col).text) + " is outside [0, 1] for " +
@@ -57,6 +60,15 @@ Detection makeDetection(const kitti_detail::TextTable& t, ObjectClass cls, std::
   return det;
 }
 
+/// The 2D box (recomputed on output) and alpha are only validated.
+void checkImageFields(const kitti_detail::TextTable& t, std::size_t box_col,
+                      std::size_t alpha_col) {
+  static const char* const kNames[4] = {"bbox_left", "bbox_top", "bbox_right", "bbox_bottom"};
+  for (std::size_t k = 0; k < 4; ++k)
+    t.plausible(box_col + k, Quantity::kImageCoordinate, kNames[k]);
+  t.plausible(alpha_col, Quantity::kAngle, "alpha");
+}
+
 void place(const kitti_detail::TextTable& t, std::size_t frame_col, int frame,
            const DetectionReadOptions& options, Detection det, DetectionsPerFrame& out) {
   if (frame < 0) t.failAt(frame_col, "negative frame " + std::to_string(frame));
@@ -64,8 +76,7 @@ void place(const kitti_detail::TextTable& t, std::size_t frame_col, int frame,
     t.failAt(frame_col, "frame " + std::to_string(frame) + " beyond the sequence's " +
                             std::to_string(options.num_frames) + " frames");
   }
-  if (options.num_frames <= 0 && frame >= kMaxFramesWithoutCount)
-    t.failAt(frame_col, "frame " + std::to_string(frame) + " implausibly large");
+  t.checkPlausible(frame_col, Quantity::kFrame, "frame", frame);
   if (static_cast<std::size_t>(frame) >= out.size()) out.resize(static_cast<std::size_t>(frame) + 1);
   out[static_cast<std::size_t>(frame)].push_back(det);
 }
@@ -97,8 +108,7 @@ void parseAb3dmotDetections(std::string_view text, const std::string& source, Ob
       t.failAt(1, "type " + std::to_string(type) + " in a " + ab3dmotClassFolder(file_class) +
                       " file (1 Pedestrian, 2 Car, 3 Cyclist)");
     }
-    for (std::size_t k = 2; k < 6; ++k) t.number(k);  // 2D box: validated, recomputed on output
-    t.number(14);                                     // alpha likewise
+    checkImageFields(t, 2, 14);
     place(t, 0, frame, options, makeDetection(t, file_class, 6, 7, T_rect_velo, options), out);
   }
 }
@@ -113,7 +123,8 @@ void parseKittiObjectDetections(std::string_view text, const std::string& source
     if (type == "DontCare") continue;
     const auto cls = parseObjectClass(type);
     if (!cls) t.failAt(0, "unknown object type '" + type + "'");
-    for (std::size_t k = 1; k < 8; ++k) t.number(k);
+    for (std::size_t k = 1; k < 3; ++k) t.number(k);  // truncated, occluded: not used
+    checkImageFields(t, 4, 3);
     place(t, 0, frame, options, makeDetection(t, *cls, 15, 8, T_rect_velo, options), out);
   }
 }

@@ -2,6 +2,8 @@
 # tracking results (the label/result-file reader and the seqmap live in tracking_file.*).
 target_sources(slammot_eval PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/text_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plausibility.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/input_warnings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/velodyne.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calib.cpp
   ${CMAKE_CURRENT_LIST_DIR}/poses.cpp

@@ -24,13 +24,15 @@ std::vector<OxtsRecord> parseOxts(std::string_view text, const std::string& sour
     t.expectColumns(30, "oxts record");
     OxtsRecord rec;
     for (std::size_t i = 0; i < 30; ++i) rec.values[i] = t.number(i);
-    rec.lat_deg = rec.values[0];
-    rec.lon_deg = rec.values[1];
-    rec.alt_m = rec.values[2];
-    rec.roll_rad = rec.values[3];
-    rec.pitch_rad = rec.values[4];
-    rec.yaw_rad = rec.values[5];
-    if (std::abs(rec.lat_deg) >= 90.0) t.failAt(0, "latitude outside (-90, 90) degrees");
+    // The fields that make the pose go through the shared plausibility table (oxtsToImuPoses
+    // would turn a 1e300 altitude or a 90 deg latitude into an absurd or infinite pose).
+    using plausibility::Quantity;
+    rec.lat_deg = t.plausible(0, Quantity::kLatitude, "lat");
+    rec.lon_deg = t.plausible(1, Quantity::kLongitude, "lon");
+    rec.alt_m = t.plausible(2, Quantity::kAltitude, "alt");
+    rec.roll_rad = t.plausible(3, Quantity::kAngle, "roll");
+    rec.pitch_rad = t.plausible(4, Quantity::kAngle, "pitch");
+    rec.yaw_rad = t.plausible(5, Quantity::kAngle, "yaw");
     records.push_back(rec);
   }
   return records;

@@ -5,14 +5,11 @@
 #include <Eigen/SVD>
 
 #include "eval/kitti/parse_error.hpp"
+#include "eval/kitti/plausibility.hpp"
 #include "eval/run_paths.hpp"
 #include "text_table.hpp"
 
 namespace slammot::eval {
-
-namespace {
-constexpr double kOrthonormalTolerance = 1e-3;
-}  // namespace
 
 Eigen::Isometry3d nearestIsometry(const Eigen::Affine3d& T) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(T.linear(), Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -28,6 +25,25 @@ Eigen::Isometry3d nearestIsometry(const Eigen::Affine3d& T) {
   return out;
 }
 
+namespace {
+
+// A pose 1e300 m away (or a 1 km jump between frames) is finite but no vehicle's motion; the
+// shared plausibility table bounds each translation and each step.
+void checkTranslation(const kitti_detail::TextTable& t, const Eigen::Affine3d& T,
+                      const Eigen::Isometry3d* previous) {
+  using plausibility::Quantity;
+  static const char* const kNames[3] = {"translation x", "translation y", "translation z"};
+  for (int r = 0; r < 3; ++r)
+    t.checkPlausible(static_cast<std::size_t>(r * 4 + 3), Quantity::kPoseTranslation, kNames[r],
+                     T.translation()[r]);
+  if (previous) {
+    const double step = (T.translation() - previous->translation()).norm();
+    t.checkPlausible(3, Quantity::kPoseStep, "step from the previous pose", step);
+  }
+}
+
+}  // namespace
+
 std::vector<Eigen::Isometry3d> parseKittiPoses(std::string_view text, const std::string& source) {
   kitti_detail::TextTable t(text, source);
   if (t.blank()) throw KittiParseError(source, 1, 1, "empty pose file");
@@ -37,10 +53,8 @@ std::vector<Eigen::Isometry3d> parseKittiPoses(std::string_view text, const std:
     Eigen::Affine3d T = Eigen::Affine3d::Identity();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) T.matrix()(r, c) = t.number(static_cast<std::size_t>(r * 4 + c));
-    const double err =
-        (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    if (err > kOrthonormalTolerance || T.linear().determinant() <= 0.0)
-      t.failAt(0, "rotation is not orthonormal (max |R^T R - I| = " + std::to_string(err) + ")");
+    if (const auto why = plausibility::rotationViolation(T.linear())) t.failAt(0, *why);
+    checkTranslation(t, T, poses.empty() ? nullptr : &poses.back());
     poses.push_back(nearestIsometry(T));
   }
   return poses;

@@ -126,6 +126,18 @@ int TextTable::integer(std::size_t i) const {
   return value;
 }
 
+double TextTable::plausible(std::size_t i, plausibility::Quantity q, const char* field) const {
+  const double value = number(i);
+  checkPlausible(i, q, field, value);
+  return value;
+}
+
+void TextTable::checkPlausible(std::size_t i, plausibility::Quantity q, const char* field,
+                               double value) const {
+  if (const auto why = plausibility::violation(q, value))
+    failAt(i, std::string(field) + ": " + *why);
+}
+
 void TextTable::fail(int column, const std::string& message) const {
   throw KittiParseError(source_, line_, column, message);
 }

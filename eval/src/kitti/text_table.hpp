@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "eval/kitti/plausibility.hpp"
+
 namespace slammot::eval::kitti_detail {
 
 /// Whole file as bytes; throws std::runtime_error naming the path when it cannot be read.
@@ -37,6 +39,11 @@ class TextTable {
   /// Field i as a finite double / an integer; errors name the field's column.
   double number(std::size_t i) const;
   int integer(std::size_t i) const;
+  /// Field i as a number that satisfies the plausibility rule `q`; the error names `field`.
+  double plausible(std::size_t i, plausibility::Quantity q, const char* field) const;
+  /// Errors naming `field` and the rule when `value` (already read from field i) breaks it.
+  void checkPlausible(std::size_t i, plausibility::Quantity q, const char* field,
+                      double value) const;
   [[noreturn]] void fail(int column, const std::string& message) const;
   [[noreturn]] void failAt(std::size_t i, const std::string& message) const;
 

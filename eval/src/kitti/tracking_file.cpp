@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "eval/kitti/parse_error.hpp"
+#include "eval/kitti/plausibility.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -65,10 +67,57 @@ int toInt(const std::string& source, long line, const std::vector<Field>& f, int
   return static_cast<int>(v);
 }
 
+using plausibility::Quantity;
+
+double plausible(const std::string& source, long line, const std::vector<Field>& f, int index,
+                 Quantity q) {
+  const double v = toDouble(source, line, f, index);
+  if (const auto why = plausibility::violation(q, v)) fail(source, line, f, index, *why);
+  return v;
+}
+
+// The same plausibility table as the detection reader: labels and results that break it would
+// quietly corrupt the scores. DontCare rows carry sentinels (-1 sizes, -1000 m, -10 rad) in their
+// 3D fields, which the devkit never reads, so only their frame, id and 2D box are checked.
+KittiTrackingRow parseRow(const std::string& source, long line, const std::vector<Field>& f) {
+  KittiTrackingRow r;
+  r.frame = toInt(source, line, f, 0);
+  if (r.frame < 0) fail(source, line, f, 0, "negative frame " + f[0].text);
+  plausible(source, line, f, 0, Quantity::kFrame);
+  r.track_id = toInt(source, line, f, 1);
+  plausible(source, line, f, 1, Quantity::kTrackId);
+  r.type = f[2].text;
+  r.truncated = toInt(source, line, f, 3);
+  r.occluded = toInt(source, line, f, 4);
+  for (int k = 0; k < 4; ++k)
+    r.bbox_2d[k] = plausible(source, line, f, 6 + k, Quantity::kImageCoordinate);
+  if (r.type == "DontCare") {
+    r.alpha = toDouble(source, line, f, 5);
+    r.h = toDouble(source, line, f, 10);
+    r.w = toDouble(source, line, f, 11);
+    r.l = toDouble(source, line, f, 12);
+    for (int k = 0; k < 3; ++k) r.location[k] = toDouble(source, line, f, 13 + k);
+    r.rotation_y = toDouble(source, line, f, 16);
+  } else {
+    r.alpha = plausible(source, line, f, 5, Quantity::kAngle);
+    r.h = plausible(source, line, f, 10, Quantity::kBoxSize);
+    r.w = plausible(source, line, f, 11, Quantity::kBoxSize);
+    r.l = plausible(source, line, f, 12, Quantity::kBoxSize);
+    for (int k = 0; k < 3; ++k)
+      r.location[k] = plausible(source, line, f, 13 + k, Quantity::kPosition);
+    r.rotation_y = plausible(source, line, f, 16, Quantity::kAngle);
+  }
+  if (f.size() == 18) {
+    r.score = plausible(source, line, f, 17, Quantity::kScore);
+    r.has_score = true;
+  }
+  return r;
+}
+
 }  // namespace
 
 KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& source,
-                                         KittiTrackingKind kind) {
+                                         KittiTrackingKind kind, int num_frames) {
   KittiTrackingSequence rows;
   std::set<std::pair<int, int>> seen;
   std::string text;
@@ -82,24 +131,10 @@ KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& so
       fail(source, line_no, f, -1,
            "expected 17 or 18 space-separated columns, got " + std::to_string(f.size()) +
                (f.size() < 17 ? " (truncated line?)" : ""));
-    KittiTrackingRow r;
-    r.frame = toInt(source, line_no, f, 0);
-    if (r.frame < 0) fail(source, line_no, f, 0, "negative frame " + f[0].text);
-    r.track_id = toInt(source, line_no, f, 1);
-    r.type = f[2].text;
-    r.truncated = toInt(source, line_no, f, 3);
-    r.occluded = toInt(source, line_no, f, 4);
-    r.alpha = toDouble(source, line_no, f, 5);
-    for (int k = 0; k < 4; ++k) r.bbox_2d[k] = toDouble(source, line_no, f, 6 + k);
-    r.h = toDouble(source, line_no, f, 10);
-    r.w = toDouble(source, line_no, f, 11);
-    r.l = toDouble(source, line_no, f, 12);
-    for (int k = 0; k < 3; ++k) r.location[k] = toDouble(source, line_no, f, 13 + k);
-    r.rotation_y = toDouble(source, line_no, f, 16);
-    if (f.size() == 18) {
-      r.score = toDouble(source, line_no, f, 17);
-      r.has_score = true;
-    }
+    KittiTrackingRow r = parseRow(source, line_no, f);
+    if (num_frames > 0 && r.frame >= num_frames)
+      fail(source, line_no, f, 0, "frame " + f[0].text + " beyond the sequence's " +
+                                      std::to_string(num_frames) + " frames");
     if (kind == KittiTrackingKind::kResults && r.track_id >= 0 &&
         !seen.emplace(r.frame, r.track_id).second)
       fail(source, line_no, f, 1,
@@ -111,11 +146,23 @@ KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& so
   return rows;
 }
 
+std::optional<std::string> unsafeSequenceName(const std::string& name) {
+  // The name becomes <seq>.txt under label_02/ and under --out: it must stay a plain file name.
+  if (name.empty()) return std::string("is empty");
+  if (name == "." || name.find("..") != std::string::npos) return std::string("contains '..'");
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return std::string("contains a path separator");
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return std::string("contains a control character");
+  }
+  return std::nullopt;
+}
+
 KittiTrackingSequence readKittiTrackingFile(const std::filesystem::path& path,
-                                            KittiTrackingKind kind) {
+                                            KittiTrackingKind kind, int num_frames) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open KITTI tracking file");
-  return parseKittiTracking(in, path.string(), kind);
+  return parseKittiTracking(in, path.string(), kind, num_frames);
 }
 
 std::string formatKittiTracking(const KittiTrackingSequence& rows, bool with_score) {
@@ -142,6 +189,7 @@ std::string formatKittiTracking(const KittiTrackingSequence& rows, bool with_sco
 std::vector<SeqmapEntry> parseSeqmap(std::istream& in, const std::string& source,
                                      SeqmapLayout layout) {
   std::vector<SeqmapEntry> out;
+  std::map<std::string, int> first_line;  // a sequence listed twice would be scored twice
   std::string text;
   long line_no = 0;
   while (std::getline(in, text)) {
@@ -155,15 +203,26 @@ std::vector<SeqmapEntry> parseSeqmap(std::istream& in, const std::string& source
                                 std::to_string(f.size()));
     auto num = [&](int col) {
       char* end = nullptr;
+      errno = 0;
       const long v = std::strtol(f[col].text.c_str(), &end, 10);
-      if (end == f[col].text.c_str() || *end != '\0' || v < 0)
+      if (end == f[col].text.c_str() || *end != '\0' || v < 0 || errno == ERANGE)
         throw KittiParseError(source, line, f[col].column,
                               "field " + std::to_string(col + 1) + ": cannot parse '" +
                                   f[col].text + "' as a frame number");
+      if (const auto why = plausibility::violation(Quantity::kFrame, static_cast<double>(v)))
+        throw KittiParseError(source, line, f[col].column,
+                              "field " + std::to_string(col + 1) + " (frame): " + *why);
       return static_cast<int>(v);
     };
     SeqmapEntry e;
     e.sequence = f[0].text;
+    if (const auto why = unsafeSequenceName(e.sequence))
+      throw KittiParseError(source, line, 1, "field 1 (sequence): '" + e.sequence + "' " + *why);
+    const auto [prev, fresh] = first_line.emplace(e.sequence, line);
+    if (!fresh)
+      throw KittiParseError(source, line, 1, "field 1 (sequence): " + e.sequence +
+                                                 " listed twice (first on line " +
+                                                 std::to_string(prev->second) + ")");
     e.first_frame = num(2);
     const int fourth = num(3);
     e.last_frame = layout == SeqmapLayout::kFrameCount ? e.first_frame + fourth - 1 : fourth;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "eval/kitti/input_warnings.hpp"
+#include "eval/kitti/seqmap_check.hpp"
 #include "eval/metrics/metrics_json.hpp"
 
 namespace fs = std::filesystem;
@@ -54,7 +56,7 @@ nlohmann::json combinedJson(const KittiClassReport& r) {
 
 KittiDataset loadKittiDataset(const fs::path& gt_dir, const fs::path& results_dir,
                               const std::optional<fs::path>& seqmap,
-                              std::optional<SeqmapLayout> layout) {
+                              std::optional<SeqmapLayout> layout, bool allow_seqmap_mismatch) {
   const fs::path labels = labelDir(gt_dir);
   KittiDataset d;
   std::vector<SeqmapEntry> entries;
@@ -68,17 +70,27 @@ KittiDataset loadKittiDataset(const fs::path& gt_dir, const fs::path& results_di
     if (names.empty()) throw std::runtime_error(labels.string() + ": no label files");
     for (const auto& n : names) entries.push_back({n, 0, -1});
   }
+  std::vector<int> max_gt;
   for (const auto& e : entries) {
+    const fs::path label_file = labels / (e.sequence + ".txt");
     d.sequences.push_back(e.sequence);
-    d.gt.push_back(readKittiTrackingFile(labels / (e.sequence + ".txt"), KittiTrackingKind::kLabels));
-    d.results.push_back(
-        readKittiTrackingFile(resultFile(results_dir, e.sequence), KittiTrackingKind::kResults));
+    d.gt.push_back(readKittiTrackingFile(label_file, KittiTrackingKind::kLabels));
+    max_gt.push_back(maxFrame(d.gt.back()));
+    if (d.gt.back().empty())
+      warnInput(label_file.string() + ": empty ground-truth file: sequence " + e.sequence +
+                " has no objects, so every result in it counts as a false positive");
   }
-  if (seqmap && !layout) {
-    std::vector<int> max_gt;
-    for (const auto& g : d.gt) max_gt.push_back(maxFrame(g));
-    if (guessSeqmapLayout(entries, max_gt) == SeqmapLayout::kFrameCount)
+  if (seqmap) {
+    if (!layout && guessSeqmapLayout(entries, max_gt) == SeqmapLayout::kFrameCount)
       entries = readSeqmap(*seqmap, SeqmapLayout::kFrameCount);
+    checkSeqmapAgainstLabels(entries, max_gt, seqmap->string(), allow_seqmap_mismatch);
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    // A result frame past the sequence (seqmap range, else the labels) does not exist: scoring
+    // it would stretch the sequence to that frame.
+    const int frames = seqmap ? entries[i].last_frame + 1 : max_gt[i] + 1;
+    d.results.push_back(readKittiTrackingFile(resultFile(results_dir, entries[i].sequence),
+                                              KittiTrackingKind::kResults, frames));
   }
   for (std::size_t i = 0; i < entries.size(); ++i)
     d.num_frames.push_back(std::max({entries[i].last_frame + 1, maxFrame(d.gt[i]) + 1,

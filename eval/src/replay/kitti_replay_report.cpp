@@ -46,7 +46,8 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
   std::vector<KittiMethodReport> out;
   for (const MethodReplayResult& m : result.methods) {
     const KittiDataset data = loadKittiDataset(config.inputs.root, m.data_dir, seqmapPath(config),
-                                               SeqmapLayout::kLastFrameIndex);
+                                               SeqmapLayout::kLastFrameIndex,
+                                               config.inputs.allow_seqmap_mismatch);
     KittiMethodReport report;
     report.method = m.method;
     for (const KittiClass cls : report_config.classes) {

@@ -7,6 +7,7 @@
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/oxts.hpp"
 #include "eval/kitti/poses.hpp"
+#include "eval/kitti/seqmap_check.hpp"
 #include "eval/kitti/tracking_file.hpp"
 
 namespace slammot::eval {
@@ -49,8 +50,10 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
         std::all_of(last_gt.begin(), last_gt.end(), [](int f) { return f >= 0; });
     const SeqmapLayout layout =
         have_labels ? guessSeqmapLayout(entries, last_gt) : SeqmapLayout::kLastFrameIndex;
-    for (const auto& e : readSeqmap(*paths.seqmap, layout))
-      specs.push_back({e.sequence, e.last_frame + 1});
+    const auto resolved = readSeqmap(*paths.seqmap, layout);
+    checkSeqmapAgainstLabels(resolved, last_gt, paths.seqmap->string(),
+                             paths.allow_seqmap_mismatch);
+    for (const auto& e : resolved) specs.push_back({e.sequence, e.last_frame + 1});
   } else {
     requireDir(labels, "label_02 (or pass --seqmap)");
     std::vector<std::string> names;

@@ -14,7 +14,8 @@ namespace slammot::eval {
 
 /// Parses one pose per non-blank line (12 numbers). A rotation further than 1e-3 (max entry of
 /// R^T R - I) from orthonormal is an error; accepted rotations are re-orthonormalised (the files
-/// print 6-9 digits). An empty text, a cut line or a non-number throws KittiParseError.
+/// print 6-9 digits). Translations and steps between poses must pass the plausibility table
+/// (plausibility.hpp). An empty text, a cut line or a non-number throws KittiParseError.
 std::vector<Eigen::Isometry3d> parseKittiPoses(std::string_view text, const std::string& source);
 std::vector<Eigen::Isometry3d> readKittiPoses(const std::filesystem::path& path);
 /// One line per pose, 12 numbers in %.9e.

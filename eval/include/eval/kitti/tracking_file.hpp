@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,13 @@ enum class KittiTrackingKind {
 
 /// Parses a whole stream; `source` names it in error messages. Throws KittiParseError
 /// "<source>:<line>:<column>: field <n> (<name>): ..." on the first bad field (column = character
-/// column where the field starts).
+/// column where the field starts), including a value outside the plausibility table
+/// (plausibility.hpp; DontCare rows' 3D sentinels excepted) and, when `num_frames` > 0, a frame
+/// beyond the sequence.
 KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& source,
-                                         KittiTrackingKind kind);
+                                         KittiTrackingKind kind, int num_frames = 0);
 KittiTrackingSequence readKittiTrackingFile(const std::filesystem::path& path,
-                                            KittiTrackingKind kind);
+                                            KittiTrackingKind kind, int num_frames = 0);
 
 /// One line per row, the devkit's layout (%d %d %s %d %d %f x13 [%f]); score written when
 /// `with_score`. Round-trips through parseKittiTracking to 1e-6.
@@ -34,9 +37,14 @@ std::string formatKittiTracking(const KittiTrackingSequence& rows, bool with_sco
 enum class SeqmapLayout { kLastFrameIndex, kFrameCount };
 
 /// "<seq> empty <first> <n>" lines; returns entries with inclusive [first_frame, last_frame].
+/// A sequence listed twice, a name that is not a plain file name (unsafeSequenceName) or a frame
+/// beyond the plausibility bound throws KittiParseError naming the line.
 std::vector<SeqmapEntry> parseSeqmap(std::istream& in, const std::string& source,
                                      SeqmapLayout layout);
 std::vector<SeqmapEntry> readSeqmap(const std::filesystem::path& path, SeqmapLayout layout);
+/// Why `name` cannot be a sequence (empty, '..', '/', '\\', a control character), or nothing:
+/// the name becomes a file name under the inputs and under --out.
+std::optional<std::string> unsafeSequenceName(const std::string& name);
 /// Guesses the layout from ground truth: kFrameCount when for every sequence the largest labelled
 /// frame equals the 4th column - 1, else kLastFrameIndex. `max_gt_frame[i]` belongs to line i.
 SeqmapLayout guessSeqmapLayout(const std::vector<SeqmapEntry>& as_last_index,

@@ -27,11 +27,14 @@ struct KittiDataset {
 
 /// `gt_dir`: a KITTI root holding label_02/ or the label_02 folder; `results_dir` holds <seq>.txt
 /// or data/<seq>.txt. Sequences come from the seqmap (layout guessed from the labels when not
-/// given), else from the label files. A missing result file is an error naming it.
+/// given), else from the label files. A missing result file is an error naming it. A seqmap whose
+/// ranges disagree with the labels is an error, or a warning with `allow_seqmap_mismatch`
+/// (seqmap_check.hpp); an empty label file is a warning (input_warnings.hpp).
 KittiDataset loadKittiDataset(const std::filesystem::path& gt_dir,
                               const std::filesystem::path& results_dir,
                               const std::optional<std::filesystem::path>& seqmap,
-                              std::optional<SeqmapLayout> layout = std::nullopt);
+                              std::optional<SeqmapLayout> layout = std::nullopt,
+                              bool allow_seqmap_mismatch = false);
 
 struct KittiEvalConfig {
   KittiClass cls = KittiClass::kCar;

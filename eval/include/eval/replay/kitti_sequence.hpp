@@ -28,6 +28,8 @@ struct KittiInputPaths {
   std::optional<std::filesystem::path> seqmap;     ///< Sequences to replay; else label_02's files.
   std::optional<std::filesystem::path> poses_dir;  ///< <dir>/<seq>.txt, KITTI odometry format.
   PoseFileFrame poses_frame = PoseFileFrame::kCamera;
+  /// A seqmap whose frame ranges disagree with the labels: a warning instead of an error.
+  bool allow_seqmap_mismatch = false;
 };
 
 struct SequenceSpec {
