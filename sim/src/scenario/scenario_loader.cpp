@@ -9,6 +9,7 @@
 #include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sumo_xml.hpp"
+#include "yaml_keys.hpp"
 
 namespace slammot::sim {
 namespace {
@@ -25,13 +26,17 @@ struct Ctx {
   [[noreturn]] void fail(const std::string& why) const {
     throw ScenarioError(file + ": " + key + ": " + why);
   }
+  /// As fail, with the line and column of `node` (editors jump there).
+  [[noreturn]] void failAt(const YAML::Node& node, const std::string& why) const {
+    throw ScenarioError(yaml_keys::where(file, node) + ": " + key + ": " + why);
+  }
 };
 
 void checkKeys(const YAML::Node& node, const Ctx& ctx, const std::set<std::string>& allowed) {
   if (!node.IsMap()) ctx.fail("expected a map");
   for (const auto& kv : node) {
     const auto k = kv.first.as<std::string>();
-    if (!allowed.count(k)) (ctx / k).fail("unknown key");
+    if (!allowed.count(k)) (ctx / k).failAt(kv.first, "unknown key");
   }
 }
 
@@ -213,6 +218,7 @@ Scenario loadScenario(const fs::path& name_or_path) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError(file.string() + ": " + e.what());
   }
+  yaml_keys::rejectDuplicateKeys(root, file.string());
   const Ctx ctx{file.string(), ""};
   checkKeys(root, ctx, {"name", "description", "sumo", "ego", "duration_s", "seed", "sensor",
                         "scene", "detector", "evaluation", "expected", "methods", "tracker",
