@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "sim/simulation.hpp"
 
@@ -67,7 +68,7 @@ void setupBench(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
       ->capture_default_str();
   cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegative());
   cmd->callback([opts, &exit_code]() { exit_code = runBench(*opts); });
 }
 

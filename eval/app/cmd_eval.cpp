@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
 #include "eval/run_paths.hpp"
@@ -19,6 +20,7 @@ struct EvalOptions {
   double max_center_distance_m = 2.0;
   bool sweep = false;
   bool no_hota = false;
+  bool allow_seqmap_mismatch = false;
 };
 
 int runEval(const EvalOptions& o) {
@@ -27,7 +29,8 @@ int runEval(const EvalOptions& o) {
   std::optional<eval::SeqmapLayout> layout;
   if (o.seqmap_layout == "last-index") layout = eval::SeqmapLayout::kLastFrameIndex;
   if (o.seqmap_layout == "count") layout = eval::SeqmapLayout::kFrameCount;
-  const eval::KittiDataset data = eval::loadKittiDataset(o.gt, o.results, seqmap, layout);
+  const eval::KittiDataset data = eval::loadKittiDataset(o.gt, o.results, seqmap, layout,
+                                                          o.allow_seqmap_mismatch);
 
   std::vector<eval::KittiClass> classes;
   if (o.cls == "all")
@@ -75,17 +78,19 @@ void setupEval(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"car", "pedestrian", "cyclist", "all"}))
       ->capture_default_str();
   cmd->add_option("--iou", o->iou, "Match threshold on the similarity (3D IoU 0.25, 0.5, 0.7)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(iouThreshold())
       ->capture_default_str();
   cmd->add_option("--similarity", o->similarity, "iou3d | bev | center")
       ->check(CLI::IsMember({"iou3d", "bev", "center"}))
       ->capture_default_str();
   cmd->add_option("--max-center-distance", o->max_center_distance_m,
                   "center: distance (m) at which the similarity reaches 0")
-      ->check(CLI::PositiveNumber)
+      ->check(positive())
       ->capture_default_str();
   cmd->add_flag("--sweep", o->sweep, "Also AB3DMOT's score sweep: sAMOTA, AMOTA, AMOTP, best MOTA");
   cmd->add_flag("--no-hota", o->no_hota, "Skip TrackEval's HOTA/CLEAR/Identity");
+  cmd->add_flag("--allow-seqmap-mismatch", o->allow_seqmap_mismatch,
+                "Seqmap frame ranges that disagree with the labels: warn instead of failing");
   cmd->add_option("--out", o->out, "Write eval.json and eval_<class>.csv here");
   cmd->callback([o, &exit_code]() { exit_code = runEval(*o); });
 }

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "eval/export/kitti_export.hpp"
 
@@ -18,8 +19,9 @@ void setupExport(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--sequence", opts->sequence, "Sequence name")->capture_default_str();
   cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
-      ->check(CLI::NonNegativeNumber);
-  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)");
+      ->check(nonNegative());
+  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)")
+                       ->check(unsignedInteger());
   cmd->callback([opts, seed, seed_opt, &exit_code]() {
     eval::ExportOptions o = *opts;
     if (seed_opt->count() > 0) o.seed = *seed;

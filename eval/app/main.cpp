@@ -1,11 +1,15 @@
 // The `slammot` CLI (DESIGN 7): run | export | kitti | eval | sweep | bench.
+// Exit codes (README "Exit codes"): 0 done, 1 input or runtime error, 2 usage or configuration.
 
 #include <algorithm>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
+#include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "eval/version.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace slammot::cli {
 
@@ -14,25 +18,76 @@ std::vector<CommandEntry>& commandRegistry() {
   return registry;
 }
 
+namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// CLI11 alone says "A subcommand is required" for `slammot evl`; name the word, the closest
+/// command and the list instead.
+bool reportUnknownCommand(int argc, char** argv, const std::vector<CommandEntry>& registry) {
+  if (argc >= 2 && argv[1][0] == '-') return false;
+  const std::string word = argc >= 2 ? argv[1] : "";
+  std::string list, best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& entry : registry) {
+    if (entry.name == word) return false;
+    list += (list.empty() ? "" : ", ") + entry.name;
+    const std::size_t d = editDistance(word, entry.name);
+    if (!word.empty() && d < best_d) best_d = d, best = entry.name;
+  }
+  if (word.empty())
+    std::cerr << "slammot: error: no command given\n";
+  else
+    std::cerr << "slammot: error: unknown command '" << word << "'"
+              << (best.empty() ? "" : " (did you mean '" + best + "'?)") << "\n";
+  std::cerr << "slammot: commands: " << list << " (slammot --help)\n";
+  return true;
+}
+
+}  // namespace
 }  // namespace slammot::cli
 
 int main(int argc, char** argv) {
-  using slammot::cli::commandRegistry;
+  using namespace slammot::cli;
   CLI::App app{"Conf SLAMMOT bench: LiDAR SLAM + multi-object tracking on simulated and KITTI data"};
   app.set_version_flag("--version", slammot::eval::version());
   app.require_subcommand(1);
-  int exit_code = 0;
+  app.footer("Exit codes: 0 done, 1 input or runtime error, 2 usage or configuration error.");
+  int exit_code = kExitDone;
   auto& registry = commandRegistry();
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (auto& entry : registry) entry.setup(app, exit_code);
+  if (reportUnknownCommand(argc, argv, registry)) return kExitUsageError;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version print and succeed; every other parse error is a usage error (CLI11's
+    // own codes, 101-113, are not part of the contract).
+    const int code = app.exit(e);
+    return code == 0 ? kExitDone : kExitUsageError;
+  } catch (const slammot::sim::ScenarioError& e) {  // a scenario file is configuration
+    std::cerr << "slammot: error: " << e.what() << "\n";
+    return kExitUsageError;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "slammot: error: " << e.what() << "\n";
+    return kExitUsageError;
   } catch (const std::exception& e) {
     std::cerr << "slammot: error: " << e.what() << "\n";
-    return 1;
+    return kExitInputError;
   }
   return exit_code;
 }

@@ -3,9 +3,11 @@ slammot_add_test(NAME test_driver
   SOURCES
     cli_errors_test.cpp
     core_settings_test.cpp
+    hostile_input_test.cpp
     driver_test_stream.cpp
     process_pool_test.cpp
     results_json_test.cpp
+    run_folder_test.cpp
     run_outputs_test.cpp
     static_map_pcd_test.cpp
     sweep_test.cpp

@@ -116,7 +116,7 @@ TEST(KittiReplay, CommandReportsErrorsWithExitCode) {
   EXPECT_NE(err.str().find("/nonexistent/kitti"), std::string::npos) << err.str();
   o.methods = "bogus";
   err.str("");
-  EXPECT_EQ(kittiCommand(o, out, err), 1);
+  EXPECT_EQ(kittiCommand(o, out, err), 2);  // a usage error (README "Exit codes")
   EXPECT_NE(err.str().find("bogus"), std::string::npos) << err.str();
 }
 

@@ -8,6 +8,7 @@
 #include "eval/replay/kitti_replay_report.hpp"
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
+#include "eval/run/run_folder.hpp"
 #include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 
@@ -42,30 +43,45 @@ CoreSettingsYaml coreSettingsFromSets(const std::vector<std::string>& sets,
   return core;
 }
 
+/// The options as a replay configuration; any error here is a usage or configuration error.
+KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
+  KittiReplayConfig config;
+  config.inputs.root = options.root;
+  config.inputs.detections = options.detections;
+  if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
+  config.inputs.allow_seqmap_mismatch = options.allow_seqmap_mismatch;
+  if (!options.poses.empty()) config.inputs.poses_dir = options.poses;
+  config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
+  config.methods = parseMethodSelection(options.methods);
+  config.core = coreSettingsFromSets(options.sets, config.methods);
+  config.score_calibration = options.score_calibration;
+  if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
+  config.mode = parseMode(options.mode);
+  config.progress = !options.quiet;
+  config.out = options.out.empty() ? defaultRunDir(".", "kitti", std::time(nullptr))
+                                   : std::filesystem::path(options.out);
+  if (options.iou_thresholds.empty()) throw std::invalid_argument("--iou needs a threshold");
+  for (const double iou : options.iou_thresholds)
+    if (!(iou > 0.0 && iou <= 1.0))
+      throw std::invalid_argument("--iou " + std::to_string(iou) + " is not in (0, 1]");
+  checkRunFolder(config.out, options.force, "kitti");
+  return config;
+}
+
 }  // namespace
 
 int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ostream& err) {
+  KittiReplayConfig config;
   try {
-    KittiReplayConfig config;
-    config.inputs.root = options.root;
-    config.inputs.detections = options.detections;
-    if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
-    if (!options.poses.empty()) {
-      config.inputs.poses_dir = options.poses;
-      if (!std::filesystem::is_directory(options.poses))
-        throw std::runtime_error("pose folder not found: " + options.poses);
-    }
-    config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
-    config.methods = parseMethodSelection(options.methods);
-    config.core = coreSettingsFromSets(options.sets, config.methods);
-    config.score_calibration = options.score_calibration;
-    if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
-    config.mode = parseMode(options.mode);
-    config.progress = !options.quiet;
-    config.out = options.out.empty() ? defaultRunDir(".", "kitti", std::time(nullptr))
-                                     : std::filesystem::path(options.out);
-    if (options.iou_thresholds.empty()) throw std::invalid_argument("--iou needs a threshold");
-
+    config = replayConfig(options);
+  } catch (const std::exception& e) {
+    err << "slammot kitti: error: " << e.what() << "\n";
+    return 2;  // usage or configuration (README "Exit codes")
+  }
+  try {
+    if (config.inputs.poses_dir && !std::filesystem::is_directory(*config.inputs.poses_dir))
+      throw std::runtime_error("pose folder not found: " + options.poses);
+    RunFolder folder(config.out, options.force, "kitti");
     const auto t0 = std::chrono::steady_clock::now();
     const KittiReplayResult result = runKittiReplay(config, out);
     std::vector<KittiMethodReport> reports;
@@ -84,6 +100,7 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out << "kitti: wrote " << (config.out / "results.json").string() << " (" << total_s
         << " s in all)\n";
+    folder.keep();
     return 0;
   } catch (const std::exception& e) {
     err << "slammot kitti: error: " << e.what() << "\n";

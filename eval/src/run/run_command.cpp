@@ -14,6 +14,7 @@
 #include "eval/run/method_names.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "eval/run/results_table.hpp"
+#include "eval/run/run_folder.hpp"
 #include "eval/run/run_loop.hpp"
 #include "eval/run/run_outputs.hpp"
 #include "eval/run/sim_frame_source.hpp"
@@ -103,20 +104,23 @@ std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int fr
 int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::vector<std::string> methods;
   ResolvedInputs in;
+  fs::path dir;
   try {
     methods = parseMethodSelection(o.methods);
     if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
     if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
       throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
     in = resolveInputs(o, methods);
+    dir = o.out_dir.empty()
+              ? defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr))
+              : o.out_dir;
+    checkRunFolder(dir, o.force, "run");  // before minutes of simulation, not after
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";
     return 2;
   }
-  const fs::path dir = o.out_dir.empty()
-                           ? defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr))
-                           : o.out_dir;
   try {
+    RunFolder folder(dir, o.force, "run");
     std::vector<std::unique_ptr<MethodRunner>> runners;
     std::string static_map_method;
     for (const auto& m : methods)
@@ -159,6 +163,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
       if (!report.warning.empty()) err << "slammot run: warning: " << report.warning << "\n";
     }
     if (!o.quiet) out << "run folder: " << dir.string() << "\n";
+    folder.keep();
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n"
         << "slammot run: files already in " << dir.string() << " are left as they were\n";

@@ -18,7 +18,7 @@ std::vector<SweepJob> expandJobs(const Study& study, const std::filesystem::path
       job.out_dir = sweep_dir / job.id;
       job.args = {"run",     study.scenario,          "--method",      study.methods,
                   "--seed",  std::to_string(seed),     "--out",         job.out_dir.string(),
-                  "--quiet", "--no-report"};
+                  "--quiet", "--no-report", "--force"};  // the sweep owns its job folders
       if (study.frames > 0) {
         job.args.push_back("--frames");
         job.args.push_back(std::to_string(study.frames));

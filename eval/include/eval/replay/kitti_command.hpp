@@ -21,6 +21,8 @@ struct KittiCommandOptions {
   std::vector<double> iou_thresholds = {0.25, 0.5};
   bool sweep = true;                ///< sAMOTA / best-threshold MOTA sweep.
   bool quiet = false;               ///< No progress bar.
+  bool allow_seqmap_mismatch = false;  ///< Seqmap/label disagreement: warning, not error.
+  bool force = false;               ///< Clear a non-empty run folder first (run_folder.hpp).
   /// tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (core_settings.hpp).
   std::vector<std::string> sets;
 };

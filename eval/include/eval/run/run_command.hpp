@@ -27,11 +27,13 @@ struct RunOptions {
   bool keep_dynamic_points = false;
   bool quiet = false;        ///< No progress bar and no table (sweep jobs).
   bool report = true;        ///< Make report.html (needs /usr/bin/python3 for the plots).
+  bool force = false;        ///< Clear a non-empty run folder first (run_folder.hpp).
 };
 
 /// Runs and writes everything; returns the process exit code (0 ok, 1 failure, 2 bad input).
-/// Messages go to `out` (table) and `err` (progress, warnings, errors). Files already in the
-/// run folder are replaced atomically, so a failure never leaves a half-written one.
+/// Messages go to `out` (table) and `err` (progress, warnings, errors). A non-empty run folder is
+/// refused (exit 2) unless `force` (run_folder.hpp); files are written atomically, so a failure
+/// never leaves a half-written one.
 int runCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 /// The forced-gap list for --gap-length (YAML `forced_gaps:` value) over `frame_count` frames.
