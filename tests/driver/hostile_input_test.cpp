@@ -106,7 +106,8 @@ TEST(HostileInput, EveryCaseOfTheTable) {
     SCOPED_TRACE(c.id);
     const fs::path dir = tmp.path() / c.id;
     writeFixture(dir);
-    applySetup(dir, c.setup);
+    applySetup(dir, replaceAll(replaceAll(c.setup, "{dir}", dir.string()), "{src}",
+                               test::sourceDir().string()));
     std::string args = replaceAll(c.command, "{kitti}",
                                   "--root {dir}/kitti --detections {dir}/dets --seqmap {dir}/seqmap "
                                   "--method ab3dmot --quiet --no-sweep --out {dir}/out");

@@ -3,6 +3,7 @@
 #include <ctime>
 #include <ostream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,24 @@ struct ResolvedInputs {
   EvalSettings settings;
 };
 
+/// The blocks reach their parsers as text, without line numbers: an error naming a key that the
+/// scenario file holds gets that key's file:line:col in place of "<file> (with overrides)".
+std::string withKeyLocation(const fs::path& file, const std::string& msg) {
+  const std::pair<std::string, std::string> markers[] = {{"detector key '", "detector."},
+                                                         {"unknown key '", ""}};
+  for (const auto& [marker, prefix] : markers) {
+    const std::size_t a = msg.find(marker);
+    const std::size_t b = a == std::string::npos ? a : msg.find('\'', a + marker.size());
+    if (b == std::string::npos) continue;
+    const std::string key = prefix + msg.substr(a + marker.size(), b - a - marker.size());
+    const std::string loc = sim::yamlKeyLocation(file, key);
+    if (loc.empty()) return msg;  // the key came from --set or an override
+    const std::string where = file.string() + " (with overrides)";
+    return msg.rfind(where, 0) == 0 ? loc + msg.substr(where.size()) : loc + ": " + msg;
+  }
+  return msg;
+}
+
 ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>& methods) {
   ResolvedInputs in;
   in.scenario = sim::loadScenario(o.scenario);
@@ -64,10 +83,14 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
     block = setYamlKey(block, s.path, s.value, "--set " + text);
   }
   const std::string where = in.scenario.file.string();
-  sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
-  in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
-  in.core_where = where + " (with overrides)";
-  checkCoreSettings(in.core, methods, in.core_where);
+  try {
+    sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
+    in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
+    in.core_where = where + " (with overrides)";
+    checkCoreSettings(in.core, methods, in.core_where);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(withKeyLocation(in.scenario.file, e.what()));
+  }
   return in;
 }
 

@@ -34,3 +34,31 @@ void rejectDuplicateKeys(const YAML::Node& node, const std::string& file, const 
 }
 
 }  // namespace slammot::sim::yaml_keys
+
+namespace slammot::sim {
+
+std::string yamlKeyLocation(const std::filesystem::path& file, const std::string& dotted_key) {
+  try {
+    YAML::Node node = YAML::LoadFile(file.string());
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = dotted_key.find('.', start);
+      const std::string key = dotted_key.substr(start, dot == std::string::npos ? dot : dot - start);
+      if (!node.IsMap()) return "";
+      bool found = false;
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
+        if (dot == std::string::npos) return yaml_keys::where(file.string(), kv.first);
+        node.reset(kv.second);  // rebind the handle; operator= would write into the document
+        found = true;
+        break;
+      }
+      if (!found) return "";
+      start = dot + 1;
+    }
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+}
+
+}  // namespace slammot::sim

@@ -93,5 +93,9 @@ std::filesystem::path resolveScenarioPath(const std::filesystem::path& name_or_p
 /// Loads and checks a scenario (files exist, keys known, route edges in the net). Throws
 /// ScenarioError naming the file and key.
 Scenario loadScenario(const std::filesystem::path& name_or_path);
+/// "<file>:<line>:<column>" of a dotted key (`tracker.beta`, `detector.noise.sigma_m`) in a YAML
+/// file, or "" when the file does not hold it: the blocks the scenario passes on as text lose
+/// their line numbers, so errors about them look the key up here.
+std::string yamlKeyLocation(const std::filesystem::path& file, const std::string& dotted_key);
 
 }  // namespace slammot::sim
