@@ -44,6 +44,13 @@ TEST(Study, FixedSwitchesPassOnlyWhenTrue) {
   const Study s = parseStudy("scenario: x\nfixed: {--gt-ego: true, --keep-dynamic-points: false}\n", "m");
   EXPECT_EQ(s.fixed_flags, (std::vector<std::string>{"--gt-ego"}));
   EXPECT_THROW(parseStudy("scenario: x\nfixed: {--gt-ego: 3}\n", "m"), std::invalid_argument);
+  try {
+    parseStudy("scenario: x\nframes: 10\nframes: 20\n", "m.yaml");
+    ADD_FAILURE() << "duplicate key accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:3:1: frames: duplicate key 'frames' (first on line 2)"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(Study, RangesExpand) {

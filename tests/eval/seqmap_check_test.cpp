@@ -85,11 +85,12 @@ TEST(SeqmapCheck, EvalRejectsAMismatchUnlessAllowedAndWarnsOnEmptyGroundTruth) {
 TEST(SeqmapCheck, RealSeqmapsAgreeWithTheLabels) {
   SLAMMOT_REQUIRE_KITTI();
   const auto root = test::kittiDir();
-  const struct { const char* file; SeqmapLayout layout; } maps[] = {
-      {"evaluate_tracking.seqmap.training", SeqmapLayout::kLastFrameIndex},
-      {"evaluate_tracking.seqmap.val", SeqmapLayout::kFrameCount}};
+  const struct { std::filesystem::path file; SeqmapLayout layout; } maps[] = {
+      {root / "seqmaps/evaluate_tracking.seqmap.training", SeqmapLayout::kLastFrameIndex},
+      {root / "seqmaps/evaluate_tracking.seqmap.val", SeqmapLayout::kFrameCount},
+      {test::sourceDir() / "eval/kitti/seqmap.train-minus-val", SeqmapLayout::kLastFrameIndex}};
   for (const auto& m : maps) {
-    const auto entries = readSeqmap(root / "seqmaps" / m.file, m.layout);
+    const auto entries = readSeqmap(m.file, m.layout);
     std::vector<int> max_gt;
     for (const auto& e : entries) {
       int last = -1;
@@ -98,8 +99,8 @@ TEST(SeqmapCheck, RealSeqmapsAgreeWithTheLabels) {
         last = std::max(last, r.frame);
       max_gt.push_back(last);
     }
-    EXPECT_EQ(guessSeqmapLayout(readSeqmap(root / "seqmaps" / m.file, SeqmapLayout::kLastFrameIndex),
-                                max_gt), m.layout) << m.file;
+    EXPECT_EQ(guessSeqmapLayout(readSeqmap(m.file, SeqmapLayout::kLastFrameIndex), max_gt),
+              m.layout) << m.file;
     EXPECT_TRUE(seqmapLabelMismatches(entries, max_gt).empty()) << m.file;
   }
 }

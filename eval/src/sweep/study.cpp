@@ -11,6 +11,7 @@
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/yaml_overrides.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -82,6 +83,11 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
     throw std::invalid_argument(where + ": does not parse: " + e.what());
   }
   if (!root.IsMap()) throw std::invalid_argument(where + ": a study is a YAML mapping");
+  try {
+    sim::rejectDuplicateYamlKeys(yaml_text, where);  // yaml-cpp would keep the first silently
+  } catch (const sim::ScenarioError& e) {
+    throw std::invalid_argument(e.what());
+  }
   checkKeys(root, {"scenario", "methods", "frames", "seeds", "axes", "fixed", "curve_axis"},
             where, "");
   Study s;

@@ -37,6 +37,16 @@ void rejectDuplicateKeys(const YAML::Node& node, const std::string& file, const 
 
 namespace slammot::sim {
 
+void rejectDuplicateYamlKeys(const std::string& yaml_text, const std::string& where) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception&) {
+    return;
+  }
+  yaml_keys::rejectDuplicateKeys(root, where);
+}
+
 std::string yamlKeyLocation(const std::filesystem::path& file, const std::string& dotted_key) {
   try {
     YAML::Node node = YAML::LoadFile(file.string());

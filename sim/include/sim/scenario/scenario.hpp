@@ -97,5 +97,9 @@ Scenario loadScenario(const std::filesystem::path& name_or_path);
 /// file, or "" when the file does not hold it: the blocks the scenario passes on as text lose
 /// their line numbers, so errors about them look the key up here.
 std::string yamlKeyLocation(const std::filesystem::path& file, const std::string& dotted_key);
+/// Throws ScenarioError "<where>:<line>:<col>: <path>: duplicate key '<k>' (first on line <n>)"
+/// when a mapping of the YAML text holds a key twice (yaml-cpp keeps the first silently). Text
+/// that does not parse is left to the caller's parser.
+void rejectDuplicateYamlKeys(const std::string& yaml_text, const std::string& where);
 
 }  // namespace slammot::sim
