@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 struct Case {
   std::string id, setup, command, message;
   int exit_code = -1;
+  std::string after;  ///< Paths under the case folder that must (or, with '!', must not) exist.
 };
 
 std::string trim(std::string s) {
@@ -54,9 +55,9 @@ std::vector<Case> readCases() {
     if (line.rfind("|---", 0) == 0) { in_table = true; continue; }
     if (!in_table || line.empty() || line[0] != '|') continue;
     const auto cells = splitOn(line.substr(1, line.size() - 2), "|");  // no cell holds a "|"
-    if (cells.size() != 5) { ADD_FAILURE() << "bad row: " << line; continue; }
+    if (cells.size() != 6) { ADD_FAILURE() << "bad row: " << line; continue; }
     cases.push_back({trim(cells[0]), trim(cells[1]), trim(cells[2]), trim(cells[4]),
-                     std::stoi(trim(cells[3]))});
+                     std::stoi(trim(cells[3])), trim(cells[5])});
   }
   return cases;
 }
@@ -118,6 +119,11 @@ TEST(HostileInput, EveryCaseOfTheTable) {
     const std::string message = replaceAll(c.message, "{dir}", dir.string());
     EXPECT_NE(output.find(message), std::string::npos)
         << args << "\nexpected: " << message << "\n" << output;
+    for (std::string path : c.after.empty() ? std::vector<std::string>{} : splitOn(c.after, " ;; ")) {
+      const bool absent = !path.empty() && path[0] == '!';
+      if (absent) path.erase(0, 1);
+      EXPECT_EQ(fs::exists(dir / path), !absent) << (absent ? "left behind: " : "missing: ") << path;
+    }
   }
   // Nothing was written beside the case folders (the seqmap-escape case aims outside --out).
   for (const auto& e : fs::directory_iterator(tmp.path()))
