@@ -58,6 +58,9 @@ std::string withKeyLocation(const fs::path& file, const std::string& msg) {
 }
 
 ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>& methods) {
+  if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
+  if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
+    throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
   ResolvedInputs in;
   in.scenario = sim::loadScenario(o.scenario);
   if (o.seed) in.scenario.seed = *o.seed;
@@ -130,13 +133,9 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   fs::path dir;
   try {
     methods = parseMethodSelection(o.methods);
-    if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
-    if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
-      throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
     in = resolveInputs(o, methods);
-    dir = o.out_dir.empty()
-              ? defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr))
-              : o.out_dir;
+    dir = o.out_dir;
+    if (dir.empty()) dir = defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
     checkRunFolder(dir, o.force, "run");  // before minutes of simulation, not after
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";
