@@ -3,6 +3,7 @@
 #include <ctime>
 #include <ostream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 #include "eval/run/method_names.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "eval/run/results_table.hpp"
+#include "eval/run/run_folder.hpp"
 #include "eval/run/run_loop.hpp"
 #include "eval/run/run_outputs.hpp"
 #include "eval/run/sim_frame_source.hpp"
@@ -37,7 +39,28 @@ struct ResolvedInputs {
   EvalSettings settings;
 };
 
+/// The blocks reach their parsers as text, without line numbers: an error naming a key that the
+/// scenario file holds gets that key's file:line:col in place of "<file> (with overrides)".
+std::string withKeyLocation(const fs::path& file, const std::string& msg) {
+  const std::pair<std::string, std::string> markers[] = {{"detector key '", "detector."},
+                                                         {"unknown key '", ""}};
+  for (const auto& [marker, prefix] : markers) {
+    const std::size_t a = msg.find(marker);
+    const std::size_t b = a == std::string::npos ? a : msg.find('\'', a + marker.size());
+    if (b == std::string::npos) continue;
+    const std::string key = prefix + msg.substr(a + marker.size(), b - a - marker.size());
+    const std::string loc = sim::yamlKeyLocation(file, key);
+    if (loc.empty()) return msg;  // the key came from --set or an override
+    const std::string where = file.string() + " (with overrides)";
+    return msg.rfind(where, 0) == 0 ? loc + msg.substr(where.size()) : loc + ": " + msg;
+  }
+  return msg;
+}
+
 ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>& methods) {
+  if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
+  if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
+    throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
   ResolvedInputs in;
   in.scenario = sim::loadScenario(o.scenario);
   if (o.seed) in.scenario.seed = *o.seed;
@@ -63,10 +86,14 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
     block = setYamlKey(block, s.path, s.value, "--set " + text);
   }
   const std::string where = in.scenario.file.string();
-  sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
-  in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
-  in.core_where = where + " (with overrides)";
-  checkCoreSettings(in.core, methods, in.core_where);
+  try {
+    sim::detectorConfigFromYaml(in.detector_yaml, where + " (with overrides)");  // validates
+    in.settings = evalSettingsFromYaml(in.evaluation_yaml, where + " (with overrides)");
+    in.core_where = where + " (with overrides)";
+    checkCoreSettings(in.core, methods, in.core_where);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(withKeyLocation(in.scenario.file, e.what()));
+  }
   return in;
 }
 
@@ -103,20 +130,19 @@ std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int fr
 int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::vector<std::string> methods;
   ResolvedInputs in;
+  fs::path dir;
   try {
     methods = parseMethodSelection(o.methods);
-    if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
-    if (o.gap_length < 0 || o.gap_start < 0 || o.gap_period < 0)
-      throw std::invalid_argument("--gap-length/--gap-start/--gap-period must be >= 0");
     in = resolveInputs(o, methods);
+    dir = o.out_dir;
+    if (dir.empty()) dir = defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
+    checkRunFolder(dir, o.force, "run");  // before minutes of simulation, not after
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";
     return 2;
   }
-  const fs::path dir = o.out_dir.empty()
-                           ? defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr))
-                           : o.out_dir;
   try {
+    RunFolder folder(dir, o.force, "run");
     std::vector<std::unique_ptr<MethodRunner>> runners;
     std::string static_map_method;
     for (const auto& m : methods)
@@ -159,6 +185,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
       if (!report.warning.empty()) err << "slammot run: warning: " << report.warning << "\n";
     }
     if (!o.quiet) out << "run folder: " << dir.string() << "\n";
+    folder.keep();
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n"
         << "slammot run: files already in " << dir.string() << " are left as they were\n";
