@@ -20,3 +20,9 @@ slammot_add_test(NAME test_kitti_replay_full
   SOURCES replay_full_mode_test.cpp
   LIBS slammot_driver
   LABELS integration)
+
+# The val replay's figures (BENCHMARKS.md): about 30 s.
+slammot_add_test(NAME test_kitti_val_figures
+  SOURCES kitti_val_figures_test.cpp
+  LIBS slammot_driver
+  LABELS integration)

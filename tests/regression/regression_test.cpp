@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../scenarios/scenario_list.hpp"
+#include "eval/run/core_settings.hpp"
 #include "eval/run/eval_settings.hpp"
 #include "eval/run/method_evaluation.hpp"
 #include "eval/run/method_names.hpp"
@@ -36,8 +37,11 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   ASSERT_LE(expected.frames, eval::scenarioFrameCount(scenario))
       << where << ": expected.frames is longer than the scenario";
 
+  // The scenario's own tracker/odometry/joint blocks, as `slammot run` applies them.
+  const eval::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml, scenario.joint_yaml};
   std::vector<std::unique_ptr<eval::MethodRunner>> runners;
-  for (const auto& m : eval::allMethodNames()) runners.push_back(eval::makeMethodRunner(m, false));
+  for (const auto& m : eval::allMethodNames())
+    runners.push_back(eval::makeMethodRunner(m, false, true, core, where));
   auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
   eval::RunRecord record = eval::runLockstep(*source, nullptr, runners, expected.frames);
   ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
