@@ -10,6 +10,7 @@
 #include "command_registry.hpp"
 #include "eval/version.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "eval/run/edit_distance.hpp"
 
 namespace slammot::cli {
 
@@ -19,21 +20,6 @@ std::vector<CommandEntry>& commandRegistry() {
 }
 
 namespace {
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 /// CLI11 alone says "A subcommand is required" for `slammot evl`; name the word, the closest
 /// command and the list instead.
@@ -45,7 +31,7 @@ bool reportUnknownCommand(int argc, char** argv, const std::vector<CommandEntry>
   for (const auto& entry : registry) {
     if (entry.name == word) return false;
     list += (list.empty() ? "" : ", ") + entry.name;
-    const std::size_t d = editDistance(word, entry.name);
+    const std::size_t d = eval::editDistance(word, entry.name);
     if (!word.empty() && d < best_d) best_d = d, best = entry.name;
   }
   if (word.empty())

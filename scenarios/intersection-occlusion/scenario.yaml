@@ -23,7 +23,7 @@ detector: {profile: pvrcnn}
 # (median 0.93 on true positives) want 20 (scenarios/studies/beta.yaml, eval/BENCHMARKS.md).
 # report_min_mean_confidence 0: the emulator gives true but occluded parked cars mean c_det
 # below 0.7, which PointRCNN's true tracks on KITTI never have (eval/BENCHMARKS.md, session 4):
-# with the KITTI rule parked-street conf MOTA falls 0.85 -> 0.72. A bench-fidelity gap, not a
+# with the KITTI rule parked-street conf MOTA (150 frames) falls 0.83 -> 0.72. A bench-fidelity gap, not a
 # tracker setting to tune; until the emulator's scores follow PointRCNN's, the rule stays off here.
 tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}

@@ -14,6 +14,7 @@
 #include "core_setting_fields.hpp"
 #include "yaml_mapping.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
+#include "eval/run/edit_distance.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -67,21 +68,6 @@ bool trySet(const Table<S>& table, const std::string& name, const YAML::Node& v,
     return true;
   }
   return false;
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 /// The names a block accepts, dotted below it (`detection_noise.sigma_z_m`), for "did you mean".

@@ -2,6 +2,7 @@
 target_sources(slammot_driver PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/core_setting_fields.cpp
   ${CMAKE_CURRENT_LIST_DIR}/core_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/edit_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/eval_settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/known_start.cpp
   ${CMAKE_CURRENT_LIST_DIR}/method_evaluation.cpp
