@@ -20,7 +20,8 @@ using slammot::Detection;
 struct Scene {
   std::mt19937 rng{42};
   int frame = 0;
-  static constexpr int kTargets = 30;
+  int kTargets = 30;
+  int clutter = 0;  ///< Extra false detections per frame, uniform over 200 m x 200 m.
 
   Eigen::Isometry3d ego() const { return slammot::poseFromXyzRpy(10.0 * 0.1 * frame, 0.0, 1.7, 0, 0, 0); }
 
@@ -37,7 +38,7 @@ struct Scene {
       const double speed = 8.0 + 0.5 * (i % 5);
       Box3 w;
       w.center_m = {-40.0 + 14.0 * (i / 6) + dir * speed * t,
-                    -10.0 + 3.5 * lane + 0.1 * n01(rng), 0.8};
+                    -10.0 + 3.5 * lane + 24.0 * (i / 30) + 0.1 * n01(rng), 0.8};
       w.center_m.x() += 0.1 * n01(rng);
       w.length_m = 4.5;
       w.width_m = 1.8;
@@ -48,14 +49,29 @@ struct Scene {
       d.confidence = 0.6 + 0.35 * u(rng);
       out.push_back(d);
     }
+    for (int k = 0; k < clutter; ++k) {
+      Box3 w;
+      w.center_m = ego().translation() + Eigen::Vector3d(200.0 * u(rng) - 100.0, 200.0 * u(rng) - 100.0, 0.8);
+      w.length_m = 4.5;
+      w.width_m = 1.8;
+      w.height_m = 1.6;
+      w.yaw_rad = 2.0 * M_PI * u(rng);
+      Detection d;
+      d.box_sensor = slammot::transformBox(T_ego_world, w);
+      d.confidence = 0.1 + 0.8 * u(rng);
+      out.push_back(d);
+    }
     ++frame;
     return out;
   }
 };
 
-void runMethod(benchmark::State& state, slammot::TrackerMethod method) {
+void runMethod(benchmark::State& state, slammot::TrackerMethod method, int targets = 30,
+               int clutter = 0) {
   slammot::Tracker tracker(slammot::trackerConfigFor(method));
   Scene scene;
+  scene.kTargets = targets;
+  scene.clutter = clutter;
   std::size_t live = 0;
   for (int k = 0; k < 30; ++k) live = tracker.update(scene.detections(), scene.ego(), 0.1 * k).size();
   double solve_ms = 0.0;
@@ -81,7 +97,12 @@ void BM_TrackConf30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::
 void BM_TrackConfPred30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kConfPred); }
 void BM_TrackFg3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kFg3dmot); }
 void BM_TrackAb3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kAb3dmot); }
+// Flood (issue 18): 200 true objects and 800 clutter detections a frame, 1000 in all.
+void BM_TrackConfFlood1000(benchmark::State& s) {
+  runMethod(s, slammot::TrackerMethod::kConf, 200, 800);
+}
 BENCHMARK(BM_TrackConf30)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_TrackConfFlood1000)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_TrackConfPred30)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_TrackFg3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_TrackAb3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);

@@ -114,8 +114,9 @@ TEST(PredictionGate, LowConfidenceClutterDoesNotKeepALostTrackAlive) {
   EXPECT_EQ(reportedFramesAfterTheTargetLeft(trackerConfigFor(TrackerMethod::kConf)), 0);
 }
 
-TEST(TrackScore, IsTheRawScoreOfTheLastAssociatedDetection) {
-  // c_det = sigmoid(logit) saturates near 1; the KITTI score keeps the detector's own ranking.
+TEST(TrackScore, IsARawScoreNotTheSaturatedConfidence) {
+  // c_det = sigmoid(logit) saturates near 1; the KITTI score keeps the detector's own ranking
+  // (rising scores: the last one is above the mean, trackScore).
   for (auto m : {TrackerMethod::kConf, TrackerMethod::kAb3dmot}) {
     Tracker tracker(trackerConfigFor(m));
     std::vector<TrackOutput> out;
@@ -127,6 +128,31 @@ TEST(TrackScore, IsTheRawScoreOfTheLastAssociatedDetection) {
     ASSERT_EQ(out.size(), 1u) << toString(m);
     EXPECT_DOUBLE_EQ(out[0].score, 14.0) << toString(m);
   }
+}
+
+// The spatial pre-gate (predictionGateScale) must never drop a detection Eq. 7' would admit.
+TEST(PredictionGate, SpatialReachContainsEveryAdmittedDetection) {
+  const TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
+  const EgoPoseBlock ego = toEgoPoseBlock(Eigen::Isometry3d::Identity());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int admitted = 0, rejected_far = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Track t = trackAt(1.0 - 0.1 * (trial % 12), 0.5 + 0.5 * std::abs(u(rng)));
+    const double reach_scale = predictionGateScale(cfg, t);
+    const double trace_p = trackPriorCovariance(cfg, t).trace();
+    const Detection d = detectionAt(20.0 + 6.0 * u(rng), 6.0 * u(rng), 0.05 + 0.9 * std::abs(u(rng)));
+    const double dist2 = (d.box_sensor.center_m - Eigen::Vector3d(20.0, 0.0, 0.8)).squaredNorm();
+    const double reach2 = reach_scale * (trace_p + detectorNoiseTrace(cfg, d.cls));
+    if (predictionGateCost(cfg, t, d, ego.data()) < cfg.prediction_gate_chi2) {
+      ++admitted;
+      EXPECT_LE(dist2, reach2) << "trial " << trial;
+    } else if (dist2 > reach2) {
+      ++rejected_far;
+    }
+  }
+  EXPECT_GT(admitted, 100);      // the test reaches the gate's edge from both sides
+  EXPECT_GT(rejected_far, 100);
 }
 
 }  // namespace

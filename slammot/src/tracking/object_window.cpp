@@ -68,20 +68,33 @@ void ObjectWindow::beginFrame(int frame_index, double stamp_s, std::vector<Detec
   const std::size_t n_det = frames_.back().detections.size();
   excluded_.assign(tracks_.size(), std::vector<char>(n_det, 0));
   prediction_gate_costs_.assign(tracks_.size(), {});
-  if (config_.gate_with_prediction_covariance) {
-    const WindowFrame& f = frames_.back();
-    for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
-      auto& costs = prediction_gate_costs_[ti];
-      costs.assign(n_det, std::numeric_limits<double>::infinity());
-      for (std::size_t j = 0; j < n_det; ++j) {
-        if (!sameClass(config_, f.detections[j].cls, tracks_[ti].cls)) continue;
-        costs[j] = predictionGateCost(config_, tracks_[ti], f.detections[j], f.ego_block);  // Eq. 7'
-      }
-    }
-  }
+  if (config_.gate_with_prediction_covariance) computePredictionGateCosts();
   associations_.assign(tracks_.size(), -1);
   gated_costs_.assign(tracks_.size(), 0.0);
   current_factors_.assign(tracks_.size(), nullptr);
+}
+
+void ObjectWindow::computePredictionGateCosts() {
+  const WindowFrame& f = frames_.back();
+  const std::size_t n_det = f.detections.size();
+  const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(f.ego_block);
+  std::vector<Eigen::Vector3d> det_world(n_det);
+  for (std::size_t j = 0; j < n_det; ++j) det_world[j] = T_world_ego * f.detections[j].box_sensor.center_m;
+  for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
+    const Track& t = tracks_[ti];
+    auto& costs = prediction_gate_costs_[ti];
+    costs.assign(n_det, std::numeric_limits<double>::infinity());
+    const double scale = predictionGateScale(config_, t);
+    const double trace_p = trackPriorCovariance(config_, t).trace();
+    const Eigen::Vector3d p(t.current().pose[0], t.current().pose[1], t.current().pose[2]);
+    for (std::size_t j = 0; j < n_det; ++j) {
+      const Detection& d = f.detections[j];
+      if (!sameClass(config_, d.cls, t.cls)) continue;
+      const double reach2 = scale * (trace_p + detectorNoiseTrace(config_, d.cls));
+      if ((det_world[j] - p).squaredNorm() > reach2) continue;
+      costs[j] = predictionGateCost(config_, t, d, f.ego_block);  // Eq. 7'
+    }
+  }
 }
 
 void ObjectWindow::rebindEgoBlock(int frame_index, double* ego_block) {

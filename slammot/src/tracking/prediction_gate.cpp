@@ -84,6 +84,18 @@ Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Mat
   return info.inverse();
 }
 
+double detectorNoiseTrace(const TrackerConfig& config, ObjectClass cls) {
+  const DetectionNoiseConfig& n = config.model(cls).detection_noise;
+  return n.sigma_along_ray_m * n.sigma_along_ray_m + n.sigma_across_ray_m * n.sigma_across_ray_m +
+         n.sigma_z_m * n.sigma_z_m + n.sigma_yaw_rad * n.sigma_yaw_rad;
+}
+
+double predictionGateScale(const TrackerConfig& config, const Track& track) {
+  const double c_gate =
+      config.use_prediction_confidence ? std::max(track.c_hat, config.prediction_gate_min_c_pre) : 1.0;
+  return 1.001 * config.prediction_gate_chi2 / c_gate;  // 1.001: rounding margin
+}
+
 double predictionGateCost(const TrackerConfig& config, const Track& track,
                           const Detection& detection_ego, const double* ego_block) {
   if (track.misses > config.model(track.cls).max_reported_misses &&

@@ -68,6 +68,8 @@ class ObjectWindow {
 
  private:
   const WindowFrame* frameByIndex(int frame_index) const;
+  /// Eq. 7' costs of the current frame; pairs beyond predictionGateScale's reach stay infinite.
+  void computePredictionGateCosts();
   std::vector<PerceptionComponent> componentsFor(const Track& track, const WindowFrame& frame,
                                                  const std::vector<char>* excluded,
                                                  const std::vector<double>* gate_costs) const;

@@ -47,6 +47,17 @@ Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& t
 Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config, const Detection& detection_ego,
                                          const double* ego_block);
 
+/// A spatial pre-gate that changes no association (a flood of detections costs a distance each,
+/// not a 4x4 solve): Eq. 7' admits a detection only when c_gate e^T S^-1 e < chi2 (the
+/// -2 log c_det term is >= 0), and e^T S^-1 e >= |e|^2 / trace(S), trace(S) = trace(Gamma) +
+/// trace(P_prior). So a detection whose centre is farther from the track than
+/// sqrt(chi2 / c_gate (trace(Gamma) + trace(P_prior))) is outside the gate. Returns chi2 / c_gate
+/// (with a rounding margin).
+double predictionGateScale(const TrackerConfig& config, const Track& track);
+
+/// trace of Gamma of the class model of `cls` (it does not depend on the ray direction).
+double detectorNoiseTrace(const TrackerConfig& config, ObjectClass cls);
+
 /// (P_prior^-1 + Sigma^-1)^-1: the track's covariance after taking a detection of covariance Sigma.
 Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Matrix4d& Sigma);
 
