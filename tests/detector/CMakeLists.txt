@@ -5,4 +5,5 @@ slammot_add_test(NAME test_detector
     detector_emulator_test.cpp
     detector_noise_test.cpp
     detector_stats_test.cpp
+    persistent_fp_test.cpp
   LIBS slammot_sim yaml-cpp)

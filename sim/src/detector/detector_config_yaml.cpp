@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "persistent_fp_yaml.hpp"
 #include "sim/detector/detector_config.hpp"
 
 namespace slammot::sim {
@@ -141,6 +142,8 @@ DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::s
           fail(where + ": overrides", field, "unknown profile key");
         }
       }
+    } else if (key == "persistent_false_positives") {
+      continue;  // after the loop, on top of the profile and its overrides
     } else if (key == "forced_gaps") {
       if (!v.IsSequence()) fail(where, key, "expected a list");
       for (const auto& g : v) {
@@ -173,6 +176,7 @@ DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::s
     }
   }
   if (cfg.profile.fp_rate_per_frame < 0.0) fail(where, "fp_rate_per_frame", "must be >= 0");
+  if (const YAML::Node pfp = root["persistent_false_positives"]) detail::applyPersistentFpYaml(pfp, cfg, where);
   return cfg;
 }
 

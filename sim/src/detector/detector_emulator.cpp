@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint64_t kFpStreamTag = 0xF0F0A5A5C3C3E1E1ULL;
+constexpr std::uint64_t kPhantomStreamTag = 0x9E3779B97F4A7C15ULL;
 
 /// AR(1) step of a standardised latent over `dt` frames: z <- a z + sqrt(1 - a^2) n, a = rho^dt,
 /// so that z stays N(0, 1) and consecutive frames correlate by rho.
@@ -40,7 +41,8 @@ struct HitSummary {
 }  // namespace
 
 DetectorEmulator::DetectorEmulator(DetectorConfig config)
-    : config_(std::move(config)), fp_rng_(mixSeed(config_.seed ^ kFpStreamTag)) {}
+    : config_(std::move(config)), fp_rng_(mixSeed(config_.seed ^ kFpStreamTag)),
+      phantoms_(mixSeed(config_.seed ^ kPhantomStreamTag)) {}
 
 bool DetectorEmulator::inForcedGap(int object_id, int frame_index) const {
   return std::any_of(config_.forced_gaps.begin(), config_.forced_gaps.end(),
@@ -182,6 +184,11 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
   for (Detection& fp : detail::drawFalsePositives(config_, frame, gt, boxes_sensor, fp_rng_)) {
     out.push_back(fp);
     last_source_ids_.push_back(-1);
+  }
+  last_phantom_ids_.assign(out.size(), -1);
+  if (config_.persistent_fp_enabled) {
+    phantoms_.step(config_, frame, gt, out, last_phantom_ids_);
+    last_source_ids_.resize(out.size(), -1);
   }
   return out;
 }

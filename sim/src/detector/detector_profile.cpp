@@ -51,6 +51,12 @@ DetectorProfile pointrcnnProfile() {
   p.raw_score_offset = 3.240738;    // AB3DMOT operating point
   p.fp_rate_per_frame = 2.8;        // M (camera field of view only)
   p.fp_score_mean_excess = 0.915;   // M: 1.83 raw / scale 2
+  // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
+  // seqmap, world frame): births = chains >= 2 born per frame, lifetime = their mean length,
+  // jitter = "from median step", score = chained mean excess and sd within, raw / scale 2.
+  p.persistent_fp.car = {0.348, 2.0, 3.594, 0.127, 1.007, 0.382};
+  p.persistent_fp.pedestrian = {0.185, 2.0, 3.295, 0.049, 0.629, 0.259};
+  p.persistent_fp.cyclist = {0.066, 2.0, 3.015, 0.071, 0.723, 0.293};
   return p;
 }
 

@@ -23,7 +23,8 @@ Box3 plausibleCarSize(std::mt19937_64& rng) {
   return b;
 }
 
-/// Mean z of ground returns within 30 m, the height false positives stand on.
+}  // namespace
+
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m) {
   if (gt.point_hit_id.size() != frame.points.size()) return fallback_z_m;
   double sum = 0.0;
@@ -37,8 +38,6 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
   }
   return n > 0 ? sum / static_cast<double>(n) : fallback_z_m;
 }
-
-}  // namespace
 
 std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
                                           const GroundTruthFrame& gt,

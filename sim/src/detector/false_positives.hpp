@@ -15,6 +15,10 @@ namespace slammot::sim::detail {
 /// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
 /// the next slot of a parked row; the rest anywhere in the fp range annulus. `parked_boxes_sensor`
 /// holds the sensor-frame box of each gt object (index-aligned with gt.objects).
+/// Mean z of ground returns within 30 m (sensor frame), the height false positives stand on;
+/// `fallback_z_m` when the frame has none.
+double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m);
+
 std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
                                           const GroundTruthFrame& gt,
                                           const std::vector<Box3>& boxes_sensor,

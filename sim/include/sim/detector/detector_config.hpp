@@ -32,6 +32,9 @@ struct DetectorConfig {
   /// Ground height in the sensor frame used to stand false positives on when the frame has no
   /// ground hits (HDL-64E mount height 1.73 m on KITTI).
   double ground_z_sensor_m = -1.73;
+  /// Phantoms that persist on clutter (profile.persistent_fp); off so that existing scenarios keep
+  /// their bits.
+  bool persistent_fp_enabled = false;
   std::uint64_t seed = 0;
 };
 
@@ -40,6 +43,8 @@ struct DetectorConfig {
 ///   seed, random_miss_rate, random_miss_mean_run_frames, ground_z_sensor_m,
 ///   fp_rate_per_frame, duplicate_rate (shortcuts into the profile),
 ///   overrides: {<profile field>: value, ...},
+///   persistent_false_positives: {enabled: true, anchor_radius_m, anchor_min_points,
+///                                car|pedestrian|cyclist: {<PersistentFpClass field>: value}},
 ///   forced_gaps: [{object_id: -1, start_frame: 50, length_frames: 5, repeat_every_frames: 0}, ...]
 /// An empty text gives the defaults. Unknown key, bad value -> std::runtime_error naming `where`
 /// and the key.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/detector/detector_config.hpp"
+#include "sim/detector/persistent_false_positives.hpp"
 #include "slammot/core/detection.hpp"
 #include "slammot/core/frame.hpp"
 #include "slammot/core/ground_truth.hpp"
@@ -28,6 +29,8 @@ class DetectorEmulator {
 
   /// GT object id each detection of the last call came from (-1 = false positive).
   const std::vector<int>& lastSourceIds() const { return last_source_ids_; }
+  /// Phantom id of each detection of the last call (-1 = not a persistent false positive).
+  const std::vector<int>& lastPhantomIds() const { return last_phantom_ids_; }
   const DetectorConfig& config() const { return config_; }
 
  private:
@@ -52,6 +55,8 @@ class DetectorEmulator {
   std::unordered_map<int, ObjectState> states_;
   std::mt19937_64 fp_rng_;
   std::vector<int> last_source_ids_;
+  PersistentFalsePositives phantoms_;  // own stream: enabling it leaves every other draw alone
+  std::vector<int> last_phantom_ids_;
 };
 
 }  // namespace slammot::sim

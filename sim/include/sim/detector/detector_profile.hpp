@@ -15,6 +15,26 @@ enum class RawScoreKind {
   kLinear,   ///< raw = raw_score_scale * s + raw_score_offset, unbounded (PointRCNN logits)
 };
 
+/// Persistent false positives of one class (issue 20; used only when
+/// DetectorConfig::persistent_fp_enabled). Defaults: PointRCNN cars, see pointrcnnProfile().
+struct PersistentFpClass {
+  double birth_rate_per_frame = 0.35;  ///< Poisson mean of new phantoms per frame.
+  double min_lifetime_frames = 2.0;    ///< Lifetime = min + Geometric(mean - min) frames.
+  double mean_lifetime_frames = 3.6;
+  double jitter_sigma_m = 0.13;        ///< Per-axis (x, y) Gaussian jitter about the anchor, per frame.
+  double score_mean_excess = 1.0;      ///< Phantom level: s = score_floor + Exponential(mean), logit.
+  double score_sigma = 0.38;           ///< Per-frame score noise about that level, logit units.
+};
+
+/// Per-class phantoms and the test that their clutter anchor is in view.
+struct PersistentFpParams {
+  PersistentFpClass car;
+  PersistentFpClass pedestrian{0.19, 2.0, 3.3, 0.05, 0.63, 0.26};
+  PersistentFpClass cyclist{0.07, 2.0, 3.0, 0.07, 0.72, 0.29};
+  double anchor_radius_m = 1.5;  ///< A wall anchor is in view while this close to its return ...
+  int anchor_min_points = 3;     ///< ... lie at least this many wall returns (parked: points on it).
+};
+
 struct DetectorProfile {
   std::string name = "pvrcnn";
 
@@ -73,6 +93,9 @@ struct DetectorProfile {
   double duplicate_rate = 0.0;           ///< Per emitted true detection, chance of a second box.
   double duplicate_score_drop = 2.0;     ///< Logit units below the original's score.
   double duplicate_sigma_m = 0.4;        ///< Extra centre offset of the duplicate.
+
+  // --- Persistent false positives (off unless DetectorConfig::persistent_fp_enabled).
+  PersistentFpParams persistent_fp;
 };
 
 /// A numeric profile field by name, for YAML profiles and overrides.

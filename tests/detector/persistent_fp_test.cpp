@@ -1,0 +1,198 @@
+// Persistent false positives (issue 20): off by default and bit-identical to the emulator before
+// them; when on, deterministic, world-anchored, with the configured lifetimes and visibility.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "ghost_scene.hpp"
+
+namespace slammot::sim {
+namespace {
+
+using test::configFor;
+using test::ghostScene;
+
+std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
+  DetectorEmulator emu(cfg);
+  std::uint64_t h = 1469598103934665603ULL;
+  for (int f = 0; f < frames; ++f) {
+    const test::GhostScene s = ghostScene(f);
+    const auto dets = emu.detect(s.frame, s.gt);
+    h = test::hashDetections(dets, emu.lastSourceIds(), h);
+  }
+  return h;
+}
+
+// Golden hashes of the emulator's output on this scene, recorded with the code before the
+// persistent component existed (commit 5c93d77): disabled must keep every bit.
+TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
+  const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
+  const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
+  EXPECT_EQ(pointrcnn, 0x263973e76c06effbULL);
+  EXPECT_EQ(pvrcnn, 0xc6b7a4fd74bbe589ULL);
+}
+
+DetectorConfig ghostConfig(std::uint64_t seed) {
+  DetectorConfig cfg = configFor("pointrcnn", seed);
+  cfg.persistent_fp_enabled = true;
+  return cfg;
+}
+
+TEST(PersistentFalsePositives, SameSeedSamePhantomsBitForBit) {
+  EXPECT_EQ(streamHash(ghostConfig(5), 80), streamHash(ghostConfig(5), 80));
+  EXPECT_NE(streamHash(ghostConfig(5), 80), streamHash(ghostConfig(6), 80));
+  EXPECT_NE(streamHash(ghostConfig(5), 80), streamHash(configFor("pointrcnn", 5), 80));
+}
+
+TEST(PersistentFalsePositives, EnablingThemLeavesEveryOtherDetectionAlone) {
+  DetectorEmulator off(configFor("pointrcnn", 8)), on(ghostConfig(8));
+  int phantoms = 0;
+  for (int f = 0; f < 60; ++f) {
+    const test::GhostScene s = ghostScene(f);
+    const auto a = off.detect(s.frame, s.gt);
+    const auto b = on.detect(s.frame, s.gt);
+    ASSERT_GE(b.size(), a.size());
+    const std::vector<Detection> b_head(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(a.size()));
+    EXPECT_EQ(test::hashDetections(a, off.lastSourceIds()), test::hashDetections(b_head, on.lastSourceIds()));
+    for (std::size_t i = a.size(); i < b.size(); ++i) {
+      EXPECT_GE(on.lastPhantomIds()[i], 0);
+      EXPECT_EQ(on.lastSourceIds()[i], -1);  // a phantom is a false positive
+    }
+    phantoms += static_cast<int>(b.size() - a.size());
+  }
+  EXPECT_GT(phantoms, 20);
+}
+
+/// Reported frames per phantom id, in order.
+std::map<int, std::vector<int>> phantomFrames(DetectorEmulator& emu, int frames, double ego_step_m,
+                                              std::map<int, std::vector<Eigen::Vector3d>>* world = nullptr,
+                                              int gap_from = -1, int gap_to = -1) {
+  std::map<int, std::vector<int>> out;
+  for (int f = 0; f < frames; ++f) {
+    const test::GhostScene s = ghostScene(f, f < gap_from || f >= gap_to, 0, ego_step_m);
+    const auto dets = emu.detect(s.frame, s.gt);
+    for (std::size_t i = 0; i < dets.size(); ++i) {
+      const int id = emu.lastPhantomIds()[i];
+      if (id < 0) continue;
+      out[id].push_back(f);
+      if (world != nullptr) (*world)[id].push_back(s.gt.T_world_ego * dets[i].box_sensor.center_m);
+    }
+  }
+  return out;
+}
+
+TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
+  DetectorConfig cfg = ghostConfig(17);
+  cfg.profile.fp_rate_per_frame = 0.0;
+  cfg.profile.persistent_fp.car = {0.2, 2.0, 4.0, 0.1, 1.0, 0.3};  // extra ~ Geometric(p = 1/3)
+  cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
+  cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
+  DetectorEmulator emu(cfg);
+  const int frames = 4000;
+  const auto chains = phantomFrames(emu, frames, 0.0);  // static ego: anchors always in view
+  double sum = 0.0;
+  int at_least_5 = 0, shortest = 1000;
+  for (const auto& [id, fr] : chains) {
+    const int len = static_cast<int>(fr.size());
+    EXPECT_EQ(fr.back() - fr.front() + 1, len) << id;  // consecutive frames, never a hole
+    sum += len;
+    at_least_5 += len >= 5;
+    shortest = std::min(shortest, len);
+  }
+  const double n = static_cast<double>(chains.size());
+  EXPECT_NEAR(n / frames, 0.2, 0.02);            // births: Poisson(0.2) per frame
+  EXPECT_NEAR(sum / n, 4.0, 0.15);               // mean lifetime (sd of the mean ~0.06)
+  EXPECT_NEAR(at_least_5 / n, 8.0 / 27.0, 0.04);  // P(L >= 5) = (2/3)^3
+  EXPECT_EQ(shortest, 2);
+}
+
+TEST(PersistentFalsePositives, PhantomsStayPutInTheWorldAndJitterAsConfigured) {
+  DetectorConfig cfg = ghostConfig(23);
+  cfg.profile.persistent_fp.car = {0.3, 8.0, 8.0, 0.1, 1.0, 0.3};
+  DetectorEmulator emu(cfg);
+  std::map<int, std::vector<Eigen::Vector3d>> world;
+  phantomFrames(emu, 300, 0.3, &world);  // the ego moves 0.3 m a frame
+  double sq = 0.0;
+  int n = 0;
+  for (const auto& [id, pts] : world) {
+    if (pts.size() < 2) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    for (const auto& p : pts) {
+      sq += (p - mean).head<2>().squaredNorm();
+      n += 2;
+    }
+  }
+  ASSERT_GT(n, 400);
+  // About-the-mean spread of 8 i.i.d. draws is sigma sqrt(7/8); the ego's 2.4 m would show.
+  EXPECT_NEAR(std::sqrt(sq / n), 0.1 * std::sqrt(7.0 / 8.0), 0.015);
+}
+
+TEST(PersistentFalsePositives, NotReportedWhileTheirAnchorIsOutOfView) {
+  DetectorConfig cfg = ghostConfig(31);
+  cfg.profile.persistent_fp.car = {1.0, 40.0, 40.0, 0.05, 1.0, 0.3};  // outlive the gap
+  DetectorEmulator emu(cfg);
+  std::map<int, std::vector<Eigen::Vector3d>> world;
+  const auto chains = phantomFrames(emu, 40, 0.0, &world, 10, 20);  // wall hidden in 10..19
+  int wall_resumed = 0, parked_in_gap = 0;
+  for (const auto& [id, fr] : chains) {
+    const bool on_wall = std::abs((test::testEgoPose().inverse() * world[id][0]).x() - 25.0) < 1.5;
+    const bool in_gap = std::any_of(fr.begin(), fr.end(), [](int f) { return f >= 10 && f < 20; });
+    if (on_wall) {
+      EXPECT_FALSE(in_gap) << id;
+      wall_resumed += fr.front() < 10 && fr.back() >= 20;
+    } else {
+      parked_in_gap += in_gap;
+    }
+  }
+  EXPECT_GT(wall_resumed, 1);   // the same phantom comes back when its wall does
+  EXPECT_GT(parked_in_gap, 0);  // phantoms on the visible parked car stay reported
+}
+
+std::string yamlError(const std::string& yaml) {
+  try {
+    detectorConfigFromYaml(yaml, "scenarios/x.yaml: detector");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
+  EXPECT_FALSE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
+  const DetectorConfig c = detectorConfigFromYaml(
+      "profile: pointrcnn\npersistent_false_positives: {enabled: true, anchor_radius_m: 2,\n"
+      "  car: {mean_lifetime_frames: 5, birth_rate_per_frame: 0.1}}", "x");
+  EXPECT_TRUE(c.persistent_fp_enabled);
+  EXPECT_EQ(c.profile.persistent_fp.car.mean_lifetime_frames, 5.0);
+  EXPECT_EQ(c.profile.persistent_fp.car.birth_rate_per_frame, 0.1);
+  EXPECT_EQ(c.profile.persistent_fp.anchor_radius_m, 2.0);
+  EXPECT_EQ(c.profile.persistent_fp.pedestrian.mean_lifetime_frames,
+            detectorProfileByName("pointrcnn").persistent_fp.pedestrian.mean_lifetime_frames);
+  const std::pair<const char*, const char*> cases[] = {
+      {"car: {mean_lifetime_frames: 1.5}", "'persistent_false_positives.car.mean_lifetime_frames'"},
+      {"pedestrian: {lifetime: 3}", "'persistent_false_positives.pedestrian.lifetime'"},
+      {"cyclist: {birth_rate_per_frame: -1}", "'persistent_false_positives.cyclist.birth_rate_per_frame'"},
+      {"car: {min_lifetime_frames: 2.5}", "'persistent_false_positives.car.min_lifetime_frames'"},
+      {"car: {jitter_sigma_m: abc}", "'persistent_false_positives.car.jitter_sigma_m'"},
+      {"enabled: maybe", "'persistent_false_positives.enabled'"},
+      {"anchor_radius_m: 0", "'persistent_false_positives.anchor_radius_m'"},
+      {"anchor_min_points: 0.5", "'persistent_false_positives.anchor_min_points'"},
+      {"lifetime: 3", "'persistent_false_positives.lifetime'"},
+  };
+  for (const auto& [body, key] : cases) {
+    const std::string err = yamlError(std::string("persistent_false_positives: {") + body + "}");
+    EXPECT_NE(err.find(key), std::string::npos) << body << " -> " << err;
+    EXPECT_NE(err.find("scenarios/x.yaml"), std::string::npos) << err;
+  }
+  EXPECT_NE(yamlError("persistent_false_positives: true").find("'persistent_false_positives'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace slammot::sim
