@@ -7,3 +7,8 @@ slammot_add_test(NAME test_detector
     detector_stats_test.cpp
     persistent_fp_test.cpp
   LIBS slammot_sim yaml-cpp)
+
+# Runs scripts/kitti-detector-stats on ../shared/kitti (skips without it).
+slammot_add_test(NAME test_detector_kitti_stats
+  SOURCES kitti_detector_stats_test.cpp
+  LIBS slammot_sim yaml-cpp)

@@ -1,0 +1,66 @@
+// scripts/kitti-detector-stats on the shared KITTI data: it reproduces the val figures issue 20
+// quotes (measured independently), and the pointrcnn profile's phantoms hold what it measures on
+// the tuning split.
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "sim/detector/detector_profile.hpp"
+#include "test_paths.hpp"
+
+namespace slammot::sim {
+namespace {
+
+/// Runs the script and returns its --json output (JSON parses as YAML).
+YAML::Node runStats(const std::string& seqmap) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("kitti-detector-stats-" + std::to_string(std::hash<std::string>{}(seqmap)) + ".json");
+  const std::string cmd = "/usr/bin/python3 '" + (test::sourceDir() / "scripts" / "kitti-detector-stats").string() +
+                          "' --kitti '" + test::kittiDir().string() + "' --seqmap '" + seqmap + "' --json '" +
+                          out.string() + "' > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return YAML::LoadFile(out.string());
+}
+
+YAML::Node classOf(const YAML::Node& doc, const std::string& cls) {
+  for (const auto& c : doc["classes"]) {
+    if (c["class"].as<std::string>() == cls) return c;
+  }
+  ADD_FAILURE() << "no class " << cls;
+  return {};
+}
+
+TEST(KittiDetectorStats, ReproducesTheValCarFiguresOfIssue20) {
+  SLAMMOT_REQUIRE_KITTI();
+  const YAML::Node car =
+      classOf(runStats((test::kittiDir() / "seqmaps" / "evaluate_tracking.seqmap.val").string()), "Car");
+  EXPECT_NEAR(car["fp_per_frame"].as<double>(), 2.72, 0.005);
+  EXPECT_NEAR(car["next_frame_recurrence"].as<double>(), 0.31, 0.005);
+  EXPECT_NEAR(car["fp_share_in_chains_ge3"].as<double>(), 0.28, 0.005);
+  EXPECT_NEAR(car["fp_share_in_chains_ge5"].as<double>(), 0.16, 0.005);
+  EXPECT_EQ(car["chain_length_max"].as<int>(), 68);
+}
+
+TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheTuningSplitFigures) {
+  SLAMMOT_REQUIRE_KITTI();
+  const DetectorProfile p = detectorProfileByName("pointrcnn");
+  const YAML::Node doc = runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
+  const std::pair<const char*, const PersistentFpClass*> classes[] = {
+      {"Car", &p.persistent_fp.car}, {"Pedestrian", &p.persistent_fp.pedestrian}, {"Cyclist", &p.persistent_fp.cyclist}};
+  for (const auto& [name, c] : classes) {
+    const YAML::Node s = classOf(doc, name);
+    EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3) << name;
+    EXPECT_NEAR(c->mean_lifetime_frames, s["multi_chain_length_mean"].as<double>(), 1e-3) << name;
+    EXPECT_NEAR(c->jitter_sigma_m, s["jitter_sigma_from_steps_m"].as<double>(), 1e-3) << name;
+    // Raw-score units over the profile's linear raw-score scale give logit units.
+    EXPECT_NEAR(c->score_mean_excess, s["chained_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3) << name;
+    EXPECT_NEAR(c->score_sigma, s["chained_score_sd_within"].as<double>() / p.raw_score_scale, 1e-3) << name;
+  }
+}
+
+}  // namespace
+}  // namespace slammot::sim
