@@ -54,7 +54,11 @@ TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheTuningSplitFigures) {
   for (const auto& [name, c] : classes) {
     const YAML::Node s = classOf(doc, name);
     EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3) << name;
-    EXPECT_NEAR(c->mean_lifetime_frames, s["multi_chain_length_mean"].as<double>(), 1e-3) << name;
+    const YAML::Node fit = s["lifetime_fit"];
+    EXPECT_EQ(c->min_lifetime_frames, fit["min"].as<double>()) << name;
+    EXPECT_NEAR(c->short_mean_lifetime_frames, fit["short_mean"].as<double>(), 1e-3) << name;
+    EXPECT_NEAR(c->long_lifetime_fraction, fit["long_fraction"].as<double>(), 1e-3) << name;
+    EXPECT_NEAR(c->long_mean_lifetime_frames, fit["long_mean"].as<double>(), 1e-3) << name;
     EXPECT_NEAR(c->jitter_sigma_m, s["jitter_sigma_from_steps_m"].as<double>(), 1e-3) << name;
     // Raw-score units over the profile's linear raw-score scale give logit units.
     EXPECT_NEAR(c->score_mean_excess, s["chained_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3) << name;

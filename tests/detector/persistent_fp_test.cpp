@@ -89,31 +89,38 @@ std::map<int, std::vector<int>> phantomFrames(DetectorEmulator& emu, int frames,
 TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
   DetectorConfig cfg = ghostConfig(17);
   cfg.profile.fp_rate_per_frame = 0.0;
-  cfg.profile.persistent_fp.car = {0.2, 2.0, 4.0, 0.1, 1.0, 0.3};  // extra ~ Geometric(p = 1/3)
+  // Lifetime 2 + Geometric: mean 1 extra frame (p = 1/2), or 8 (p = 1/9) for a quarter of them.
+  cfg.profile.persistent_fp.car = {0.2, 2.0, 3.0, 0.1, 1.0, 0.3, 0.25, 10.0};
   cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
   cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
   DetectorEmulator emu(cfg);
-  const int frames = 4000;
+  const int frames = 8000;
   const auto chains = phantomFrames(emu, frames, 0.0);  // static ego: anchors always in view
   double sum = 0.0;
-  int at_least_5 = 0, shortest = 1000;
+  int two = 0, at_least_5 = 0, at_least_10 = 0, shortest = 1000;
   for (const auto& [id, fr] : chains) {
     const int len = static_cast<int>(fr.size());
     EXPECT_EQ(fr.back() - fr.front() + 1, len) << id;  // consecutive frames, never a hole
     sum += len;
+    two += len == 2;
     at_least_5 += len >= 5;
+    at_least_10 += len >= 10;
     shortest = std::min(shortest, len);
   }
   const double n = static_cast<double>(chains.size());
   EXPECT_NEAR(n / frames, 0.2, 0.02);            // births: Poisson(0.2) per frame
-  EXPECT_NEAR(sum / n, 4.0, 0.15);               // mean lifetime (sd of the mean ~0.06)
-  EXPECT_NEAR(at_least_5 / n, 8.0 / 27.0, 0.04);  // P(L >= 5) = (2/3)^3
+  // Mixture: mean 0.75 * 3 + 0.25 * 10; P(L = 2) = 0.75 / 2 + 0.25 / 9; P(L >= k) =
+  // 0.75 (1/2)^(k-2) + 0.25 (8/9)^(k-2). A single geometric of the same mean gives 0.27 at L = 2.
+  EXPECT_NEAR(sum / n, 4.75, 0.4);  // sd of the mean ~0.13
+  EXPECT_NEAR(two / n, 0.75 / 2 + 0.25 / 9, 0.04);
+  EXPECT_NEAR(at_least_5 / n, 0.75 / 8 + 0.25 * std::pow(8.0 / 9.0, 3), 0.035);
+  EXPECT_NEAR(at_least_10 / n, 0.75 / 256 + 0.25 * std::pow(8.0 / 9.0, 8), 0.025);
   EXPECT_EQ(shortest, 2);
 }
 
 TEST(PersistentFalsePositives, PhantomsStayPutInTheWorldAndJitterAsConfigured) {
   DetectorConfig cfg = ghostConfig(23);
-  cfg.profile.persistent_fp.car = {0.3, 8.0, 8.0, 0.1, 1.0, 0.3};
+  cfg.profile.persistent_fp.car = {0.3, 8.0, 8.0, 0.1, 1.0, 0.3, 0.0, 8.0};
   DetectorEmulator emu(cfg);
   std::map<int, std::vector<Eigen::Vector3d>> world;
   phantomFrames(emu, 300, 0.3, &world);  // the ego moves 0.3 m a frame
@@ -136,7 +143,7 @@ TEST(PersistentFalsePositives, PhantomsStayPutInTheWorldAndJitterAsConfigured) {
 
 TEST(PersistentFalsePositives, NotReportedWhileTheirAnchorIsOutOfView) {
   DetectorConfig cfg = ghostConfig(31);
-  cfg.profile.persistent_fp.car = {1.0, 40.0, 40.0, 0.05, 1.0, 0.3};  // outlive the gap
+  cfg.profile.persistent_fp.car = {1.0, 40.0, 40.0, 0.05, 1.0, 0.3, 0.0, 40.0};  // outlive the gap
   DetectorEmulator emu(cfg);
   std::map<int, std::vector<Eigen::Vector3d>> world;
   const auto chains = phantomFrames(emu, 40, 0.0, &world, 10, 20);  // wall hidden in 10..19
@@ -168,15 +175,18 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
   EXPECT_FALSE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
   const DetectorConfig c = detectorConfigFromYaml(
       "profile: pointrcnn\npersistent_false_positives: {enabled: true, anchor_radius_m: 2,\n"
-      "  car: {mean_lifetime_frames: 5, birth_rate_per_frame: 0.1}}", "x");
+      "  car: {short_mean_lifetime_frames: 5, long_lifetime_fraction: 0.5, birth_rate_per_frame: 0.1}}", "x");
   EXPECT_TRUE(c.persistent_fp_enabled);
-  EXPECT_EQ(c.profile.persistent_fp.car.mean_lifetime_frames, 5.0);
+  EXPECT_EQ(c.profile.persistent_fp.car.short_mean_lifetime_frames, 5.0);
+  EXPECT_EQ(c.profile.persistent_fp.car.long_lifetime_fraction, 0.5);
   EXPECT_EQ(c.profile.persistent_fp.car.birth_rate_per_frame, 0.1);
   EXPECT_EQ(c.profile.persistent_fp.anchor_radius_m, 2.0);
-  EXPECT_EQ(c.profile.persistent_fp.pedestrian.mean_lifetime_frames,
-            detectorProfileByName("pointrcnn").persistent_fp.pedestrian.mean_lifetime_frames);
+  EXPECT_EQ(c.profile.persistent_fp.pedestrian.long_mean_lifetime_frames,
+            detectorProfileByName("pointrcnn").persistent_fp.pedestrian.long_mean_lifetime_frames);
   const std::pair<const char*, const char*> cases[] = {
-      {"car: {mean_lifetime_frames: 1.5}", "'persistent_false_positives.car.mean_lifetime_frames'"},
+      {"car: {short_mean_lifetime_frames: 1.5}", "'persistent_false_positives.car.short_mean_lifetime_frames'"},
+      {"car: {long_mean_lifetime_frames: 1}", "'persistent_false_positives.car.long_mean_lifetime_frames'"},
+      {"cyclist: {long_lifetime_fraction: 1.2}", "'persistent_false_positives.cyclist.long_lifetime_fraction'"},
       {"pedestrian: {lifetime: 3}", "'persistent_false_positives.pedestrian.lifetime'"},
       {"cyclist: {birth_rate_per_frame: -1}", "'persistent_false_positives.cyclist.birth_rate_per_frame'"},
       {"car: {min_lifetime_frames: 2.5}", "'persistent_false_positives.car.min_lifetime_frames'"},

@@ -52,11 +52,11 @@ DetectorProfile pointrcnnProfile() {
   p.fp_rate_per_frame = 2.8;        // M (camera field of view only)
   p.fp_score_mean_excess = 0.915;   // M: 1.83 raw / scale 2
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
-  // seqmap, world frame): births = chains >= 2 born per frame, lifetime = their mean length,
+  // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",
   // jitter = "from median step", score = chained mean excess and sd within, raw / scale 2.
-  p.persistent_fp.car = {0.348, 2.0, 3.594, 0.127, 1.007, 0.382};
-  p.persistent_fp.pedestrian = {0.185, 2.0, 3.295, 0.049, 0.629, 0.259};
-  p.persistent_fp.cyclist = {0.066, 2.0, 3.015, 0.071, 0.723, 0.293};
+  p.persistent_fp.car = {0.348, 2.0, 2.56, 0.127, 1.007, 0.382, 0.201, 7.706};
+  p.persistent_fp.pedestrian = {0.185, 2.0, 2.701, 0.049, 0.629, 0.259, 0.082, 9.952};
+  p.persistent_fp.cyclist = {0.066, 2.0, 2.396, 0.071, 0.723, 0.293, 0.199, 5.506};
   return p;
 }
 

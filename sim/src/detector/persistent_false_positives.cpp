@@ -58,12 +58,13 @@ void PersistentFalsePositives::birth(ObjectClass cls,
                                      const Frame& frame, const GroundTruthFrame& gt, double ground_z) {
   std::uniform_real_distribution<double> u01;
   std::normal_distribution<double> n01;
-  std::geometric_distribution<int> extra(
-      1.0 / (1.0 + params.mean_lifetime_frames - params.min_lifetime_frames));
   std::exponential_distribution<double> level(1.0 / params.score_mean_excess);
   // Every draw of a birth is taken before placement, so the stream does not depend on the scene.
   const double u_pick = u01(rng_), u_a = u01(rng_), u_b = u01(rng_);
   const double n_size[3] = {n01(rng_), n01(rng_), n01(rng_)};
+  const bool long_mode = u01(rng_) < params.long_lifetime_fraction;
+  const double mean = long_mode ? params.long_mean_lifetime_frames : params.short_mean_lifetime_frames;
+  std::geometric_distribution<int> extra(1.0 / (1.0 + mean - params.min_lifetime_frames));
   Phantom ph;
   ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(rng_);
   ph.score_level = level(rng_);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace slammot::sim::detail {
 namespace {
@@ -31,7 +32,9 @@ struct ClassField {
 constexpr ClassField kClassFields[] = {
     {"birth_rate_per_frame", &PersistentFpClass::birth_rate_per_frame},
     {"min_lifetime_frames", &PersistentFpClass::min_lifetime_frames},
-    {"mean_lifetime_frames", &PersistentFpClass::mean_lifetime_frames},
+    {"short_mean_lifetime_frames", &PersistentFpClass::short_mean_lifetime_frames},
+    {"long_lifetime_fraction", &PersistentFpClass::long_lifetime_fraction},
+    {"long_mean_lifetime_frames", &PersistentFpClass::long_mean_lifetime_frames},
     {"jitter_sigma_m", &PersistentFpClass::jitter_sigma_m},
     {"score_mean_excess", &PersistentFpClass::score_mean_excess},
     {"score_sigma", &PersistentFpClass::score_sigma},
@@ -50,8 +53,9 @@ void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string&
     }
     if (!known) {
       fail(where, prefix + "." + key,
-           "unknown key (birth_rate_per_frame, min_lifetime_frames, mean_lifetime_frames, "
-           "jitter_sigma_m, score_mean_excess, score_sigma)");
+           "unknown key (birth_rate_per_frame, min_lifetime_frames, short_mean_lifetime_frames, "
+           "long_lifetime_fraction, long_mean_lifetime_frames, jitter_sigma_m, score_mean_excess, "
+           "score_sigma)");
     }
   }
 }
@@ -61,9 +65,14 @@ void validateClass(const PersistentFpClass& c, const std::string& where, const s
   if (c.min_lifetime_frames < 1.0 || c.min_lifetime_frames != std::floor(c.min_lifetime_frames)) {
     fail(where, prefix + ".min_lifetime_frames", "must be a whole number >= 1");
   }
-  if (c.mean_lifetime_frames < c.min_lifetime_frames) {
-    fail(where, prefix + ".mean_lifetime_frames",
-         "must be >= min_lifetime_frames (" + std::to_string(c.min_lifetime_frames) + ")");
+  for (const auto& [key, mean] : {std::make_pair("short_mean_lifetime_frames", c.short_mean_lifetime_frames),
+                                   std::make_pair("long_mean_lifetime_frames", c.long_mean_lifetime_frames)}) {
+    if (mean < c.min_lifetime_frames) {
+      fail(where, prefix + "." + key, "must be >= min_lifetime_frames (" + std::to_string(c.min_lifetime_frames) + ")");
+    }
+  }
+  if (c.long_lifetime_fraction < 0.0 || c.long_lifetime_fraction > 1.0) {
+    fail(where, prefix + ".long_lifetime_fraction", "must be in [0, 1]");
   }
   if (c.jitter_sigma_m < 0.0) fail(where, prefix + ".jitter_sigma_m", "must be >= 0");
   if (c.score_mean_excess <= 0.0) fail(where, prefix + ".score_mean_excess", "must be > 0");

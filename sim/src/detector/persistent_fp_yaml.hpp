@@ -12,7 +12,7 @@ namespace slammot::sim::detail {
 /// Applies a `persistent_false_positives:` map ({enabled, anchor_radius_m, anchor_min_points,
 /// car|pedestrian|cyclist: {<PersistentFpClass field>: value}}) on top of cfg.profile's values and
 /// validates the result. Errors name the dotted key, e.g.
-/// "persistent_false_positives.car.mean_lifetime_frames".
+/// "persistent_false_positives.car.long_mean_lifetime_frames".
 void applyPersistentFpYaml(const YAML::Node& node, DetectorConfig& cfg, const std::string& where);
 
 /// Throws std::runtime_error naming `where` and the dotted key of the first invalid value.

@@ -19,18 +19,20 @@ enum class RawScoreKind {
 /// DetectorConfig::persistent_fp_enabled). Defaults: PointRCNN cars, see pointrcnnProfile().
 struct PersistentFpClass {
   double birth_rate_per_frame = 0.35;  ///< Poisson mean of new phantoms per frame.
-  double min_lifetime_frames = 2.0;    ///< Lifetime = min + Geometric(mean - min) frames.
-  double mean_lifetime_frames = 3.6;
+  double min_lifetime_frames = 2.0;    ///< Lifetime = min + Geometric(mean - min) frames, the mean
+  double short_mean_lifetime_frames = 2.56;  ///< being the short mode's, or with probability
   double jitter_sigma_m = 0.13;        ///< Per-axis (x, y) Gaussian jitter about the anchor, per frame.
   double score_mean_excess = 1.0;      ///< Phantom level: s = score_floor + Exponential(mean), logit.
   double score_sigma = 0.38;           ///< Per-frame score noise about that level, logit units.
+  double long_lifetime_fraction = 0.2;       ///< this fraction the long mode's (walls that fire
+  double long_mean_lifetime_frames = 7.7;    ///< for seconds, the tail a single mode misses).
 };
 
 /// Per-class phantoms and the test that their clutter anchor is in view.
 struct PersistentFpParams {
   PersistentFpClass car;
-  PersistentFpClass pedestrian{0.19, 2.0, 3.3, 0.05, 0.63, 0.26};
-  PersistentFpClass cyclist{0.07, 2.0, 3.0, 0.07, 0.72, 0.29};
+  PersistentFpClass pedestrian{0.19, 2.0, 2.7, 0.05, 0.63, 0.26, 0.08, 10.0};
+  PersistentFpClass cyclist{0.07, 2.0, 2.4, 0.07, 0.72, 0.29, 0.2, 5.5};
   double anchor_radius_m = 1.5;  ///< A wall anchor is in view while this close to its return ...
   int anchor_min_points = 3;     ///< ... lie at least this many wall returns (parked: points on it).
 };
