@@ -3,11 +3,14 @@
 
 #include <filesystem>
 #include <map>
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "eval/export/kitti_export.hpp"
+#include "eval/replay/kitti_command.hpp"
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/tracking_file.hpp"
@@ -83,6 +86,61 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
   }
   EXPECT_EQ(compared, summary.label_rows);
   EXPECT_TRUE(fs::exists(out / "sim_gt" / "0003.csv"));
+}
+
+// The export is a KITTI tracking root a tracker can run on: the emulator's detections, a seqmap
+// and the poses; `slammot kitti` replays and scores it.
+TEST(KittiExport, WritesDetectionsAndASeqmapThatTheReplayScores) {
+  const fs::path out = fs::temp_directory_path() / "slammot_export_replay_test";
+  fs::remove_all(out);
+  eval::ExportOptions options;
+  options.scenario = "smoke";
+  options.out_dir = out;
+  options.frames = 40;
+  std::ostringstream log;
+  const eval::ExportSummary summary = eval::exportKittiDataset(options, log);
+  ASSERT_GT(summary.detections, 40);
+  int lines = 0;
+  for (const char* cls : {"Car", "Pedestrian", "Cyclist"}) {
+    const fs::path file = out / "detections" / cls / "0000.txt";
+    ASSERT_TRUE(fs::exists(file)) << file;
+    std::ifstream det(file);
+    for (std::string row; std::getline(det, row);) lines += row.empty() ? 0 : 1;
+  }
+  // The AB3DMOT layout holds what the camera sees (writeAb3dmotDetections drops the rest).
+  EXPECT_GT(lines, 20);
+  EXPECT_LE(lines, summary.detections);
+  EXPECT_TRUE(fs::exists(out / "times" / "0000.txt"));
+  std::ifstream seqmap(out / "evaluate_tracking.seqmap");
+  std::string line;
+  std::getline(seqmap, line);
+  EXPECT_EQ(line, "0000 empty 000000 000040");
+
+  eval::KittiCommandOptions o;
+  o.root = out.string();
+  o.detections = (out / "detections").string();
+  o.seqmap = (out / "evaluate_tracking.seqmap").string();
+  o.poses = (out / "poses").string();
+  o.methods = "conf,ab3dmot";
+  o.mode = "tracking";
+  o.out = (out / "replay").string();
+  o.quiet = true;
+  std::ostringstream replay_log, err;
+  ASSERT_EQ(eval::kittiCommand(o, replay_log, err), 0) << err.str();
+  std::ifstream in(out / "replay" / "results.json");
+  const nlohmann::json r = nlohmann::json::parse(in);
+  bool scored = false;
+  for (const auto& m : r.at("methods")) {
+    for (const auto& e : m.at("evaluations")) {
+      if (e.at("class") != "car" || e.at("iou_threshold") != 0.25) continue;
+      // smoke's cars in view are a van and a truck, which the car class counts as ignored
+      // neighbours: matched boxes show the detections, poses and calibration agree.
+      const auto& c = e.at("combined");
+      EXPECT_GT(c.at("tp").get<int>() + c.at("tp_ignored").get<int>(), 25) << m.at("method");
+      scored = true;
+    }
+  }
+  EXPECT_TRUE(scored);
 }
 
 }  // namespace

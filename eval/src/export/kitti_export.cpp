@@ -6,12 +6,15 @@
 #include <stdexcept>
 
 #include "eval/kitti/calib.hpp"
+#include "eval/kitti/detections_file.hpp"
 #include "eval/kitti/image_projection.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
 #include "eval/run_paths.hpp"
+#include "sim/detector/detector_config.hpp"
+#include "sim/detector/detector_emulator.hpp"
 #include "sim/simulation.hpp"
 #include "slammot/core/conversions.hpp"
 
@@ -100,7 +103,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   if (options.seed) scenario.seed = *options.seed;
   const fs::path root = options.out_dir;
   const fs::path scans = root / "velodyne" / options.sequence;
-  for (const char* d : {"label_02", "calib", "poses", "sim_gt"}) fs::create_directories(root / d);
+  for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times"}) fs::create_directories(root / d);
   fs::create_directories(scans);
 
   const KittiCalib calib = syntheticKittiCalib();
@@ -113,11 +116,20 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   Eigen::Isometry3d T_world_velo0 = Eigen::Isometry3d::Identity();
 
   sim::SimulatedRun run(scenario);
+  // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
+  sim::DetectorEmulator detector(sim::detectorConfigFromYaml(scenario.detector_yaml, scenario.file.string()));
+  DetectionsPerFrame detections;
+  std::string times;
   sim::SimFrame f;
   ExportSummary summary;
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
     const int k = summary.frames;
     writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
+    detections.push_back(detector.detect(f.frame, f.gt));
+    summary.detections += static_cast<int>(detections.back().size());
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6e\n", f.frame.stamp_s);
+    times += stamp;
     if (k == 0) T_world_velo0 = f.gt.T_world_ego;
     const Eigen::Isometry3d T_v0_vk = T_world_velo0.inverse() * f.gt.T_world_ego;
     cam_poses.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
@@ -140,9 +152,17 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   writeFileAtomic(root / "calib" / (options.sequence + ".txt"), calibText(calib));
   writeKittiPoses(root / "poses" / (options.sequence + ".txt"), cam_poses);
   writeFileAtomic(root / "sim_gt" / (options.sequence + ".csv"), side.str());
+  // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
+  // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
+  // --root OUT --detections OUT/detections --seqmap OUT/evaluate_tracking.seqmap` read.
+  writeAb3dmotDetections(root / "detections", options.sequence, detections, calib);
+  writeFileAtomic(root / "evaluate_tracking.seqmap",
+                  options.sequence + " empty 000000 " + frameName(summary.frames) + "\n");
+  writeFileAtomic(root / "times" / (options.sequence + ".txt"), times);
   summary.label_rows = static_cast<int>(labels.size());
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
-      << ", " << summary.frames << " frames, " << summary.label_rows << " label rows)\n";
+      << ", " << summary.frames << " frames, " << summary.label_rows << " label rows, "
+      << summary.detections << " detections)\n";
   return summary;
 }
 

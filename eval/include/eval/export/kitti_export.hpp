@@ -5,6 +5,9 @@
 //   <out>/calib/<seq>.txt                    synthetic KITTI-like calibration, original spelling
 //   <out>/poses/<seq>.txt                    camera-0 poses T_cam0_cami (KITTI odometry format)
 //   <out>/sim_gt/<seq>.csv                   per object and frame: points, visible fraction, ...
+//   <out>/detections/<Class>/<seq>.txt       the detector emulator's output, AB3DMOT layout
+//   <out>/times/<seq>.txt                    frame stamps [s]
+//   <out>/evaluate_tracking.seqmap           the sequence and its frame count
 // Labels hold every object the LiDAR hit at least once in that frame; objects outside the
 // camera image get truncated = 2 and a zero 2D box (camera evaluators ignore them).
 
@@ -30,6 +33,7 @@ struct ExportOptions {
 struct ExportSummary {
   int frames = 0;
   int label_rows = 0;
+  int detections = 0;
 };
 
 /// A KITTI-like calibration: Tr_velo_cam = the axis permutation velodyne (x fwd, y left, z up)
