@@ -152,5 +152,25 @@ TEST(UnknownEgoMotion, WidensEveryClassModelToTheFloorsAndKeepsWiderValues) {
                    cfg.classes.car.prediction_gate_accel_along_mps2);  // untouched
 }
 
+// A report threshold set for every method (`--set tracker.report_min_mean_confidence=...`) must
+// filter ab3dmot's tracks by their detections' confidence, not hide them all.
+TEST(TrackReporting, Ab3dmotTracksCarryTheirMeanConfidence) {
+  TrackerConfig cfg = trackerConfigFor(TrackerMethod::kAb3dmot);
+  cfg.classes.car.report_min_mean_confidence = 0.8;
+  for (const double c_det : {0.9, 0.6}) {
+    Tracker tracker(cfg);
+    std::vector<TrackOutput> out;
+    for (int k = 0; k < 8; ++k) {
+      Detection d;
+      d.box_sensor = test::carBox(5.0 + 0.5 * k, 10.0, 0.0);
+      d.confidence = c_det;
+      out = tracker.update({d}, Eigen::Isometry3d::Identity(), 0.1 * k);
+    }
+    ASSERT_EQ(out.size(), 1u) << c_det;
+    EXPECT_DOUBLE_EQ(out[0].mean_confidence, c_det);
+    EXPECT_EQ(isReported(cfg, out[0]), c_det >= 0.8);
+  }
+}
+
 }  // namespace
 }  // namespace slammot

@@ -39,6 +39,14 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
   return n > 0 ? sum / static_cast<double>(n) : fallback_z_m;
 }
 
+void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& box) {
+  const double side = u_side < 0.5 ? -1.0 : 1.0;
+  const double offset = 0.5 * (parked.length_m + box.length_m) + 0.3 + 1.2 * u_gap;
+  box.center_m = parked.center_m + side * offset * parked.heading();
+  box.center_m.z() = parked.center_m.z() - 0.5 * parked.height_m + 0.5 * box.height_m;
+  box.yaw_rad = parked.yaw_rad;
+}
+
 std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
                                           const GroundTruthFrame& gt,
                                           const std::vector<Box3>& boxes_sensor,
@@ -86,13 +94,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Fr
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       const std::int32_t id = gt.point_hit_id[i];
       if (id >= 0) {
-        // The next slot of the parked row: one car length plus a gap ahead of or behind it.
-        const Box3& parked = boxes_sensor[parked_index.at(id)];
-        const double side = u_a < 0.5 ? -1.0 : 1.0;
-        const double offset = 0.5 * (parked.length_m + b.length_m) + 0.3 + 1.2 * u_b;
-        b.center_m = parked.center_m + side * offset * parked.heading();
-        b.center_m.z() = parked.center_m.z() - 0.5 * parked.height_m + 0.5 * b.height_m;
-        b.yaw_rad = parked.yaw_rad;
+        placeBesideParked(boxes_sensor[parked_index.at(id)], u_a, u_b, b);
       } else {
         // Straddling the wall: centre between the return and half a width toward the sensor.
         const Eigen::Vector2d dir = q.head<2>().normalized();

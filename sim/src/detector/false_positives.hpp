@@ -11,13 +11,19 @@
 
 namespace slammot::sim::detail {
 
-/// Poisson(profile.fp_rate_per_frame) car-sized boxes with low scores, a share
-/// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
-/// the next slot of a parked row; the rest anywhere in the fp range annulus. `parked_boxes_sensor`
-/// holds the sensor-frame box of each gt object (index-aligned with gt.objects).
 /// Mean z of ground returns within 30 m (sensor frame), the height false positives stand on;
 /// `fallback_z_m` when the frame has none.
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m);
+
+/// `box` moved to the next slot of the parked row of `parked`: one car length plus a gap of
+/// 0.3 + 1.2 u_gap m ahead of it (u_side >= 0.5) or behind, on its ground, with its heading.
+/// A box there matches no ground truth.
+void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& box);
+
+/// Poisson(profile.fp_rate_per_frame) car-sized boxes with low scores, a share
+/// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
+/// the next slot of a parked row; the rest anywhere in the fp range annulus. `boxes_sensor`
+/// holds the sensor-frame box of each gt object (index-aligned with gt.objects).
 
 std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
                                           const GroundTruthFrame& gt,

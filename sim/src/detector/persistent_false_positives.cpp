@@ -79,13 +79,7 @@ void PersistentFalsePositives::birth(ObjectClass cls,
   Box3 b = classSize(cls, n_size);
   const GroundTruthObject* parked = isWall(ph.anchor_object) ? nullptr : findObject(gt, ph.anchor_object);
   if (parked != nullptr) {
-    // The next slot of the parked row, as the i.i.d. clutter does: a box there matches no GT.
-    const Box3& pb = parked->box_world;
-    const double side = u_a < 0.5 ? -1.0 : 1.0;
-    const double offset = 0.5 * (pb.length_m + b.length_m) + 0.3 + 1.2 * u_b;
-    b.center_m = pb.center_m + side * offset * pb.heading();
-    b.center_m.z() = pb.center_m.z() - 0.5 * pb.height_m + 0.5 * b.height_m;
-    b.yaw_rad = pb.yaw_rad;
+    detail::placeBesideParked(parked->box_world, u_a, u_b, b);  // as the i.i.d. clutter does
   } else {
     // Straddling the wall, standing on the ground, at a random heading; fixed in the world.
     const Eigen::Vector2d dir = q.head<2>().normalized();

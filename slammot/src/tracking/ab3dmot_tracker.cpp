@@ -96,6 +96,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
       correct(tracks_[k], boxes[i]);
       tracks_[k].score = dets[i].confidence;
       tracks_[k].raw_score = dets[i].raw_score;
+      tracks_[k].confidence_sum += dets[i].confidence;
       continue;
     }
     KalmanTrack t;  // birth from every unmatched detection
@@ -106,6 +107,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     t.P.bottomRightCorner<3, 3>() *= config_.ab3dmot.init_vel_variance;
     t.score = dets[i].confidence;
     t.raw_score = dets[i].raw_score;
+    t.confidence_sum = dets[i].confidence;
     tracks_.push_back(t);
   }
 
@@ -125,6 +127,10 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     o.updated = t.time_since_update == 0;
     o.age_frames = t.age;
     o.misses = t.time_since_update;
+    // Filled like the factor-graph tracks' so a report_min_mean_confidence set for every method
+    // (`--set tracker.report_min_mean_confidence=...`) filters ab3dmot too instead of hiding all.
+    o.hits = t.hits;
+    o.mean_confidence = t.confidence_sum / std::max(t.hits, 1);
     out.push_back(o);
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),

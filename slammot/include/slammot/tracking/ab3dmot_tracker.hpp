@@ -38,6 +38,7 @@ class Ab3dmotTracker {
     int age = 0;
     double score = 0.0;      ///< c_det of the last associated detection.
     double raw_score = 0.0;  ///< Its raw detector score: the KITTI result score, as AB3DMOT writes.
+    double confidence_sum = 0.0;  ///< c_det summed over the hits (TrackOutput::mean_confidence).
   };
 
   void predict(KalmanTrack& t) const;
