@@ -22,6 +22,7 @@ struct Scene {
   int frame = 0;
   int kTargets = 30;
   int clutter = 0;  ///< Extra false detections per frame, uniform over 200 m x 200 m.
+  double clutter_max_confidence = 0.9;  ///< Clutter c_det is uniform in [0.1, this].
 
   Eigen::Isometry3d ego() const { return slammot::poseFromXyzRpy(10.0 * 0.1 * frame, 0.0, 1.7, 0, 0, 0); }
 
@@ -58,7 +59,7 @@ struct Scene {
       w.yaw_rad = 2.0 * M_PI * u(rng);
       Detection d;
       d.box_sensor = slammot::transformBox(T_ego_world, w);
-      d.confidence = 0.1 + 0.8 * u(rng);
+      d.confidence = 0.1 + (clutter_max_confidence - 0.1) * u(rng);
       out.push_back(d);
     }
     ++frame;
@@ -67,11 +68,12 @@ struct Scene {
 };
 
 void runMethod(benchmark::State& state, slammot::TrackerMethod method, int targets = 30,
-               int clutter = 0) {
+               int clutter = 0, double clutter_max_confidence = 0.9) {
   slammot::Tracker tracker(slammot::trackerConfigFor(method));
   Scene scene;
   scene.kTargets = targets;
   scene.clutter = clutter;
+  scene.clutter_max_confidence = clutter_max_confidence;
   std::size_t live = 0;
   for (int k = 0; k < 30; ++k) live = tracker.update(scene.detections(), scene.ego(), 0.1 * k).size();
   double solve_ms = 0.0;
@@ -97,12 +99,20 @@ void BM_TrackConf30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::
 void BM_TrackConfPred30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kConfPred); }
 void BM_TrackFg3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kFg3dmot); }
 void BM_TrackAb3dmot30(benchmark::State& s) { runMethod(s, slammot::TrackerMethod::kAb3dmot); }
-// Flood (issue 18): 200 true objects and 800 clutter detections a frame, 1000 in all.
+// Flood (issue 18's case): 1000 detections and 200 tracks a frame. 200 true objects and 800
+// clutter boxes scored below the birth threshold (0.5), as a detector run at a low threshold
+// gives: every clutter box is gated against the tracks, none starts one.
 void BM_TrackConfFlood1000(benchmark::State& s) {
-  runMethod(s, slammot::TrackerMethod::kConf, 200, 800);
+  runMethod(s, slammot::TrackerMethod::kConf, 200, 800, 0.49);
+}
+// Ghost storm: the same 800 clutter boxes scored up to 0.9, so pairs within the two-point birth
+// gate start tracks and about 1400 live in the window (a stress case, not a target).
+void BM_TrackConfGhostStorm1000(benchmark::State& s) {
+  runMethod(s, slammot::TrackerMethod::kConf, 200, 800, 0.9);
 }
 BENCHMARK(BM_TrackConf30)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_TrackConfFlood1000)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_TrackConfGhostStorm1000)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_TrackConfPred30)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_TrackFg3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_TrackAb3dmot30)->Unit(benchmark::kMillisecond)->Iterations(200);

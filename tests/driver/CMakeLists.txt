@@ -5,6 +5,7 @@ slammot_add_test(NAME test_driver
     core_settings_test.cpp
     hostile_input_test.cpp
     driver_test_stream.cpp
+    flood_watch_test.cpp
     junit_xml_test.cpp
     process_pool_test.cpp
     results_json_test.cpp

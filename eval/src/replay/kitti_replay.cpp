@@ -9,6 +9,7 @@
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "eval/run/flood_watch.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
@@ -116,6 +117,7 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
     // Tracking-only without poses runs in the sensor frame: the ego motion is unknown.
     const bool ego_unknown = !full_mode && in.T_world_ego.empty();
     SlamMot pipeline(ego_unknown ? sensor_frame_config : method_config);
+    FloodWatch flood("sequence " + in.spec.name, method_config.tracker.flood_warning_detections);
     std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
     std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
     for (int f = 0; f < in.spec.num_frames; ++f) {
@@ -124,6 +126,7 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       frame.stamp_s = f * config.frame_period_s;
       frame.detections = in.detections[static_cast<std::size_t>(f)];
       if (full_mode) frame.points = readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
+      flood.observe(f, frame.detections.size());
       const Eigen::Isometry3d given =
           in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
       const auto t0 = Clock::now();

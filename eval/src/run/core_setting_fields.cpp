@@ -61,7 +61,8 @@ const Table<TrackerConfig>& trackerFields() {
       SLAMMOT_FIELD(S, unknown_ego_gate_accel_across_mps2),
       SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),
       SLAMMOT_FIELD(S, correct_yaw_flips), SLAMMOT_FIELD(S, window_frames),
-      SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds)};
+      SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds),
+      SLAMMOT_FIELD(S, flood_warning_detections)};
   return t;
 }
 

@@ -1,5 +1,6 @@
 #include <stdexcept>
 
+#include "eval/run/flood_watch.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/method_runner.hpp"
 #include "slammot/joint/slam_mot.hpp"
@@ -10,12 +11,16 @@ namespace {
 class SlamMotRunner : public MethodRunner {
  public:
   SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given)
-      : name_(std::move(name)), poses_given_(poses_given), pipeline_(std::move(config)) {}
+      : name_(std::move(name)),
+        poses_given_(poses_given),
+        flood_("the simulated detection stream", config.tracker.flood_warning_detections),
+        pipeline_(std::move(config)) {}
 
   const std::string& name() const override { return name_; }
   bool usesSharedPose() const override { return poses_given_; }
 
   MethodStep step(const Frame& frame, const SharedPose& shared) override {
+    flood_.observe(frame.index, frame.detections.size());
     const SlamMotFrameResult r =
         pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
     MethodStep out;
@@ -35,6 +40,7 @@ class SlamMotRunner : public MethodRunner {
  private:
   std::string name_;
   bool poses_given_;
+  FloodWatch flood_;
   SlamMot pipeline_;
 };
 

@@ -7,6 +7,7 @@ target_sources(slammot_driver PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/known_start.cpp
   ${CMAKE_CURRENT_LIST_DIR}/method_evaluation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/method_names.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/flood_watch.cpp
   ${CMAKE_CURRENT_LIST_DIR}/method_runners.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pose_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/progress_bar.cpp

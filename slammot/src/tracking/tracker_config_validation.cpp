@@ -102,6 +102,8 @@ void validateTrackerConfig(const TrackerConfig& c) {
   require(c.solver_max_iterations >= 1, "solver_max_iterations", ">= 1", c.solver_max_iterations);
   require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
           c.max_association_rounds);
+  require(c.flood_warning_detections >= 1, "flood_warning_detections", ">= 1",
+          c.flood_warning_detections);
   requirePositive(c.unknown_ego_sigma_xy_m_per_sqrt_s, "unknown_ego_sigma_xy_m_per_sqrt_s");
   requirePositive(c.unknown_ego_gate_max_sigma_m, "unknown_ego_gate_max_sigma_m");
   requireNonNegative(c.unknown_ego_gate_accel_across_mps2, "unknown_ego_gate_accel_across_mps2");

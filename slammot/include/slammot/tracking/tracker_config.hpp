@@ -147,6 +147,9 @@ struct TrackerConfig {
   int window_frames = 5;                  ///< Object states per track kept; the oldest is fixed.
   int solver_max_iterations = 10;
   int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
+  /// The driver warns when a frame brings more detections than this: association and the solve
+  /// grow with the count (a detector run at a very low threshold, a flood of clutter).
+  int flood_warning_detections = 500;
 
   // A stream without ego poses (sensor frame): the ego's own motion shows as object motion that
   // CTRV cannot explain (a turn swings every object sideways, braking shifts it along the ray).
