@@ -3,6 +3,7 @@ slammot_add_test(NAME test_tracking
     ab3dmot_test.cpp
     confidence_test.cpp
     ctrv_test.cpp
+    duplicate_tracks_test.cpp
     curved_motion_test.cpp
     hungarian_test.cpp
     max_mixture_factor_test.cpp

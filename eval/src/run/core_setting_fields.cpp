@@ -40,7 +40,8 @@ const Table<ClassModel>& classModelFields() {
       SLAMMOT_FIELD(S, prediction_gate_accel_across_mps2), SLAMMOT_FIELD(S, birth_min_confidence),
       SLAMMOT_FIELD(S, confirm_hits), SLAMMOT_FIELD(S, report_min_mean_confidence),
       SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
-      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps)};
+      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps),
+      SLAMMOT_FIELD(S, duplicate_min_bev_iou)};
   return t;
 }
 

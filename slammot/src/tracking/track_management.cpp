@@ -6,6 +6,7 @@
 
 #include "slammot/core/angles.hpp"
 #include "slammot/tracking/ctrv.hpp"
+#include "slammot/tracking/duplicate_tracks.hpp"
 #include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/prediction_confidence.hpp"
 #include "slammot/tracking/prediction_gate.hpp"
@@ -111,14 +112,17 @@ void TrackManager::step(ObjectWindow& window) {
   for (Track& t : tracks) {
     if (confirms(config_.model(t.cls), t)) t.confirmed = true;
   }
-  tracks.erase(std::remove_if(tracks.begin(), tracks.end(),
-                              [&](const Track& t) {
-                                const ClassModel& m = config_.model(t.cls);
-                                const int limit =
-                                    t.confirmed ? m.max_missed_frames : m.tentative_max_missed_frames;
-                                return t.misses > limit;
-                              }),
-               tracks.end());
+  std::vector<char> drop(tracks.size(), 0);
+  for (std::size_t i : duplicateTracks(config_, tracks)) drop[i] = 1;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const ClassModel& m = config_.model(tracks[i].cls);
+    const int limit = tracks[i].confirmed ? m.max_missed_frames : m.tentative_max_missed_frames;
+    if (drop[i] || tracks[i].misses > limit) continue;
+    if (kept != i) tracks[kept] = std::move(tracks[i]);
+    ++kept;
+  }
+  tracks.resize(kept);
   birth(window, used);
 }
 

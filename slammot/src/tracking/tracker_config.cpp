@@ -84,14 +84,18 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
       c.use_prediction_confidence = false;
       c.gate_with_prediction_covariance = false;  // as published: Eq. 7 gate on Gamma
       reportWithoutDetectionConfidence(c);
+      for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
+        m->duplicate_min_bev_iou = 0.0;
       break;
     case TrackerMethod::kAb3dmot:
       c.use_detection_covariance = false;
       c.weight_by_detection_confidence = false;
       c.use_prediction_confidence = false;
       reportWithoutDetectionConfidence(c);
-      for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
+      for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist}) {
         m->max_reported_misses = c.ab3dmot.max_age_frames - 1;  // its own output rule
+        m->duplicate_min_bev_iou = 0.0;
+      }
       break;
   }
   return c;

@@ -61,6 +61,7 @@ void validateClassModel(const ClassModel& m, const std::string& p) {
   require(m.max_missed_frames >= 0, p + "max_missed_frames", ">= 0", m.max_missed_frames);
   require(m.max_reported_misses >= 0, p + "max_reported_misses", ">= 0", m.max_reported_misses);
   requirePositive(m.birth_max_speed_mps, p + "birth_max_speed_mps");
+  requireUnit(m.duplicate_min_bev_iou, p + "duplicate_min_bev_iou");
 }
 
 void validateAb3dmot(const Ab3dmotConfig& a) {

@@ -3,6 +3,7 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ab3dmot_tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ctrv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detection_covariance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/duplicate_tracks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_pose_block.cpp
   ${CMAKE_CURRENT_LIST_DIR}/factor_graph_tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hungarian.cpp

@@ -88,6 +88,9 @@ struct ClassModel {
   /// ended track N false positives). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
   int max_reported_misses = 2;
   double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
+  /// Two confirmed tracks of the class whose BEV boxes overlap at least this much follow one
+  /// object and one of them ends (duplicate_tracks.hpp); 0 = off (fg3dmot, ab3dmot as published).
+  double duplicate_min_bev_iou = 0.5;
 };
 
 struct ClassModels {
