@@ -9,7 +9,9 @@
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
+#include "eval/report/report.hpp"
 #include "eval/run_paths.hpp"
+#include "eval/version.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -21,6 +23,7 @@ struct EvalOptions {
   bool sweep = false;
   bool no_hota = false;
   bool allow_seqmap_mismatch = false;
+  bool report = true;
 };
 
 int runEval(const EvalOptions& o) {
@@ -38,7 +41,10 @@ int runEval(const EvalOptions& o) {
   else
     classes = {*eval::parseKittiClass(o.cls)};
 
-  nlohmann::json all = {{"gt", o.gt}, {"results", o.results}, {"classes", nlohmann::json::array()}};
+  nlohmann::json all = {{"gt", o.gt}, {"results", o.results}, {"version", eval::version()},
+                        {"iou_threshold", o.iou}, {"similarity", o.similarity},
+                        {"classes", nlohmann::json::array()}};
+  std::string tables;
   for (const auto cls : classes) {
     eval::KittiEvalConfig cfg;
     cfg.cls = cls;
@@ -49,6 +55,7 @@ int runEval(const EvalOptions& o) {
     if (o.similarity == "center") cfg.similarity.kind = eval::SimilarityKind::kCenterDistance;
     cfg.similarity.max_center_distance_m = o.max_center_distance_m;
     const eval::KittiClassReport rep = eval::evaluateKittiClass(data, cfg);
+    tables += eval::formatTable(rep) + "\n";
     std::cout << eval::formatTable(rep) << "\n";
     all["classes"].push_back(eval::toJson(rep));
     if (!o.out.empty())
@@ -59,6 +66,10 @@ int runEval(const EvalOptions& o) {
     const auto path = std::filesystem::path(o.out) / "eval.json";
     eval::writeFileAtomic(path, all.dump(2) + "\n");
     std::cout << "wrote " << path.string() << "\n";
+    if (o.report) {
+      const eval::ReportOutcome report = eval::writeEvalReport(o.out, tables);
+      if (!report.warning.empty()) std::cerr << "slammot eval: warning: " << report.warning << "\n";
+    }
   }
   return 0;
 }
@@ -91,7 +102,8 @@ void setupEval(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-hota", o->no_hota, "Skip TrackEval's HOTA/CLEAR/Identity");
   cmd->add_flag("--allow-seqmap-mismatch", o->allow_seqmap_mismatch,
                 "Seqmap frame ranges that disagree with the labels: warn instead of failing");
-  cmd->add_option("--out", o->out, "Write eval.json and eval_<class>.csv here");
+  cmd->add_option("--out", o->out, "Write eval.json, eval_<class>.csv and report.html here");
+  cmd->add_flag("!--no-report", o->report, "Skip report.html (plots)");
   cmd->callback([o, &exit_code]() { exit_code = runEval(*o); });
 }
 

@@ -43,6 +43,7 @@ void setupKitti(CLI::App& app, int& exit_code) {
                   "tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (e.g. tracker.beta=20; "
                   "repeatable)");
   cmd->add_flag("!--no-sweep", o->sweep, "Skip the sAMOTA score-threshold sweep");
+  cmd->add_flag("!--no-report", o->report, "Skip report.html (plots)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->add_flag("--force", o->force,
                 "Clear --out first when it is a non-empty run folder (else it is refused)");

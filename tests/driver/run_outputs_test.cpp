@@ -48,7 +48,9 @@ TEST(RunTables, ColumnsOfEveryTable) {
       {"timing.csv", "method,frame,odometry_ms,association_ms,solve_ms,core_ms,sim_ms"},
       {"object_errors.csv",
        "method,gt_id,track_id,gt_frames,tracked_frames,longitudinal_rmse_m,lateral_rmse_m,"
-       "yaw_rmse_rad"}};
+       "yaw_rmse_rad"},
+      {"object_error_frames.csv",
+       "method,frame,stamp_s,gt_id,track_id,longitudinal_err_m,lateral_err_m,yaw_err_rad"}};
   ASSERT_EQ(tables.size(), expected.size());
   for (const auto& [name, head] : expected) {
     ASSERT_TRUE(tables.count(name)) << name;
@@ -60,6 +62,12 @@ TEST(RunTables, ColumnsOfEveryTable) {
   EXPECT_EQ(rows(tables.at("id_timeline.csv")), 2u * 2u * 40u);
   EXPECT_EQ(rows(tables.at("timing.csv")), 2u * 40u);
   EXPECT_EQ(rows(tables.at("object_errors.csv")), 2u * 2u);
+  // One row per frame an object is matched to its majority track: what the RMSEs average.
+  std::size_t tracked = 0;
+  for (const auto& m : run.evaluation.methods)
+    for (const auto& o : m.object_errors) tracked += static_cast<std::size_t>(o.tracked_frames);
+  EXPECT_GT(tracked, 0u);
+  EXPECT_EQ(rows(tables.at("object_error_frames.csv")), tracked);
 }
 
 TEST(RunEvaluation, ScoresTheSyntheticStream) {

@@ -46,6 +46,19 @@ TEST(ObjectErrors, MajorityTrackOnly) {
   EXPECT_EQ(r.objects[0].track_id, 101);
   EXPECT_EQ(r.objects[0].tracked_frames, 7);
   EXPECT_EQ(r.objects[0].gt_frames, 10);
+  // The per-frame samples are those 7 frames of object 1 (plus object 2's 10), in frame order.
+  int first_object = 0, last_frame = -1;
+  for (const ObjectErrorSample& e : r.samples) {
+    EXPECT_GE(e.frame, last_frame);
+    last_frame = e.frame;
+    if (e.gt_id == 1) {
+      ++first_object;
+      EXPECT_EQ(e.track_id, 101);
+      EXPECT_LT(e.frame, 7);
+    }
+  }
+  EXPECT_EQ(first_object, 7);
+  EXPECT_EQ(r.samples.size(), 17u);
 }
 
 // Object 1 undetected in frames 3-4 (k = 2) and 7 (k = 1). The tracker coasts through the first

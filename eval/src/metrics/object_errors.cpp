@@ -52,14 +52,18 @@ ObjectErrorSummary evaluateObjectErrors(const MotSequence& seq, const SequenceMa
     majority[gid] = best;
   }
   std::map<int, std::vector<Errors>> errs;
+  ObjectErrorSummary out;
   for (std::size_t f = 0; f < seq.frames.size(); ++f)
     for (const auto& m : matches[f]) {
       if (majority[m.gt_id] != m.track_id) continue;
       const MotTrackObject* tr = findTrack(seq.frames[f], m.track_id);
-      for (const auto& g : seq.frames[f].gt)
-        if (g.id == m.gt_id && tr) errs[m.gt_id].push_back(errorsOf(g, *tr));
+      for (const auto& g : seq.frames[f].gt) {
+        if (g.id != m.gt_id || !tr) continue;
+        const Errors e = errorsOf(g, *tr);
+        errs[m.gt_id].push_back(e);
+        out.samples.push_back({static_cast<int>(f), m.gt_id, m.track_id, e.lon, e.lat, e.yaw});
+      }
     }
-  ObjectErrorSummary out;
   double lon = 0.0, lat = 0.0, yaw = 0.0, tracked = 0.0;
   long n_all = 0;
   for (const auto& [gid, n_present] : present) {

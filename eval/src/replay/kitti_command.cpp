@@ -7,6 +7,7 @@
 #include "eval/replay/kitti_replay.hpp"
 #include "eval/replay/kitti_replay_report.hpp"
 #include "eval/replay/replay_trajectories.hpp"
+#include "eval/report/report.hpp"
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/run_folder.hpp"
@@ -98,6 +99,11 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
           << ": result files written, nothing scored\n";
     }
     writeKittiReplayOutputs(config, result, reports);
+    if (options.report) {
+      const ReportOutcome report = writeKittiReport(
+          config.out, reports.empty() ? "nothing scored (no label_02)\n" : kittiReplayTable(reports));
+      if (!report.warning.empty()) err << "slammot kitti: warning: " << report.warning << "\n";
+    }
     const double total_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out << "kitti: wrote " << (config.out / "results.json").string() << " (" << total_s

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "eval/run_paths.hpp"
+#include "eval/version.hpp"
 
 namespace slammot::eval {
 
@@ -69,6 +70,7 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
                                const std::vector<KittiMethodReport>& reports) {
   nlohmann::json j;
   j["command"] = "kitti";
+  j["version"] = version();
   j["root"] = config.inputs.root.string();
   j["detections"] = config.inputs.detections.string();
   j["mode"] = result.full_mode ? "full" : "tracking-only";

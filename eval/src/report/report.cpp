@@ -73,6 +73,33 @@ std::string scriptWarnings(const fs::path& log) {
   return out;
 }
 
+/// The tables-only page of a command whose script did not run: its terminal table as text.
+std::string tablePage(const std::string& title, const std::string& why, const std::string& table,
+                      const std::string& data_file) {
+  return "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" + title +
+         "</title></head><body><h1>" + title + "</h1><p>Plots omitted: " + escape(why) +
+         "</p><pre>" + escape(table) + "</pre><p><a href='" + data_file + "'>" + data_file +
+         "</a></p></body></html>\n";
+}
+
+/// One mechanism for every report: the script as a child process; when it cannot run or fails,
+/// `fallback(reason)` is written to `html` and the reason returned as the warning (the command's
+/// results are already on disk and the command still succeeds).
+template <typename Fallback>
+ReportOutcome writeReport(const std::vector<std::string>& args, const fs::path& log,
+                          const fs::path& html, const Fallback& fallback) {
+  ReportOutcome out;
+  std::string why;
+  if (runScript(args, log, why) == 0) {
+    out.warning = scriptWarnings(log);
+    out.with_plots = out.warning.empty();
+    return out;
+  }
+  out.warning = why;
+  writeFileAtomic(html, fallback(why));
+  return out;
+}
+
 }  // namespace
 
 fs::path reportScriptPath() {
@@ -112,33 +139,29 @@ std::string fallbackRunReportHtml(const RunResults& results, const std::string& 
 }
 
 ReportOutcome writeRunReport(const fs::path& run_dir, const RunResults& results) {
-  ReportOutcome out;
-  std::string why;
-  if (runScript({run_dir.string()}, run_dir / "report.log", why) == 0) {
-    out.warning = scriptWarnings(run_dir / "report.log");
-    out.with_plots = out.warning.empty();
-    return out;
-  }
-  out.warning = why;
-  writeFileAtomic(run_dir / "report.html", fallbackRunReportHtml(results, why));
-  return out;
+  return writeReport({run_dir.string()}, run_dir / "report.log", run_dir / "report.html",
+                     [&](const std::string& why) { return fallbackRunReportHtml(results, why); });
+}
+
+ReportOutcome writeKittiReport(const fs::path& dir, const std::string& table_text) {
+  return writeReport({"--kitti", dir.string()}, dir / "report.log", dir / "report.html",
+                     [&](const std::string& why) {
+                       return tablePage("slammot kitti", why, table_text, "results.json");
+                     });
+}
+
+ReportOutcome writeEvalReport(const fs::path& dir, const std::string& table_text) {
+  return writeReport({"--eval", dir.string()}, dir / "report.log", dir / "report.html",
+                     [&](const std::string& why) {
+                       return tablePage("slammot eval", why, table_text, "eval.json");
+                     });
 }
 
 ReportOutcome writeSweepReport(const fs::path& sweep_dir, const std::string& table_text) {
-  ReportOutcome out;
-  std::string why;
-  if (runScript({"--sweep", sweep_dir.string()}, sweep_dir / "sweep_report.log", why) == 0) {
-    out.warning = scriptWarnings(sweep_dir / "sweep_report.log");
-    out.with_plots = out.warning.empty();
-    return out;
-  }
-  out.warning = why;
-  writeFileAtomic(sweep_dir / "sweep_report.html",
-                  "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>slammot sweep"
-                  "</title></head><body><h1>slammot sweep</h1><p>Plots omitted: " +
-                      escape(why) + "</p><pre>" + escape(table_text) +
-                      "</pre><p><a href='sweep_curve.csv'>sweep_curve.csv</a></p></body></html>\n");
-  return out;
+  return writeReport({"--sweep", sweep_dir.string()}, sweep_dir / "sweep_report.log",
+                     sweep_dir / "sweep_report.html", [&](const std::string& why) {
+                       return tablePage("slammot sweep", why, table_text, "sweep_curve.csv");
+                     });
 }
 
 }  // namespace slammot::eval

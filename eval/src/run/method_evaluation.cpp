@@ -142,7 +142,9 @@ RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
       s.id_recovery[k] = count.rate();
       s.id_recovery_gaps[k] = count.gaps;
     }
-    me.object_errors = evaluateObjectErrors(seq, matches).objects;
+    ObjectErrorSummary object_errors = evaluateObjectErrors(seq, matches);
+    me.object_errors = std::move(object_errors.objects);
+    me.object_error_samples = std::move(object_errors.samples);
     s.timing = meanTimings(run.stream, m);
     out.methods.push_back(std::move(me));
   }

@@ -21,6 +21,7 @@
 #include "eval/run/sim_frame_source.hpp"
 #include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
+#include "eval/version.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -100,6 +101,8 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
 nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
                              const std::vector<std::string>& methods, std::size_t frames) {
   return {{"scenario", in.scenario.name},
+          {"scenario_description", in.scenario.description},
+          {"version", version()},
           {"scenario_file", in.scenario.file.string()},
           {"seed", in.scenario.seed},
           {"methods", methods},

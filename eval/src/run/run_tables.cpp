@@ -163,6 +163,20 @@ std::string objectErrorsCsv(const RunEvaluation& eval) {
   return out;
 }
 
+// One row per frame in which a GT object is matched to its majority track (object_errors.csv's
+// RMSEs average these).
+std::string objectErrorFramesCsv(const RunRecord& run, const RunEvaluation& eval) {
+  std::string out =
+      "method,frame,stamp_s,gt_id,track_id,longitudinal_err_m,lateral_err_m,yaw_err_rad\n";
+  for (const auto& me : eval.methods)
+    for (const auto& e : me.object_error_samples) {
+      const auto& gt = run.stream.gt.at(static_cast<std::size_t>(e.frame));
+      Row(out).s(me.scores.method).i(gt.index).d(gt.stamp_s).i(e.gt_id).i(e.track_id)
+          .d(e.longitudinal_m).d(e.lateral_m).d(e.yaw_rad);
+    }
+  return out;
+}
+
 }  // namespace
 
 std::string csvField(const std::string& s) {
@@ -176,7 +190,8 @@ std::map<std::string, std::string> runTables(const RunRecord& run, const RunEval
   return {{"metrics.csv", metricsCsv(eval)},          {"id_recovery.csv", recoveryCsv(eval)},
           {"ego_error.csv", egoErrorCsv(run)},        {"tracks.csv", tracksCsv(run)},
           {"gt_objects.csv", gtObjectsCsv(run, eval)}, {"id_timeline.csv", timelineCsv(run, eval)},
-          {"timing.csv", timingCsv(run)},            {"object_errors.csv", objectErrorsCsv(eval)}};
+          {"timing.csv", timingCsv(run)},            {"object_errors.csv", objectErrorsCsv(eval)},
+          {"object_error_frames.csv", objectErrorFramesCsv(run, eval)}};
 }
 
 }  // namespace slammot::eval

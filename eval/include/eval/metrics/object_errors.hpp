@@ -20,8 +20,17 @@ struct ObjectError {
   double yaw_rmse_rad = 0.0;  ///< Yaw difference wrapped to [-pi, pi).
 };
 
+/// One frame's errors of a GT object against its majority track (what the RMSEs average).
+struct ObjectErrorSample {
+  int frame = 0;  ///< Position in the sequence.
+  int gt_id = -1, track_id = -1;
+  double longitudinal_m = 0.0, lateral_m = 0.0;  ///< Track - GT in the GT heading frame.
+  double yaw_rad = 0.0;                          ///< Wrapped to [-pi, pi).
+};
+
 struct ObjectErrorSummary {
   std::vector<ObjectError> objects;  ///< Sorted by gt_id.
+  std::vector<ObjectErrorSample> samples;  ///< By frame, then match order.
   /// Over all frames of all objects matched to their majority track.
   double longitudinal_rmse_m = 0.0, lateral_rmse_m = 0.0, yaw_rmse_rad = 0.0;
   double mean_tracked_frames = 0.0;  ///< Mean over the objects.

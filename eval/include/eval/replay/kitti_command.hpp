@@ -1,6 +1,6 @@
 #pragma once
 // `slammot kitti` (DESIGN 7): replay a KITTI tracking root, write per-method result folders,
-// results.json, and print the evaluation table.
+// results.json and report.html, and print the evaluation table.
 
 #include <ostream>
 #include <string>
@@ -23,6 +23,7 @@ struct KittiCommandOptions {
   bool quiet = false;               ///< No progress bar.
   bool allow_seqmap_mismatch = false;  ///< Seqmap/label disagreement: warning, not error.
   bool force = false;               ///< Clear a non-empty run folder first (run_folder.hpp).
+  bool report = true;               ///< report.html (scripts/report.py --kitti).
   /// tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (core_settings.hpp).
   std::vector<std::string> sets;
 };

@@ -1,7 +1,8 @@
 #pragma once
-// report.html of a run (and sweep_report.html of a sweep): made by scripts/report.py with
-// matplotlib from the folder's CSV files. When Python or the script is unavailable or fails, a
-// tables-only report.html with a warning is written instead, so a run always has a report.
+// report.html of a run, a KITTI replay (`kitti`) or an evaluation (`eval`), and sweep_report.html
+// of a sweep: made by scripts/report.py with matplotlib from the JSON and CSV files the command
+// wrote. When Python or the script is unavailable or fails, a tables-only page with a warning is
+// written instead, so every command that reports has a report.
 
 #include <filesystem>
 #include <string>
@@ -26,6 +27,12 @@ ReportOutcome writeRunReport(const std::filesystem::path& run_dir, const RunResu
 /// Writes <sweep_dir>/sweep_report.html from sweep_curve.csv (plots when possible).
 ReportOutcome writeSweepReport(const std::filesystem::path& sweep_dir,
                                const std::string& table_text);
+
+/// Writes <dir>/report.html of a `slammot kitti` folder (results.json, <method>/eval_*.csv);
+/// `table_text` is the terminal table, the fallback's content.
+ReportOutcome writeKittiReport(const std::filesystem::path& dir, const std::string& table_text);
+/// Writes <dir>/report.html of a `slammot eval --out` folder (eval.json).
+ReportOutcome writeEvalReport(const std::filesystem::path& dir, const std::string& table_text);
 
 /// The tables-only page (also what the fallback writes).
 std::string fallbackRunReportHtml(const RunResults& results, const std::string& warning);

@@ -26,6 +26,7 @@ struct MethodEvaluation {
   MethodScores scores;
   FrameMatches matches;
   std::vector<ObjectError> object_errors;   ///< Per GT object (paper Table 4).
+  std::vector<ObjectErrorSample> object_error_samples;  ///< Per matched frame (the report's plot).
 };
 
 struct RunEvaluation {

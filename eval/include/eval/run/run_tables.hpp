@@ -14,6 +14,8 @@
 //   timing.csv       method, frame, odometry_ms, association_ms, solve_ms, core_ms, sim_ms
 //   object_errors.csv method, gt_id, track_id, gt_frames, tracked_frames, longitudinal_rmse_m,
 //                    lateral_rmse_m, yaw_rmse_rad                   (paper Table 4)
+//   object_error_frames.csv method, frame, stamp_s, gt_id, track_id, longitudinal_err_m,
+//                    lateral_err_m, yaw_err_rad    (each frame matched to the majority track)
 
 #include <map>
 #include <string>
