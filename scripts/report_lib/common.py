@@ -107,6 +107,19 @@ def coinciding(series):
     return out
 
 
+def same_rows(rows_by_method, methods, keys):
+    """method -> the earlier method whose rows are identical on `keys` (plots that would repeat
+    another method's picture say so)."""
+    sig = {m: [tuple(r[k] for k in keys) for r in rows_by_method.get(m, [])] for m in methods}
+    out = {}
+    for i, m in enumerate(methods):
+        for prev in methods[:i]:
+            if prev not in out and sig[m] and sig[m] == sig[prev]:
+                out[m] = prev
+                break
+    return out
+
+
 def legend_label(label, twins):
     return f"{label} (= {twins[label]})" if label in twins else label
 
@@ -185,7 +198,7 @@ table.kv th{text-align:left;vertical-align:top} td.kv{text-align:left;font-weigh
 pre{margin:0;font-size:12px;white-space:pre-wrap}
 img{max-width:100%;border:1px solid #ddd;margin:6px 0}
 .warn{background:#fff3cd;border:1px solid #e0b000;padding:8px;margin:8px 0}
-.note{color:#555;font-size:12px}
+.note{color:#555;font-size:12px} .bad{color:#b00}
 </style>"""
 
 

@@ -11,6 +11,7 @@ from .common import (HAVE_MPL, cell, coincide_note, coinciding, data_links, esc,
 
 CLASS_ORDER = ["car", "pedestrian", "cyclist"]
 HATCHES = ["", "//", "..", "xx", "\\\\", "++", "oo"]
+MOTA_FLOOR = -1.0  # per-sequence bars below it are cut there and labelled with their value
 
 
 def by_class(methods):
@@ -92,6 +93,14 @@ def plot_sequences(folder, cls, evals):
             ax.bar([j + (i - (len(chosen) - 1) / 2) * width for j in range(len(seqs))], vals,
                    width, label=method, color=f"C{i % 10}", hatch=HATCHES[i % len(HATCHES)],
                    edgecolor="k", linewidth=0.4)
+        lo = min([v for v in ax.get_ylim()] + [0.0])
+        if lo < MOTA_FLOOR:  # a few runaway sequences would squash every other bar
+            ax.set_ylim(MOTA_FLOOR, 1.05)
+            for bar in ax.patches:
+                if bar.get_height() < MOTA_FLOOR:
+                    ax.text(bar.get_x() + bar.get_width() / 2, MOTA_FLOOR * 0.97,
+                            f"{bar.get_height():.1f}", ha="center", va="bottom", fontsize=7,
+                            rotation=90, bbox={"fc": "w", "ec": "none", "pad": 0.5})
         ax.set_ylabel(key.upper())
         ax.axhline(0.0, color="k", lw=0.6)
         ax.grid(axis="y", alpha=0.3)
@@ -107,7 +116,10 @@ def class_sections(folder, methods):
     out = []
     for cls, evals in by_class(methods).items():
         body = [class_table(evals)]
-        if HAVE_MPL:
+        if not any(e.get("has_ground_truth", True) for _, e in evals):
+            body.append(f"<p class='note'>No {esc(cls)} ground truth in these sequences: no "
+                        "curve, no bars.</p>")
+        elif HAVE_MPL:
             png, twins = plot_samota(folder, cls, evals)
             body.append(figure(f"sAMOTA curve: {cls}", png, coincide_note(twins)) if png else
                         "<p class='note'>No sAMOTA sweep (run with the sweep to get the "
@@ -135,9 +147,14 @@ def kitti_report(folder):
              ("calibration note", r.get("score_calibration_note")),
              ("raw score range", r.get("raw_score_range")),
              ("detections", r.get("detections_total")), ("version", r.get("version"))]
-    config = [(k, r.get(k)) for k in ("tracker_yaml", "odometry_yaml", "joint_yaml")]
+    config = [("IoU thresholds", sorted({e["iou_threshold"] for m in r.get("methods", [])
+                                         for e in m.get("evaluations", [])})),
+              ("methods", ", ".join(m["method"] for m in r.get("methods", [])))]
+    config += [(k, r.get(k) or "{} (defaults: no --set)") for k in
+               ("tracker_yaml", "odometry_yaml", "joint_yaml")]
     methods = r.get("methods", [])
-    body = [f"<h1>slammot kitti: {esc(os.path.basename(str(r.get('root', '')).rstrip('/')))}</h1>",
+    name = os.path.basename(str(r.get("detections", "")).rstrip("/"))
+    body = [f"<h1>slammot kitti: {esc(name)}, {len(r.get('sequences', []))} sequences</h1>",
             section("run", "Replay", key_values(facts)),
             section("timing", "Timing", timing_table(r))]
     if not any(m.get("evaluations") for m in methods):
@@ -154,7 +171,9 @@ def kitti_report(folder):
 
 def eval_report(folder):
     r = read_json(os.path.join(folder, "eval.json"))
-    name = os.path.basename(str(r.get("results", "results")).rstrip("/")) or "results"
+    parts = str(r.get("results", "results")).rstrip("/").split("/")
+    # <method>/data is how `slammot kitti` lays out results: name the method, not "data".
+    name = "/".join(parts[-2:]) if parts[-1] == "data" and len(parts) > 1 else parts[-1]
     methods = [{"method": name, "evaluations": r.get("classes", [])}]
     facts = [("ground truth", r.get("gt")), ("results", r.get("results")),
              ("similarity", r.get("similarity")), ("threshold", r.get("iou_threshold")),

@@ -18,11 +18,14 @@ def object_series(rows, col):
     for r in sorted(rows, key=lambda r: (int(r["gt_id"]), int(r["frame"]))):
         ts, vs, last = out.setdefault(r["gt_id"], ([], [], [None]))
         f = int(r["frame"])
-        if last[0] is not None and f != last[0] + 1:
+        v = fnum(r[col])
+        # A gap in frames, or a wrapped yaw jumping between +pi and -pi: no line across it.
+        if last[0] is not None and (f != last[0] + 1 or (col == "yaw_err_rad" and vs
+                                                         and abs(v - vs[-1]) > math.pi)):
             ts.append(math.nan)
             vs.append(math.nan)
         ts.append(fnum(r["stamp_s"]))
-        vs.append(fnum(r[col]))
+        vs.append(v)
         last[0] = f
     return {g: (ts, vs) for g, (ts, vs, _) in out.items()}
 
@@ -31,16 +34,21 @@ def plot_object_errors(run_dir, method, rows):
     if not rows:
         return None
     fig, axes = plt.subplots(3, 1, figsize=(12, 7.5), sharex=True)
-    cmap = plt.get_cmap("tab20")
     for ax, (col, label) in zip(axes, PANELS):
         for g, (ts, vs) in object_series(rows, col).items():
-            ax.plot(ts, vs, lw=1.1, color=cmap(int(g) % 20), label=f"gt {g}")
+            # tab10 colours, a new dash pattern every ten ids: neighbouring ids stay apart.
+            ax.plot(ts, vs, lw=1.2, color=f"C{int(g) % 10}", label=f"gt {g}",
+                    linestyle=["-", "--", ":"][(int(g) // 10) % 3])
         ax.axhline(0.0, color="k", lw=0.6)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[2].set_ylim(-math.pi - 0.2, math.pi + 0.2)
-    axes[2].set_yticks([-math.pi, -math.pi / 2, 0, math.pi / 2, math.pi])
-    axes[2].set_yticklabels(["-pi", "-pi/2", "0", "pi/2", "pi"])
+    yaw_max = max((abs(fnum(r["yaw_err_rad"])) for r in rows), default=0.0)
+    if yaw_max > 1.0:  # a heading error: the whole circle, in multiples of pi/2
+        axes[2].set_ylim(-math.pi - 0.2, math.pi + 0.2)
+        axes[2].set_yticks([-math.pi, -math.pi / 2, 0, math.pi / 2, math.pi])
+        axes[2].set_yticklabels(["-pi", "-pi/2", "0", "pi/2", "pi"])
+    else:
+        axes[2].set_ylim(-max(0.1, 1.1 * yaw_max), max(0.1, 1.1 * yaw_max))
     axes[2].set_xlabel("time [s]")
     n = len(axes[0].get_lines()) - 1
     axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, ncol=1 + n // 20)

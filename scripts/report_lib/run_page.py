@@ -4,7 +4,7 @@ import os
 import re
 
 from .common import (HAVE_MPL, by_method, cell, coincide_note, data_links, esc, figure,
-                     key_values, no_mpl_warning, page, read_csv, read_json, section, table,
+                     key_values, no_mpl_warning, page, read_csv, read_json, same_rows, section, table,
                      write_atomic)
 from . import object_errors
 from . import run_plots
@@ -74,10 +74,15 @@ def plots(run_dir, methods, gt):
     rec, twins = run_plots.plot_recovery(run_dir, methods,
                                          read_csv(os.path.join(run_dir, "id_recovery.csv")))
     out.append(figure("ID recovery vs gap length", rec, coincide_note(twins)))
-    out += [figure(f"ID timeline: {m}", run_plots.plot_timeline(run_dir, m, timeline.get(m, [])))
+    same = same_rows(timeline, methods, ("frame", "gt_id", "track_id"))
+    out += [figure(f"ID timeline: {m}", run_plots.plot_timeline(run_dir, m, timeline.get(m, [])),
+                   f"Identical to {same[m]}'s timeline." if m in same else "")
             for m in methods]
+    same = same_rows(frames, methods, ("frame", "gt_id", "longitudinal_err_m", "lateral_err_m",
+                                       "yaw_err_rad"))
     out += [figure(f"Per-object errors: {m}",
-                   object_errors.plot_object_errors(run_dir, m, frames.get(m, [])))
+                   object_errors.plot_object_errors(run_dir, m, frames.get(m, [])),
+                   f"Identical to {same[m]}'s errors." if m in same else "")
             for m in methods]
     ego_png, twins = run_plots.plot_ego_error(run_dir, methods, ego)
     out.append(figure("Ego error over time", ego_png, coincide_note(twins)))
