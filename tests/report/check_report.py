@@ -105,7 +105,7 @@ def check_run(slammot, out):
 def check_kitti(slammot, out):
     exp, d = os.path.join(out, "export"), os.path.join(out, "kitti")
     shutil.rmtree(exp, ignore_errors=True)
-    run([slammot, "export", "smoke", "--frames", "40", "--out", exp])
+    run([slammot, "export", "smoke", "--frames", "100", "--out", exp])
     run([slammot, "kitti", "--root", exp, "--detections", os.path.join(exp, "detections"),
          "--seqmap", os.path.join(exp, "evaluate_tracking.seqmap"), "--poses",
          os.path.join(exp, "poses"), "--mode", "tracking", "--method", "conf,ab3dmot", "--out", d,
@@ -113,6 +113,8 @@ def check_kitti(slammot, out):
     res = load(os.path.join(d, "results.json"))
     classes = {e["class"] for m in res["methods"] for e in m["evaluations"]
                if e["has_ground_truth"]}
+    if not classes:  # the plots would go unchecked
+        raise SystemExit(f"{d}: no class has ground truth in the export")
     images = [f"{k}_{c}.png" for c in classes for k in ("samota", "sequences")]
     sections = ["run", "timing", "configuration", "data"] + [f"class-{c}" for c in classes]
     return d, sections, images, [res["version"], "sAMOTA"]
@@ -125,6 +127,8 @@ def check_eval(slammot, out):
          "--class", "all", "--sweep", "--out", d])
     res = load(os.path.join(d, "eval.json"))
     classes = [c["class"] for c in res["classes"] if c["has_ground_truth"]]
+    if not classes:
+        raise SystemExit(f"{d}: no class has ground truth in the export")
     images = [f"{k}_{c}.png" for c in classes for k in ("samota", "sequences")]
     return d, ["run", "data"] + [f"class-{c}" for c in classes], images, [res["version"]]
 
