@@ -65,7 +65,7 @@ def plot_samota(folder, cls, evals):
             ax.plot(xs, ys, label=f"{legend_label(method, t)}: sAMOTA {samota[method]:.4f}",
                     **series_style(i))
         ax.set_xlim(0, 1.02)
-        ax.set_ylim(-0.02, 1.02)
+        ax.set_ylim(-0.05, 1.02)
         ax.set_xlabel("recall (score-threshold sweep)")
         ax.set_ylabel("sMOTA")
         ax.set_title(f"{cls}, 3D IoU {thr:g}")
