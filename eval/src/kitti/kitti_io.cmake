@@ -8,6 +8,7 @@ target_sources(slammot_eval PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calib.cpp
   ${CMAKE_CURRENT_LIST_DIR}/poses.cpp
   ${CMAKE_CURRENT_LIST_DIR}/oxts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/oxts_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/score_calibration.cpp
   ${CMAKE_CURRENT_LIST_DIR}/image_projection.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detections_file.cpp
