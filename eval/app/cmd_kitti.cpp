@@ -1,4 +1,4 @@
-// `slammot kitti --root DIR --detections DIR [--seqmap FILE] [--poses DIR] [--method ...]
+// `slammot kitti --root DIR [--detections DIR] [--seqmap FILE] [--poses DIR] [--method ...]
 // [--out DIR]` (DESIGN 7, issue 9).
 
 #include <iostream>
@@ -19,9 +19,11 @@ void setupKitti(CLI::App& app, int& exit_code) {
   cmd->add_option("--root", o->root, "KITTI tracking root: calib/, label_02/, [velodyne/, oxts/]")
       ->required();
   cmd->add_option("--detections", o->detections,
-                  "Detections: <dir>/<Class>/<seq>.txt (AB3DMOT) or <dir>/<seq>/<frame>.txt")
-      ->required();
-  cmd->add_option("--seqmap", o->seqmap, "Seqmap of the sequences to replay (default: all labels)");
+                  "Detections: <dir>/<Class>/<seq>.txt (AB3DMOT) or <dir>/<seq>/<frame>.txt "
+                  "(default: ROOT/detections, as `slammot export` writes)");
+  cmd->add_option("--seqmap", o->seqmap,
+                  "Seqmap of the sequences to replay (default: ROOT/evaluate_tracking.seqmap, else "
+                  "all labels)");
   cmd->add_option("--poses", o->poses, "Ego poses <dir>/<seq>.txt (KITTI odometry format)");
   cmd->add_option("--poses-frame", o->poses_frame, "Sensor the pose files describe: camera|lidar")
       ->check(CLI::IsMember({"camera", "lidar"}))

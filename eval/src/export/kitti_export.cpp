@@ -8,6 +8,8 @@
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/detections_file.hpp"
 #include "eval/kitti/image_projection.hpp"
+#include "eval/kitti/oxts_writer.hpp"
+#include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
@@ -52,6 +54,16 @@ std::string calibText(const KittiCalib& calib) {
   p3.replace(0, 3, "P3:");
   return out + rest.substr(0, after_p2) + p3 + rest.substr(after_p2);
 }
+
+// The pose files stay headerless (KITTI odometry readers take 12 numbers a line); their frame
+// is stated beside them.
+constexpr const char* kPosesFrameNote =
+    "poses/<seq>.txt: KITTI odometry layout, row-major 3x4 [R|t] per frame, one line a frame.\n"
+    "Frame: T_cam0_cami, the rectified camera 0 of frame i in camera 0 of frame 0 (x right,\n"
+    "y down, z forward), as KITTI odometry ground truth and ORB-SLAM3 write them; the LiDAR\n"
+    "poses are T_velo0_veloi = (R_rect Tr_velo_cam)^-1 T_cam0_cami (R_rect Tr_velo_cam) with the\n"
+    "calib/<seq>.txt of the sequence (`slammot kitti --poses DIR --poses-frame camera`).\n"
+    "oxts/<seq>.txt holds the same trajectory as GPS/IMU records (the devkit's convention).\n";
 
 }  // namespace
 
@@ -103,8 +115,11 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   if (options.seed) scenario.seed = *options.seed;
   const fs::path root = options.out_dir;
   const fs::path scans = root / "velodyne" / options.sequence;
-  for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times"}) fs::create_directories(root / d);
+  for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times", "oxts"})
+    fs::create_directories(root / d);
   fs::create_directories(scans);
+  const fs::path times_dir = pointTimesDir(root, options.sequence);
+  fs::create_directories(times_dir);
 
   const KittiCalib calib = syntheticKittiCalib();
   const Eigen::Affine3d T_cam_velo = rectFromVelo(calib);
@@ -120,16 +135,22 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   sim::DetectorEmulator detector(sim::detectorConfigFromYaml(scenario.detector_yaml, scenario.file.string()));
   DetectionsPerFrame detections;
   std::string times;
+  std::vector<Eigen::Isometry3d> T_world_velo;
+  std::vector<double> stamps_s;
   sim::SimFrame f;
   ExportSummary summary;
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
     const int k = summary.frames;
     writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
+    if (f.frame.points.time_offset_s.size() == f.frame.points.size())
+      writePointTimes(times_dir / (frameName(k) + ".bin"), f.frame.points.time_offset_s);
     detections.push_back(detector.detect(f.frame, f.gt));
     summary.detections += static_cast<int>(detections.back().size());
     char stamp[32];
     std::snprintf(stamp, sizeof stamp, "%.6e\n", f.frame.stamp_s);
     times += stamp;
+    T_world_velo.push_back(f.gt.T_world_ego);
+    stamps_s.push_back(f.frame.stamp_s);
     if (k == 0) T_world_velo0 = f.gt.T_world_ego;
     const Eigen::Isometry3d T_v0_vk = T_world_velo0.inverse() * f.gt.T_world_ego;
     cam_poses.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
@@ -151,11 +172,20 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   writeFileAtomic(root / "label_02" / (options.sequence + ".txt"), formatKittiTracking(labels, false));
   writeFileAtomic(root / "calib" / (options.sequence + ".txt"), calibText(calib));
   writeKittiPoses(root / "poses" / (options.sequence + ".txt"), cam_poses);
+  writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
+  // The ego's ground truth as GPS/IMU records (the SUMO world is east-north-up): what the KITTI
+  // devkit, pykitti and `slammot kitti` (its ego source when no --poses) read.
+  writeOxts(root / "oxts" / (options.sequence + ".txt"), lidarPosesToOxts(T_world_velo, stamps_s, calib));
   writeFileAtomic(root / "sim_gt" / (options.sequence + ".csv"), side.str());
   // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
   // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
   // --root OUT --detections OUT/detections --seqmap OUT/evaluate_tracking.seqmap` read.
   writeAb3dmotDetections(root / "detections", options.sequence, detections, calib);
+  // Every detection, the camera's view or not (2D box 0 outside it): what `slammot run` feeds
+  // its methods, so a replay of these (`--detections OUT/detections_all`) sees the same input.
+  DetectionWriteOptions all;
+  all.skip_outside_image = false;
+  writeAb3dmotDetections(root / "detections_all", options.sequence, detections, calib, all);
   writeFileAtomic(root / "evaluate_tracking.seqmap",
                   options.sequence + " empty 000000 " + frameName(summary.frames) + "\n");
   writeFileAtomic(root / "times" / (options.sequence + ".txt"), times);

@@ -5,6 +5,7 @@ target_sources(slammot_eval PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/plausibility.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_warnings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/velodyne.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/point_times.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calib.cpp
   ${CMAKE_CURRENT_LIST_DIR}/poses.cpp
   ${CMAKE_CURRENT_LIST_DIR}/oxts.cpp

@@ -49,7 +49,16 @@ KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
   KittiReplayConfig config;
   config.inputs.root = options.root;
   config.inputs.detections = options.detections;
+  // A root written by `slammot export` carries its detections and seqmap.
+  const std::filesystem::path root(options.root);
+  if (options.detections.empty()) {
+    if (!std::filesystem::is_directory(root / "detections"))
+      throw std::invalid_argument("--detections is required (no folder " + (root / "detections").string() + ")");
+    config.inputs.detections = root / "detections";
+  }
   if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
+  else if (std::filesystem::exists(root / "evaluate_tracking.seqmap"))
+    config.inputs.seqmap = root / "evaluate_tracking.seqmap";
   config.inputs.allow_seqmap_mismatch = options.allow_seqmap_mismatch;
   if (!options.poses.empty()) config.inputs.poses_dir = options.poses;
   config.inputs.poses_frame = parsePoseFrame(options.poses_frame);

@@ -6,9 +6,11 @@
 #include <map>
 #include <stdexcept>
 
+#include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "eval/replay/replay_trajectories.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
@@ -124,6 +126,8 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       frame.stamp_s = f * config.frame_period_s;
       frame.detections = in.detections[static_cast<std::size_t>(f)];
       if (full_mode) frame.points = readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
+      if (full_mode && !in.point_times.empty())
+        frame.points.time_offset_s = readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
       const Eigen::Isometry3d given =
           in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
       const auto t0 = Clock::now();
@@ -168,10 +172,15 @@ KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& 
       << result.score_calibration_note << ")\n";
   for (const std::string& method : config.methods) {
     result.methods.push_back(replayMethod(config, method, inputs, result.full_mode, total_frames));
-    const MethodReplayResult& m = result.methods.back();
+    MethodReplayResult& m = result.methods.back();
+    // Only full mode estimates the ego; tracking-only runs on the given poses (ATE 0 by design).
+    if (result.full_mode) m.ate = replayAte(inputs, m.T_world_ego);
     log << "kitti: " << method << ": " << m.frames << " frames in " << m.wall_s << " s ("
         << (m.frames ? 1000.0 * m.wall_s / static_cast<double>(m.frames) : 0.0)
         << " ms/frame), results in " << m.data_dir.string() << "\n";
+    if (m.ate)
+      log << "kitti: " << method << ": ATE RMSE " << m.ate->rmse_m << " m against "
+          << result.ego_source << "\n";
   }
   return result;
 }

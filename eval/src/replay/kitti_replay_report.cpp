@@ -94,6 +94,11 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
     mj["ms_per_frame"] = m.frames ? 1000.0 * m.wall_s / static_cast<double>(m.frames) : 0.0;
     mj["timing_ms"] = timingJson(m);
     mj["results_dir"] = m.data_dir.string();
+    if (m.ate) {  // the keys of `slammot run`'s results.json, and what they were measured against
+      mj["ate_rmse"] = m.ate->rmse_m;
+      mj["ate_mean"] = m.ate->mean_m;
+      mj["ate_reference"] = result.ego_source;
+    }
     for (const KittiMethodReport& r : reports) {
       if (r.method != m.method) continue;
       mj["evaluations"] = nlohmann::json::array();

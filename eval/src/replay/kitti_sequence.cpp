@@ -6,6 +6,7 @@
 
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/oxts.hpp"
+#include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/seqmap_check.hpp"
 #include "eval/kitti/tracking_file.hpp"
@@ -125,6 +126,16 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
       }
     }
     if (in.scans_found == spec.num_frames) in.scans = std::move(scans);
+  }
+  const fs::path times = pointTimesDir(paths.root, spec.name);
+  if (!in.scans.empty() && fs::is_directory(times)) {
+    for (int f = 0; f < spec.num_frames; ++f) {
+      const fs::path file = times / frameFile(f);
+      if (!fs::exists(file))  // half a set would deskew some frames only: refuse it
+        throw std::runtime_error("point times missing: " + file.string() + " (" + times.string() +
+                                 " must hold one for every scan)");
+      in.point_times.push_back(file);
+    }
   }
   return in;
 }

@@ -1,5 +1,7 @@
 #include "eval/replay/replay_trajectories.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "eval/kitti/poses.hpp"
@@ -22,6 +24,27 @@ std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
 }
 
 }  // namespace
+
+std::optional<AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
+                                   const std::vector<std::vector<Eigen::Isometry3d>>& estimate) {
+  if (inputs.empty() || inputs.size() != estimate.size()) return std::nullopt;
+  AteResult pooled;
+  double squares = 0.0, sum = 0.0;
+  for (std::size_t s = 0; s < inputs.size(); ++s) {
+    const auto& gt = inputs[s].T_world_ego;
+    if (gt.empty() || gt.size() != estimate[s].size()) return std::nullopt;
+    const Eigen::Isometry3d T_gt_est = gt.front() * estimate[s].front().inverse();
+    const AteResult a = absoluteTrajectoryError(toTrajectory(gt), toTrajectory(estimate[s]), T_gt_est);
+    squares += a.rmse_m * a.rmse_m * a.num_poses;
+    sum += a.mean_m * a.num_poses;
+    pooled.max_m = std::max(pooled.max_m, a.max_m);
+    pooled.num_poses += a.num_poses;
+  }
+  if (pooled.num_poses == 0) return std::nullopt;
+  pooled.rmse_m = std::sqrt(squares / pooled.num_poses);
+  pooled.mean_m = sum / pooled.num_poses;
+  return pooled;
+}
 
 void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayResult& result) {
   for (const MethodReplayResult& m : result.methods) {

@@ -10,8 +10,9 @@ namespace slammot::eval {
 
 struct KittiCommandOptions {
   std::string root;                 ///< KITTI tracking root (calib/, label_02/, [velodyne/, oxts/]).
-  std::string detections;           ///< Detector folder (AB3DMOT or KITTI object-result layout).
-  std::string seqmap;               ///< Empty: every label_02 sequence.
+  std::string detections;           ///< Detector folder (AB3DMOT or KITTI object-result layout);
+                                    ///< empty: <root>/detections (an export's), else an error.
+  std::string seqmap;               ///< Empty: <root>/evaluate_tracking.seqmap, else every label_02 sequence.
   std::string poses;                ///< Pose folder (<seq>.txt, KITTI odometry format); empty: none.
   std::string poses_frame = "camera";  ///< camera | lidar: which sensor the pose files describe.
   std::string methods = "all";      ///< all | name | comma list.

@@ -5,10 +5,12 @@
 // with ego poses from a pose file, oxts, or none (tracking in the sensor frame, as AB3DMOT does).
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "eval/metrics/trajectory_error.hpp"
 #include "eval/replay/kitti_sequence.hpp"
 #include "eval/run/core_settings.hpp"
 #include "slammot/joint/slam_mot.hpp"
@@ -40,6 +42,9 @@ struct MethodReplayResult {
   std::filesystem::path poses_dir;  ///< <out>/<method>/poses: T_world_ego per frame, LiDAR frame.
   /// Per sequence (config order), the pipeline's T_world_ego per frame.
   std::vector<std::vector<Eigen::Isometry3d>> T_world_ego;
+  /// Full mode with ego poses known for every sequence (oxts or --poses, which the pipeline does
+  /// not see then): the ATE of T_world_ego against them, pooled over the sequences.
+  std::optional<AteResult> ate;
 };
 
 struct KittiReplayResult {

@@ -45,6 +45,8 @@ struct KittiSequenceInput {
   std::string ego_source;                        ///< "oxts", "poses (camera frame)", "none".
   std::vector<std::filesystem::path> scans;      ///< Every frame's scan, or empty when incomplete.
   int scans_found = 0;                           ///< velodyne/<seq>/*.bin present.
+  /// velodyne_point_times/<seq>/<frame>.bin of every scan (point_times.hpp), or empty.
+  std::vector<std::filesystem::path> point_times;
 };
 
 /// Sequences from the seqmap (its 4th column read as a last frame index or a frame count, decided
