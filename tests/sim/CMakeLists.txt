@@ -16,3 +16,10 @@ slammot_add_test(NAME test_sim_export
   SOURCES export_test.cpp
   LIBS slammot_driver
   LABELS integration)
+
+# Issue 17's round trip: export -> `slammot kitti --root` full mode vs `slammot run` (runs SUMO
+# three times, about a minute).
+slammot_add_test(NAME test_sim_export_full_replay
+  SOURCES export_full_replay_test.cpp
+  LIBS slammot_driver yaml-cpp
+  LABELS integration)
