@@ -10,6 +10,7 @@
 #include "command_registry.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
 #include "eval/run_paths.hpp"
+#include "eval/version.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -38,7 +39,10 @@ int runEval(const EvalOptions& o) {
   else
     classes = {*eval::parseKittiClass(o.cls)};
 
-  nlohmann::json all = {{"gt", o.gt}, {"results", o.results}, {"classes", nlohmann::json::array()}};
+  nlohmann::json all = {{"schema_version", eval::kJsonSchemaVersion},
+                        {"gt", o.gt},
+                        {"results", o.results},
+                        {"classes", nlohmann::json::array()}};
   for (const auto cls : classes) {
     eval::KittiEvalConfig cfg;
     cfg.cls = cls;

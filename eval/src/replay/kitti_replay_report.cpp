@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "eval/run_paths.hpp"
+#include "eval/version.hpp"
 
 namespace slammot::eval {
 
@@ -68,6 +69,7 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
 nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiReplayResult& result,
                                const std::vector<KittiMethodReport>& reports) {
   nlohmann::json j;
+  j["schema_version"] = kJsonSchemaVersion;
   j["command"] = "kitti";
   j["root"] = config.inputs.root.string();
   j["detections"] = config.inputs.detections.string();

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/version.hpp"
+
 namespace slammot::eval {
 namespace {
 
@@ -72,7 +74,10 @@ json toJson(const MethodScores& s) {
 json toJson(const RunResults& r) {
   json methods = json::array();
   for (const auto& m : r.methods) methods.push_back(toJson(m));
-  return json{{"scenario", r.scenario}, {"seed", r.seed}, {"methods", methods}};
+  return json{{"schema_version", kJsonSchemaVersion},
+              {"scenario", r.scenario},
+              {"seed", r.seed},
+              {"methods", methods}};
 }
 
 RunResults runResultsFromJson(const json& j, const std::string& where) {

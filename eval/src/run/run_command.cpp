@@ -23,6 +23,7 @@
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "eval/version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -99,7 +100,8 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
 
 nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
                              const std::vector<std::string>& methods, std::size_t frames) {
-  return {{"scenario", in.scenario.name},
+  return {{"schema_version", kJsonSchemaVersion},
+          {"scenario", in.scenario.name},
           {"scenario_file", in.scenario.file.string()},
           {"seed", in.scenario.seed},
           {"methods", methods},

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "eval/version.hpp"
+
 namespace slammot::eval {
 
 std::vector<SweepJob> expandJobs(const Study& study, const std::filesystem::path& sweep_dir) {
@@ -73,7 +75,8 @@ nlohmann::json jobJson(const SweepJob& job, const std::string& binary) {
   for (const auto& [name, value] : job.params) params[name] = value;
   nlohmann::json command = nlohmann::json::array({binary});
   for (const auto& a : job.args) command.push_back(a);
-  return {{"id", job.id}, {"seed", job.seed}, {"params", params}, {"command", command}};
+  return {{"schema_version", kJsonSchemaVersion}, {"id", job.id}, {"seed", job.seed},
+          {"params", params}, {"command", command}};
 }
 
 nlohmann::json studyJson(const Study& study) {
@@ -81,7 +84,8 @@ nlohmann::json studyJson(const Study& study) {
   for (const auto& a : study.axes)
     axes.push_back(
         {{"name", a.name}, {"set", a.set_key}, {"flag", a.flag}, {"values", a.values}});
-  return {{"name", study.name},     {"scenario", study.scenario}, {"methods", study.methods},
+  return {{"schema_version", kJsonSchemaVersion},
+          {"name", study.name},     {"scenario", study.scenario}, {"methods", study.methods},
           {"frames", study.frames}, {"seeds", study.seeds},       {"axes", axes},
           {"fixed", study.fixed},   {"fixed_flags", study.fixed_flags},
           {"curve_axis", study.curve_axis}};
