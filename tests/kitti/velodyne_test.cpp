@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/kitti/point_times.hpp"
 #include "kitti_test_util.hpp"
 #include "test_paths.hpp"
 
@@ -74,6 +75,22 @@ TEST(KittiVelodyne, CorruptScansAreNamedErrors) {
   expectParseError([&] { parseVelodyneBin(nan_bytes, "nan.bin"); }, "nan.bin", 0, 0,
                    "point 1 (byte 20)");
   EXPECT_THROW(readVelodyneBin("/nonexistent/x.bin"), std::runtime_error);
+}
+
+TEST(KittiPointTimes, RoundTripAndNamedErrors) {
+  const std::vector<float> times = {0.0f, 0.025f, 0.05f, 0.0999f};
+  test::TempDir dir("point_times");
+  const auto file = pointTimesDir(dir.path(), "0003") / "000007.bin";
+  EXPECT_EQ(file, dir.path() / "velodyne_point_times" / "0003" / "000007.bin");
+  writePointTimes(file, times);
+  EXPECT_EQ(readPointTimes(file, 4), times);
+  // A time file that belongs to another scan (other point count) or holds garbage is refused.
+  expectParseError([&] { readPointTimes(file, 5); }, file.string(), 0, 0,
+                   "size 16 bytes, expected 20 (one float32 for each of the 5 points");
+  std::string bytes(8, '\0');
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(bytes.data() + 4, &nan, 4);
+  expectParseError([&] { parsePointTimes(bytes, 2, "t.bin"); }, "t.bin", 0, 0, "time of point 1");
 }
 
 }  // namespace

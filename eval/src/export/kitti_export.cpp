@@ -107,6 +107,79 @@ KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry
   return row;
 }
 
+namespace {
+
+/// What the export gathers frame by frame and writes once the run ends.
+struct SequenceBuffers {
+  KittiTrackingSequence labels;
+  std::vector<Eigen::Isometry3d> T_world_velo;
+  std::vector<double> stamps_s;
+  DetectionsPerFrame detections;
+  std::string sim_gt =
+      "frame,track_id,name,class,points_on_object,visible_fraction,speed_mps,yaw_rate_radps,"
+      "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
+};
+
+void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const KittiCalib& calib, int k) {
+  b.T_world_velo.push_back(f.gt.T_world_ego);
+  b.stamps_s.push_back(f.frame.stamp_s);
+  for (const GroundTruthObject& o : f.gt.objects) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%d,%d,%s,%s,%d,%.6f,%.4f,%.5f,%d,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f\n",
+                  k, o.id, o.name.c_str(), std::string(toString(o.cls)).c_str(),
+                  o.points_on_object, o.visible_fraction, o.speed_mps, o.yaw_rate_radps,
+                  o.parked ? 1 : 0, o.box_world.center_m.x(), o.box_world.center_m.y(),
+                  o.box_world.center_m.z(), o.box_world.length_m, o.box_world.width_m,
+                  o.box_world.height_m, o.box_world.yaw_rad);
+    b.sim_gt += line;
+    if (o.points_on_object > 0) b.labels.push_back(kittiLabelRow(o, f.gt.T_world_ego, calib, k));
+  }
+}
+
+/// Camera-0 poses T_cam0_camk (KITTI odometry convention) of the LiDAR poses.
+std::vector<Eigen::Isometry3d> cameraPoses(const std::vector<Eigen::Isometry3d>& T_world_velo,
+                                           const KittiCalib& calib) {
+  const Eigen::Affine3d T_cam_velo = rectFromVelo(calib);
+  std::vector<Eigen::Isometry3d> out;
+  for (const auto& T : T_world_velo) {
+    const Eigen::Isometry3d T_v0_vk = T_world_velo.front().inverse() * T;
+    out.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
+  }
+  return out;
+}
+
+void writeSequence(const fs::path& root, const std::string& seq, const SequenceBuffers& b,
+                   const KittiCalib& calib) {
+  writeFileAtomic(root / "label_02" / (seq + ".txt"), formatKittiTracking(b.labels, false));
+  writeFileAtomic(root / "calib" / (seq + ".txt"), calibText(calib));
+  writeKittiPoses(root / "poses" / (seq + ".txt"), cameraPoses(b.T_world_velo, calib));
+  writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
+  // The ego's ground truth as GPS/IMU records (the SUMO world is east-north-up): what the KITTI
+  // devkit, pykitti and `slammot kitti` (its ego source when no --poses) read.
+  writeOxts(root / "oxts" / (seq + ".txt"), lidarPosesToOxts(b.T_world_velo, b.stamps_s, calib));
+  writeFileAtomic(root / "sim_gt" / (seq + ".csv"), b.sim_gt);
+  // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
+  // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
+  // --root OUT` read.
+  writeAb3dmotDetections(root / "detections", seq, b.detections, calib);
+  // Every detection, the camera's view or not (2D box 0 outside it): what `slammot run` feeds
+  // its methods, so a replay of these (`--detections OUT/detections_all`) sees the same input.
+  DetectionWriteOptions all;
+  all.skip_outside_image = false;
+  writeAb3dmotDetections(root / "detections_all", seq, b.detections, calib, all);
+  const int frames = static_cast<int>(b.stamps_s.size());
+  writeFileAtomic(root / "evaluate_tracking.seqmap", seq + " empty 000000 " + frameName(frames) + "\n");
+  std::string times;
+  for (const double t : b.stamps_s) {
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6e\n", t);
+    times += stamp;
+  }
+  writeFileAtomic(root / "times" / (seq + ".txt"), times);
+}
+
+}  // namespace
+
 ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log) {
   if (options.out_dir.empty()) throw std::invalid_argument("export: --out is required");
   if (options.sequence.empty() || options.sequence.find('/') != std::string::npos)
@@ -115,28 +188,17 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   if (options.seed) scenario.seed = *options.seed;
   const fs::path root = options.out_dir;
   const fs::path scans = root / "velodyne" / options.sequence;
+  const fs::path times_dir = pointTimesDir(root, options.sequence);
   for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times", "oxts"})
     fs::create_directories(root / d);
   fs::create_directories(scans);
-  const fs::path times_dir = pointTimesDir(root, options.sequence);
   fs::create_directories(times_dir);
 
   const KittiCalib calib = syntheticKittiCalib();
-  const Eigen::Affine3d T_cam_velo = rectFromVelo(calib);
-  KittiTrackingSequence labels;
-  std::vector<Eigen::Isometry3d> cam_poses;
-  std::ostringstream side;
-  side << "frame,track_id,name,class,points_on_object,visible_fraction,speed_mps,yaw_rate_radps,"
-          "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
-  Eigen::Isometry3d T_world_velo0 = Eigen::Isometry3d::Identity();
-
   sim::SimulatedRun run(scenario);
   // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
   sim::DetectorEmulator detector(sim::detectorConfigFromYaml(scenario.detector_yaml, scenario.file.string()));
-  DetectionsPerFrame detections;
-  std::string times;
-  std::vector<Eigen::Isometry3d> T_world_velo;
-  std::vector<double> stamps_s;
+  SequenceBuffers buffers;
   sim::SimFrame f;
   ExportSummary summary;
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
@@ -144,52 +206,15 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
     writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
     if (f.frame.points.time_offset_s.size() == f.frame.points.size())
       writePointTimes(times_dir / (frameName(k) + ".bin"), f.frame.points.time_offset_s);
-    detections.push_back(detector.detect(f.frame, f.gt));
-    summary.detections += static_cast<int>(detections.back().size());
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%.6e\n", f.frame.stamp_s);
-    times += stamp;
-    T_world_velo.push_back(f.gt.T_world_ego);
-    stamps_s.push_back(f.frame.stamp_s);
-    if (k == 0) T_world_velo0 = f.gt.T_world_ego;
-    const Eigen::Isometry3d T_v0_vk = T_world_velo0.inverse() * f.gt.T_world_ego;
-    cam_poses.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
-    for (const GroundTruthObject& o : f.gt.objects) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%d,%d,%s,%s,%d,%.6f,%.4f,%.5f,%d,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f\n",
-                    k, o.id, o.name.c_str(), std::string(toString(o.cls)).c_str(),
-                    o.points_on_object, o.visible_fraction, o.speed_mps, o.yaw_rate_radps,
-                    o.parked ? 1 : 0, o.box_world.center_m.x(), o.box_world.center_m.y(),
-                    o.box_world.center_m.z(), o.box_world.length_m, o.box_world.width_m,
-                    o.box_world.height_m, o.box_world.yaw_rad);
-      side << line;
-      if (o.points_on_object > 0) labels.push_back(kittiLabelRow(o, f.gt.T_world_ego, calib, k));
-    }
+    buffers.detections.push_back(detector.detect(f.frame, f.gt));
+    summary.detections += static_cast<int>(buffers.detections.back().size());
+    addGroundTruth(buffers, f, calib, k);
     ++summary.frames;
     if (summary.frames % 50 == 0) log << "export: " << summary.frames << " frames\n";
   }
   if (summary.frames == 0) throw std::runtime_error("export: " + scenario.name + " produced no frames");
-  writeFileAtomic(root / "label_02" / (options.sequence + ".txt"), formatKittiTracking(labels, false));
-  writeFileAtomic(root / "calib" / (options.sequence + ".txt"), calibText(calib));
-  writeKittiPoses(root / "poses" / (options.sequence + ".txt"), cam_poses);
-  writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
-  // The ego's ground truth as GPS/IMU records (the SUMO world is east-north-up): what the KITTI
-  // devkit, pykitti and `slammot kitti` (its ego source when no --poses) read.
-  writeOxts(root / "oxts" / (options.sequence + ".txt"), lidarPosesToOxts(T_world_velo, stamps_s, calib));
-  writeFileAtomic(root / "sim_gt" / (options.sequence + ".csv"), side.str());
-  // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
-  // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
-  // --root OUT --detections OUT/detections --seqmap OUT/evaluate_tracking.seqmap` read.
-  writeAb3dmotDetections(root / "detections", options.sequence, detections, calib);
-  // Every detection, the camera's view or not (2D box 0 outside it): what `slammot run` feeds
-  // its methods, so a replay of these (`--detections OUT/detections_all`) sees the same input.
-  DetectionWriteOptions all;
-  all.skip_outside_image = false;
-  writeAb3dmotDetections(root / "detections_all", options.sequence, detections, calib, all);
-  writeFileAtomic(root / "evaluate_tracking.seqmap",
-                  options.sequence + " empty 000000 " + frameName(summary.frames) + "\n");
-  writeFileAtomic(root / "times" / (options.sequence + ".txt"), times);
-  summary.label_rows = static_cast<int>(labels.size());
+  writeSequence(root, options.sequence, buffers, calib);
+  summary.label_rows = static_cast<int>(buffers.labels.size());
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
       << ", " << summary.frames << " frames, " << summary.label_rows << " label rows, "
       << summary.detections << " detections)\n";
