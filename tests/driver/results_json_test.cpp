@@ -4,6 +4,7 @@
 
 #include "eval/run/results_json.hpp"
 #include "eval/run/results_table.hpp"
+#include "eval/version.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -37,7 +38,9 @@ MethodScores sampleScores() {
 TEST(ResultsJson, KeysAreExactlyThoseOfDesignSection7) {
   const RunResults r{"intersection-occlusion", 42, {sampleScores()}};
   const nlohmann::json j = toJson(r);
-  EXPECT_EQ(keysOf(j), (std::set<std::string>{"scenario", "seed", "methods"}));
+  // DESIGN 7 and schema_version (docs/schemas/run-results.schema.json).
+  EXPECT_EQ(keysOf(j), (std::set<std::string>{"schema_version", "scenario", "seed", "methods"}));
+  EXPECT_EQ(j.at("schema_version").get<int>(), kJsonSchemaVersion);
   ASSERT_EQ(j.at("methods").size(), 1u);
   const auto& m = j.at("methods")[0];
   EXPECT_EQ(keysOf(m), (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa",
