@@ -77,12 +77,13 @@ std::string summariseEgo(const std::vector<KittiSequenceInput>& inputs) {
 
 void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequenceInput>& inputs,
                 KittiReplayResult& result) {
-  long frames = 0, scans = 0;
+  long frames = 0, scans = 0, timed = 0;
   bool complete = true;
   std::string missing;
   for (const auto& in : inputs) {
     frames += in.spec.num_frames;
     scans += in.scans_found;
+    timed += static_cast<long>(in.point_times.size());
     if (in.scans.empty()) {
       complete = false;
       if (missing.size() < 200)
@@ -95,9 +96,12 @@ void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequence
   result.full_mode = config.mode != ReplayMode::kTrackingOnly && complete;
   const std::string scan_note =
       "velodyne scans: " + std::to_string(scans) + " of " + std::to_string(frames) + " frames";
+  // Only an export carries per-point times (KITTI's scans have none): said only when present.
+  const std::string times_note =
+      timed ? ", deskewed with their point times" : std::string();
   result.ego_source = summariseEgo(inputs);
   result.mode = result.full_mode
-                    ? "full SLAMMOT (LiDAR odometry + joint graph; " + scan_note + ")"
+                    ? "full SLAMMOT (LiDAR odometry + joint graph; " + scan_note + times_note + ")"
                     : "tracking-only (" + scan_note + "; ego poses: " + result.ego_source + ")";
 }
 
