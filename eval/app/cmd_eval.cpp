@@ -41,8 +41,12 @@ int runEval(const EvalOptions& o) {
   else
     classes = {*eval::parseKittiClass(o.cls)};
 
-  nlohmann::json all = {{"gt", o.gt}, {"results", o.results}, {"version", eval::version()},
-                        {"iou_threshold", o.iou}, {"similarity", o.similarity},
+  nlohmann::json all = {{"schema_version", eval::kJsonSchemaVersion},
+                        {"gt", o.gt},
+                        {"results", o.results},
+                        {"version", eval::version()},
+                        {"iou_threshold", o.iou},
+                        {"similarity", o.similarity},
                         {"classes", nlohmann::json::array()}};
   std::string tables;
   for (const auto cls : classes) {

@@ -6,10 +6,12 @@
 #include <map>
 #include <stdexcept>
 
+#include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
 #include "eval/run/flood_watch.hpp"
+#include "eval/replay/replay_trajectories.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
@@ -76,12 +78,13 @@ std::string summariseEgo(const std::vector<KittiSequenceInput>& inputs) {
 
 void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequenceInput>& inputs,
                 KittiReplayResult& result) {
-  long frames = 0, scans = 0;
+  long frames = 0, scans = 0, timed = 0;
   bool complete = true;
   std::string missing;
   for (const auto& in : inputs) {
     frames += in.spec.num_frames;
     scans += in.scans_found;
+    timed += static_cast<long>(in.point_times.size());
     if (in.scans.empty()) {
       complete = false;
       if (missing.size() < 200)
@@ -94,9 +97,12 @@ void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequence
   result.full_mode = config.mode != ReplayMode::kTrackingOnly && complete;
   const std::string scan_note =
       "velodyne scans: " + std::to_string(scans) + " of " + std::to_string(frames) + " frames";
+  // Only an export carries per-point times (KITTI's scans have none): said only when present.
+  const std::string times_note =
+      timed ? ", deskewed with their point times" : std::string();
   result.ego_source = summariseEgo(inputs);
   result.mode = result.full_mode
-                    ? "full SLAMMOT (LiDAR odometry + joint graph; " + scan_note + ")"
+                    ? "full SLAMMOT (LiDAR odometry + joint graph; " + scan_note + times_note + ")"
                     : "tracking-only (" + scan_note + "; ego poses: " + result.ego_source + ")";
 }
 
@@ -127,6 +133,8 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       frame.detections = in.detections[static_cast<std::size_t>(f)];
       if (full_mode) frame.points = readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
       flood.observe(f, frame.detections.size());
+      if (full_mode && !in.point_times.empty())
+        frame.points.time_offset_s = readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
       const Eigen::Isometry3d given =
           in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
       const auto t0 = Clock::now();
@@ -171,10 +179,15 @@ KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& 
       << result.score_calibration_note << ")\n";
   for (const std::string& method : config.methods) {
     result.methods.push_back(replayMethod(config, method, inputs, result.full_mode, total_frames));
-    const MethodReplayResult& m = result.methods.back();
+    MethodReplayResult& m = result.methods.back();
+    // Only full mode estimates the ego; tracking-only runs on the given poses (ATE 0 by design).
+    if (result.full_mode) m.ate = replayAte(inputs, m.T_world_ego);
     log << "kitti: " << method << ": " << m.frames << " frames in " << m.wall_s << " s ("
         << (m.frames ? 1000.0 * m.wall_s / static_cast<double>(m.frames) : 0.0)
         << " ms/frame), results in " << m.data_dir.string() << "\n";
+    if (m.ate)
+      log << "kitti: " << method << ": ATE RMSE " << m.ate->rmse_m << " m against "
+          << result.ego_source << "\n";
   }
   return result;
 }
