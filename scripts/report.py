@@ -332,6 +332,25 @@ def metrics_table(results):
     return "\n".join(out)
 
 
+def class_table(results):
+    """Per KITTI evaluation class (results.json methods[].classes), the classes with figures."""
+    rows = []
+    for m in results.get("methods", []):
+        for name, c in sorted(m.get("classes", {}).items()):
+            if c.get("mota") is None:
+                continue
+            vals = [html.escape(m["method"]), html.escape(name), cell(c.get("mota"), "{:.4f}"),
+                    cell(c.get("hota"), "{:.4f}"), cell(c.get("idsw"), "{}"),
+                    cell(c.get("recall"), "{:.4f}"), cell(c.get("precision"), "{:.4f}")]
+            rows.append("<tr>" + "".join(f"<td>{v}</td>" for v in vals) + "</tr>")
+    if not rows:
+        return ""
+    head = ["method", "class", "MOTA", "HOTA", "IDSW", "recall", "precision"]
+    return ("<h2>Metrics per class</h2><table><tr>" + "".join(f"<th>{h}</th>" for h in head) +
+            "</tr>" + "".join(rows) + "</table><p class='note'>KITTI evaluation classes: van, "
+            "truck and bus count as car.</p>")
+
+
 def recovery_table(results):
     ks = sorted({int(k) for m in results.get("methods", []) for k in m.get("id_recovery", {})})
     if not ks:
@@ -394,7 +413,8 @@ def run_report(run_dir):
         warn("matplotlib not found (install python3-matplotlib): report without plots")
         body.append("<div class='warn'>matplotlib was not available: plots omitted "
                     "(install python3-matplotlib and rerun scripts/report.py).</div>")
-    body += ["<h2>Metrics</h2>", metrics_table(results), "<h2>ID recovery rate per gap length</h2>",
+    body += ["<h2>Metrics</h2>", metrics_table(results), class_table(results),
+             "<h2>ID recovery rate per gap length</h2>",
              recovery_table(results), images_html(images)]
     csvs = sorted(f for f in os.listdir(run_dir) if f.endswith(".csv"))
     body.append("<h2>Data</h2><p>" + " ".join(f"<a href='{c}'>{c}</a>" for c in csvs) +

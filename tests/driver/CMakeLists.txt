@@ -1,6 +1,7 @@
 # The product layer: run driver outputs, atomic writes, sweep jobs and merge, CLI errors.
 slammot_add_test(NAME test_driver
   SOURCES
+    class_scores_test.cpp
     cli_errors_test.cpp
     core_settings_test.cpp
     hostile_input_test.cpp

@@ -7,6 +7,7 @@
 namespace slammot::test {
 
 using eval::checkBounds;
+using eval::checkClassBounds;
 using eval::checkFigures;
 using eval::ExpectedFigures;
 using eval::MethodBounds;

@@ -102,5 +102,41 @@ TEST(ExpectedFigures, NaNFigureBreaksItsBound) {
   EXPECT_EQ(broken.size(), 2u);
 }
 
+// Per-class bounds (issue 20): `classes.<class>.<method>`, checked against the method's class
+// entries; a class the run did not score fails.
+TEST(ExpectedFigures, ParsesAndChecksClassBounds) {
+  const ExpectedFigures f = parseExpectedFigures(
+      "frames: 100\n"
+      "conf: {mota_min: 0.5}\n"
+      "classes:\n"
+      "  pedestrian:\n"
+      "    conf: {mota_min: 0.6, idsw_max: 4}\n"
+      "  cyclist:\n"
+      "    conf: {hota_min: 0.3}\n",
+      "s.yaml");
+  ASSERT_EQ(f.classes.size(), 2u);
+  EXPECT_DOUBLE_EQ(*f.classes.at("pedestrian").at("conf").mota_min, 0.6);
+  eval::MethodScores s = scores(0.9, 0.8, 1, 0.1);
+  s.classes.push_back({"pedestrian", scores(0.55, 0.5, 2, 0.1)});
+  const auto checks = checkClassBounds("school", s, f);
+  ASSERT_EQ(checks.size(), 3u);  // two pedestrian bounds, one cyclist bound (class missing)
+  EXPECT_FALSE(checks[0].passed);  // cyclist first (map order): not scored
+  EXPECT_NE(checks[0].message.find("school / conf / cyclist: HOTA"), std::string::npos)
+      << checks[0].message;
+  EXPECT_FALSE(checks[1].passed);
+  EXPECT_NE(checks[1].message.find("conf / pedestrian: MOTA 0.5500 < mota_min 0.6000"),
+            std::string::npos) << checks[1].message;
+  EXPECT_TRUE(checks[2].passed);
+  s.method = "ab3dmot";  // no class bounds for this method
+  EXPECT_TRUE(checkClassBounds("school", s, f).empty());
+}
+
+TEST(ExpectedFigures, RejectsBadClassBlocks) {
+  expectError("frames: 10\nconf: {}\nclasses: {truck: {conf: {mota_min: 1}}}\n", "classes.truck");
+  expectError("frames: 10\nconf: {}\nclasses: {car: {confx: {mota_min: 1}}}\n", "classes.car.confx");
+  expectError("frames: 10\nconf: {}\nclasses: {car: {conf: {motamin: 1}}}\n", "classes.car.conf.motamin");
+  expectError("frames: 10\nconf: {}\nclasses: [car]\n", "classes");
+}
+
 }  // namespace
 }  // namespace slammot::test

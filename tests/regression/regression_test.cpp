@@ -59,6 +59,13 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
                 s.ate_rmse);
     for (const auto& broken : checkFigures(scenario.name, s, expected.methods.at(s.method)))
       ADD_FAILURE() << broken << " (first " << expected.frames << " frames, " << where << ")";
+    for (const auto& c : s.classes)
+      if (expected.classes.count(c.name))
+        std::printf("  %s: MOTA %.4f HOTA %.4f IDSW %d\n", c.name.c_str(), c.scores.mota,
+                    c.scores.hota, c.scores.idsw);
+    for (const auto& check : checkClassBounds(scenario.name, s, expected))
+      if (!check.passed)
+        ADD_FAILURE() << check.message << " (first " << expected.frames << " frames, " << where << ")";
   }
 }
 

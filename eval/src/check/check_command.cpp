@@ -118,7 +118,9 @@ std::vector<JunitCase> verdicts(const Target& t, int status, bool quiet, std::os
       cases.push_back(errorCase(t, method, "no figures for " + method + " in results.json", log));
       continue;
     }
-    for (const BoundCheck& c : checkBounds(t.name, *s, t.expected.methods.at(method))) {
+    std::vector<BoundCheck> checks = checkBounds(t.name, *s, t.expected.methods.at(method));
+    for (BoundCheck& c : checkClassBounds(t.name, *s, t.expected)) checks.push_back(std::move(c));
+    for (const BoundCheck& c : checks) {
       char numbers[160];
       std::snprintf(numbers, sizeof(numbers), "measured %.6g, threshold %.6g (%s)", c.measured,
                     c.threshold, c.bound.c_str());

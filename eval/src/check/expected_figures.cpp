@@ -1,6 +1,7 @@
 #include "eval/check/expected_figures.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,6 +46,23 @@ MethodBounds parseBounds(const YAML::Node& node, const std::string& where,
   return b;
 }
 
+/// `classes:`: class name -> method -> bounds.
+void parseClasses(const YAML::Node& node, const std::string& where, ExpectedFigures& fig) {
+  if (!node.IsMap()) fail(where, "classes", "expected a map of class names");
+  for (const auto& kv : node) {
+    const std::string cls = kv.first.as<std::string>();
+    const std::string path = "classes." + cls;
+    if (cls != "car" && cls != "pedestrian" && cls != "cyclist")
+      fail(where, path, "unknown class (known: car, pedestrian, cyclist)");
+    if (!kv.second.IsMap() || kv.second.size() == 0) fail(where, path, "expected a map of methods");
+    for (const auto& mk : kv.second) {
+      const std::string method = mk.first.as<std::string>();
+      if (!isMethodName(method)) fail(where, path + "." + method, "unknown method name");
+      fig.classes[cls][method] = parseBounds(mk.second, where, path + "." + method);
+    }
+  }
+}
+
 std::string fixed(double v, int digits) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -73,8 +91,10 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
       have_frames = true;
     } else if (isMethodName(key)) {
       fig.methods[key] = parseBounds(kv.second, where, key);
+    } else if (key == "classes") {
+      parseClasses(kv.second, where, fig);
     } else {
-      fail(where, key, "unknown key (known: frames and the method names)");
+      fail(where, key, "unknown key (known: frames, classes and the method names)");
     }
   }
   if (!have_frames) fail(where, "frames", "missing (the shortened run's length)");
@@ -101,6 +121,25 @@ std::vector<BoundCheck> checkBounds(const std::string& scenario, const MethodSco
   if (b.ate_rmse_max_m)
     add("ate_rmse_max_m", "ATE RMSE", s.ate_rmse, *b.ate_rmse_max_m,
         s.ate_rmse <= *b.ate_rmse_max_m, false, 3, " m");
+  return out;
+}
+
+std::vector<BoundCheck> checkClassBounds(const std::string& scenario, const MethodScores& s,
+                                         const ExpectedFigures& expected) {
+  std::vector<BoundCheck> out;
+  for (const auto& [cls, methods] : expected.classes) {
+    const auto b = methods.find(s.method);
+    if (b == methods.end()) continue;
+    MethodScores c;  // NaN figures and an impossible IDSW: a class not scored fails every bound
+    c.idsw = std::numeric_limits<int>::max();
+    for (const ClassScores& e : s.classes)
+      if (e.name == cls) c = e.scores;
+    c.method = s.method + " / " + cls;
+    for (BoundCheck& check : checkBounds(scenario, c, b->second)) {
+      check.bound = "classes." + cls + "." + check.bound;  // the key path in the expected block
+      out.push_back(std::move(check));
+    }
+  }
   return out;
 }
 

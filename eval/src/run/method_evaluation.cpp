@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include "eval/metrics/clear_mot.hpp"
 #include "eval/metrics/hota.hpp"
@@ -46,8 +47,16 @@ DetectedIds detectedIds(const StreamRecord& stream, const EvalSettings& s) {
   return out;
 }
 
-/// The method's tracks and the GT in the sensor frame of each frame (KITTI devkit convention).
-MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalSettings& s) {
+/// Whether an object of class `cls` is scored: every class when `only` is empty, else the
+/// objects whose KITTI evaluation class is `only` (van, truck, bus count as car).
+bool inClass(ObjectClass cls, std::optional<ObjectClass> only) {
+  return !only || kittiEvalClass(cls) == *only;
+}
+
+/// The method's tracks and the GT in the sensor frame of each frame (KITTI devkit convention),
+/// restricted to one evaluation class when `only` is given.
+MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalSettings& s,
+                        std::optional<ObjectClass> only) {
   MotSequence seq;
   seq.name = run.stream.scenario + "/" + m.method;
   const std::size_t n = std::min(run.stream.gt.size(), m.tracks.size());
@@ -56,11 +65,13 @@ MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalS
     const auto& gt = run.stream.gt[f];
     const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
     for (const auto& o : gt.objects) {
+      if (!inClass(o.cls, only)) continue;
       const Box3 b = transformBox(T_ego_world, o.box_world);
       seq.frames[f].gt.push_back({o.id, b, gtIgnored(o, b, s)});
     }
     const Eigen::Isometry3d T_ego_est = m.estimate[f].T_world_ego.inverse();
     for (const auto& t : m.tracks[f]) {
+      if (!inClass(t.cls, only)) continue;
       const Box3 b = transformBox(T_ego_est, t.box_world);
       seq.frames[f].tracks.push_back(
           {t.id, b, t.score, b.center_m.head<2>().norm() > s.max_range_m});
@@ -85,65 +96,103 @@ TimingSummary meanTimings(const StreamRecord& stream, const MethodRecord& m) {
   return t;
 }
 
+
+/// Whether any frame has a scored (not ignored) GT object.
+bool anyScoredGt(const MotSequence& seq) {
+  for (const auto& f : seq.frames)
+    for (const auto& g : f.gt)
+      if (!g.ignored) return true;
+  return false;
+}
+
+/// What every method's scoring shares: the frames each GT object went undetected and the GT
+/// ego trajectory.
+struct RunContext {
+  const RunRecord& run;
+  const EvalSettings& settings;
+  std::map<int, std::vector<int>> undetected;
+  Trajectory gt_traj;
+};
+
+/// CLEAR MOT, HOTA, ATE and ID recovery of one method on the objects of `only` (all when empty);
+/// `matches` gets the CLEAR MOT assignment behind them.
+MethodScores scoreMethod(const RunContext& ctx, const MethodRecord& m,
+                         std::optional<ObjectClass> only, MotSequence& seq,
+                         SequenceMatches& matches) {
+  const EvalSettings& settings = ctx.settings;
+  MethodScores s;
+  s.method = m.method;
+  seq = motSequence(ctx.run, m, settings, only);
+
+  ClearMotConfig clear_cfg;
+  clear_cfg.protocol = ClearMotProtocol::kTrackEval;
+  clear_cfg.threshold = settings.iou_threshold;
+  clear_cfg.ignore_match_threshold = settings.iou_threshold;
+  const ClearMotResult clear = evaluateClearMot(seq, clear_cfg, &matches);
+  s.mota = clear.mota;
+  s.motp = clear.motp;
+  s.idsw = static_cast<int>(clear.idsw);
+  s.frag = static_cast<int>(clear.frag);
+  s.recall = clear.recall;
+  s.precision = clear.precision;
+
+  HotaConfig hota_cfg;
+  hota_cfg.ignore_match_threshold = settings.iou_threshold;
+  const HotaResult hota = evaluateHota(seq, hota_cfg);
+  s.hota = hota.hota_mean;
+  s.deta = hota.deta_mean;
+  s.assa = hota.assa_mean;
+
+  if (!m.estimate.empty() && m.estimate.size() == ctx.gt_traj.size()) {
+    const AteResult ate =
+        absoluteTrajectoryError(ctx.gt_traj, m.estimate, knownStartAlignment(ctx.run, m));
+    s.ate_rmse = ate.rmse_m;
+    s.ate_mean = ate.mean_m;
+  }
+
+  const IdRecoveryResult recovery = evaluateIdRecovery(seq, matches, ctx.undetected);
+  for (const auto& [k, count] : recovery.by_gap) {
+    if (k > settings.max_recovery_gap || count.gaps == 0) continue;
+    s.id_recovery[k] = count.rate();
+    s.id_recovery_gaps[k] = count.gaps;
+  }
+  s.timing = meanTimings(ctx.run.stream, m);
+  if (only && !anyScoredGt(seq)) {
+    // No object of the class to track: CLEAR MOT would divide by one and call the class's false
+    // tracks a MOTA; the class has no figures instead (null in results.json).
+    s.mota = s.motp = s.hota = s.deta = s.assa = s.recall = s.precision = MethodScores::kNaN;
+  }
+  return s;
+}
+
 }  // namespace
 
 RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
   RunEvaluation out;
   out.detected = detectedIds(run.stream, settings);
+  RunContext ctx{run, settings, {}, {}};
   // Frames (sequence positions) in which each GT object was present but not detected.
-  std::map<int, std::vector<int>> undetected;
   for (std::size_t f = 0; f < run.stream.gt.size(); ++f)
     for (const auto& o : run.stream.gt[f].objects)
       if (std::find(out.detected[f].begin(), out.detected[f].end(), o.id) == out.detected[f].end())
-        undetected[o.id].push_back(static_cast<int>(f));
-
-  Trajectory gt_traj;
-  for (const auto& g : run.stream.gt) gt_traj.push_back({g.stamp_s, g.T_world_ego});
+        ctx.undetected[o.id].push_back(static_cast<int>(f));
+  for (const auto& g : run.stream.gt) ctx.gt_traj.push_back({g.stamp_s, g.T_world_ego});
 
   for (const auto& m : run.methods) {
     MethodEvaluation me;
-    MethodScores& s = me.scores;
-    s.method = m.method;
-    const MotSequence seq = motSequence(run, m, settings);
-
-    ClearMotConfig clear_cfg;
-    clear_cfg.protocol = ClearMotProtocol::kTrackEval;
-    clear_cfg.threshold = settings.iou_threshold;
-    clear_cfg.ignore_match_threshold = settings.iou_threshold;
+    MotSequence seq;
     SequenceMatches matches;
-    const ClearMotResult clear = evaluateClearMot(seq, clear_cfg, &matches);
-    s.mota = clear.mota;
-    s.motp = clear.motp;
-    s.idsw = static_cast<int>(clear.idsw);
-    s.frag = static_cast<int>(clear.frag);
-    s.recall = clear.recall;
-    s.precision = clear.precision;
+    me.scores = scoreMethod(ctx, m, std::nullopt, seq, matches);
     me.matches.resize(matches.size());
     for (std::size_t f = 0; f < matches.size(); ++f)
       for (const auto& fm : matches[f]) me.matches[f].emplace_back(fm.gt_id, fm.track_id);
-
-    HotaConfig hota_cfg;
-    hota_cfg.ignore_match_threshold = settings.iou_threshold;
-    const HotaResult hota = evaluateHota(seq, hota_cfg);
-    s.hota = hota.hota_mean;
-    s.deta = hota.deta_mean;
-    s.assa = hota.assa_mean;
-
-    if (!m.estimate.empty() && m.estimate.size() == gt_traj.size()) {
-      const AteResult ate =
-          absoluteTrajectoryError(gt_traj, m.estimate, knownStartAlignment(run, m));
-      s.ate_rmse = ate.rmse_m;
-      s.ate_mean = ate.mean_m;
-    }
-
-    const IdRecoveryResult recovery = evaluateIdRecovery(seq, matches, undetected);
-    for (const auto& [k, count] : recovery.by_gap) {
-      if (k > settings.max_recovery_gap || count.gaps == 0) continue;
-      s.id_recovery[k] = count.rate();
-      s.id_recovery_gaps[k] = count.gaps;
-    }
     me.object_errors = evaluateObjectErrors(seq, matches).objects;
-    s.timing = meanTimings(run.stream, m);
+    for (const ObjectClass c : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist}) {
+      MotSequence class_seq;
+      SequenceMatches class_matches;
+      me.scores.classes.push_back(
+          {std::string(toString(c)), scoreMethod(ctx, m, c, class_seq, class_matches)});
+    }
     out.methods.push_back(std::move(me));
   }
   return out;

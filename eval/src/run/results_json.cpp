@@ -26,6 +26,40 @@ int readInt(const json& j, const char* key, const std::string& where) {
   return static_cast<int>(std::lround(v));
 }
 
+/// The figures of a method entry or of one of its class entries (same keys, `method` aside).
+MethodScores scoresFromJson(const json& m, const std::string& at) {
+  MethodScores s;
+  s.mota = readNumber(m, "mota", at);
+  s.motp = readNumber(m, "motp", at);
+  s.hota = readNumber(m, "hota", at);
+  s.deta = readNumber(m, "deta", at);
+  s.assa = readNumber(m, "assa", at);
+  s.idsw = readInt(m, "idsw", at);
+  s.frag = readInt(m, "frag", at);
+  s.recall = readNumber(m, "recall", at);
+  s.precision = readNumber(m, "precision", at);
+  s.ate_rmse = readNumber(m, "ate_rmse", at);
+  s.ate_mean = readNumber(m, "ate_mean", at);
+  if (!m.contains("id_recovery") || !m.at("id_recovery").is_object())
+    throw std::runtime_error(at + ": missing key 'id_recovery'");
+  for (const auto& [k, v] : m.at("id_recovery").items())
+    s.id_recovery[std::stoi(k)] = v.is_null() ? MethodScores::kNaN : v.get<double>();
+  if (!m.contains("timing_ms") || !m.at("timing_ms").is_object())
+    throw std::runtime_error(at + ": missing key 'timing_ms'");
+  const json& t = m.at("timing_ms");
+  const std::string tat = at + ".timing_ms";
+  s.timing = {readNumber(t, "odometry_ms", tat), readNumber(t, "association_ms", tat),
+              readNumber(t, "solve_ms", tat), readNumber(t, "core_ms", tat),
+              readNumber(t, "sim_ms", tat)};
+  // Optional: results written before per-class scoring have none.
+  if (m.contains("classes")) {
+    if (!m.at("classes").is_object()) throw std::runtime_error(at + ": 'classes' is not a map");
+    for (const auto& [name, c] : m.at("classes").items())
+      s.classes.push_back({name, scoresFromJson(c, at + ".classes." + name)});
+  }
+  return s;
+}
+
 }  // namespace
 
 double MethodScores::pooledIdRecovery() const {
@@ -48,25 +82,35 @@ double MethodScores::pooledIdRecovery() const {
 json toJson(const MethodScores& s) {
   json recovery = json::object();
   for (const auto& [k, rate] : s.id_recovery) recovery[std::to_string(k)] = number(rate);
-  return json{{"method", s.method},
-              {"mota", number(s.mota)},
-              {"motp", number(s.motp)},
-              {"hota", number(s.hota)},
-              {"deta", number(s.deta)},
-              {"assa", number(s.assa)},
-              {"idsw", s.idsw},
-              {"frag", s.frag},
-              {"recall", number(s.recall)},
-              {"precision", number(s.precision)},
-              {"id_recovery", recovery},
-              {"ate_rmse", number(s.ate_rmse)},
-              {"ate_mean", number(s.ate_mean)},
-              {"timing_ms",
-               {{"odometry_ms", number(s.timing.odometry_ms)},
-                {"association_ms", number(s.timing.association_ms)},
-                {"solve_ms", number(s.timing.solve_ms)},
-                {"core_ms", number(s.timing.core_ms)},
-                {"sim_ms", number(s.timing.sim_ms)}}}};
+  json j{{"method", s.method},
+         {"mota", number(s.mota)},
+         {"motp", number(s.motp)},
+         {"hota", number(s.hota)},
+         {"deta", number(s.deta)},
+         {"assa", number(s.assa)},
+         {"idsw", s.idsw},
+         {"frag", s.frag},
+         {"recall", number(s.recall)},
+         {"precision", number(s.precision)},
+         {"id_recovery", recovery},
+         {"ate_rmse", number(s.ate_rmse)},
+         {"ate_mean", number(s.ate_mean)},
+         {"timing_ms",
+          {{"odometry_ms", number(s.timing.odometry_ms)},
+           {"association_ms", number(s.timing.association_ms)},
+           {"solve_ms", number(s.timing.solve_ms)},
+           {"core_ms", number(s.timing.core_ms)},
+           {"sim_ms", number(s.timing.sim_ms)}}}};
+  if (!s.classes.empty()) {
+    json classes = json::object();
+    for (const ClassScores& c : s.classes) {
+      json e = toJson(c.scores);
+      e.erase("method");
+      classes[c.name] = std::move(e);
+    }
+    j["classes"] = std::move(classes);
+  }
+  return j;
 }
 
 json toJson(const RunResults& r) {
@@ -88,30 +132,8 @@ RunResults runResultsFromJson(const json& j, const std::string& where) {
     const std::string at = where + ": methods[" + std::to_string(i++) + "]";
     if (!m.contains("method") || !m.at("method").is_string())
       throw std::runtime_error(at + ": missing key 'method'");
-    MethodScores s;
+    MethodScores s = scoresFromJson(m, at);
     s.method = m.at("method").get<std::string>();
-    s.mota = readNumber(m, "mota", at);
-    s.motp = readNumber(m, "motp", at);
-    s.hota = readNumber(m, "hota", at);
-    s.deta = readNumber(m, "deta", at);
-    s.assa = readNumber(m, "assa", at);
-    s.idsw = readInt(m, "idsw", at);
-    s.frag = readInt(m, "frag", at);
-    s.recall = readNumber(m, "recall", at);
-    s.precision = readNumber(m, "precision", at);
-    s.ate_rmse = readNumber(m, "ate_rmse", at);
-    s.ate_mean = readNumber(m, "ate_mean", at);
-    if (!m.contains("id_recovery") || !m.at("id_recovery").is_object())
-      throw std::runtime_error(at + ": missing key 'id_recovery'");
-    for (const auto& [k, v] : m.at("id_recovery").items())
-      s.id_recovery[std::stoi(k)] = v.is_null() ? MethodScores::kNaN : v.get<double>();
-    if (!m.contains("timing_ms") || !m.at("timing_ms").is_object())
-      throw std::runtime_error(at + ": missing key 'timing_ms'");
-    const json& t = m.at("timing_ms");
-    const std::string tat = at + ".timing_ms";
-    s.timing = {readNumber(t, "odometry_ms", tat), readNumber(t, "association_ms", tat),
-                readNumber(t, "solve_ms", tat), readNumber(t, "core_ms", tat),
-                readNumber(t, "sim_ms", tat)};
     r.methods.push_back(std::move(s));
   }
   return r;

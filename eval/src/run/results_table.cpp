@@ -18,6 +18,29 @@ std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
 }
 
+/// Rows per method and class, for the classes the run had ground truth of (MOTA finite); empty
+/// when no method carries class figures.
+std::string classRows(const std::vector<MethodScores>& methods) {
+  std::string rows;
+  for (const auto& m : methods)
+    for (const auto& c : m.classes) {
+      if (!std::isfinite(c.scores.mota)) continue;
+      const MethodScores& s = c.scores;
+      std::string row = m.method + std::string(10 - std::min<std::size_t>(10, m.method.size()), ' ');
+      row += " " + pad(c.name, 10) + " " + pad(fmt(s.mota, "%.4f"), 7) + " " +
+             pad(fmt(s.hota, "%.4f"), 7) + " " + pad(std::to_string(s.idsw), 5) + " " +
+             pad(fmt(s.pooledIdRecovery(), "%.3f"), 7) + " " + pad(fmt(s.recall, "%.3f"), 7) +
+             " " + pad(fmt(s.precision, "%.3f"), 7);
+      rows += row + "\n";
+    }
+  if (rows.empty()) return rows;
+  const std::string head = std::string("method    ") + " " + pad("class", 10) + " " + pad("MOTA", 7) +
+                           " " + pad("HOTA", 7) + " " + pad("IDSW", 5) + " " + pad("IDrec", 7) +
+                           " " + pad("recall", 7) + " " + pad("prec", 7);
+  return "per class (KITTI evaluation classes: van, truck and bus count as car)\n" + head + "\n" +
+         std::string(head.size(), '-') + "\n" + rows;
+}
+
 }  // namespace
 
 std::string formatResultsTable(const std::string& scenario, int frames,
@@ -52,7 +75,7 @@ std::string formatResultsTable(const std::string& scenario, int frames,
     for (std::size_t i = 1; i < std::size(cols); ++i) row += " " + pad(cells[i], cols[i].width);
     out += row + "\n";
   }
-  return out;
+  return out + classRows(methods);
 }
 
 }  // namespace slammot::eval

@@ -5,6 +5,9 @@
 //     frames: 150                 # the shortened run the figures apply to (first N frames)
 //     conf: {mota_min: 0.8, hota_min: 0.6, idsw_max: 12, ate_rmse_max_m: 0.5}
 //     ...                         # one entry per method of DESIGN 4.8, every bound optional
+//     classes:                    # optional: the same per KITTI evaluation class
+//       pedestrian:               # car | pedestrian | cyclist (results.json methods[].classes)
+//         conf: {mota_min: 0.5, hota_min: 0.4, idsw_max: 9}
 //
 // and the check of a scored method against them, parsed from the raw text that sim::Scenario keeps
 // (`expected_yaml`). Shared by the regression test (tests/regression) and `slammot check`.
@@ -29,6 +32,8 @@ struct MethodBounds {
 struct ExpectedFigures {
   int frames = 0;                                 ///< Length of the shortened run (> 0).
   std::map<std::string, MethodBounds> methods;    ///< Method name -> bounds.
+  /// Class name -> method name -> bounds on that class's figures.
+  std::map<std::string, std::map<std::string, MethodBounds>> classes;
 };
 
 /// Parses the block. Missing `frames`, an unknown key or method name, a non-numeric or
@@ -38,6 +43,7 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
 /// One bound checked against a measured figure.
 struct BoundCheck {
   std::string bound;        ///< Key of the expected block: mota_min, hota_min, idsw_max, ...
+                            ///< (classes.<class>.mota_min, ... for class bounds)
   double measured = 0.0;    ///< NaN when the run gave none (fails).
   double threshold = 0.0;
   bool passed = false;
@@ -47,6 +53,12 @@ struct BoundCheck {
 /// Every bound `bounds` sets, in the order mota_min, hota_min, idsw_max, ate_rmse_max_m.
 std::vector<BoundCheck> checkBounds(const std::string& scenario, const MethodScores& scores,
                                     const MethodBounds& bounds);
+
+/// Every class bound `expected` sets for `scores.method`, class by class (messages name the class:
+/// "school-crossing / conf / pedestrian: MOTA ..."). A class missing from scores.classes gives one
+/// failed check per bound, with a NaN measurement.
+std::vector<BoundCheck> checkClassBounds(const std::string& scenario, const MethodScores& scores,
+                                         const ExpectedFigures& expected);
 
 /// One message per bound that `scores` breaks, each naming scenario, method, metric, measured
 /// value and bound ("roundabout / conf: MOTA 0.712 < mota_min 0.75"). A NaN figure breaks its

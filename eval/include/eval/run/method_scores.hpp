@@ -5,8 +5,11 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace slammot::eval {
+
+struct ClassScores;
 
 /// Mean wall time per frame of each stage (ms); sim_ms is the shared simulation + detector time.
 struct TimingSummary {
@@ -34,10 +37,20 @@ struct MethodScores {
   double ate_rmse = kNaN;              ///< Unaligned from the known start (m).
   double ate_mean = kNaN;
   TimingSummary timing;
+  /// The same figures per KITTI evaluation class (car, pedestrian, cyclist), each scored on the
+  /// GT objects and tracks of that class only; empty in a class entry itself and in results
+  /// written before classes were scored.
+  std::vector<ClassScores> classes;
 
   /// Recovered fraction over every gap of any length (NaN without gaps); weights by gap count
   /// when counts are known, else the plain mean of the per-k rates.
   double pooledIdRecovery() const;
+};
+
+/// One class entry of MethodScores::classes (results.json `methods[].classes.<name>`).
+struct ClassScores {
+  std::string name;  ///< "car" | "pedestrian" | "cyclist"
+  MethodScores scores;
 };
 
 }  // namespace slammot::eval
