@@ -11,3 +11,9 @@ slammot_add_test(NAME test_scenarios_full
   SOURCES scenarios_full_test.cpp
   LIBS slammot_sim SUMO::libsumocpp
   LABELS integration)
+
+# Pedestrians and cyclists of the VRU scenarios in the ground truth, with points on them (seconds).
+slammot_add_test(NAME test_vru_scenarios
+  SOURCES vru_scenarios_test.cpp
+  LIBS slammot_sim
+  LABELS unit)

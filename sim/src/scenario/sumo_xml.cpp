@@ -118,7 +118,8 @@ std::vector<std::pair<std::string, int>> routeEdgeRefs(const std::filesystem::pa
     for (const char* key : {"edges", "from", "to", "via"}) {
       auto it = tag.attrs.find(key);
       if (it == tag.attrs.end()) continue;
-      if (tag.name != "route" && tag.name != "trip" && tag.name != "flow" && tag.name != "vehicle")
+      if (tag.name != "route" && tag.name != "trip" && tag.name != "flow" && tag.name != "vehicle" &&
+          tag.name != "walk" && tag.name != "personTrip")
         continue;
       std::istringstream in(it->second);
       std::string edge;
@@ -132,8 +133,10 @@ void checkDepartureOrder(const std::filesystem::path& routes_file) {
   double last = -1e300;
   std::string last_id;
   scanXmlTags(routes_file, [&](const XmlTag& tag) {
-    const char* key = tag.name == "flow" ? "begin" : "depart";
-    if (tag.name != "vehicle" && tag.name != "trip" && tag.name != "flow") return;
+    // Persons share the vehicles' one sorted departure stream.
+    const bool flow = tag.name == "flow" || tag.name == "personFlow";
+    const char* key = flow ? "begin" : "depart";
+    if (tag.name != "vehicle" && tag.name != "trip" && !flow && tag.name != "person") return;
     auto it = tag.attrs.find(key);
     if (it == tag.attrs.end()) return;
     char* end = nullptr;

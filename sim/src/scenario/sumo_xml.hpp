@@ -38,10 +38,11 @@ struct NetInfo {
 
 NetInfo readNet(const std::filesystem::path& net_file);
 
-/// Edge ids a routes file refers to (route edges, trip/flow from, to, via), with their lines.
+/// Edge ids a routes file refers to (route edges, trip/flow/walk/personTrip from, to, via), with
+/// their lines.
 std::vector<std::pair<std::string, int>> routeEdgeRefs(const std::filesystem::path& routes_file);
 
-/// SUMO silently drops vehicles and flows listed out of departure order; throws ScenarioError
+/// SUMO silently drops vehicles, persons and flows listed out of departure order; throws ScenarioError
 /// naming the line of the first one.
 void checkDepartureOrder(const std::filesystem::path& routes_file);
 

@@ -38,7 +38,7 @@ ObjectClass classFromVClass(const std::string& v) {
       {"trailer", ObjectClass::kTruck},       {"bus", ObjectClass::kBus},
       {"coach", ObjectClass::kBus},           {"tram", ObjectClass::kBus},
       {"motorcycle", ObjectClass::kMotorcycle}, {"moped", ObjectClass::kMotorcycle},
-      {"bicycle", ObjectClass::kBicycle},     {"pedestrian", ObjectClass::kPedestrian}};
+      {"bicycle", ObjectClass::kCyclist},     {"pedestrian", ObjectClass::kPedestrian}};
   auto it = kMap.find(v);
   return it == kMap.end() ? ObjectClass::kUnknown : it->second;
 }
@@ -118,6 +118,38 @@ ObjectClass SumoTraffic::classOfType(const std::string& type_id) {
   return c;
 }
 
+SumoTraffic::TypeSize SumoTraffic::sizeOfType(const std::string& type_id) {
+  for (const auto& [t, size] : type_sizes_)
+    if (t == type_id) return size;
+  const TypeSize size{libsumo::VehicleType::getLength(type_id), libsumo::VehicleType::getWidth(type_id),
+                      libsumo::VehicleType::getHeight(type_id)};
+  type_sizes_.emplace_back(type_id, size);
+  return size;
+}
+
+void SumoTraffic::appendPersons(const Eigen::Vector3d& ego_front_m, std::vector<VehicleState>& out) {
+  for (const auto& id : libsumo::Person::getIDList()) {
+    if (!libsumo::Person::getVehicle(id).empty()) continue;  // riding: inside its vehicle's box
+    const auto p = libsumo::Person::getPosition3D(id);
+    if ((Eigen::Vector3d(p.x, p.y, p.z) - ego_front_m).norm() > radius_m_) continue;
+    const std::string type = libsumo::Person::getTypeID(id);
+    const TypeSize size = sizeOfType(type);
+    VehicleState v;
+    v.sumo_id = id;
+    // Taken as the body's front, like a vehicle's reference point, so one conversion serves
+    // both; for a body under 0.5 m deep the choice moves the box by 0.25 m at most.
+    v.pose.front_bumper_m = {p.x, p.y, p.z};
+    v.pose.angle_deg = libsumo::Person::getAngle(id);
+    v.pose.slope_deg = libsumo::Person::getSlope(id);
+    v.pose.length_m = size.length_m;
+    v.pose.width_m = size.width_m;
+    v.pose.height_m = size.height_m;
+    v.speed_mps = libsumo::Person::getSpeed(id);
+    v.cls = classOfType(type);
+    out.push_back(std::move(v));
+  }
+}
+
 TrafficSnapshot SumoTraffic::snapshot() {
   TrafficSnapshot snap;
   snap.time_s = time_s();
@@ -162,6 +194,7 @@ TrafficSnapshot SumoTraffic::snapshot() {
     v.parked = true;
     snap.others.push_back(std::move(v));
   }
+  appendPersons(snap.ego->pose.front_bumper_m, snap.others);
   for (auto& v : snap.others)
     if (!v.parked && v.speed_mps == 0.0 && std::find(parked_ids_.begin(), parked_ids_.end(), v.sumo_id) != parked_ids_.end())
       v.parked = true;

@@ -24,11 +24,13 @@ struct VehicleState {
 struct TrafficSnapshot {
   double time_s = 0.0;
   std::optional<VehicleState> ego;     ///< Empty once the ego has arrived.
-  std::vector<VehicleState> others;    ///< Within the subscription radius, ego excluded, by id.
+  std::vector<VehicleState> others;    ///< Within the subscription radius, ego excluded, by id;
+                                       ///< walking persons (SUMO persons) among them.
 };
 
 /// Vehicle class of a SUMO vClass ("passenger" -> car, "delivery" -> van, "truck"/"trailer" ->
-/// truck, "bus"/"coach" -> bus, "motorcycle"/"moped" -> motorcycle, "bicycle", "pedestrian").
+/// truck, "bus"/"coach" -> bus, "motorcycle"/"moped" -> motorcycle, "bicycle" -> cyclist (a SUMO
+/// bicycle carries its rider, KITTI's Cyclist), "pedestrian").
 ObjectClass classFromVClass(const std::string& vclass);
 
 /// The sumo command line for a scenario (binary name first), as passed to Simulation::start.
@@ -52,13 +54,20 @@ class SumoTraffic {
   TrafficSnapshot snapshot();
 
  private:
+  struct TypeSize {
+    double length_m, width_m, height_m;
+  };
   ObjectClass classOfType(const std::string& type_id);
+  TypeSize sizeOfType(const std::string& type_id);
+  /// Walking persons within the radius (persons are not in the vehicle context subscription).
+  void appendPersons(const Eigen::Vector3d& ego_front_m, std::vector<VehicleState>& out);
 
   Scenario scenario_;
   double radius_m_ = 130.0;
   bool subscribed_ = false;
   std::vector<std::string> parked_ids_;
   std::vector<std::pair<std::string, ObjectClass>> type_classes_;
+  std::vector<std::pair<std::string, TypeSize>> type_sizes_;
 };
 
 }  // namespace slammot::sim
