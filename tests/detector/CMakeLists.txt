@@ -2,6 +2,7 @@ slammot_add_test(NAME test_detector
   SOURCES
     detector_model_test.cpp
     detector_config_test.cpp
+    class_profiles_test.cpp
     detector_emulator_test.cpp
     detector_noise_test.cpp
     detector_stats_test.cpp

@@ -121,7 +121,9 @@ TEST(DetectorConfig, UnknownProfileNameListsValidNames) {
 
 // scenarios/detectors/<name>.yaml documents each built-in profile; they must not drift apart.
 TEST(DetectorConfig, ProfileFilesEqualBuiltInProfiles) {
-  for (const auto& name : detectorProfileNames()) {
+  std::vector<std::string> names = detectorProfileNames();
+  for (const auto& n : detectorClassProfileNames()) names.push_back(n);
+  for (const auto& name : names) {
     const std::string path = std::string(SLAMMOT_SOURCE_DIR) + "/scenarios/detectors/" + name + ".yaml";
     std::ifstream in(path);
     ASSERT_TRUE(in) << path;
@@ -134,6 +136,30 @@ TEST(DetectorConfig, ProfileFilesEqualBuiltInProfiles) {
     for (const auto& f : detectorProfileFields()) {
       EXPECT_DOUBLE_EQ(from_file.*(f.member), built_in.*(f.member)) << name << "." << f.key;
     }
+  }
+}
+
+// Per-class detectors (issue 20): pedestrians and cyclists use their own profile when the
+// config names one, everyone else (and everyone without) the main profile.
+TEST(DetectorConfig, PerClassProfilesApplyToTheirKittiClassOnly) {
+  const DetectorConfig none = detectorConfigFromYaml("{profile: pointrcnn}", "mem");
+  EXPECT_FALSE(none.pedestrian_profile);
+  EXPECT_EQ(none.profileFor(ObjectClass::kPedestrian).name, "pointrcnn");
+  const DetectorConfig cfg = detectorConfigFromYaml(
+      "{profile: pointrcnn, pedestrian_profile: pointrcnn-pedestrian,"
+      " cyclist_profile: {base: pointrcnn-cyclist, recall_max: 0.5}}", "mem");
+  EXPECT_EQ(cfg.profileFor(ObjectClass::kCar).name, "pointrcnn");
+  EXPECT_EQ(cfg.profileFor(ObjectClass::kBus).name, "pointrcnn");
+  EXPECT_EQ(cfg.profileFor(ObjectClass::kPedestrian).name, "pointrcnn-pedestrian");
+  EXPECT_EQ(cfg.profileFor(ObjectClass::kCyclist).name, "pointrcnn-cyclist");
+  EXPECT_EQ(cfg.profileFor(ObjectClass::kBicycle).name, "pointrcnn-cyclist");
+  EXPECT_DOUBLE_EQ(cfg.profileFor(ObjectClass::kCyclist).recall_max, 0.5);
+  try {
+    detectorConfigFromYaml("{pedestrian_profile: centerpoint}", "scen.yaml");
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'pedestrian_profile'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scen.yaml"), std::string::npos);
   }
 }
 

@@ -86,7 +86,23 @@ DetectorProfile profileFromNode(const YAML::Node& node, const std::string& where
   return p;
 }
 
+DetectorProfile profileOf(const YAML::Node& prof, const std::string& where, const std::string& key) {
+  if (prof.IsMap()) return profileFromNode(prof, where + ": " + key);
+  try {
+    return detectorProfileByName(scalarAs<std::string>(prof, where, key));
+  } catch (const std::invalid_argument& e) {
+    fail(where, key, e.what());
+  }
+}
+
 }  // namespace
+
+const DetectorProfile& DetectorConfig::profileFor(ObjectClass cls) const {
+  const ObjectClass c = kittiEvalClass(cls);
+  if (c == ObjectClass::kPedestrian && pedestrian_profile) return *pedestrian_profile;
+  if (c == ObjectClass::kCyclist && cyclist_profile) return *cyclist_profile;
+  return profile;
+}
 
 bool inForcedGap(const ForcedGap& gap, int object_id, int frame_index) {
   if (gap.object_id != -1 && gap.object_id != object_id) return false;
@@ -107,22 +123,16 @@ DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::s
   if (root.IsNull()) return cfg;
 
   // The profile first, so that shortcuts and overrides apply on top of it whatever the key order.
-  if (const YAML::Node prof = root["profile"]) {
-    if (prof.IsMap()) {
-      cfg.profile = profileFromNode(prof, where + ": profile");
-    } else {
-      try {
-        cfg.profile = detectorProfileByName(scalarAs<std::string>(prof, where, "profile"));
-      } catch (const std::invalid_argument& e) {
-        fail(where, "profile", e.what());
-      }
-    }
-  }
+  if (const YAML::Node prof = root["profile"]) cfg.profile = profileOf(prof, where, "profile");
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
     if (key == "profile") continue;
-    if (key == "seed") {
+    if (key == "pedestrian_profile") {
+      cfg.pedestrian_profile = profileOf(v, where, key);
+    } else if (key == "cyclist_profile") {
+      cfg.cyclist_profile = profileOf(v, where, key);
+    } else if (key == "seed") {
       cfg.seed = scalarAs<std::uint64_t>(v, where, key);
     } else if (key == "random_miss_rate") {
       cfg.random_miss_rate = finiteDouble(v, where, key);

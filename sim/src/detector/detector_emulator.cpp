@@ -14,6 +14,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint64_t kFpStreamTag = 0xF0F0A5A5C3C3E1E1ULL;
 constexpr std::uint64_t kPhantomStreamTag = 0x9E3779B97F4A7C15ULL;
+constexpr std::uint64_t kPedestrianFpStreamTag = 0x5BD1E9955BD1E995ULL;
+constexpr std::uint64_t kCyclistFpStreamTag = 0xC2B2AE3D27D4EB4FULL;
 
 /// AR(1) step of a standardised latent over `dt` frames: z <- a z + sqrt(1 - a^2) n, a = rho^dt,
 /// so that z stays N(0, 1) and consecutive frames correlate by rho.
@@ -42,15 +44,17 @@ struct HitSummary {
 
 DetectorEmulator::DetectorEmulator(DetectorConfig config)
     : config_(std::move(config)), fp_rng_(mixSeed(config_.seed ^ kFpStreamTag)),
-      phantoms_(mixSeed(config_.seed ^ kPhantomStreamTag)) {}
+      phantoms_(mixSeed(config_.seed ^ kPhantomStreamTag)),
+      fp_pedestrian_rng_(mixSeed(config_.seed ^ kPedestrianFpStreamTag)),
+      fp_cyclist_rng_(mixSeed(config_.seed ^ kCyclistFpStreamTag)) {}
 
 bool DetectorEmulator::inForcedGap(int object_id, int frame_index) const {
   return std::any_of(config_.forced_gaps.begin(), config_.forced_gaps.end(),
                      [&](const ForcedGap& g) { return sim::inForcedGap(g, object_id, frame_index); });
 }
 
-DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int frame_index) {
-  const DetectorProfile& p = config_.profile;
+DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int frame_index,
+                                                          const DetectorProfile& p) {
   std::normal_distribution<double> n01;
   std::uniform_real_distribution<double> u01;
   auto it = states_.find(object_id);
@@ -86,7 +90,6 @@ DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int fra
 }
 
 std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const GroundTruthFrame& gt) {
-  const DetectorProfile& p = config_.profile;
   std::vector<Detection> out;
   last_source_ids_.clear();
   const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
@@ -95,6 +98,7 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
   // Only needed when some object is occluded enough to be pulled.
   std::unordered_map<int, HitSummary> hits;
   const bool any_pull = std::any_of(gt.objects.begin(), gt.objects.end(), [&](const GroundTruthObject& o) {
+    const DetectorProfile& p = config_.profileFor(o.cls);
     return o.visible_fraction < p.occlusion_bias_below_visible && p.occlusion_bias_fraction > 0.0;
   });
   if (any_pull && gt.point_hit_id.size() == frame.points.size()) {
@@ -111,7 +115,8 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
   for (const GroundTruthObject& obj : gt.objects) {
     const Box3 gt_box = transformBox(T_ego_world, obj.box_world);
     boxes_sensor.push_back(gt_box);
-    ObjectState& st = stateFor(obj.id, gt.index);
+    const DetectorProfile& p = config_.profileFor(obj.cls);
+    ObjectState& st = stateFor(obj.id, gt.index, p);
     // Per-frame draws that are not AR(1) latents, always taken so outcomes never shift the stream.
     std::uniform_real_distribution<double> u01;
     std::normal_distribution<double> n01;
@@ -181,10 +186,19 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
     }
   }
 
-  for (Detection& fp : detail::drawFalsePositives(config_, frame, gt, boxes_sensor, fp_rng_)) {
-    out.push_back(fp);
-    last_source_ids_.push_back(-1);
-  }
+  // Car false positives from the main profile, then each per-class detector's own, from their own
+  // streams (a config without per-class profiles draws exactly what it drew before classes).
+  auto addFalsePositives = [&](const DetectorProfile& p, ObjectClass cls, std::mt19937_64& rng) {
+    for (Detection& fp : detail::drawFalsePositives(config_, p, cls, frame, gt, boxes_sensor, rng)) {
+      out.push_back(fp);
+      last_source_ids_.push_back(-1);
+    }
+  };
+  addFalsePositives(config_.profile, ObjectClass::kCar, fp_rng_);
+  if (config_.pedestrian_profile)
+    addFalsePositives(*config_.pedestrian_profile, ObjectClass::kPedestrian, fp_pedestrian_rng_);
+  if (config_.cyclist_profile)
+    addFalsePositives(*config_.cyclist_profile, ObjectClass::kCyclist, fp_cyclist_rng_);
   last_phantom_ids_.assign(out.size(), -1);
   if (config_.persistent_fp_enabled) {
     phantoms_.step(config_, frame, gt, out, last_phantom_ids_);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "class_profiles.hpp"
+
 namespace slammot::sim {
 namespace {
 
@@ -144,12 +146,19 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
 
 std::vector<std::string> detectorProfileNames() { return {"pvrcnn", "pointrcnn", "second"}; }
 
+std::vector<std::string> detectorClassProfileNames() {
+  return {"pointrcnn-pedestrian", "pointrcnn-cyclist"};
+}
+
 DetectorProfile detectorProfileByName(const std::string& name) {
   if (name == "pvrcnn") return pvrcnnProfile();
   if (name == "pointrcnn") return pointrcnnProfile();
   if (name == "second") return secondProfile();
+  if (name == "pointrcnn-pedestrian") return detail::pointrcnnPedestrianProfile();
+  if (name == "pointrcnn-cyclist") return detail::pointrcnnCyclistProfile();
   std::string valid;
   for (const auto& n : detectorProfileNames()) valid += (valid.empty() ? "" : ", ") + n;
+  for (const auto& n : detectorClassProfileNames()) valid += ", " + n;
   throw std::invalid_argument("unknown detector profile '" + name + "' (valid: " + valid + ")");
 }
 

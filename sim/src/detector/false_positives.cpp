@@ -12,14 +12,26 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Car-like size: KITTI car mean (3.88, 1.63, 1.53) m (the Frustum-PointNet class mean sizes), with
-// a spread about the width of KITTI's car size distribution; clamped to plausible cars.
-Box3 plausibleCarSize(std::mt19937_64& rng) {
+// Class sizes: the Frustum-PointNet KITTI class means (car 3.88 x 1.63 x 1.53, pedestrian
+// 0.84 x 0.66 x 1.76, cyclist 1.76 x 0.60 x 1.73 m), with a spread about the width of KITTI's car
+// size distribution (scaled for the small classes); clamped to plausible bodies.
+Box3 plausibleSize(ObjectClass cls, std::mt19937_64& rng) {
   std::normal_distribution<double> n01;
   Box3 b;
-  b.length_m = std::clamp(3.88 + 0.35 * n01(rng), 2.8, 5.5);
-  b.width_m = std::clamp(1.63 + 0.12 * n01(rng), 1.3, 2.1);
-  b.height_m = std::clamp(1.53 + 0.12 * n01(rng), 1.2, 2.0);
+  const double nl = n01(rng), nw = n01(rng), nh = n01(rng);
+  if (cls == ObjectClass::kPedestrian) {
+    b.length_m = std::clamp(0.84 + 0.12 * nl, 0.5, 1.2);
+    b.width_m = std::clamp(0.66 + 0.08 * nw, 0.4, 0.9);
+    b.height_m = std::clamp(1.76 + 0.1 * nh, 1.4, 2.0);
+  } else if (cls == ObjectClass::kCyclist) {
+    b.length_m = std::clamp(1.76 + 0.12 * nl, 1.4, 2.1);
+    b.width_m = std::clamp(0.60 + 0.08 * nw, 0.4, 0.9);
+    b.height_m = std::clamp(1.73 + 0.1 * nh, 1.4, 2.0);
+  } else {
+    b.length_m = std::clamp(3.88 + 0.35 * nl, 2.8, 5.5);
+    b.width_m = std::clamp(1.63 + 0.12 * nw, 1.3, 2.1);
+    b.height_m = std::clamp(1.53 + 0.12 * nh, 1.2, 2.0);
+  }
   return b;
 }
 
@@ -47,11 +59,11 @@ void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& bo
   box.yaw_rad = parked.yaw_rad;
 }
 
-std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
+std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const DetectorProfile& p,
+                                          ObjectClass cls, const Frame& frame,
                                           const GroundTruthFrame& gt,
                                           const std::vector<Box3>& boxes_sensor,
                                           std::mt19937_64& rng) {
-  const DetectorProfile& p = config.profile;
   std::vector<Detection> out;
   if (p.fp_rate_per_frame <= 0.0) return out;
   std::poisson_distribution<int> count_dist(p.fp_rate_per_frame);
@@ -82,8 +94,8 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Fr
   std::exponential_distribution<double> excess(1.0 / std::max(p.fp_score_mean_excess, 1e-6));
   for (int k = 0; k < count; ++k) {
     Detection d;
-    d.cls = ObjectClass::kCar;
-    Box3 b = plausibleCarSize(rng);
+    d.cls = cls;
+    Box3 b = plausibleSize(cls, rng);
     const double u_place = u01(rng);
     const double u_pick = u01(rng);
     const double u_a = u01(rng);

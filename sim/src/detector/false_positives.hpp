@@ -20,12 +20,13 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
 /// A box there matches no ground truth.
 void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& box);
 
-/// Poisson(profile.fp_rate_per_frame) car-sized boxes with low scores, a share
+/// Poisson(p.fp_rate_per_frame) boxes of class `cls` and its size, with low scores, a share
 /// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
 /// the next slot of a parked row; the rest anywhere in the fp range annulus. `boxes_sensor`
-/// holds the sensor-frame box of each gt object (index-aligned with gt.objects).
-
-std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const Frame& frame,
+/// holds the sensor-frame box of each gt object (index-aligned with gt.objects); `config` gives
+/// the fallback ground height.
+std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const DetectorProfile& p,
+                                          ObjectClass cls, const Frame& frame,
                                           const GroundTruthFrame& gt,
                                           const std::vector<Box3>& boxes_sensor,
                                           std::mt19937_64& rng);

@@ -2,10 +2,12 @@
 // The detector emulator's configuration and its YAML edge (a scenario's `detector:` section).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/detector/detector_profile.hpp"
+#include "slammot/core/object_class.hpp"
 
 namespace slammot::sim {
 
@@ -23,6 +25,11 @@ bool inForcedGap(const ForcedGap& gap, int object_id, int frame_index);
 
 struct DetectorConfig {
   DetectorProfile profile;
+  /// Per-class detectors (issue 20): objects whose KITTI evaluation class is pedestrian / cyclist
+  /// use these, with their own false positives of that class; unset, `profile` serves every
+  /// class and draws car false positives only (the behaviour before classes, same bits).
+  std::optional<DetectorProfile> pedestrian_profile;
+  std::optional<DetectorProfile> cyclist_profile;
   std::vector<ForcedGap> forced_gaps;
   /// Stationary share of frames in which an otherwise detectable object is dropped (Markov on/off
   /// per object). 0.02: unoccluded KITTI cars < 40 m missed by PointRCNN in 2.1 % of frames.
@@ -36,10 +43,15 @@ struct DetectorConfig {
   /// their bits.
   bool persistent_fp_enabled = false;
   std::uint64_t seed = 0;
+
+  /// The profile that detects objects of `cls`.
+  const DetectorProfile& profileFor(ObjectClass cls) const;
 };
 
 /// Parses a scenario's `detector:` section, given as YAML text (a map). Keys:
 ///   profile: pvrcnn | pointrcnn | second, or a map {base: <name>, <profile field>: value, ...}
+///   pedestrian_profile, cyclist_profile: a profile name (e.g. pointrcnn-pedestrian) or map, as
+///     `profile`; shortcuts and overrides apply to `profile` only
 ///   seed, random_miss_rate, random_miss_mean_run_frames, ground_z_sensor_m,
 ///   fp_rate_per_frame, duplicate_rate (shortcuts into the profile),
 ///   overrides: {<profile field>: value, ...},

@@ -48,7 +48,7 @@ class DetectorEmulator {
     bool yaw_flipped = false;
   };
 
-  ObjectState& stateFor(int object_id, int frame_index);
+  ObjectState& stateFor(int object_id, int frame_index, const DetectorProfile& profile);
   bool inForcedGap(int object_id, int frame_index) const;
 
   DetectorConfig config_;
@@ -57,6 +57,8 @@ class DetectorEmulator {
   std::vector<int> last_source_ids_;
   PersistentFalsePositives phantoms_;  // own stream: enabling it leaves every other draw alone
   std::vector<int> last_phantom_ids_;
+  std::mt19937_64 fp_pedestrian_rng_;  // per-class false positives (DetectorConfig::*_profile)
+  std::mt19937_64 fp_cyclist_rng_;
 };
 
 }  // namespace slammot::sim

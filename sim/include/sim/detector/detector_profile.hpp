@@ -107,9 +107,14 @@ struct DetectorProfileField {
 };
 const std::vector<DetectorProfileField>& detectorProfileFields();
 
-/// Built-in profiles: "pvrcnn" | "pointrcnn" | "second". Throws std::invalid_argument listing them.
+/// Built-in profiles: "pvrcnn" | "pointrcnn" | "second", and the per-class ones of
+/// detectorClassProfileNames(). Throws std::invalid_argument listing them.
 DetectorProfile detectorProfileByName(const std::string& name);
+/// Whole-detector profiles (cars; every class unless the config sets per-class profiles).
 std::vector<std::string> detectorProfileNames();
+/// Profiles of one class's detector: "pointrcnn-pedestrian" | "pointrcnn-cyclist" (PointRCNN's
+/// KITTI Pedestrian and Cyclist models), for DetectorConfig::pedestrian_profile / cyclist_profile.
+std::vector<std::string> detectorClassProfileNames();
 
 /// Latent score logit -> the detector's raw score, and back to the calibrated confidence in [0, 1].
 double rawScoreFromLatent(const DetectorProfile& profile, double latent_logit);
