@@ -14,7 +14,9 @@ class EveryScenario : public ::testing::TestWithParam<std::string> {};
 TEST(ScenarioSuite, HasTheIssueScenarios) {
   const auto names = slammot::test::committedScenarios();
   for (const char* required : {"smoke", "intersection-occlusion", "multilane-trucks",
-                               "parked-street", "roundabout", "dense-grid"})
+                               "parked-street", "roundabout", "dense-grid",
+                               // VRU occlusion (issue 20)
+                               "ped-bus-crossing", "cyclist-truck-turn", "school-crossing"})
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
 }
 
