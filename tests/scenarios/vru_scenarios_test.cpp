@@ -3,6 +3,7 @@
 // LiDAR returns on them (one scenario per test process via ctest).
 
 #include <algorithm>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,8 @@ struct VruCase {
   ObjectClass cls;
   double length_m, width_m, height_m;
 };
+
+void PrintTo(const VruCase& c, std::ostream* os) { *os << c.scenario; }  // for ctest's listing
 
 class VruScenario : public ::testing::TestWithParam<VruCase> {};
 
