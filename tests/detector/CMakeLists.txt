@@ -9,7 +9,8 @@ slammot_add_test(NAME test_detector
     persistent_fp_test.cpp
   LIBS slammot_sim yaml-cpp)
 
-# Runs scripts/kitti-detector-stats on ../shared/kitti (skips without it).
+# Runs scripts/kitti-detector-stats and kitti-detector-error-stats on ../shared/kitti (skips
+# without it).
 slammot_add_test(NAME test_detector_kitti_stats
-  SOURCES kitti_detector_stats_test.cpp
+  SOURCES kitti_detector_stats_test.cpp kitti_error_stats_test.cpp
   LIBS slammot_sim yaml-cpp)
