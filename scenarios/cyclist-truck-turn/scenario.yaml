@@ -16,8 +16,16 @@ scene:
     from_blocks: {setback_m: 4, min_height_m: 8, max_height_m: 20, lot_length_m: 14}
   street_furniture: {pole_spacing_m: 18}
 # Cars from PointRCNN's Car detector, pedestrians and cyclists from its Pedestrian and Cyclist
-# detectors (profiles measured on KITTI val, eval/BENCHMARKS.md).
-detector: {profile: pointrcnn, pedestrian_profile: pointrcnn-pedestrian, cyclist_profile: pointrcnn-cyclist}
+# detectors (profiles measured on KITTI val, eval/BENCHMARKS.md), with the persistent phantoms of
+# each class on and the i.i.d. clutter cut to the singletons left once chains of two or more frames
+# are phantoms (chain births minus multi-frame chain births per frame, `scripts/kitti-detector-stats`,
+# train-minus-val: car 1.38, pedestrian 0.75, cyclist 0.31; docs/detector-false-positives.md).
+detector:
+  profile: pointrcnn
+  fp_rate_per_frame: 1.38
+  pedestrian_profile: {base: pointrcnn-pedestrian, fp_rate_per_frame: 0.75}
+  cyclist_profile: {base: pointrcnn-cyclist, fp_rate_per_frame: 0.31}
+  persistent_false_positives: {enabled: true}
 tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
@@ -27,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: 0.80, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.30}  # measured 0.8508 / 0.6125 / 3 / 0.071
-  conf-pred: {mota_min: 0.83, hota_min: 0.57, idsw_max: 7, ate_rmse_max_m: 0.34}  # measured 0.8890 / 0.6254 / 3 / 0.106
-  fg3dmot:   {mota_min: 0.82, hota_min: 0.56, idsw_max: 14, ate_rmse_max_m: 0.33}  # measured 0.8797 / 0.6184 / 8 / 0.094
-  ab3dmot:   {mota_min: 0.66, hota_min: 0.38, idsw_max: 41, ate_rmse_max_m: 0.24}  # measured 0.7127 / 0.4387 / 29 / 0.024
-  separate:  {mota_min: 0.80, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8508 / 0.6127 / 3 / 0.024
+  conf:      {mota_min: 0.75, hota_min: 0.54, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8042 / 0.6000 / 3 / 0.027
+  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8424 / 0.6125 / 3 / 0.023
+  fg3dmot:   {mota_min: 0.78, hota_min: 0.55, idsw_max: 14, ate_rmse_max_m: 0.24}  # measured 0.8390 / 0.6074 / 8 / 0.030
+  ab3dmot:   {mota_min: 0.49, hota_min: 0.36, idsw_max: 41, ate_rmse_max_m: 0.24}  # measured 0.5415 / 0.4103 / 29 / 0.028
+  separate:  {mota_min: 0.75, hota_min: 0.54, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8025 / 0.5994 / 3 / 0.029
   classes:
     car:
-      conf:      {mota_min: 0.90, hota_min: 0.73, idsw_max: 3}  # measured 0.9567 / 0.7863 / 0
-      conf-pred: {mota_min: 0.90, hota_min: 0.73, idsw_max: 3}  # measured 0.9567 / 0.7804 / 0
-      fg3dmot:   {mota_min: 0.90, hota_min: 0.72, idsw_max: 6}  # measured 0.9546 / 0.7720 / 2
-      ab3dmot:   {mota_min: 0.71, hota_min: 0.46, idsw_max: 15}  # measured 0.7629 / 0.5183 / 9
-      separate:  {mota_min: 0.90, hota_min: 0.73, idsw_max: 3}  # measured 0.9567 / 0.7860 / 0
+      conf:      {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7464 / 0
+      conf-pred: {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7413 / 0
+      fg3dmot:   {mota_min: 0.80, hota_min: 0.68, idsw_max: 6}  # measured 0.8557 / 0.7381 / 2
+      ab3dmot:   {mota_min: 0.43, hota_min: 0.41, idsw_max: 15}  # measured 0.4804 / 0.4679 / 9
+      separate:  {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7453 / 0
     pedestrian:
-      conf:      {mota_min: 0.54, hota_min: 0.30, idsw_max: 3}  # measured 0.5973 / 0.3567 / 0
-      conf-pred: {mota_min: 0.65, hota_min: 0.34, idsw_max: 3}  # measured 0.7035 / 0.3987 / 0
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.33, idsw_max: 6}  # measured 0.6903 / 0.3804 / 2
-      ab3dmot:   {mota_min: 0.36, hota_min: 0.14, idsw_max: 13}  # measured 0.4159 / 0.1968 / 7
-      separate:  {mota_min: 0.54, hota_min: 0.30, idsw_max: 3}  # measured 0.5973 / 0.3569 / 0
+      conf:      {mota_min: 0.54, hota_min: 0.30, idsw_max: 3}  # measured 0.5973 / 0.3561 / 0
+      conf-pred: {mota_min: 0.65, hota_min: 0.34, idsw_max: 3}  # measured 0.7035 / 0.3991 / 0
+      fg3dmot:   {mota_min: 0.64, hota_min: 0.33, idsw_max: 6}  # measured 0.6903 / 0.3805 / 2
+      ab3dmot:   {mota_min: 0.20, hota_min: 0.13, idsw_max: 13}  # measured 0.2566 / 0.1845 / 7
+      separate:  {mota_min: 0.53, hota_min: 0.30, idsw_max: 3}  # measured 0.5885 / 0.3559 / 0
     cyclist:
-      conf:      {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5088 / 3
-      conf-pred: {mota_min: 0.85, hota_min: 0.47, idsw_max: 7}  # measured 0.9083 / 0.5295 / 3
-      fg3dmot:   {mota_min: 0.84, hota_min: 0.47, idsw_max: 9}  # measured 0.8934 / 0.5276 / 4
-      ab3dmot:   {mota_min: 0.75, hota_min: 0.38, idsw_max: 20}  # measured 0.8038 / 0.4334 / 13
-      separate:  {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5095 / 3
+      conf:      {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5092 / 3
+      conf-pred: {mota_min: 0.85, hota_min: 0.47, idsw_max: 7}  # measured 0.9083 / 0.5293 / 3
+      fg3dmot:   {mota_min: 0.84, hota_min: 0.47, idsw_max: 9}  # measured 0.8934 / 0.5278 / 4
+      ab3dmot:   {mota_min: 0.69, hota_min: 0.37, idsw_max: 20}  # measured 0.7420 / 0.4211 / 13
+      separate:  {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5093 / 3
 # END expected

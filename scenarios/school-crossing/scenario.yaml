@@ -16,8 +16,16 @@ scene:
     from_blocks: {setback_m: 4, min_height_m: 8, max_height_m: 20, lot_length_m: 14}
   street_furniture: {pole_spacing_m: 18}
 # Cars from PointRCNN's Car detector, pedestrians and cyclists from its Pedestrian and Cyclist
-# detectors (profiles measured on KITTI val, eval/BENCHMARKS.md).
-detector: {profile: pointrcnn, pedestrian_profile: pointrcnn-pedestrian, cyclist_profile: pointrcnn-cyclist}
+# detectors (profiles measured on KITTI val, eval/BENCHMARKS.md), with the persistent phantoms of
+# each class on and the i.i.d. clutter cut to the singletons left once chains of two or more frames
+# are phantoms (chain births minus multi-frame chain births per frame, `scripts/kitti-detector-stats`,
+# train-minus-val: car 1.38, pedestrian 0.75, cyclist 0.31; docs/detector-false-positives.md).
+detector:
+  profile: pointrcnn
+  fp_rate_per_frame: 1.38
+  pedestrian_profile: {base: pointrcnn-pedestrian, fp_rate_per_frame: 0.75}
+  cyclist_profile: {base: pointrcnn-cyclist, fp_rate_per_frame: 0.31}
+  persistent_false_positives: {enabled: true}
 tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
@@ -27,22 +35,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.21, hota_min: 0.24, idsw_max: 613, ate_rmse_max_m: 0.22}  # measured 0.2661 / 0.2961 / 469 / 0.008
-  conf-pred: {mota_min: 0.47, hota_min: 0.26, idsw_max: 712, ate_rmse_max_m: 0.22}  # measured 0.5281 / 0.3170 / 545 / 0.009
-  fg3dmot:   {mota_min: 0.68, hota_min: 0.30, idsw_max: 282, ate_rmse_max_m: 0.22}  # measured 0.7363 / 0.3566 / 214 / 0.008
-  ab3dmot:   {mota_min: 0.62, hota_min: 0.18, idsw_max: 412, ate_rmse_max_m: 0.22}  # measured 0.6765 / 0.2393 / 314 / 0.009
-  separate:  {mota_min: 0.23, hota_min: 0.25, idsw_max: 633, ate_rmse_max_m: 0.21}  # measured 0.2894 / 0.3021 / 484 / 0.008
+  conf:      {mota_min: 0.22, hota_min: 0.24, idsw_max: 638, ate_rmse_max_m: 0.22}  # measured 0.2757 / 0.2984 / 488 / 0.011
+  conf-pred: {mota_min: 0.47, hota_min: 0.26, idsw_max: 708, ate_rmse_max_m: 0.22}  # measured 0.5295 / 0.3140 / 542 / 0.012
+  fg3dmot:   {mota_min: 0.68, hota_min: 0.30, idsw_max: 284, ate_rmse_max_m: 0.22}  # measured 0.7302 / 0.3555 / 216 / 0.010
+  ab3dmot:   {mota_min: 0.59, hota_min: 0.18, idsw_max: 412, ate_rmse_max_m: 0.22}  # measured 0.6467 / 0.2363 / 314 / 0.011
+  separate:  {mota_min: 0.22, hota_min: 0.25, idsw_max: 590, ate_rmse_max_m: 0.22}  # measured 0.2755 / 0.3013 / 451 / 0.010
   classes:
     car:
-      conf:      {mota_min: 0.86, hota_min: 0.68, idsw_max: 3}  # measured 0.9173 / 0.7400 / 0
-      conf-pred: {mota_min: 0.89, hota_min: 0.69, idsw_max: 3}  # measured 0.9444 / 0.7431 / 0
-      fg3dmot:   {mota_min: 0.80, hota_min: 0.59, idsw_max: 41}  # measured 0.8551 / 0.6495 / 29
-      ab3dmot:   {mota_min: 0.67, hota_min: 0.29, idsw_max: 62}  # measured 0.7240 / 0.3486 / 45
-      separate:  {mota_min: 0.86, hota_min: 0.69, idsw_max: 3}  # measured 0.9173 / 0.7400 / 0
+      conf:      {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7182 / 1
+      conf-pred: {mota_min: 0.82, hota_min: 0.66, idsw_max: 5}  # measured 0.8704 / 0.7147 / 1
+      fg3dmot:   {mota_min: 0.75, hota_min: 0.58, idsw_max: 41}  # measured 0.8067 / 0.6352 / 29
+      ab3dmot:   {mota_min: 0.54, hota_min: 0.28, idsw_max: 62}  # measured 0.5974 / 0.3309 / 45
+      separate:  {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7182 / 1
     pedestrian:
-      conf:      {mota_min: 0.10, hota_min: 0.11, idsw_max: 613}  # measured 0.1535 / 0.1650 / 469
-      conf-pred: {mota_min: 0.40, hota_min: 0.14, idsw_max: 712}  # measured 0.4561 / 0.1906 / 545
-      fg3dmot:   {mota_min: 0.66, hota_min: 0.22, idsw_max: 244}  # measured 0.7158 / 0.2714 / 185
-      ab3dmot:   {mota_min: 0.61, hota_min: 0.15, idsw_max: 353}  # measured 0.6695 / 0.2071 / 269
-      separate:  {mota_min: 0.13, hota_min: 0.12, idsw_max: 633}  # measured 0.1809 / 0.1738 / 484
+      conf:      {mota_min: 0.12, hota_min: 0.12, idsw_max: 637}  # measured 0.1743 / 0.1706 / 487
+      conf-pred: {mota_min: 0.42, hota_min: 0.13, idsw_max: 707}  # measured 0.4705 / 0.1894 / 541
+      fg3dmot:   {mota_min: 0.66, hota_min: 0.22, idsw_max: 247}  # measured 0.7170 / 0.2713 / 187
+      ab3dmot:   {mota_min: 0.61, hota_min: 0.15, idsw_max: 353}  # measured 0.6603 / 0.2062 / 269
+      separate:  {mota_min: 0.12, hota_min: 0.12, idsw_max: 588}  # measured 0.1741 / 0.1759 / 450
 # END expected
