@@ -27,10 +27,18 @@ ClassModels defaultClassModels() {
   // Tuned on the KITTI training sequences outside val (eval/BENCHMARKS.md): the mean c_det of
   // a persistent false positive (PointRCNN, sigmoid) stays below that of a true object.
   m.car.report_min_mean_confidence = 0.7;
-  // Pedestrians and cyclists: the tuning split holds too few of them (23 and 9 true tracks) to
-  // tell any other value from the car's apart, so they start from the car's model.
+  // Pedestrians and cyclists start from the car's model.
   m.pedestrian = m.car;
   m.cyclist = m.car;
+  // A pedestrian's box centre is far better defined than a car's (PointRCNN on the tuning split:
+  // 0.08 m along the ray, 0.06 across, yaw 0.17 rad, against 0.14 / 0.08 for cars, whose model
+  // is about twice its measured sigma to cover the heavy tails); the car's noise let every track in
+  // a crowd reach its neighbours' detections. Pedestrians also sidestep as readily as they brake.
+  // Chosen on the school-crossing scenario and the tuning split (eval/BENCHMARKS.md, session 5).
+  m.pedestrian.detection_noise = {0.16, 0.12, 0.12, 0.35};
+  m.pedestrian.prediction_gate_max_sigma_m = 0.3;
+  m.pedestrian.prediction_gate_accel_along_mps2 = 1.0;
+  m.pedestrian.prediction_gate_accel_across_mps2 = 1.0;
   return m;
 }
 
