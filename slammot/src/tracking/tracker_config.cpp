@@ -39,6 +39,8 @@ ClassModels defaultClassModels() {
   m.pedestrian.prediction_gate_max_sigma_m = 0.3;
   m.pedestrian.prediction_gate_accel_along_mps2 = 1.0;
   m.pedestrian.prediction_gate_accel_across_mps2 = 1.0;
+  // Cyclists likewise (measured 0.05-0.17 m along, 0.04-0.08 across, yaw 0.09 rad).
+  m.cyclist.detection_noise = {0.15, 0.10, 0.15, 0.20};
   return m;
 }
 
