@@ -9,6 +9,8 @@
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot::cli {
@@ -29,6 +31,8 @@ int runEval(const EvalOptions& o) {
   std::optional<eval::SeqmapLayout> layout;
   if (o.seqmap_layout == "last-index") layout = eval::SeqmapLayout::kLastFrameIndex;
   if (o.seqmap_layout == "count") layout = eval::SeqmapLayout::kFrameCount;
+  eval::requireCompleteFolder(o.gt, "--gt");
+  eval::requireCompleteFolder(o.results, "--results");
   const eval::KittiDataset data = eval::loadKittiDataset(o.gt, o.results, seqmap, layout,
                                                           o.allow_seqmap_mismatch);
 
@@ -38,8 +42,11 @@ int runEval(const EvalOptions& o) {
   else
     classes = {*eval::parseKittiClass(o.cls)};
 
+  std::optional<eval::RunFolder> folder;
+  if (!o.out.empty()) folder.emplace(o.out, false, "eval", eval::FolderClaim::kAsIs);
   nlohmann::json all = {{"gt", o.gt}, {"results", o.results}, {"classes", nlohmann::json::array()}};
   for (const auto cls : classes) {
+    eval::throwIfStopped();
     eval::KittiEvalConfig cfg;
     cfg.cls = cls;
     cfg.threshold = o.iou;
@@ -59,6 +66,7 @@ int runEval(const EvalOptions& o) {
     const auto path = std::filesystem::path(o.out) / "eval.json";
     eval::writeFileAtomic(path, all.dump(2) + "\n");
     std::cout << "wrote " << path.string() << "\n";
+    folder->complete();
   }
   return 0;
 }

@@ -8,6 +8,7 @@
 
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/version.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "eval/run/edit_distance.hpp"
@@ -48,6 +49,7 @@ bool reportUnknownCommand(int argc, char** argv, const std::vector<CommandEntry>
 
 int main(int argc, char** argv) {
   using namespace slammot::cli;
+  slammot::eval::installStopHandlers();  // SIGINT/SIGTERM: exit 128 + signal, folders marked
   CLI::App app{"Conf SLAMMOT bench: LiDAR SLAM + multi-object tracking on simulated and KITTI data"};
   app.set_version_flag("--version", slammot::eval::version());
   app.require_subcommand(1);
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
     return kExitUsageError;
   } catch (const std::exception& e) {
     std::cerr << "slammot: error: " << e.what() << "\n";
-    return kExitInputError;
+    return slammot::eval::failureExitCode(kExitInputError);
   }
   return exit_code;
 }

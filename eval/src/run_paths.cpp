@@ -20,17 +20,20 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   auto tmp = path;
   tmp += ".tmp";
+  std::error_code ec;
+  auto fail = [&](const std::string& why) {
+    std::filesystem::remove(tmp, ec);  // a .tmp never outlives a failed write
+    throw std::runtime_error(why);
+  };
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    if (!out) fail("cannot write " + tmp.string());
     out << content;
     out.flush();
-    if (!out) throw std::runtime_error("write failed for " + tmp.string());
+    if (!out) fail("write failed for " + tmp.string());
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                                   ec.message());
+  if (ec) fail("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
 }
 
 }  // namespace slammot::eval

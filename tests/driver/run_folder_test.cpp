@@ -26,7 +26,7 @@ TEST(RunFolder, MissingOrEmptyIsClaimedAndMarked) {
     RunFolder f(dir, false, "run");
     EXPECT_TRUE(fs::exists(dir / kRunFolderMarker));
     touch(dir / "results.json");
-    f.keep();
+    f.complete();
   }
   EXPECT_TRUE(fs::exists(dir / "results.json"));
   fs::create_directories(tmp.path() / "empty");
@@ -49,7 +49,7 @@ TEST(RunFolder, NonEmptyIsRefusedUnlessForcedAndOurs) {
     RunFolder f(run, true, "kitti");
     EXPECT_FALSE(fs::exists(run / "results.json"));
     EXPECT_FALSE(fs::exists(run / "conf"));
-    f.keep();
+    f.complete();
   }
   const fs::path foreign = tmp.path() / "home";
   touch(foreign / "thesis.tex");
@@ -85,6 +85,53 @@ TEST(RunFolder, AFailedRunLeavesNoEmptyFolder) {
   }
   EXPECT_TRUE(fs::exists(dir / kRunFolderMarker));  // partial output stays, clearable later
   EXPECT_NO_THROW(RunFolder(dir, true, "kitti"));
+}
+
+TEST(RunFolder, MarkerSaysRunningUntilCompleteAndFailedAfterAFailure) {
+  test::TempDir tmp("run_folder");
+  const fs::path dir = tmp.path() / "run";
+  {
+    RunFolder f(dir, false, "run");
+    touch(dir / "results.json");
+    EXPECT_EQ(runFolderStatus(dir).status, "running");
+    EXPECT_FALSE(runFolderStatus(dir / "sub").complete());  // found from a subfolder too
+    EXPECT_THROW(requireCompleteFolder(dir, "--results"), IncompleteFolderError);
+    f.complete();
+  }
+  EXPECT_EQ(runFolderStatus(dir).status, "complete");
+  EXPECT_EQ(runFolderStatus(dir).command, "run");
+  EXPECT_NO_THROW(requireCompleteFolder(dir, "--results"));
+  {
+    RunFolder f(dir, true, "run");
+    touch(dir / "results.json");
+    touch(dir / "static_map.pcd.tmp");
+    touch(dir / "conf" / "poses" / "0001.txt.tmp");
+  }  // destroyed without complete(): a failure
+  EXPECT_EQ(runFolderStatus(dir).status, "failed");
+  EXPECT_FALSE(fs::exists(dir / "static_map.pcd.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "conf" / "poses" / "0001.txt.tmp"));
+  try {
+    requireCompleteFolder(dir, "--results");
+    ADD_FAILURE() << "no throw";
+  } catch (const IncompleteFolderError& e) {
+    EXPECT_NE(std::string(e.what()).find("the slammot run failed"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunFolder, AsIsClaimKeepsFilesAndForeignFoldersPass) {
+  test::TempDir tmp("run_folder");
+  const fs::path dir = tmp.path() / "data";
+  touch(dir / "label_02" / "0000.txt");
+  EXPECT_FALSE(runFolderStatus(dir).has_marker);
+  EXPECT_NO_THROW(requireCompleteFolder(dir / "label_02", "--gt"));  // not ours: no verdict
+  {
+    RunFolder f(dir, false, "export", FolderClaim::kAsIs);
+    EXPECT_TRUE(fs::exists(dir / "label_02" / "0000.txt"));
+  }
+  EXPECT_EQ(runFolderStatus(dir / "label_02").status, "failed");
+  std::ofstream(dir / kRunFolderMarker) << "slammot run run folder (--force may clear it)\n";
+  EXPECT_EQ(runFolderStatus(dir).status, "unknown");  // a marker of a slammot before the status
+  EXPECT_THROW(requireCompleteFolder(dir, "--gt"), IncompleteFolderError);
 }
 
 }  // namespace

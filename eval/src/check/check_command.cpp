@@ -16,6 +16,8 @@
 #include "eval/check/junit_xml.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/results_json.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "eval/sweep/process_pool.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -168,6 +170,7 @@ int checkCommand(const CheckOptions& o, std::ostream& out, std::ostream& err) {
     return 2;
   }
   try {
+    RunFolder folder(dir, false, "check", FolderClaim::kAsIs);
     const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;
     std::vector<JunitSuite> suites;
     std::size_t cases = 0, broken = 0;
@@ -184,10 +187,12 @@ int checkCommand(const CheckOptions& o, std::ostream& out, std::ostream& err) {
     }
     out << "check: " << (broken ? "REGRESSION: " : "ok: ") << cases - broken << " of " << cases
         << " checks pass in " << targets.size() << " scenario(s)\n";
+    throwIfStopped();
+    folder.complete();
     return broken == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     err << "slammot check: error: " << e.what() << "\n";
-    return 1;
+    return failureExitCode(1);
   }
 }
 

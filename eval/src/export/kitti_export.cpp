@@ -12,6 +12,8 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
@@ -102,6 +104,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   sim::Scenario scenario = sim::loadScenario(options.scenario);
   if (options.seed) scenario.seed = *options.seed;
   const fs::path root = options.out_dir;
+  RunFolder folder(root, false, "export", FolderClaim::kAsIs);
   const fs::path scans = root / "velodyne" / options.sequence;
   for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times"}) fs::create_directories(root / d);
   fs::create_directories(scans);
@@ -123,6 +126,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   sim::SimFrame f;
   ExportSummary summary;
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
+    throwIfStopped();
     const int k = summary.frames;
     writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
     detections.push_back(detector.detect(f.frame, f.gt));
@@ -163,6 +167,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
       << ", " << summary.frames << " frames, " << summary.label_rows << " label rows, "
       << summary.detections << " detections)\n";
+  folder.complete();
   return summary;
 }
 

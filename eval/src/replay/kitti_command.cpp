@@ -10,6 +10,7 @@
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 
@@ -102,11 +103,12 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out << "kitti: wrote " << (config.out / "results.json").string() << " (" << total_s
         << " s in all)\n";
-    folder.keep();
+    throwIfStopped();
+    folder.complete();
     return 0;
   } catch (const std::exception& e) {
     err << "slammot kitti: error: " << e.what() << "\n";
-    return 1;
+    return failureExitCode(1);
   }
 }
 

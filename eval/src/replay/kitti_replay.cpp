@@ -10,6 +10,7 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
 #include "eval/run/progress_bar.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
 namespace slammot::eval {
@@ -119,6 +120,7 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
     std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
     std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
     for (int f = 0; f < in.spec.num_frames; ++f) {
+      throwIfStopped();
       Frame frame;
       frame.index = f;
       frame.stamp_s = f * config.frame_period_s;

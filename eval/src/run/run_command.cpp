@@ -18,6 +18,7 @@
 #include "eval/run/run_folder.hpp"
 #include "eval/run/run_loop.hpp"
 #include "eval/run/run_outputs.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run/sim_frame_source.hpp"
 #include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
@@ -159,6 +160,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     record.stream.scenario = in.scenario.name;
     record.stream.seed = in.scenario.seed;
 
+    throwIfStopped();
     const RunEvaluation evaluation = evaluateRun(record, in.settings);
     writeRunOutputs(dir, record, evaluation);
     // One static map (every method's odometry builds the same one), moved by the known start into
@@ -180,16 +182,19 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.quiet)
       out << formatResultsTable(in.scenario.name, static_cast<int>(record.frameCount()),
                                 results.methods);
+    throwIfStopped();
     if (o.report) {
       const ReportOutcome report = writeRunReport(dir, results);
       if (!report.warning.empty()) err << "slammot run: warning: " << report.warning << "\n";
     }
+    throwIfStopped();
     if (!o.quiet) out << "run folder: " << dir.string() << "\n";
-    folder.keep();
+    folder.complete();
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n"
-        << "slammot run: files already in " << dir.string() << " are left as they were\n";
-    return 1;
+        << "slammot run: " << dir.string() << " is marked incomplete (" << kRunFolderMarker
+        << "); the files already there are left as they were\n";
+    return failureExitCode(1);
   }
   return 0;
 }

@@ -1,8 +1,15 @@
 #include "eval/run/run_folder.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <system_error>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/run/stop_signal.hpp"
+#include "eval/run_paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,6 +34,22 @@ bool isOurs(const fs::path& dir) {
   return false;
 }
 
+void writeMarker(const fs::path& dir, const std::string& command, const std::string& status,
+                 int signal = 0) {
+  nlohmann::json j = {{"command", command}, {"status", status}, {"pid", ::getpid()}};
+  if (signal != 0) j["signal"] = signalName(signal);
+  writeFileAtomic(dir / kRunFolderMarker, j.dump() + "\n");
+}
+
+/// Removes every *.tmp under `dir` (a write cut short); never throws.
+void removeTmpFiles(const fs::path& dir) {
+  std::error_code ec;
+  std::vector<fs::path> tmp;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".tmp") tmp.push_back(it->path());
+  for (const auto& p : tmp) fs::remove(p, ec);
+}
+
 }  // namespace
 
 void checkRunFolder(const fs::path& dir, bool force, const std::string& command) {
@@ -47,10 +70,12 @@ void checkRunFolder(const fs::path& dir, bool force, const std::string& command)
                          "is left alone");
 }
 
-RunFolder::RunFolder(fs::path dir, bool force, const std::string& command) : dir_(std::move(dir)) {
-  checkRunFolder(dir_, force, command);
+RunFolder::RunFolder(fs::path dir, bool force, const std::string& command, FolderClaim claim)
+    : dir_(std::move(dir)), command_(command) {
+  if (claim == FolderClaim::kFresh) checkRunFolder(dir_, force, command);
   if (fs::exists(dir_)) {
-    for (const fs::path& p : runEntries(dir_)) fs::remove_all(p);
+    if (claim == FolderClaim::kFresh)
+      for (const fs::path& p : runEntries(dir_)) fs::remove_all(p);
   } else {
     // Remember the top folder this run creates (runs/ of runs/kitti-<time>/), to undo on failure.
     created_top_ = fs::absolute(dir_);
@@ -59,25 +84,78 @@ RunFolder::RunFolder(fs::path dir, bool force, const std::string& command) : dir
       created_top_ = created_top_.parent_path();
     fs::create_directories(dir_);
   }
-  std::ofstream(dir_ / kRunFolderMarker) << "slammot " << command << " run folder (--force may "
-                                         << "clear it)\n";
+  writeMarker(dir_, command_, "running");
+}
+
+void RunFolder::complete() {
+  writeMarker(dir_, command_, "complete");
+  complete_ = true;
 }
 
 RunFolder::~RunFolder() {
-  if (keep_) return;
-  // Never throws: error_code overloads only. Anything the failed run wrote is left to look at.
+  if (complete_) return;
+  // Never throws: error_code overloads only. Anything else the failed run wrote is left to look at.
+  removeTmpFiles(dir_);
   std::error_code ec;
+  bool only_marker = true;
   for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path name = it->path().filename();
-    if (name != kRunFolderMarker && !isSweepJobFile(name)) return;
+    if (name != kRunFolderMarker && !isSweepJobFile(name)) only_marker = false;
   }
   if (ec) return;
+  if (!only_marker) {
+    try {
+      const int signal = stopSignal();
+      writeMarker(dir_, command_, signal != 0 ? "interrupted" : "failed", signal);
+    } catch (const std::exception&) {  // the marker still says "running": incomplete either way
+      removeTmpFiles(dir_);
+    }
+    return;
+  }
   fs::remove(dir_ / kRunFolderMarker, ec);
   if (created_top_.empty()) return;
   // Folders this run created, innermost first; remove() of a non-empty one fails harmlessly.
   for (fs::path p = fs::absolute(dir_, ec); !ec && !p.empty(); p = p.parent_path()) {
     if (!fs::remove(p, ec) || p == created_top_) break;
   }
+}
+
+FolderStatus runFolderStatus(const fs::path& dir) {
+  FolderStatus s;
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec); !ec && !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p / kRunFolderMarker, ec)) {
+      s.has_marker = true;
+      s.folder = p;
+      std::ifstream in(p / kRunFolderMarker);
+      const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+      s.status = j.is_object() ? j.value("status", "unknown") : "unknown";
+      s.command = j.is_object() ? j.value("command", "") : "";
+      s.signal = j.is_object() ? j.value("signal", "") : "";
+      return s;
+    }
+    if (p == p.parent_path()) break;
+  }
+  return s;
+}
+
+std::string incompleteReason(const FolderStatus& s) {
+  if (s.complete()) return "";
+  const std::string run = s.command.empty() ? "the run" : "the slammot " + s.command;
+  if (s.status == "running")
+    return run + " has not finished: it is still running or was killed (marker says \"running\")";
+  if (s.status == "interrupted")
+    return run + " was stopped by " + (s.signal.empty() ? "a signal" : s.signal);
+  if (s.status == "failed") return run + " failed (see its log)";
+  return run + " did not record its completion (marker " + kRunFolderMarker + " without a status)";
+}
+
+void requireCompleteFolder(const fs::path& dir, const std::string& what) {
+  const FolderStatus s = runFolderStatus(dir);
+  if (s.complete()) return;
+  throw IncompleteFolderError(what + " " + dir.string() + " is in an incomplete run folder (" +
+                              s.folder.string() + "): " + incompleteReason(s) +
+                              "; its files may be partial. Rerun it (--force clears it)");
 }
 
 }  // namespace slammot::eval

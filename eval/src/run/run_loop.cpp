@@ -6,6 +6,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "eval/run/stop_signal.hpp"
+
 namespace slammot::eval {
 namespace {
 
@@ -29,6 +31,7 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
   StreamFrame in;
   int done = 0;
   while ((max_frames <= 0 || done < max_frames) && source.next(in)) {
+    throwIfStopped();
     SharedPose shared;
     try {
       if (anyUsesSharedPose(runners)) shared = poses->step(in.frame, in.gt);

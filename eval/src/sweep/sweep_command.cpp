@@ -8,6 +8,8 @@
 
 #include "eval/report/report.hpp"
 #include "eval/run/progress_bar.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "eval/sweep/process_pool.hpp"
 #include "eval/sweep/study.hpp"
@@ -60,6 +62,12 @@ MergeOutcome mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) 
 int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.merge_dir.empty()) {
     try {
+      const FolderStatus status = runFolderStatus(o.merge_dir);
+      if (!status.complete() && !o.allow_partial)
+        requireCompleteFolder(o.merge_dir, "--merge");
+      if (!status.complete())
+        err << "slammot sweep: warning: " << status.folder.string() << ": "
+            << incompleteReason(status) << "; merging it anyway (--allow-partial)\n";
       const MergeOutcome merged = mergeAndWrite(o.merge_dir, o.report, err);
       out << merged.table << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
       return partialVerdict(merged, o.allow_partial, err);
@@ -81,6 +89,7 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
                                                          std::time(nullptr))
                                          : o.out_dir;
   try {
+    RunFolder folder(dir, false, "sweep", FolderClaim::kAsIs);
     const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;
     const std::vector<SweepJob> jobs = expandJobs(study, dir);
     writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
@@ -96,6 +105,7 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
           << " (one command per line), e.g.\n  parallel -j " << o.jobs << " < "
           << o.emit_jobs.string() << "\nthen merge with\n  " << binary << " sweep --merge "
           << dir.string() << "\n";
+      folder.complete();
       return 0;
     }
     std::vector<ProcessSpec> specs;
@@ -121,10 +131,12 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         << jobs.size() - static_cast<std::size_t>(failed_count) << "/" << jobs.size()
         << " jobs ok)\n";
     const int verdict = partialVerdict(merged, o.allow_partial, err);
+    throwIfStopped();
+    folder.complete();
     return failed_count != 0 && !o.allow_partial ? 1 : verdict;
   } catch (const std::exception& e) {
     err << "slammot sweep: error: " << e.what() << "\n";
-    return 1;
+    return failureExitCode(1);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/run/results_json.hpp"
+#include "eval/run/run_folder.hpp"
 #include "eval/run/run_tables.hpp"
 
 namespace fs = std::filesystem;
@@ -105,6 +106,10 @@ std::vector<CurvePoint> curve(const SweepMerge& m) {
 /// Why a job folder gives no usable results, or "" when it does. A run writes results.json last,
 /// so without it the job failed (its log.txt, written by `sweep`, says why) or never ran.
 std::string jobProblem(const fs::path& job) {
+  // Only the job folder's own marker: the sweep folder's says "running" while `sweep` merges.
+  const FolderStatus s = runFolderStatus(job);
+  if (s.has_marker && s.folder == fs::absolute(job) && !s.complete())
+    return "incomplete: " + incompleteReason(s) + ", see " + (job / "log.txt").string();
   const fs::path results = job / "results.json";
   if (!fs::exists(results))
     return fs::exists(job / "log.txt")

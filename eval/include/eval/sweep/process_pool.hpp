@@ -1,7 +1,9 @@
 #pragma once
-// A local pool of child processes (posix_spawn): at most `jobs` at once, each with stdout and
-// stderr sent to its own log file. Independent processes because libsumo allows one simulation
-// per process.
+// A local pool of child processes: at most `jobs` at once, each with stdout and stderr sent to
+// its own log file, each in its own process group and ended with this process (SIGTERM, even
+// when this one is SIGKILLed). Independent processes because libsumo allows one simulation per
+// process. A stop signal (stop_signal.hpp) ends every running child's group and throws
+// Interrupted.
 
 #include <filesystem>
 #include <functional>
