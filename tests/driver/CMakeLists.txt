@@ -42,3 +42,12 @@ slammot_add_test(NAME test_driver_check
   LABELS integration)
 add_dependencies(test_driver_check slammot_cli)
 target_compile_definitions(test_driver_check PRIVATE SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")
+
+# SIGTERM and SIGKILL sent to real `slammot run` processes at several moments: the folder is
+# complete or says it is not, no .tmp or child is left, eval and sweep --merge refuse it.
+slammot_add_test(NAME test_driver_interrupt
+  SOURCES interrupt_test.cpp
+  LIBS slammot_driver
+  LABELS integration)
+add_dependencies(test_driver_interrupt slammot_cli)
+target_compile_definitions(test_driver_interrupt PRIVATE SLAMMOT_CLI_PATH="$<TARGET_FILE:slammot_cli>")

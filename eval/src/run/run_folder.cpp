@@ -103,7 +103,8 @@ RunFolder::~RunFolder() {
     if (name != kRunFolderMarker && !isSweepJobFile(name)) only_marker = false;
   }
   if (ec) return;
-  if (!only_marker) {
+  // A stopped run stays to say so, even empty; a failed one that wrote nothing leaves nothing.
+  if (!only_marker || stopSignal() != 0) {
     try {
       const int signal = stopSignal();
       writeMarker(dir_, command_, signal != 0 ? "interrupted" : "failed", signal);

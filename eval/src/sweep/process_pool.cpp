@@ -60,7 +60,8 @@ int exitStatus(int status) {
 /// A stop signal arrived: SIGTERM to every running child's group, SIGKILL to those still there
 /// after the grace period, all reaped.
 void stopAll(std::map<pid_t, std::size_t>& running) {
-  for (const auto& [pid, i] : running) ::kill(-pid, SIGTERM);
+  for (const auto& [pid, i] : running)
+    if (pid > 0) ::kill(-pid, SIGTERM);  // pid > 0 always; kill(-(-1)) would reach every process
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (!running.empty()) {
     for (auto it = running.begin(); it != running.end();) {
@@ -69,7 +70,8 @@ void stopAll(std::map<pid_t, std::size_t>& running) {
     }
     if (running.empty()) break;
     if (std::chrono::steady_clock::now() > deadline) {
-      for (const auto& [pid, i] : running) ::kill(-pid, SIGKILL);
+      for (const auto& [pid, i] : running)
+        if (pid > 0) ::kill(-pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

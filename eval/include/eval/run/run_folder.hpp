@@ -43,9 +43,9 @@ enum class FolderClaim {
 };
 
 /// Claims `dir` for one command and marks it running. Destroyed without complete(): removes every
-/// *.tmp under it and marks it "interrupted" (a stop signal arrived) or "failed"; a folder that
-/// still holds nothing but the marker (and sweep's job files) is removed again, with the parents
-/// this run created.
+/// *.tmp under it and marks it "interrupted" (a stop signal arrived) or "failed"; after a failure
+/// (not a stop) a folder that still holds nothing but the marker (and sweep's job files) is
+/// removed again, with the parents this run created.
 class RunFolder {
  public:
   RunFolder(std::filesystem::path dir, bool force, const std::string& command,
