@@ -73,6 +73,21 @@ void writeFixture(const fs::path& dir) {
   test::writeText(dir / "res" / "0000.txt", results);
 }
 
+/// `\xHH` in a setup stands for the byte 0xHH (binary files); the bytes so written are collected.
+std::string decodeBytes(const std::string& s, std::string* binary = nullptr) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.compare(i, 2, "\\x") == 0 && i + 3 < s.size()) {
+      out += static_cast<char>(std::stoi(s.substr(i + 2, 2), nullptr, 16));
+      if (binary) *binary += out.back();
+      i += 3;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
 void applySetup(const fs::path& dir, const std::string& setup) {
   if (setup.empty()) return;
   for (const std::string& change : splitOn(setup, " ;; ")) {
@@ -83,8 +98,9 @@ void applySetup(const fs::path& dir, const std::string& setup) {
     const std::string text = replaceAll(parts[1].empty() || parts[1][0] != ' ' ? parts[1]
                                                                               : parts[1].substr(1),
                                         "\\n", "\n");
+    const std::string bytes = decodeBytes(text);
     const std::string before = append ? test::readText(file) : "";
-    test::writeText(file, before + text + (text.empty() ? "" : "\n"));
+    test::writeText(file, before + bytes + (bytes.empty() ? "" : "\n"));
   }
 }
 
@@ -116,6 +132,13 @@ TEST(HostileInput, EveryCaseOfTheTable) {
     args = replaceAll(args, "{dir}", dir.string());
     const auto [code, output] = runCli(args);
     EXPECT_EQ(code, c.exit_code) << args << "\n" << output;
+    std::string binary;
+    decodeBytes(c.setup, &binary);
+    for (const char b : binary) {  // non-text input is reported, never echoed
+      if (static_cast<unsigned char>(b) >= 0x80 || (b != '\n' && b != '\t' && b < 0x20)) {
+        EXPECT_EQ(output.find(b), std::string::npos) << "raw byte echoed: " << output;
+      }
+    }
     const std::string message = replaceAll(c.message, "{dir}", dir.string());
     EXPECT_NE(output.find(message), std::string::npos)
         << args << "\nexpected: " << message << "\n" << output;

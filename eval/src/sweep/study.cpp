@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/scenario/text_file.hpp"
+
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/yaml_overrides.hpp"
@@ -24,7 +26,10 @@ void checkKeys(const YAML::Node& node, const std::set<std::string>& known, const
                const std::string& prefix) {
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    if (!known.count(key)) fail(where, prefix + key, "unknown key");
+    if (known.count(key)) continue;
+    const YAML::Mark m = kv.first.Mark();
+    fail(m.is_null() ? where : where + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1),
+         prefix + key, "unknown key");
   }
 }
 
@@ -80,7 +85,9 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(where + ": does not parse: " + e.what());
+    if (e.mark.is_null()) throw std::invalid_argument(where + ": does not parse: " + e.what());
+    throw std::invalid_argument(where + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                std::to_string(e.mark.column + 1) + ": does not parse: " + e.msg);
   }
   if (!root.IsMap()) throw std::invalid_argument(where + ": a study is a YAML mapping");
   try {
@@ -193,6 +200,10 @@ Study loadStudy(const std::string& path) {
   if (!in) throw std::invalid_argument("cannot read study file " + path);
   std::stringstream ss;
   ss << in.rdbuf();
+  const std::string why_not = sim::whyNotText(ss.str());
+  if (!why_not.empty())
+    throw std::invalid_argument(path + ": not a text file (" + why_not + "): a study YAML file "
+                                "must be text");
   Study s = parseStudy(ss.str(), path);
   s.name = std::filesystem::path(path).stem().string();
   return s;

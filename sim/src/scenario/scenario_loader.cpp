@@ -8,6 +8,7 @@
 #include "block_buildings.hpp"
 #include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/text_file.hpp"
 #include "sumo_xml.hpp"
 #include "yaml_keys.hpp"
 
@@ -46,7 +47,7 @@ T get(const YAML::Node& node, const std::string& key, const Ctx& ctx) {
   try {
     return node[key].as<T>();
   } catch (const YAML::Exception& e) {
-    (ctx / key).fail("bad value (" + e.msg + ")");
+    (ctx / key).failAt(node[key], "bad value (" + e.msg + ")");
   }
 }
 
@@ -58,6 +59,7 @@ T getOr(const YAML::Node& node, const std::string& key, const Ctx& ctx, T fallba
 fs::path existingFile(const fs::path& dir, const std::string& rel, const Ctx& ctx) {
   const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
   if (!fs::is_regular_file(p)) ctx.fail("file not found: " + p.string());
+  requireTextFile(p, ctx.file + ": " + ctx.key + " (SUMO XML)");
   return p;
 }
 
@@ -212,11 +214,14 @@ Scenario loadScenario(const fs::path& name_or_path) {
   if (!fs::is_regular_file(file))
     throw ScenarioError(file.string() + ": scenario file not found (from '" +
                         name_or_path.string() + "')");
+  requireTextFile(file, "a scenario YAML file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ": " + e.what());
+  } catch (const YAML::Exception& e) {  // "file:line:col: msg", not yaml-cpp's "error at line"
+    throw ScenarioError(e.mark.is_null() ? file.string() + ": " + e.what()
+                                         : file.string() + ":" + std::to_string(e.mark.line + 1) +
+                                               ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   yaml_keys::rejectDuplicateKeys(root, file.string());
   const Ctx ctx{file.string(), ""};
