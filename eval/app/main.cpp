@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Conf SLAMMOT bench: LiDAR SLAM + multi-object tracking on simulated and KITTI data"};
   app.set_version_flag("--version", slammot::eval::version());
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 done, 1 input or runtime error, 2 usage or configuration error.");
+  app.footer("Exit codes: 0 done, 1 input or runtime error, 2 usage or configuration error, "
+             "130/143 stopped by SIGINT/SIGTERM (the output folder is marked incomplete).");
   int exit_code = kExitDone;
   auto& registry = commandRegistry();
   std::sort(registry.begin(), registry.end(),

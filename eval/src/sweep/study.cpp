@@ -25,6 +25,7 @@ namespace {
 void checkKeys(const YAML::Node& node, const std::set<std::string>& known, const std::string& where,
                const std::string& prefix) {
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) fail(where, prefix + "?", "a key must be a plain name, not a list or map");
     const std::string key = kv.first.as<std::string>();
     if (known.count(key)) continue;
     const YAML::Mark m = kv.first.Mark();
@@ -161,6 +162,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
   if (root["fixed"]) {
     if (!root["fixed"].IsMap()) fail(where, "fixed", "expected a mapping BLOCK.KEY: value");
     for (const auto& kv : root["fixed"]) {
+      if (!kv.first.IsScalar()) fail(where, "fixed", "a key must be a plain name, not a list or map");
       const std::string key = kv.first.as<std::string>();
       YAML::Emitter value;
       value << YAML::Flow << kv.second;

@@ -36,6 +36,7 @@ struct Ctx {
 void checkKeys(const YAML::Node& node, const Ctx& ctx, const std::set<std::string>& allowed) {
   if (!node.IsMap()) ctx.fail("expected a map");
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) ctx.failAt(kv.first, "a key must be a plain name, not a list or map");
     const auto k = kv.first.as<std::string>();
     if (!allowed.count(k)) (ctx / k).failAt(kv.first, "unknown key");
   }
@@ -209,7 +210,9 @@ fs::path resolveScenarioPath(const fs::path& name_or_path) {
   return scenariosDir() / name_or_path / "scenario.yaml";
 }
 
-Scenario loadScenario(const fs::path& name_or_path) {
+namespace {
+
+Scenario loadScenarioUnguarded(const fs::path& name_or_path) {
   const fs::path file = resolveScenarioPath(name_or_path);
   if (!fs::is_regular_file(file))
     throw ScenarioError(file.string() + ": scenario file not found (from '" +
@@ -285,6 +288,19 @@ Scenario loadScenario(const fs::path& name_or_path) {
   s.expected_yaml = rawYaml(root["expected"]);
   s.methods_yaml = rawYaml(root["methods"]);
   return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const fs::path& name_or_path) {
+  try {
+    return loadScenarioUnguarded(name_or_path);
+  } catch (const YAML::Exception& e) {  // a conversion the checks above did not foresee (fuzzing)
+    const std::string file = resolveScenarioPath(name_or_path).string();
+    throw ScenarioError(e.mark.is_null() ? file + ": " + e.msg
+                                         : file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                               std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace slammot::sim
