@@ -10,6 +10,8 @@
 #include "command_registry.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
 #include "eval/report/report.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "eval/version.hpp"
 
@@ -32,6 +34,8 @@ int runEval(const EvalOptions& o) {
   std::optional<eval::SeqmapLayout> layout;
   if (o.seqmap_layout == "last-index") layout = eval::SeqmapLayout::kLastFrameIndex;
   if (o.seqmap_layout == "count") layout = eval::SeqmapLayout::kFrameCount;
+  eval::requireCompleteFolder(o.gt, "--gt");
+  eval::requireCompleteFolder(o.results, "--results");
   const eval::KittiDataset data = eval::loadKittiDataset(o.gt, o.results, seqmap, layout,
                                                           o.allow_seqmap_mismatch);
 
@@ -41,6 +45,8 @@ int runEval(const EvalOptions& o) {
   else
     classes = {*eval::parseKittiClass(o.cls)};
 
+  std::optional<eval::RunFolder> folder;
+  if (!o.out.empty()) folder.emplace(o.out, false, "eval", eval::FolderClaim::kAsIs);
   nlohmann::json all = {{"schema_version", eval::kJsonSchemaVersion},
                         {"gt", o.gt},
                         {"results", o.results},
@@ -50,6 +56,7 @@ int runEval(const EvalOptions& o) {
                         {"classes", nlohmann::json::array()}};
   std::string tables;
   for (const auto cls : classes) {
+    eval::throwIfStopped();
     eval::KittiEvalConfig cfg;
     cfg.cls = cls;
     cfg.threshold = o.iou;
@@ -74,6 +81,7 @@ int runEval(const EvalOptions& o) {
       const eval::ReportOutcome report = eval::writeEvalReport(o.out, tables);
       if (!report.warning.empty()) std::cerr << "slammot eval: warning: " << report.warning << "\n";
     }
+    folder->complete();
   }
   return 0;
 }

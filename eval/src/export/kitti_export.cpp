@@ -14,6 +14,8 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "eval/run/run_folder.hpp"
+#include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
@@ -187,6 +189,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   sim::Scenario scenario = sim::loadScenario(options.scenario);
   if (options.seed) scenario.seed = *options.seed;
   const fs::path root = options.out_dir;
+  RunFolder folder(root, false, "export", FolderClaim::kAsIs);
   const fs::path scans = root / "velodyne" / options.sequence;
   const fs::path times_dir = pointTimesDir(root, options.sequence);
   for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times", "oxts"})
@@ -202,6 +205,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   sim::SimFrame f;
   ExportSummary summary;
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
+    throwIfStopped();
     const int k = summary.frames;
     writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
     if (f.frame.points.time_offset_s.size() == f.frame.points.size())
@@ -218,6 +222,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
       << ", " << summary.frames << " frames, " << summary.label_rows << " label rows, "
       << summary.detections << " detections)\n";
+  folder.complete();
   return summary;
 }
 

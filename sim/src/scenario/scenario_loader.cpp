@@ -8,6 +8,7 @@
 #include "block_buildings.hpp"
 #include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/text_file.hpp"
 #include "sumo_xml.hpp"
 #include "yaml_keys.hpp"
 
@@ -35,6 +36,7 @@ struct Ctx {
 void checkKeys(const YAML::Node& node, const Ctx& ctx, const std::set<std::string>& allowed) {
   if (!node.IsMap()) ctx.fail("expected a map");
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) ctx.failAt(kv.first, "a key must be a plain name, not a list or map");
     const auto k = kv.first.as<std::string>();
     if (!allowed.count(k)) (ctx / k).failAt(kv.first, "unknown key");
   }
@@ -46,7 +48,7 @@ T get(const YAML::Node& node, const std::string& key, const Ctx& ctx) {
   try {
     return node[key].as<T>();
   } catch (const YAML::Exception& e) {
-    (ctx / key).fail("bad value (" + e.msg + ")");
+    (ctx / key).failAt(node[key], "bad value (" + e.msg + ")");
   }
 }
 
@@ -58,6 +60,7 @@ T getOr(const YAML::Node& node, const std::string& key, const Ctx& ctx, T fallba
 fs::path existingFile(const fs::path& dir, const std::string& rel, const Ctx& ctx) {
   const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
   if (!fs::is_regular_file(p)) ctx.fail("file not found: " + p.string());
+  requireTextFile(p, ctx.file + ": " + ctx.key + " (SUMO XML)");
   return p;
 }
 
@@ -207,16 +210,21 @@ fs::path resolveScenarioPath(const fs::path& name_or_path) {
   return scenariosDir() / name_or_path / "scenario.yaml";
 }
 
-Scenario loadScenario(const fs::path& name_or_path) {
+namespace {
+
+Scenario loadScenarioUnguarded(const fs::path& name_or_path) {
   const fs::path file = resolveScenarioPath(name_or_path);
   if (!fs::is_regular_file(file))
     throw ScenarioError(file.string() + ": scenario file not found (from '" +
                         name_or_path.string() + "')");
+  requireTextFile(file, "a scenario YAML file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ": " + e.what());
+  } catch (const YAML::Exception& e) {  // "file:line:col: msg", not yaml-cpp's "error at line"
+    throw ScenarioError(e.mark.is_null() ? file.string() + ": " + e.what()
+                                         : file.string() + ":" + std::to_string(e.mark.line + 1) +
+                                               ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   yaml_keys::rejectDuplicateKeys(root, file.string());
   const Ctx ctx{file.string(), ""};
@@ -280,6 +288,19 @@ Scenario loadScenario(const fs::path& name_or_path) {
   s.expected_yaml = rawYaml(root["expected"]);
   s.methods_yaml = rawYaml(root["methods"]);
   return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const fs::path& name_or_path) {
+  try {
+    return loadScenarioUnguarded(name_or_path);
+  } catch (const YAML::Exception& e) {  // a conversion the checks above did not foresee (fuzzing)
+    const std::string file = resolveScenarioPath(name_or_path).string();
+    throw ScenarioError(e.mark.is_null() ? file + ": " + e.msg
+                                         : file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                               std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace slammot::sim
