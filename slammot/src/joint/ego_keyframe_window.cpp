@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <utility>
 
 #include "slammot/core/se3.hpp"
 #include "slammot/joint/ego_pose_prior_factor.hpp"
+#include "slammot/joint/marginalization.hpp"
 #include "slammot/joint/odometry_factor.hpp"
 #include "slammot/joint/pose_error.hpp"
 
@@ -113,12 +115,28 @@ EgoAnchor EgoKeyframeWindow::addGivenPose(const Eigen::Isometry3d& T_world_ego, 
   return pushKeyframe(std::move(kf), T_world_ego);
 }
 
-void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all) {
+bool EgoKeyframeWindow::frontHeld() const {
+  return !keyframes_.empty() && !keyframes_.front().has_prior && !marginal_prior_.has_value();
+}
+
+double* EgoKeyframeWindow::heldCopy(const double* block) {
+  for (EgoKeyframe& kf : keyframes_) {
+    if (kf.pose.data() == block) return kf.held_copy.data();
+  }
+  return nullptr;
+}
+
+void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, bool held_copies) {
   for (std::size_t i = 0; i < keyframes_.size(); ++i) {
     EgoKeyframe& kf = keyframes_[i];
     problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
-    if (hold_all || kf.given || (i == 0 && !kf.has_prior)) {  // fixed lag: the oldest is held
+    if (hold_all || kf.given || (i == 0 && frontHeld())) {  // fixed lag: the oldest is held
       problem.SetParameterBlockConstant(kf.pose.data());
+    }
+    if (held_copies) {
+      kf.held_copy = kf.pose;
+      problem.AddParameterBlock(kf.held_copy.data(), kEgoPoseSize);
+      problem.SetParameterBlockConstant(kf.held_copy.data());
     }
     if (kf.has_prior) {
       problem.AddResidualBlock(EgoPosePriorFactor::Create(kf.T_odom_kf, config_.prior_sigma_translation_m,
@@ -130,6 +148,39 @@ void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all) {
                                keyframes_[i - 1].pose.data(), kf.pose.data());  // Eq. 9
     }
   }
+  if (marginal_prior_) {
+    auto* f = MarginalPriorFactor::Create(*marginal_prior_);
+    problem.AddResidualBlock(f, nullptr, f->parameterBlocks());
+  }
+}
+
+void EgoKeyframeWindow::marginalizeFront() {
+  const EgoKeyframe& front = keyframes_[0];
+  const EgoKeyframe& next = keyframes_[1];
+  std::vector<std::unique_ptr<ceres::CostFunction>> owned;
+  std::vector<MarginalFactor> factors;
+  auto add = [&](ceres::CostFunction* f, std::vector<double*> blocks) {
+    owned.emplace_back(f);
+    factors.push_back({f, std::move(blocks)});
+  };
+  double* x_front = keyframes_[0].pose.data();
+  double* x_next = keyframes_[1].pose.data();
+  if (front.has_prior) {
+    add(EgoPosePriorFactor::Create(front.T_odom_kf, config_.prior_sigma_translation_m,
+                                   config_.prior_sigma_rotation_rad),
+        {x_front});
+  }
+  if (marginal_prior_) {
+    auto* f = MarginalPriorFactor::Create(*marginal_prior_);
+    add(f, f->parameterBlocks());
+  }
+  if (next.has_odometry) add(OdometryFactor::Create(next.T_prevkf_kf, next.sqrt_information), {x_front, x_next});
+  const bool front_constant = front.given || frontHeld();
+  std::vector<MarginalizationBlock> blocks{
+      {{x_front, MarginalBlockKind::kEgoPose, kEgoPoseSize}, true, front_constant},
+      {{x_next, MarginalBlockKind::kEgoPose, kEgoPoseSize}, false, next.given}};
+  // Without a usable result the next keyframe is held, as without marginalisation.
+  marginal_prior_ = factors.empty() ? std::nullopt : marginalize(factors, blocks);
 }
 
 void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames, std::vector<EgoKeyframe>* dropped) {
@@ -139,6 +190,9 @@ void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames, std::vector
                                     [&](const WindowFrame& f) { return f.ego_block == front; });
     if (in_use) break;
     if (dropped != nullptr) dropped->push_back(keyframes_.front());
+    if (config_.marginalize_ego_keyframes) {
+      marginalizeFront();
+    }
     keyframes_.pop_front();
   }
 }

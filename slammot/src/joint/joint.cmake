@@ -6,6 +6,8 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ego_prediction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/marginal_prior_factor.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/marginalization.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pose_error.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_mot.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_mot_config.cpp

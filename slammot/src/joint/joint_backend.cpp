@@ -115,10 +115,13 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
   bool hold_ego = false;
+  const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
+  EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
+                           [this](const double* block) { return ego_.heldCopy(block); }};
   for (int round = 0; round < std::max(1, tracker_config_.max_association_rounds); ++round) {
     ceres::Problem problem;
-    ego_.addToProblem(problem, hold_ego);
-    objects_.addToProblem(problem);  // Eq. 10-12 (needs the ego blocks already in)
+    ego_.addToProblem(problem, hold_ego, decouple);
+    objects_.addToProblem(problem, decouple ? &decoupling : nullptr);  // Eq. 10-12 (after the ego blocks)
     const auto t_solve = Clock::now();
     const GuardedSolveResult g =
         guardedSolve(options, problem, config_.max_cost_increase_ratio, hold_ego ? SolutionCheck{} : ego_moved_too_far);

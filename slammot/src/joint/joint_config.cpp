@@ -17,6 +17,9 @@ void requirePositive(double v, const char* field) {
 
 void validateJointConfig(const JointConfig& c) {
   if (c.window_keyframes < 2) throw std::invalid_argument("JointConfig.window_keyframes must be >= 2");
+  if (!(c.decouple_ego_below_speed_mps >= 0.0) || !std::isfinite(c.decouple_ego_below_speed_mps)) {
+    throw std::invalid_argument("JointConfig.decouple_ego_below_speed_mps must be finite and >= 0");
+  }
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
   requirePositive(c.prior_sigma_rotation_rad, "prior_sigma_rotation_rad");
   requirePositive(c.min_odometry_sigma_translation_m, "min_odometry_sigma_translation_m");

@@ -126,7 +126,7 @@ std::vector<PerceptionComponent> ObjectWindow::componentsFor(const Track& track,
   return out;
 }
 
-void ObjectWindow::addToProblem(ceres::Problem& problem) {
+void ObjectWindow::addToProblem(ceres::Problem& problem, const EgoDecoupling* decoupling) {
   if (frames_.empty()) return;
   const WindowFrame& current = frames_.back();
   const double held_gate = std::numeric_limits<double>::infinity();  // past associations are held
@@ -141,6 +141,11 @@ void ObjectWindow::addToProblem(ceres::Problem& problem) {
   for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
     Track& t = tracks_[ti];
     if (!t.velocity_initialised || t.nodes.size() < 2) continue;
+    const bool held_ego = decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
+    auto egoFor = [&](double* block) {
+      double* held = held_ego ? decoupling->held_block(block) : nullptr;
+      return held != nullptr ? held : block;
+    };
     for (std::size_t i = 0; i < t.nodes.size(); ++i) {
       ObjectNode& n = t.nodes[i];
       problem.AddParameterBlock(n.pose.data(), kObjectPoseSize);
@@ -170,7 +175,7 @@ void ObjectWindow::addToProblem(ceres::Problem& problem) {
         // Pre-gated components are all admissible: no null component in the mixture.
         const double sigma = pre_gated ? std::numeric_limits<double>::infinity() : config_.gate_sigma;
         auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, sigma);
-        problem.AddResidualBlock(factor, nullptr, n.pose.data(), current.ego_block);  // Eq. 10
+        problem.AddResidualBlock(factor, nullptr, n.pose.data(), egoFor(current.ego_block));  // Eq. 10
         current_factors_[ti] = factor;
         ++blocks;
       } else if (n.detection_index >= 0) {
@@ -179,7 +184,7 @@ void ObjectWindow::addToProblem(ceres::Problem& problem) {
         std::vector<PerceptionComponent> held{perceptionComponentFor(
             config_, t, f->detections[n.detection_index], n.detection_index, f->ego_block)};
         problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(std::move(held), 1.0, held_gate),
-                                 nullptr, n.pose.data(), f->ego_block);
+                                 nullptr, n.pose.data(), egoFor(f->ego_block));
         ++blocks;
       }
     }

@@ -1,20 +1,25 @@
 #pragma once
 // The ego half of the joint graph (Sec. III-E, Eq. 9 and 13): keyframe poses X_E,k* as double[7]
 // blocks (ego_pose_block.hpp), odometry factors between consecutive keyframes, the gauge prior on
-// the first keyframe, and a fixed lag: only the last `window_keyframes` keyframes are states, the
-// oldest of them held constant (older states are fixed at their last estimate; no marginalisation).
+// the first keyframe, and a fixed lag: only the last `window_keyframes` keyframes are states. By
+// default the oldest of them is held constant (older states are fixed at their last estimate);
+// with marginalize_ego_keyframes a keyframe leaving the window is marginalised instead
+// (marginalization.hpp): its prior and odometry factor become a Gaussian prior on the new oldest
+// keyframe, which stays a state.
 //
 // Every frame is tied to a keyframe block: a keyframe to its own, a non-keyframe to the latest
 // keyframe through the odometry's relative pose T_kf_ego (asynchronous estimation), so its
 // detections become virtual measurements in that keyframe.
 
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include <ceres/problem.h>
 #include <Eigen/Geometry>
 
 #include "slammot/joint/joint_config.hpp"
+#include "slammot/joint/marginal_prior_factor.hpp"
 #include "slammot/odometry/odometry_result.hpp"
 #include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/object_window.hpp"
@@ -34,6 +39,8 @@ struct EgoKeyframe {
   bool has_odometry = false;
   Eigen::Isometry3d T_prevkf_kf = Eigen::Isometry3d::Identity();
   Matrix6d sqrt_information = Matrix6d::Identity();
+  /// Constant copy of `pose` for factors that must not move the ego (EgoDecoupling).
+  EgoPoseBlock held_copy{};
 };
 
 /// Where a frame's detections live: the keyframe block and the frame relative to it.
@@ -59,7 +66,10 @@ class EgoKeyframeWindow {
   /// Adds every keyframe block (with its manifold), the odometry factors and the prior. The oldest
   /// keyframe is constant unless it carries the prior; given poses are always constant.
   /// `hold_all`: every keyframe constant (objects-only fallback solve).
-  void addToProblem(ceres::Problem& problem, bool hold_all = false);
+  /// `held_copies`: also adds each keyframe's held_copy, set to its pose, as a constant block.
+  void addToProblem(ceres::Problem& problem, bool hold_all = false, bool held_copies = false);
+  /// The held copy of a keyframe's pose block (nullptr when `block` is no keyframe of the window).
+  double* heldCopy(const double* block);
   /// Drops the oldest keyframes beyond the window that no frame of `frames` refers to; appends
   /// them to `dropped` when given (history for the batch pass).
   void prune(const std::deque<WindowFrame>& frames, std::vector<EgoKeyframe>* dropped = nullptr);
@@ -67,15 +77,22 @@ class EgoKeyframeWindow {
   const std::deque<EgoKeyframe>& keyframes() const { return keyframes_; }
   bool empty() const { return keyframes_.empty(); }
   const EgoKeyframe& latest() const { return keyframes_.back(); }
+  /// The marginal prior on the oldest keyframe (marginalize_ego_keyframes), if any.
+  const std::optional<MarginalPrior>& marginalPrior() const { return marginal_prior_; }
 
  private:
   EgoAnchor pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3d& T_world_kf);
   Matrix6d sqrtInformation(const Matrix6d& covariance) const;
   Matrix6d fallbackSqrtInformation() const;
+  /// Folds the oldest keyframe's prior and its odometry factor into marginal_prior_ on the next.
+  void marginalizeFront();
+  /// The oldest keyframe carries no prior and is held constant (the fixed-lag anchor).
+  bool frontHeld() const;
 
   JointConfig config_;
   int max_keyframes_;
   std::deque<EgoKeyframe> keyframes_;  ///< Oldest first; references stay valid across push/pop.
+  std::optional<MarginalPrior> marginal_prior_;  ///< On keyframes_.front() only.
   bool prior_used_ = false;
   int next_serial_ = 0;
 };

@@ -7,9 +7,16 @@ namespace slammot {
 
 struct JointConfig {
   // --- ego keyframe window (fixed lag) ---
-  /// Ego keyframes kept as states; the oldest is held constant (older states are fixed, not
-  /// marginalised). Raised to the tracker's window_frames so every window frame has its keyframe.
+  /// Ego keyframes kept as states; the oldest is held constant (older states are fixed) unless
+  /// marginalize_ego_keyframes. Raised to the tracker's window_frames so every window frame has its keyframe.
   int window_keyframes = 8;
+  /// A keyframe leaving the window is marginalised (marginal_prior_factor.hpp): its factors become
+  /// a Gaussian prior on the new oldest keyframe, which is then a state, not held constant.
+  bool marginalize_ego_keyframes = false;
+
+  /// Object tracks slower than this (m/s) do not inform the ego: their perception factors see
+  /// constant copies of the ego poses (EgoDecoupling, object_window.hpp). 0: every track does.
+  double decouple_ego_below_speed_mps = 0.0;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;

@@ -7,6 +7,7 @@
 // graph can add ego keyframe poses and odometry factors to the same problem.
 
 #include <deque>
+#include <functional>
 #include <vector>
 
 #include <ceres/problem.h>
@@ -24,6 +25,15 @@ struct WindowFrame {
   double stamp_s = 0.0;
   double* ego_block = nullptr;          ///< double[7] T_world_ego (ego_pose_block.hpp); not owned.
   std::vector<Detection> detections;    ///< In the ego block's frame.
+};
+
+/// Joint graph only: tracks slower than `below_speed_mps` see the ego through constant copies of
+/// the ego blocks (`held_block` maps an ego block to its copy, already in the problem), so they
+/// are tracked on the ego estimate but do not move it (a parked car's box centre shifts with the
+/// viewpoint and would pull the ego like a biased landmark).
+struct EgoDecoupling {
+  double below_speed_mps = 0.0;
+  std::function<double*(const double* ego_block)> held_block;
 };
 
 class ObjectWindow {
@@ -44,7 +54,7 @@ class ObjectWindow {
   /// gate_with_prediction_covariance only those inside the Eq. 7' gate, no null component); earlier
   /// frames keep their associated detection as the single component. Keeps raw pointers to the
   /// current factors: call resolveAssociations before `problem` is destroyed.
-  void addToProblem(ceres::Problem& problem);
+  void addToProblem(ceres::Problem& problem, const EgoDecoupling* decoupling = nullptr);
 
   /// After a solve: each current factor's selection at the solution. A detection claimed by
   /// several tracks goes to the lowest gated cost (Eq. 7' at the prediction when
