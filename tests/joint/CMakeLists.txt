@@ -2,6 +2,7 @@ slammot_add_test(NAME test_joint
   SOURCES
     factors_test.cpp
     marginalization_test.cpp
+    ego_covariance_test.cpp
     solve_guard_test.cpp
     ego_keyframe_window_test.cpp
     joint_backend_test.cpp

@@ -95,7 +95,7 @@ std::string fallbackRunReportHtml(const RunResults& results, const std::string& 
   if (!warning.empty()) h += "<div class='warn'>Plots omitted: " + escape(warning) + "</div>\n";
   h += "<table><tr><th>method</th><th>MOTA</th><th>MOTP</th><th>HOTA</th><th>DetA</th>"
        "<th>AssA</th><th>IDSW</th><th>FRAG</th><th>recall</th><th>precision</th><th>ID recovery"
-       "</th><th>ATE RMSE [m]</th><th>ATE mean [m]</th><th>core ms</th><th>sim ms</th></tr>\n";
+       "</th><th>ATE RMSE [m]</th><th>ATE mean [m]</th><th>ego NEES (95 % band)</th><th>core ms</th><th>sim ms</th></tr>\n";
   for (const auto& m : results.methods) {
     h += "<tr><td>" + escape(m.method) + "</td><td>" + cell(m.mota, "%.4f") + "</td><td>" +
          cell(m.motp, "%.4f") + "</td><td>" + cell(m.hota, "%.4f") + "</td><td>" +
@@ -103,7 +103,9 @@ std::string fallbackRunReportHtml(const RunResults& results, const std::string& 
          std::to_string(m.idsw) + "</td><td>" + std::to_string(m.frag) + "</td><td>" +
          cell(m.recall, "%.4f") + "</td><td>" + cell(m.precision, "%.4f") + "</td><td>" +
          cell(m.pooledIdRecovery(), "%.3f") + "</td><td>" + cell(m.ate_rmse, "%.3f") +
-         "</td><td>" + cell(m.ate_mean, "%.3f") + "</td><td>" + cell(m.timing.core_ms, "%.2f") +
+         "</td><td>" + cell(m.ate_mean, "%.3f") + "</td><td>" + cell(m.ego_nees_mean, "%.2f") + " (" +
+         cell(m.ego_nees_band_low, "%.2f") + "-" + cell(m.ego_nees_band_high, "%.2f") + ", n " +
+         std::to_string(m.ego_nees_samples) + ")</td><td>" + cell(m.timing.core_ms, "%.2f") +
          "</td><td>" + cell(m.timing.sim_ms, "%.2f") + "</td></tr>\n";
   }
   h += "</table>\n<p><a href='results.json'>results.json</a> and the CSV tables in this folder."

@@ -105,6 +105,7 @@ const Table<JointConfig>& jointFields() {
       SLAMMOT_FIELD(S, fallback_odometry_sigma_rotation_rad),
       SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_ego_correction_m),
       SLAMMOT_FIELD(S, max_ego_correction_rad), SLAMMOT_FIELD(S, max_cost_increase_ratio),
+      SLAMMOT_FIELD(S, covariance_every_n_keyframes),
       SLAMMOT_FIELD(S, keep_history_for_batch), SLAMMOT_FIELD(S, batch_max_iterations)};
   return t;
 }

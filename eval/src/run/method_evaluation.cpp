@@ -1,6 +1,7 @@
 #include "eval/run/method_evaluation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -11,6 +12,7 @@
 #include "eval/metrics/object_errors.hpp"
 #include "eval/metrics/trajectory_error.hpp"
 #include "slammot/core/iou.hpp"
+#include "slammot/joint/ego_covariance.hpp"
 
 namespace slammot::eval {
 namespace {
@@ -85,6 +87,28 @@ TimingSummary meanTimings(const StreamRecord& stream, const MethodRecord& m) {
   return t;
 }
 
+/// Mean NEES of the method's ego pose at its due keyframes against the ground truth, both in the
+/// method's world (the ground truth brought there by the known-start alignment, as for the ATE).
+void egoNeesScores(const RunRecord& run, const MethodRecord& m, MethodScores* s) {
+  if (m.ego_covariances.empty()) return;
+  const Eigen::Isometry3d T_method_gt = knownStartAlignment(run, m).inverse();
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& [i, P] : m.ego_covariances) {
+    if (i >= run.stream.gt.size() || i >= m.estimate.size()) continue;
+    const double nees = egoNees(m.estimate[i].T_world_ego, T_method_gt * run.stream.gt[i].T_world_ego, P);
+    if (!std::isfinite(nees)) continue;
+    sum += nees;
+    ++n;
+  }
+  if (n == 0) return;
+  s->ego_nees_mean = sum / n;
+  s->ego_nees_samples = n;
+  const auto band = chiSquareMeanBand(n);
+  s->ego_nees_band_low = band.first;
+  s->ego_nees_band_high = band.second;
+}
+
 }  // namespace
 
 RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
@@ -134,6 +158,7 @@ RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
           absoluteTrajectoryError(gt_traj, m.estimate, knownStartAlignment(run, m));
       s.ate_rmse = ate.rmse_m;
       s.ate_mean = ate.mean_m;
+      egoNeesScores(run, m, &s);
     }
 
     const IdRecoveryResult recovery = evaluateIdRecovery(seq, matches, undetected);

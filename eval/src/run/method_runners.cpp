@@ -25,6 +25,7 @@ class SlamMotRunner : public MethodRunner {
     out.timings.association_ms = r.timings.association_ms;
     out.timings.solve_ms = r.timings.solve_ms;
     out.timings.core_ms = r.timings.core_ms;
+    out.ego_covariance = r.ego_covariance;
     return out;
   }
 

@@ -61,6 +61,10 @@ json toJson(const MethodScores& s) {
               {"id_recovery", recovery},
               {"ate_rmse", number(s.ate_rmse)},
               {"ate_mean", number(s.ate_mean)},
+              {"ego_nees_mean", number(s.ego_nees_mean)},
+              {"ego_nees_samples", s.ego_nees_samples},
+              {"ego_nees_band_low", number(s.ego_nees_band_low)},
+              {"ego_nees_band_high", number(s.ego_nees_band_high)},
               {"timing_ms",
                {{"odometry_ms", number(s.timing.odometry_ms)},
                 {"association_ms", number(s.timing.association_ms)},
@@ -101,6 +105,12 @@ RunResults runResultsFromJson(const json& j, const std::string& where) {
     s.precision = readNumber(m, "precision", at);
     s.ate_rmse = readNumber(m, "ate_rmse", at);
     s.ate_mean = readNumber(m, "ate_mean", at);
+    if (m.contains("ego_nees_mean")) {  // absent in results.json written before the NEES
+      s.ego_nees_mean = readNumber(m, "ego_nees_mean", at);
+      s.ego_nees_samples = readInt(m, "ego_nees_samples", at);
+      s.ego_nees_band_low = readNumber(m, "ego_nees_band_low", at);
+      s.ego_nees_band_high = readNumber(m, "ego_nees_band_high", at);
+    }
     if (!m.contains("id_recovery") || !m.at("id_recovery").is_object())
       throw std::runtime_error(at + ": missing key 'id_recovery'");
     for (const auto& [k, v] : m.at("id_recovery").items())

@@ -22,7 +22,7 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
   if (anyUsesSharedPose(runners) && poses == nullptr)
     throw std::invalid_argument("runLockstep: a method needs the shared pose stage");
   RunRecord record;
-  for (const auto& r : runners) record.methods.push_back(MethodRecord{r->name(), {}, {}, {}});
+  for (const auto& r : runners) record.methods.push_back(MethodRecord{r->name(), {}, {}, {}, {}});
   const int hint = source.frameCountHint();
   const int total = max_frames > 0 ? (hint > 0 ? std::min(hint, max_frames) : max_frames) : hint;
 
@@ -45,6 +45,7 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
         rec.estimate.push_back({in.frame.stamp_s, steps[m].T_world_ego});
         rec.tracks.push_back(std::move(steps[m].tracks));
         rec.timings.push_back(steps[m].timings);
+        if (steps[m].ego_covariance) rec.ego_covariances.emplace_back(rec.estimate.size() - 1, *steps[m].ego_covariance);
       }
     } catch (const std::exception& e) {
       throw std::runtime_error("frame " + std::to_string(in.frame.index) + ": " + e.what());

@@ -10,6 +10,7 @@
 #include <ceres/solver.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/solve_guard.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
@@ -118,7 +119,9 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
                            [this](const double* block) { return ego_.heldCopy(block); }};
-  for (int round = 0; round < std::max(1, tracker_config_.max_association_rounds); ++round) {
+  const int max_rounds = std::max(1, tracker_config_.max_association_rounds);
+  const bool want_covariance = anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
+  for (int round = 0; round < max_rounds; ++round) {
     ceres::Problem problem;
     ego_.addToProblem(problem, hold_ego, decouple);
     objects_.addToProblem(problem, decouple ? &decoupling : nullptr);  // Eq. 10-12 (after the ego blocks)
@@ -138,6 +141,8 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
       }
     }
     const bool changed = objects_.resolveAssociations();  // before `problem` goes away
+    const bool last = !changed || !g.ok || round + 1 >= max_rounds;
+    if (last && want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
     if (!changed || !g.ok) break;
   }
   manager_.step(objects_);

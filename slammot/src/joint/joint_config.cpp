@@ -32,6 +32,9 @@ void validateJointConfig(const JointConfig& c) {
   if (!(c.max_cost_increase_ratio >= 1.0)) {
     throw std::invalid_argument("JointConfig.max_cost_increase_ratio must be >= 1");
   }
+  if (c.covariance_every_n_keyframes < 0) {
+    throw std::invalid_argument("JointConfig.covariance_every_n_keyframes must be >= 0");
+  }
   if (c.batch_max_iterations < 1) throw std::invalid_argument("JointConfig.batch_max_iterations must be >= 1");
 }
 

@@ -9,6 +9,7 @@
 
 #include "slammot/core/se3.hpp"
 #include "slammot/joint/dynamic_boxes.hpp"
+#include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/joint_backend.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
@@ -43,6 +44,9 @@ struct SlamMot::Impl {
       backend = std::make_unique<JointBackend>(config.tracker, config.joint);
     } else {
       tracker = std::make_unique<Tracker>(config.tracker);
+      if (config.joint.covariance_every_n_keyframes > 0) {
+        chain_covariance = std::make_unique<OdometryChainCovariance>(config.joint);
+      }
     }
   }
 
@@ -56,6 +60,7 @@ struct SlamMot::Impl {
   LidarOdometry odometry;
   std::unique_ptr<JointBackend> backend;  ///< Joint methods.
   std::unique_ptr<Tracker> tracker;       ///< separate, ab3dmot.
+  std::unique_ptr<OdometryChainCovariance> chain_covariance;  ///< Their ego covariance (NEES).
   std::optional<OdometryResult> last_odometry;
   std::vector<StampedPose> poses;         ///< The last two outputs.
   std::vector<TrackOutput> last_tracks;
@@ -116,12 +121,14 @@ SlamMotFrameResult SlamMot::process(const Frame& frame, const Eigen::Isometry3d*
     if (m.backend) {
       JointStepResult r = m.backend->step(odo, frame.detections, frame.index);
       out.T_world_ego = r.T_world_ego;
+      out.ego_covariance = r.ego_covariance;
       out.solve_ok = r.solve_ok;
       out.tracks = std::move(r.tracks);
       out.timings.association_ms = r.association_ms;
       out.timings.solve_ms = r.solve_ms;
     } else {
       out.T_world_ego = isValidPose(odo.T_world_ego) ? odo.T_world_ego : T_pred;
+      if (m.chain_covariance) out.ego_covariance = m.chain_covariance->add(odo, frame.index, T_pred);
       out.tracks = m.tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
       out.timings.association_ms = m.tracker->lastTimings().association_ms;
       out.timings.solve_ms = m.tracker->lastTimings().solve_ms;

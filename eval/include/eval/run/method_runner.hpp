@@ -5,6 +5,7 @@
 // frame for every method.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct MethodStep {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
   std::vector<TrackOutput> tracks;   ///< Track boxes in the method's world frame.
   StageTimings timings;
+  std::optional<Matrix6d> ego_covariance;  ///< SlamMotFrameResult::ego_covariance.
 };
 
 class MethodRunner {

@@ -33,6 +33,12 @@ struct MethodScores {
   std::map<int, int> id_recovery_gaps; ///< Gap length k -> number of gaps seen (not in JSON).
   double ate_rmse = kNaN;              ///< Unaligned from the known start (m).
   double ate_mean = kNaN;
+  /// Mean ego NEES at the due keyframes (ego_covariance.hpp), their count and the 95 % band of
+  /// a consistent estimator's mean (NaN / 0 without covariances).
+  double ego_nees_mean = kNaN;
+  int ego_nees_samples = 0;
+  double ego_nees_band_low = kNaN;
+  double ego_nees_band_high = kNaN;
   TimingSummary timing;
 
   /// Recovered fraction over every gap of any length (NaN without gaps); weights by gap count

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slammot/core/detection.hpp"
 #include "slammot/core/ground_truth.hpp"
 #include "slammot/core/trajectory.hpp"
+#include "slammot/odometry/odometry_result.hpp"
 
 namespace slammot::eval {
 
@@ -27,6 +29,8 @@ struct MethodRecord {
   Trajectory estimate;                               ///< Ego pose in the method's world frame.
   std::vector<std::vector<TrackOutput>> tracks;      ///< Tracks output at each frame.
   std::vector<StageTimings> timings;
+  /// (frame position in the stream, solver covariance of the ego pose there), due keyframes only.
+  std::vector<std::pair<std::size_t, Matrix6d>> ego_covariances;
 };
 
 /// Input side of the run, shared by every method.

@@ -9,6 +9,7 @@
 // frame), it never touches a scan: tests drive it with synthetic OdometryResults.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct JointStepResult {
   double solve_ms = 0.0;
   int solve_rounds = 0;
   std::string solve_message;   ///< Why a solve was rejected (empty when solve_ok).
+  /// On a keyframe that is due (JointConfig::covariance_every_n_keyframes): the solver's
+  /// covariance of T_world_ego in the ego block's tangent (ego_covariance.hpp).
+  std::optional<Matrix6d> ego_covariance;
 };
 
 class JointBackend {

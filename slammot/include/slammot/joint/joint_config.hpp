@@ -40,6 +40,11 @@ struct JointConfig {
   /// ... or when its final cost exceeds the initial one by this factor.
   double max_cost_increase_ratio = 1.0 + 1e-6;
 
+  // --- consistency check ---
+  /// Every this many keyframes the solver's covariance of the newest keyframe is reported
+  /// (JointStepResult::ego_covariance, for the NEES in results.json). 0: never.
+  int covariance_every_n_keyframes = 10;
+
   // --- offline full-batch smoothing ---
   /// Keep every keyframe, odometry factor, object state and association for smoothedTrajectory().
   /// Memory then grows with the sequence; the online per-frame cost does not.

@@ -33,6 +33,9 @@ struct SlamMotFrameResult {
   bool is_keyframe = false;
   std::vector<TrackOutput> tracks;  ///< Reported tracks (TrackerConfig::max_reported_misses).
   StageTimings timings;
+  /// Solver covariance of T_world_ego on due keyframes (joint.covariance_every_n_keyframes;
+  /// odometry alone for separate/ab3dmot), in the ego block's tangent (ego_covariance.hpp).
+  std::optional<Matrix6d> ego_covariance;
 };
 
 class SlamMot {
