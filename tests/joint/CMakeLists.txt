@@ -3,6 +3,7 @@ slammot_add_test(NAME test_joint
     factors_test.cpp
     marginalization_test.cpp
     ego_covariance_test.cpp
+    ego_decoupling_test.cpp
     solve_guard_test.cpp
     ego_keyframe_window_test.cpp
     joint_backend_test.cpp

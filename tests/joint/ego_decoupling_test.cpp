@@ -1,0 +1,56 @@
+// EgoDecoupling (joint.decouple_ego_below_speed_mps): a parked car seen with noise moves the
+// joint ego estimate away from the odometry unless its track is decoupled; moving cars still
+// inform the ego when only slow tracks are decoupled.
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "slammot/joint/joint_backend.hpp"
+#include "synthetic_joint_sequence.hpp"
+
+namespace slammot {
+namespace {
+
+/// Largest distance between the joint ego output and the odometry's pose over the sequence.
+double maxDeviationFromOdometry(const JointConfig& jc, const std::vector<test::JointSequenceFrame>& seq) {
+  JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < seq.size(); ++k) {
+    const JointStepResult r = backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));
+    worst = std::max(worst, (r.T_world_ego.translation() - seq[k].odometry.T_world_ego.translation()).norm());
+  }
+  return worst;
+}
+
+test::JointScenario scenarioWith(std::vector<test::ConstantVelocityObject> objects) {
+  test::JointScenario s;
+  s.frames = 60;
+  s.step_bias << 0.0, 0.0, 0.0, 0.0, 0.0, 0.001;
+  s.step_sigma << 0.01, 0.01, 0.0, 0.0, 0.0, 0.0005;
+  s.reported_sigma << 0.03, 0.03, 0.01, 0.001, 0.001, 0.003;
+  s.objects = std::move(objects);
+  s.detection_confidence = 0.99;
+  return s;
+}
+
+TEST(EgoDecoupling, ParkedCarsDoNotMoveTheEgoWhenDecoupled) {
+  const auto seq = test::makeJointSequence(
+      scenarioWith({{{20.0, 5.0}, 0.0, 0.0}, {{40.0, -5.0}, 0.0, 0.0}, {{60.0, 5.0}, 0.0, 0.0}}));
+  JointConfig jc;
+  const double coupled = maxDeviationFromOdometry(jc, seq);
+  jc.decouple_ego_below_speed_mps = 1.0;
+  const double decoupled = maxDeviationFromOdometry(jc, seq);
+  EXPECT_GT(coupled, 1e-3);    // the parked cars act as landmarks on the ego
+  EXPECT_LT(decoupled, 1e-6);  // only the odometry is left on the ego
+}
+
+TEST(EgoDecoupling, MovingCarsStillInformTheEgo) {
+  const auto seq = test::makeJointSequence(scenarioWith({{{15.0, 4.0}, 0.0, 12.0}, {{25.0, -4.0}, 0.0, 9.0}}));
+  JointConfig jc;
+  jc.decouple_ego_below_speed_mps = 1.0;
+  EXPECT_GT(maxDeviationFromOdometry(jc, seq), 1e-3);
+}
+
+}  // namespace
+}  // namespace slammot
