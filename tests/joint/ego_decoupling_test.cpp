@@ -35,8 +35,10 @@ test::JointScenario scenarioWith(std::vector<test::ConstantVelocityObject> objec
 }
 
 TEST(EgoDecoupling, ParkedCarsDoNotMoveTheEgoWhenDecoupled) {
-  const auto seq = test::makeJointSequence(
-      scenarioWith({{{20.0, 5.0}, 0.0, 0.0}, {{40.0, -5.0}, 0.0, 0.0}, {{60.0, 5.0}, 0.0, 0.0}}));
+  test::JointScenario s =
+      scenarioWith({{{20.0, 5.0}, 0.0, 0.0}, {{40.0, -5.0}, 0.0, 0.0}, {{60.0, 5.0}, 0.0, 0.0}});
+  s.detection_sigma_m = 0.02;  // two-point initialisation then reads well under 1 m/s
+  const auto seq = test::makeJointSequence(s);
   JointConfig jc;
   const double coupled = maxDeviationFromOdometry(jc, seq);
   jc.decouple_ego_below_speed_mps = 1.0;
