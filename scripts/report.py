@@ -313,7 +313,7 @@ def cell(v, fmt):
 
 def metrics_table(results):
     head = ["method", "MOTA", "MOTP", "HOTA", "DetA", "AssA", "IDSW", "FRAG", "recall",
-            "precision", "ATE RMSE [m]", "ATE mean [m]", "odometry", "association", "solve",
+            "precision", "ATE RMSE [m]", "ATE mean [m]", "ego NEES (95 % band)", "odometry", "association", "solve",
             "core", "sim"]
     out = ["<table><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
     for m in results.get("methods", []):
@@ -323,7 +323,9 @@ def metrics_table(results):
                 cell(m.get("deta"), "{:.4f}"), cell(m.get("assa"), "{:.4f}"),
                 cell(m.get("idsw"), "{}"), cell(m.get("frag"), "{}"),
                 cell(m.get("recall"), "{:.4f}"), cell(m.get("precision"), "{:.4f}"),
-                cell(m.get("ate_rmse"), "{:.3f}"), cell(m.get("ate_mean"), "{:.3f}")]
+                cell(m.get("ate_rmse"), "{:.3f}"), cell(m.get("ate_mean"), "{:.3f}"),
+                cell(m.get("ego_nees_mean"), "{:.2f}") + " (" + cell(m.get("ego_nees_band_low"), "{:.2f}")
+                + "-" + cell(m.get("ego_nees_band_high"), "{:.2f}") + ")"]
         vals += [cell(t.get(k), "{:.2f}") for k in
                  ("odometry_ms", "association_ms", "solve_ms", "core_ms", "sim_ms")]
         out.append("<tr>" + "".join(f"<td>{v}</td>" for v in vals) + "</tr>")

@@ -43,6 +43,8 @@ TEST(ResultsJson, KeysAreExactlyThoseOfDesignSection7) {
   EXPECT_EQ(keysOf(m), (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa",
                                                "idsw", "frag", "recall", "precision",
                                                "id_recovery", "ate_rmse", "ate_mean",
+                                               "ego_nees_mean", "ego_nees_samples",
+                                               "ego_nees_band_low", "ego_nees_band_high",
                                                "timing_ms"}));
   EXPECT_EQ(keysOf(m.at("timing_ms")),
             (std::set<std::string>{"odometry_ms", "association_ms", "solve_ms", "core_ms",
@@ -65,6 +67,26 @@ TEST(ResultsJson, RoundTripsAndWritesNaNAsNull) {
   EXPECT_EQ(back.methods[0].frag, 5);
   EXPECT_DOUBLE_EQ(back.methods[0].timing.sim_ms, 9.5);
   EXPECT_EQ(back.methods[0].id_recovery.at(4), 0.5);
+  EXPECT_TRUE(std::isnan(back.methods[0].ego_nees_mean));  // no covariances: null, 0 samples
+  EXPECT_EQ(back.methods[0].ego_nees_samples, 0);
+}
+
+TEST(ResultsJson, EgoNeesRoundTripsAndOlderFilesWithoutItStillRead) {
+  MethodScores s = sampleScores();
+  s.ego_nees_mean = 6.5;
+  s.ego_nees_samples = 12;
+  s.ego_nees_band_low = 4.1;
+  s.ego_nees_band_high = 8.3;
+  nlohmann::json j = toJson(RunResults{"smoke", 1, {s}});
+  const RunResults back = runResultsFromJson(nlohmann::json::parse(j.dump()), "mem");
+  EXPECT_DOUBLE_EQ(back.methods[0].ego_nees_mean, 6.5);
+  EXPECT_EQ(back.methods[0].ego_nees_samples, 12);
+  EXPECT_DOUBLE_EQ(back.methods[0].ego_nees_band_high, 8.3);
+  for (const char* k : {"ego_nees_mean", "ego_nees_samples", "ego_nees_band_low", "ego_nees_band_high"}) {
+    j["methods"][0].erase(k);
+  }
+  const RunResults old = runResultsFromJson(j, "old/results.json");
+  EXPECT_TRUE(std::isnan(old.methods[0].ego_nees_mean));
 }
 
 TEST(ResultsJson, MissingKeyIsNamed) {
