@@ -47,17 +47,10 @@ std::map<const double*, Column> layColumns(const std::vector<MarginalizationBloc
   return cols;
 }
 
-}  // namespace
-
-std::optional<MarginalPrior> marginalize(const std::vector<MarginalFactor>& factors,
-                                         const std::vector<MarginalizationBlock>& blocks,
-                                         double relative_eps) {
-  int n_keep = 0;
-  int n = 0;
-  const auto cols = layColumns(blocks, &n_keep, &n);
-  if (n_keep == 0) return std::nullopt;
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+/// H = sum J^T J and b = sum J^T r of the factors, in the tangent columns of `cols`.
+void accumulate(const std::vector<MarginalFactor>& factors, const std::map<const double*, Column>& cols,
+                Eigen::MatrixXd* H, Eigen::VectorXd* b) {
+  const int n = static_cast<int>(b->size());
   for (const MarginalFactor& f : factors) {
     const int m = f.cost->num_residuals();
     const auto& sizes = f.cost->parameter_block_sizes();
@@ -80,24 +73,45 @@ std::optional<MarginalPrior> marginalize(const std::vector<MarginalFactor>& fact
       const MarginalBlock& mb = *it->second.block;
       J.middleCols(it->second.offset, mb.tangentSize()) = J_ambient[i] * plusJacobian(mb);
     }
-    H.noalias() += J.transpose() * J;
-    b.noalias() += J.transpose() * r;
+    H->noalias() += J.transpose() * J;
+    b->noalias() += J.transpose() * r;
   }
-  // Schur complement onto the kept columns; H_mm through its eigen-decomposition (pseudo-inverse).
-  const int n_drop = n - n_keep;
-  Eigen::MatrixXd H_star = H.topLeftCorner(n_keep, n_keep);
-  Eigen::VectorXd b_star = b.head(n_keep);
-  if (n_drop > 0) {
-    const Eigen::MatrixXd H_mm = 0.5 * (H.bottomRightCorner(n_drop, n_drop) +
-                                        H.bottomRightCorner(n_drop, n_drop).transpose());
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H_mm);
-    const double eps_m = relative_eps * std::max(es.eigenvalues().maxCoeff(), 0.0);
-    const Eigen::VectorXd inv = (es.eigenvalues().array() > eps_m).select(es.eigenvalues().cwiseInverse(), 0.0);
-    const Eigen::MatrixXd H_mm_inv = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
-    const Eigen::MatrixXd H_km = H.topRightCorner(n_keep, n_drop);
-    H_star -= H_km * H_mm_inv * H_km.transpose();
-    b_star -= H_km * H_mm_inv * b.tail(n_drop);
-  }
+}
+
+/// H* and b* of the header: the dropped columns (after the first n_keep) eliminated, H_mm through
+/// its eigen-decomposition (pseudo-inverse).
+void schurComplement(const Eigen::MatrixXd& H, const Eigen::VectorXd& b, int n_keep, double relative_eps,
+                     Eigen::MatrixXd* H_star, Eigen::VectorXd* b_star) {
+  const int n_drop = static_cast<int>(b.size()) - n_keep;
+  *H_star = H.topLeftCorner(n_keep, n_keep);
+  *b_star = b.head(n_keep);
+  if (n_drop == 0) return;
+  const Eigen::MatrixXd H_mm = 0.5 * (H.bottomRightCorner(n_drop, n_drop) +
+                                      H.bottomRightCorner(n_drop, n_drop).transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H_mm);
+  const double eps_m = relative_eps * std::max(es.eigenvalues().maxCoeff(), 0.0);
+  const Eigen::VectorXd inv = (es.eigenvalues().array() > eps_m).select(es.eigenvalues().cwiseInverse(), 0.0);
+  const Eigen::MatrixXd H_mm_inv = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+  const Eigen::MatrixXd H_km = H.topRightCorner(n_keep, n_drop);
+  *H_star -= H_km * H_mm_inv * H_km.transpose();
+  *b_star -= H_km * H_mm_inv * b.tail(n_drop);
+}
+
+}  // namespace
+
+std::optional<MarginalPrior> marginalize(const std::vector<MarginalFactor>& factors,
+                                         const std::vector<MarginalizationBlock>& blocks,
+                                         double relative_eps) {
+  int n_keep = 0;
+  int n = 0;
+  const auto cols = layColumns(blocks, &n_keep, &n);
+  if (n_keep == 0) return std::nullopt;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  accumulate(factors, cols, &H, &b);
+  Eigen::MatrixXd H_star;
+  Eigen::VectorXd b_star;
+  schurComplement(H, b, n_keep, relative_eps, &H_star, &b_star);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H_star + H_star.transpose()));
   const double eps = relative_eps * std::max(es.eigenvalues().maxCoeff(), 0.0);
   std::vector<int> keep_idx;
