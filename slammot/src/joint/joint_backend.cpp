@@ -10,6 +10,7 @@
 #include <ceres/solver.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/solve_guard.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
@@ -115,10 +116,15 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
   bool hold_ego = false;
-  for (int round = 0; round < std::max(1, tracker_config_.max_association_rounds); ++round) {
+  const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
+  EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
+                           [this](const double* block) { return ego_.heldCopy(block); }};
+  const int max_rounds = std::max(1, tracker_config_.max_association_rounds);
+  const bool want_covariance = anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
+  for (int round = 0; round < max_rounds; ++round) {
     ceres::Problem problem;
-    ego_.addToProblem(problem, hold_ego);
-    objects_.addToProblem(problem);  // Eq. 10-12 (needs the ego blocks already in)
+    ego_.addToProblem(problem, hold_ego, decouple);
+    objects_.addToProblem(problem, decouple ? &decoupling : nullptr);  // Eq. 10-12 (after the ego blocks)
     const auto t_solve = Clock::now();
     const GuardedSolveResult g =
         guardedSolve(options, problem, config_.max_cost_increase_ratio, hold_ego ? SolutionCheck{} : ego_moved_too_far);
@@ -135,6 +141,8 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
       }
     }
     const bool changed = objects_.resolveAssociations();  // before `problem` goes away
+    const bool last = !changed || !g.ok || round + 1 >= max_rounds;
+    if (last && want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
     if (!changed || !g.ok) break;
   }
   manager_.step(objects_);

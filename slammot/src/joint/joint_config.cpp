@@ -17,6 +17,9 @@ void requirePositive(double v, const char* field) {
 
 void validateJointConfig(const JointConfig& c) {
   if (c.window_keyframes < 2) throw std::invalid_argument("JointConfig.window_keyframes must be >= 2");
+  if (!(c.decouple_ego_below_speed_mps >= 0.0) || !std::isfinite(c.decouple_ego_below_speed_mps)) {
+    throw std::invalid_argument("JointConfig.decouple_ego_below_speed_mps must be finite and >= 0");
+  }
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
   requirePositive(c.prior_sigma_rotation_rad, "prior_sigma_rotation_rad");
   requirePositive(c.min_odometry_sigma_translation_m, "min_odometry_sigma_translation_m");
@@ -28,6 +31,9 @@ void validateJointConfig(const JointConfig& c) {
   requirePositive(c.max_ego_correction_rad, "max_ego_correction_rad");
   if (!(c.max_cost_increase_ratio >= 1.0)) {
     throw std::invalid_argument("JointConfig.max_cost_increase_ratio must be >= 1");
+  }
+  if (c.covariance_every_n_keyframes < 0) {
+    throw std::invalid_argument("JointConfig.covariance_every_n_keyframes must be >= 0");
   }
   if (c.batch_max_iterations < 1) throw std::invalid_argument("JointConfig.batch_max_iterations must be >= 1");
 }

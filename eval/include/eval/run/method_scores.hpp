@@ -36,6 +36,12 @@ struct MethodScores {
   std::map<int, int> id_recovery_gaps; ///< Gap length k -> number of gaps seen (not in JSON).
   double ate_rmse = kNaN;              ///< Unaligned from the known start (m).
   double ate_mean = kNaN;
+  /// Mean ego NEES at the due keyframes (ego_covariance.hpp), their count and the 95 % band of
+  /// a consistent estimator's mean (NaN / 0 without covariances).
+  double ego_nees_mean = kNaN;
+  int ego_nees_samples = 0;
+  double ego_nees_band_low = kNaN;
+  double ego_nees_band_high = kNaN;
   TimingSummary timing;
   /// The same figures per KITTI evaluation class (car, pedestrian, cyclist), each scored on the
   /// GT objects and tracks of that class only; empty in a class entry itself and in results
