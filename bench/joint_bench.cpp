@@ -1,5 +1,5 @@
-// Per-frame cost of the tightly coupled core with 30 tracks (DESIGN 6: <= 15 ms on 2 cores, flat
-// in sequence length):
+// Per-frame cost of the tightly coupled core with 30 tracks (docs/targets.md: <= 15 ms on 2 cores,
+// flat in sequence length):
 //  - BM_JointBackend30Tracks: the joint graph alone (association + solve), synthetic odometry.
 //  - BM_JointBackendLongRun: 3000 frames in one pass; mean wall and thread-CPU ms per 500-frame
 //    bucket and peak RSS growth as counters, to show the cost and memory stay flat.

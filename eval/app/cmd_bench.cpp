@@ -1,4 +1,5 @@
-// `slammot bench [SCENARIO] [--frames N]`: simulator cost per frame, stage by stage (DESIGN 6-7).
+// `slammot bench [SCENARIO] [--frames N]`: simulator cost per frame, stage by stage (docs/cli.md,
+// docs/targets.md).
 
 #include <algorithm>
 #include <cstdio>
@@ -42,8 +43,8 @@ int runBench(const BenchOptions& o) {
     return 1;
   }
   const char* names[5] = {"SUMO step", "scene update", "ray cast", "GT / visibility", "whole frame"};
-  // DESIGN 6 targets on the mean per frame (0: none); a missed one is marked, not an error, since
-  // a loaded machine misses it without any regression in the code.
+  // docs/targets.md's targets on the mean per frame (0: none); a missed one is marked, not an
+  // error, since a loaded machine misses it without any regression in the code.
   const double targets[5] = {0, 0, 5, 0, 15};
   int missed = 0;
   std::printf("slammot bench: %s, %zu frames, sensor %s (%d rays/scan), %.0f points/frame\n",

@@ -1,6 +1,6 @@
 // `slammot eval --gt DIR --results DIR [--seqmap FILE] [--class car|pedestrian|cyclist|all]
 //  [--iou 0.25] [--similarity iou3d|bev|center] [--sweep] [--out DIR]`: scores any KITTI-format
-// tracking results the way AB3DMOT's 3D devkit and TrackEval do (DESIGN 5, 7).
+// tracking results the way AB3DMOT's 3D devkit and TrackEval do (docs/metrics.md, docs/cli.md).
 
 #include <iostream>
 #include <memory>

@@ -1,4 +1,4 @@
-// `slammot export SCENARIO --out DIR [--sequence 0000] [--frames N] [--seed N]` (DESIGN 7).
+// `slammot export SCENARIO --out DIR [--sequence 0000] [--frames N] [--seed N]` (docs/cli.md).
 
 #include <iostream>
 

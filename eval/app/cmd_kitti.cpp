@@ -1,5 +1,5 @@
 // `slammot kitti --root DIR --detections DIR [--seqmap FILE] [--poses DIR] [--method ...]
-// [--out DIR]` (DESIGN 7, issue 9).
+// [--out DIR]` (docs/cli.md, issue 9).
 
 #include <iostream>
 #include <memory>

@@ -1,4 +1,4 @@
-// `slammot run [SCENARIO] [--method ...] [--seed N] [--out DIR] [--frames N] ...` (DESIGN 7).
+// `slammot run [SCENARIO] [--method ...] [--seed N] [--out DIR] [--frames N] ...` (docs/cli.md).
 
 #include <iostream>
 

@@ -1,4 +1,4 @@
-// The `slammot` CLI (DESIGN 7): run | export | kitti | eval | sweep | bench.
+// The `slammot` CLI (docs/cli.md): run | export | kitti | eval | sweep | bench.
 // Exit codes (README "Exit codes"): 0 done, 1 input or runtime error, 2 usage or configuration.
 
 #include <algorithm>

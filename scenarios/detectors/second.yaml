@@ -1,7 +1,7 @@
 # SECOND-like detector profile (equal to detectorProfileByName("second"), checked by tests/detector).
 # Scores in [0, 1]. No measured data: scaled from the PointRCNN measurement (see pointrcnn.yaml).
 #
-# Model (sim/include/sim/detector/detector_model.hpp, DESIGN 3):
+# Model (sim/include/sim/detector/detector_model.hpp, docs/simulation.md):
 #   p_det = recall_max * sigmoid(k (log(n+1) - log(n50+1))) * (1 - drop (1 - vf)), 0 at 0 points
 #   centre sigma = (base + per_m * range) * (1 + gain (1 - vf)), along / across the ray, AR(1) in time
 #   score s = offset + iou_gain (IoU - iou_ref) + points_gain min(log((n+1)/(n50+1)), sat) + AR(1) noise

@@ -1,5 +1,5 @@
-# Detector profile x random-miss rate (Markov on/off misses, DESIGN 3) for every method, three
-# seeds each, no forced gaps: how the methods degrade as the detector gets worse.
+# Detector profile x random-miss rate (Markov on/off misses, docs/simulation.md) for every method,
+# three seeds each, no forced gaps: how the methods degrade as the detector gets worse.
 scenario: intersection-occlusion
 methods: all
 seeds: {from: 1, to: 3}

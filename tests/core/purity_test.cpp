@@ -1,5 +1,5 @@
-// The core stays pure (DESIGN 1): nothing under slammot/ may include SUMO, Embree, yaml, file or
-// console streams, or anything from sim/ or eval/.
+// The core stays pure (docs/method.md, "Pipeline"): nothing under slammot/ may include SUMO,
+// Embree, yaml, file or console streams, or anything from sim/ or eval/.
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 #pragma once
-// Where runs write their outputs (DESIGN 7: default runs/<scenario>-<time>/).
+// Where runs write their outputs (docs/cli.md: default runs/<scenario>-<time>/).
 
 #include <ctime>
 #include <filesystem>

@@ -1,8 +1,8 @@
 #pragma once
-// The simulated frame stream (DESIGN 1, 3): SUMO traffic + Embree LiDAR + exact ground truth.
-// Frame k covers the sweep [t_k, t_k + 0.1 s]: SUMO states at both ends drive the ego's sweep
-// motion and the objects' motion blur; ground truth is at sweep start. Detections stay empty: the
-// detector emulator is applied on top by the driver.
+// The simulated frame stream (docs/simulation.md): SUMO traffic + Embree LiDAR + exact ground
+// truth. Frame k covers the sweep [t_k, t_k + 0.1 s]: SUMO states at both ends drive the ego's
+// sweep motion and the objects' motion blur; ground truth is at sweep start. Detections stay empty:
+// the detector emulator is applied on top by the driver.
 
 #include <cstdint>
 #include <map>

@@ -124,7 +124,7 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
     const bool seen = standardNormalCdf(st.detect_latent) < p_det;
     if (!seen || st.random_miss_off || inForcedGap(obj.id, gt.index)) continue;
 
-    // Centre error in ray coordinates (DESIGN 3): larger along the ray than across it.
+    // Centre error in ray coordinates (docs/simulation.md): larger along the ray than across it.
     const Eigen::Vector2d ray =
         range_m > 1e-6 ? Eigen::Vector2d(gt_box.center_m.head<2>() / range_m) : Eigen::Vector2d::UnitX();
     const Eigen::Vector2d across(-ray.y(), ray.x());

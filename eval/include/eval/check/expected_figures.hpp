@@ -4,7 +4,7 @@
 //   expected:
 //     frames: 150                 # the shortened run the figures apply to (first N frames)
 //     conf: {mota_min: 0.8, hota_min: 0.6, idsw_max: 12, ate_rmse_max_m: 0.5}
-//     ...                         # one entry per method of DESIGN 4.8, every bound optional
+//     ...                         # one entry per method of docs/method.md, every bound optional
 //
 // and the check of a scored method against them, parsed from the raw text that sim::Scenario keeps
 // (`expected_yaml`). Shared by the regression test (tests/regression) and `slammot check`.

@@ -1,5 +1,5 @@
 #pragma once
-// A simulated run written to disk in KITTI tracking layout (DESIGN 1, 7: `slammot export`):
+// A simulated run written to disk in KITTI tracking layout (docs/cli.md: `slammot export`):
 //   <out>/velodyne/<seq>/<frame %06d>.bin   float32 x y z reflectance, LiDAR frame
 //   <out>/label_02/<seq>.txt                 17-column tracking labels, rectified camera frame
 //   <out>/calib/<seq>.txt                    synthetic KITTI-like calibration, original spelling

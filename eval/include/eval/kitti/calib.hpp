@@ -1,5 +1,6 @@
 #pragma once
-// KITTI tracking calibration files (calib/<seq>.txt), both spellings (DESIGN 2).
+// KITTI tracking calibration files (calib/<seq>.txt), both spellings
+// (docs/frames-and-conventions.md, "KITTI tracking data").
 
 #include <filesystem>
 #include <string>

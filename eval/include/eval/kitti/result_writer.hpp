@@ -1,6 +1,7 @@
 #pragma once
-// KITTI tracking result files from tracker outputs (DESIGN 2): 18 columns, rectified camera
-// frame, a real 2D box (3D corners projected with P2, clipped to the image) and a per-track score.
+// KITTI tracking result files from tracker outputs (docs/frames-and-conventions.md): 18 columns,
+// rectified camera frame, a real 2D box (3D corners projected with P2, clipped to the image) and a
+// per-track score.
 
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// Raw detector score -> calibrated confidence c_det in [0, 1] (DESIGN 2). The mapping is stated
-// per detector in configuration; no range is ever assumed.
+// Raw detector score -> calibrated confidence c_det in [0, 1] (docs/frames-and-conventions.md). The
+// mapping is stated per detector in configuration; no range is ever assumed.
 
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// `slammot kitti` (DESIGN 7): replay a KITTI tracking root, write per-method result folders,
+// `slammot kitti` (docs/cli.md): replay a KITTI tracking root, write per-method result folders,
 // results.json, and print the evaluation table.
 
 #include <ostream>

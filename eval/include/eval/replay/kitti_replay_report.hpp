@@ -30,10 +30,11 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
                                                    const KittiReplayResult& result,
                                                    const KittiReplayReportConfig& report_config);
 
-/// results.json (DESIGN 7): {"command": "kitti", "mode", "ego_motion", "score_calibration", ...,
-/// "methods": [{"method", <Car metrics at the first threshold: mota, motp, hota, deta, assa, idsw,
-/// frag, recall, precision, samota, best_mota>, "timing_ms": {...}, "frames", "replay_s",
-/// "ms_per_frame", "evaluations": [<per class and threshold, with "sequences">]}]}.
+/// results.json (docs/results-json.md): {"command": "kitti", "mode", "ego_motion",
+/// "score_calibration", ..., "methods": [{"method", <Car metrics at the first threshold: mota,
+/// motp, hota, deta, assa, idsw, frag, recall, precision, samota, best_mota>, "timing_ms": {...},
+/// "frames", "replay_s", "ms_per_frame", "evaluations": [<per class and threshold, with
+/// "sequences">]}]}.
 nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiReplayResult& result,
                                const std::vector<KittiMethodReport>& reports);
 /// One line per method, class and threshold: MOTA MOTP IDSW FRAG HOTA DetA AssA sAMOTA bestMOTA.

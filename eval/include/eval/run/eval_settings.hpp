@@ -1,8 +1,8 @@
 #pragma once
-// How a run is scored: a scenario's `evaluation:` YAML block (DESIGN 5), turned into a struct at
-// the edge. Keys (all optional): iou_threshold, similarity (iou3d | iou_bev | center_distance),
-// max_center_distance_m, min_points_on_object (alias min_points), max_range_m, max_recovery_gap,
-// detected_iou.
+// How a run is scored: a scenario's `evaluation:` YAML block (docs/metrics.md), turned into a
+// struct at the edge. Keys (all optional): iou_threshold, similarity (iou3d | iou_bev |
+// center_distance), max_center_distance_m, min_points_on_object (alias min_points), max_range_m,
+// max_recovery_gap, detected_iou.
 
 #include <string>
 

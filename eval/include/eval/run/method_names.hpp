@@ -1,5 +1,5 @@
 #pragma once
-// The method names of DESIGN 4.8 and the `--method` selection syntax.
+// The method names of docs/method.md ("The methods compared") and the `--method` selection syntax.
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
-// One method of DESIGN 4.8 as the run loop drives it: frame in, ego pose + tracks + timings out.
-// Each method is the SLAMMOT pipeline (slammot::SlamMot) with its own odometry, unless the ego
-// poses are given by a shared stage (ground truth: tracking-only evaluation), computed once per
-// frame for every method.
+// One method of docs/method.md ("The methods compared") as the run loop drives it: frame in, ego
+// pose + tracks + timings out. Each method is the SLAMMOT pipeline (slammot::SlamMot) with its own
+// odometry, unless the ego poses are given by a shared stage (ground truth: tracking-only
+// evaluation), computed once per frame for every method.
 
 #include <memory>
 #include <string>

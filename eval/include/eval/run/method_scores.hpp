@@ -1,6 +1,6 @@
 #pragma once
-// The figures of one method in one run: exactly the results.json entry of DESIGN 7, plus the gap
-// counts behind the ID recovery rates (for the CSV and the pooled rate in the table).
+// The figures of one method in one run: exactly the results.json entry of docs/results-json.md,
+// plus the gap counts behind the ID recovery rates (for the CSV and the pooled rate in the table).
 
 #include <limits>
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// The ego trajectories of a run as files under trajectories/ (DESIGN 7): per method and for the
+// The ego trajectories of a run as files under trajectories/ (docs/cli.md): per method and for the
 // ground truth, TUM (`<name>_ego.tum`) and KITTI odometry layout (`<name>_ego_lidar.txt`), 6-DoF
 // poses of the LiDAR (= ego) frame in the scenario's world frame, plus FRAMES.txt saying so.
 // Estimates are moved by the known start (knownStartAlignment) like the static map, so

@@ -1,8 +1,8 @@
 #pragma once
-// Detector emulator (DESIGN 3): turns what the ray caster saw of each ground-truth object into the
-// detections a real 3D detector would give, with occlusion-driven and Markov misses, range- and
-// occlusion-dependent AR(1) box errors, IoU-informed scores, clutter false positives and forced
-// gaps.
+// Detector emulator (docs/simulation.md): turns what the ray caster saw of each ground-truth object
+// into the detections a real 3D detector would give, with occlusion-driven and Markov misses,
+// range- and occlusion-dependent AR(1) box errors, IoU-informed scores, clutter false positives and
+// forced gaps.
 
 #include <cstdint>
 #include <random>

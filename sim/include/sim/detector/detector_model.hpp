@@ -1,6 +1,6 @@
 #pragma once
-// The emulator's closed-form pieces (DESIGN 3), kept apart from its random state so that tests can
-// compare measured statistics against them.
+// The emulator's closed-form pieces (docs/simulation.md), kept apart from its random state so that
+// tests can compare measured statistics against them.
 
 #include <cstdint>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Static geometry of a simulated world (DESIGN 3): ground, buildings, obstacles. Built into the
-// Embree scene once per run.
+// Static geometry of a simulated world (docs/simulation.md, "Scene"): ground, buildings, obstacles.
+// Built into the Embree scene once per run.
 
 #include <vector>
 

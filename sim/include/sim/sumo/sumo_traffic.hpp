@@ -1,7 +1,7 @@
 #pragma once
-// SUMO in-process through libsumo (one simulation per process: libsumo is global state, DESIGN 2).
-// Starts with the options the design requires, follows the ego with a context subscription, and
-// reports every vehicle near it as SUMO sees it (front bumper, navigation angle).
+// SUMO in-process through libsumo (one simulation per process: libsumo is global state). Starts
+// with the options docs/frames-and-conventions.md ("SUMO") requires, follows the ego with a context
+// subscription, and reports every vehicle near it as SUMO sees it (front bumper, navigation angle).
 
 #include <optional>
 #include <string>

@@ -1,5 +1,6 @@
 #pragma once
-// Frame/box conversions between SUMO, KITTI and the project's conventions (DESIGN 2).
+// Frame/box conversions between SUMO, KITTI and the project's conventions
+// (docs/frames-and-conventions.md).
 // Each is one tested function.
 
 #include <Eigen/Core>
@@ -19,11 +20,11 @@ struct SumoVehiclePose {
   double height_m = 1.5;
 };
 
-/// yaw_ENU = pi/2 - angle (DESIGN 2), wrapped to [-pi, pi).
+/// yaw_ENU = pi/2 - angle (docs/frames-and-conventions.md, "SUMO"), wrapped to [-pi, pi).
 double sumoAngleToEnuYaw(double angle_deg);
 /// Centre box in the SUMO network frame (ENU): centre = front - (L/2) heading, z = z_front -
 /// sin(slope) L/2 + H/2. On a slope the horizontal offset is (L/2) cos(slope), the exact geometry
-/// (DESIGN 2 drops the cosine; the difference is 3 mm at 5% grade).
+/// (the usual approximation drops the cosine; the difference is 3 mm at 5% grade).
 Box3 sumoToBox(const SumoVehiclePose& pose);
 
 /// A KITTI label box: bottom centre in the rectified camera frame, h/w/l, rotation_y.

@@ -9,7 +9,8 @@ namespace slammot {
 struct Detection {
   Box3 box_sensor;                         ///< In the LiDAR frame of the scan it came from.
   ObjectClass cls = ObjectClass::kCar;
-  double confidence = 0.0;                 ///< Calibrated c_det in [0, 1] (DESIGN 2).
+  /// Calibrated c_det in [0, 1] (docs/frames-and-conventions.md, "Detector scores and c_det").
+  double confidence = 0.0;
   double raw_score = 0.0;                  ///< The detector's own score (logit, [0,1], ...).
 };
 

@@ -1,8 +1,8 @@
 #pragma once
-// What the optional offline full-batch smoothing pass (DESIGN 4.7) needs: every keyframe with its
-// odometry factor, every frame's anchor (keyframe + T_kf_ego) and its detections in that
-// keyframe, and every object state with the detection it was finally tied to. smooth() rebuilds
-// the whole graph of Eq. 13 (associations held) and solves it once.
+// What the optional offline full-batch smoothing pass (docs/method.md) needs: every keyframe with
+// its odometry factor, every frame's anchor (keyframe + T_kf_ego) and its detections in that
+// keyframe, and every object state with the detection it was finally tied to. smooth() rebuilds the
+// whole graph of Eq. 13 (associations held) and solves it once.
 
 #include <map>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Boxes whose points the odometry leaves out (dynamic-point removal, DESIGN 4.1): the current
+// Boxes whose points the odometry leaves out (dynamic-point removal, docs/method.md): the current
 // tracks predicted (CTRV) to the new scan's time and seen from the predicted ego pose, plus the
 // scan's own detections. All in the sensor frame of the new scan.
 

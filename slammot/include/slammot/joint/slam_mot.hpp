@@ -1,8 +1,8 @@
 #pragma once
-// The SLAMMOT pipeline (paper Sec. III; DESIGN 4): per Frame (points + detections, sensor frame),
-// dynamic-point removal with the current tracks and the frame's detections, LiDAR odometry, then
-// either the joint ego-object graph (conf, conf-pred, fg3dmot) or tracking on the odometry poses
-// (separate, ab3dmot). Returns per frame the ego pose, the tracks and the stage timings.
+// The SLAMMOT pipeline (paper Sec. III; docs/method.md): per Frame (points + detections, sensor
+// frame), dynamic-point removal with the current tracks and the frame's detections, LiDAR odometry,
+// then either the joint ego-object graph (conf, conf-pred, fg3dmot) or tracking on the odometry
+// poses (separate, ab3dmot). Returns per frame the ego pose, the tracks and the stage timings.
 
 #include <memory>
 #include <optional>

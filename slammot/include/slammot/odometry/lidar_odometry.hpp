@@ -1,5 +1,5 @@
 #pragma once
-// LiDAR odometry and mapping (paper Sec. III-B; DESIGN 4.1): per scan, filter and downsample,
+// LiDAR odometry and mapping (paper Sec. III-B; docs/method.md): per scan, filter and downsample,
 // drop points inside dynamic boxes, deskew with the constant-velocity motion, register to the
 // local voxel-hash map from the constant-velocity prediction, update the map, pick keyframes.
 

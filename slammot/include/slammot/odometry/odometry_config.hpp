@@ -1,5 +1,5 @@
 #pragma once
-// Configuration of the LiDAR odometry (DESIGN 4.1, paper Sec. III-B): KISS-ICP-like scan-to-map
+// Configuration of the LiDAR odometry (docs/method.md, paper Sec. III-B): KISS-ICP-like scan-to-map
 // ICP (point-to-plane where the map is planar) on a voxel-hash local map, with deskew,
 // dynamic-point removal and keyframes.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Prediction confidence c_pre (Eq. 1 and 7), read as an exponential filter (DESIGN 4.3):
+// Prediction confidence c_pre (Eq. 1 and 7), read as an exponential filter (docs/method.md):
 //   predicted (Eq. 1):  c_hat_k = c_{k-1} - alpha c_{k-1} = (1 - alpha) c_{k-1}
 //   matched   (Eq. 7):  c_k = c_hat_k + alpha c_det,k
 //   missed:             c_k = c_hat_k

@@ -9,7 +9,7 @@
 
 namespace slammot {
 
-/// The tracking methods compared in every table (DESIGN 4.8).
+/// The tracking methods compared in every table (docs/method.md, "The methods compared").
 enum class TrackerMethod {
   kConf,      ///< Full method: prediction confidence + detection covariance from c_det.
   kConfPred,  ///< Prediction confidence only, Sigma_j = Gamma (the paper's Conf SLAMMOT#).
@@ -22,7 +22,7 @@ std::optional<TrackerMethod> parseTrackerMethod(std::string_view name);
 std::string_view toString(TrackerMethod method);
 
 /// Gamma: the detector's base covariance, expressed along/across the sensor ray of each detection
-/// (box centre noise is larger along the ray; see notes/simulation-stack.md section 4).
+/// (box centre noise is larger along the ray; see docs/simulation.md, "Detector emulator").
 struct DetectionNoiseConfig {
   double sigma_along_ray_m = 0.30;
   double sigma_across_ray_m = 0.20;
@@ -102,7 +102,7 @@ ClassModels defaultClassModels();
 struct TrackerConfig {
   TrackerMethod method = TrackerMethod::kConf;
 
-  // Confidence (Eq. 1, 5, 7; DESIGN 4.3-4.5).
+  // Confidence (Eq. 1, 5, 7; docs/method.md).
   double alpha = 0.03;                  ///< Prediction-confidence filter rate.
   double beta = 80.0;                   ///< Sigma_j = Gamma (1 - c_det) beta.
   double gate_sigma = 6.5;              ///< Association when c_pre ||.||^2 < gate_sigma (Eq. 7).
