@@ -40,7 +40,8 @@ const Table<ClassModel>& classModelFields() {
       SLAMMOT_FIELD(S, prediction_gate_accel_across_mps2), SLAMMOT_FIELD(S, birth_min_confidence),
       SLAMMOT_FIELD(S, confirm_hits), SLAMMOT_FIELD(S, report_min_mean_confidence),
       SLAMMOT_FIELD(S, tentative_max_missed_frames), SLAMMOT_FIELD(S, max_missed_frames),
-      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps)};
+      SLAMMOT_FIELD(S, max_reported_misses), SLAMMOT_FIELD(S, birth_max_speed_mps),
+      SLAMMOT_FIELD(S, duplicate_min_bev_iou)};
   return t;
 }
 
@@ -61,7 +62,8 @@ const Table<TrackerConfig>& trackerFields() {
       SLAMMOT_FIELD(S, unknown_ego_gate_accel_across_mps2),
       SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),
       SLAMMOT_FIELD(S, correct_yaw_flips), SLAMMOT_FIELD(S, window_frames),
-      SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds)};
+      SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds),
+      SLAMMOT_FIELD(S, flood_warning_detections)};
   return t;
 }
 

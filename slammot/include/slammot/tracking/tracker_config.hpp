@@ -88,6 +88,9 @@ struct ClassModel {
   /// ended track N false positives). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
   int max_reported_misses = 2;
   double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
+  /// Two confirmed tracks of the class whose BEV boxes overlap at least this much follow one
+  /// object and one of them ends (duplicate_tracks.hpp); 0 = off (fg3dmot, ab3dmot as published).
+  double duplicate_min_bev_iou = 0.5;
 };
 
 struct ClassModels {
@@ -147,6 +150,9 @@ struct TrackerConfig {
   int window_frames = 5;                  ///< Object states per track kept; the oldest is fixed.
   int solver_max_iterations = 10;
   int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
+  /// The driver warns when a frame brings more detections than this: association and the solve
+  /// grow with the count (a detector run at a very low threshold, a flood of clutter).
+  int flood_warning_detections = 500;
 
   // A stream without ego poses (sensor frame): the ego's own motion shows as object motion that
   // CTRV cannot explain (a turn swings every object sideways, braking shifts it along the ray).
