@@ -9,8 +9,7 @@ namespace slammot::test {
 
 inline std::filesystem::path sourceDir() { return SLAMMOT_SOURCE_DIR; }
 
-/// SLAMMOT_SHARED_DIR/kitti (the shared data folder beside the repository, tests/CMakeLists.txt),
-/// or $SLAMMOT_KITTI_DIR when set.
+/// SLAMMOT_SHARED_DIR/kitti (the shared data folder beside the repository), or $SLAMMOT_KITTI_DIR.
 inline std::filesystem::path kittiDir() {
   if (const char* env = std::getenv("SLAMMOT_KITTI_DIR")) return env;
   return std::filesystem::path(SLAMMOT_SHARED_DIR) / "kitti";

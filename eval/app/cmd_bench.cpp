@@ -1,5 +1,4 @@
-// `slammot bench [SCENARIO] [--frames N]`: simulator cost per frame, stage by stage (docs/cli.md,
-// docs/targets.md).
+// `slammot bench [SCENARIO] [--frames N]`: simulator cost per frame by stage (docs/targets.md).
 
 #include <algorithm>
 #include <cstdio>

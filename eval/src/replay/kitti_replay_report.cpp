@@ -100,8 +100,7 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
       if (r.method != m.method) continue;
       mj["evaluations"] = nlohmann::json::array();
       for (const KittiClassReport& c : r.reports) mj["evaluations"].push_back(toJson(c));
-      // The headline keys of a run's results.json (docs/results-json.md): Car at the first
-      // threshold.
+      // The headline keys of a run's results.json (docs/results-json.md): Car, first threshold.
       if (!r.reports.empty()) {
         const nlohmann::json first = toJson(r.reports.front());
         mj["headline"] = {{"class", first["class"]}, {"iou_threshold", first["iou_threshold"]}};

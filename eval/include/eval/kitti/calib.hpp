@@ -1,6 +1,5 @@
 #pragma once
-// KITTI tracking calibration files (calib/<seq>.txt), both spellings
-// (docs/frames-and-conventions.md, "KITTI tracking data").
+// Tracking calibration files (calib/<seq>.txt), both spellings (docs/frames-and-conventions.md).
 
 #include <filesystem>
 #include <string>

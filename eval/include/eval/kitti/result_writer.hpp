@@ -1,7 +1,6 @@
 #pragma once
 // KITTI tracking result files from tracker outputs (docs/frames-and-conventions.md): 18 columns,
-// rectified camera frame, a real 2D box (3D corners projected with P2, clipped to the image) and a
-// per-track score.
+// rectified camera frame, a real 2D box (corners projected with P2, clipped), a per-track score.
 
 #include <filesystem>
 #include <string>

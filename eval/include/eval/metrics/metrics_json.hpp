@@ -1,7 +1,6 @@
 #pragma once
-// JSON and CSV builders for the metric results, with the key names of docs/results-json.md
-// (lowercase snake case: mota, motp, hota, deta, assa, idsw, frag, recall, precision, ...). Reused
-// by the driver.
+// JSON and CSV builders for the metric results, key names as in docs/results-json.md (lowercase
+// snake case: mota, motp, hota, deta, assa, idsw, frag, recall, precision, ...). For the driver.
 
 #include <string>
 #include <vector>
@@ -28,8 +27,7 @@ nlohmann::json toJson(const RecallSweepResult& r);
 /// ate_rmse, ate_mean, ate_max, ate_aligned_rmse/mean/max, rpe_trans_rmse_m, rpe_rot_rmse_deg,
 /// rpe_trans_mean_m, rpe_rot_mean_deg, rpe_trans_pct, rpe_rot_deg_per_100m, rpe_segments.
 nlohmann::json toJson(const TrajectoryErrorResult& r);
-/// results.json's "id_recovery" (docs/results-json.md): {"1": rate, "2": rate, ...} (gap length in
-/// frames -> rate).
+/// results.json's "id_recovery" (docs/results-json.md): {"1": rate, ...} gap frames k -> rate.
 nlohmann::json idRecoveryRates(const IdRecoveryResult& r);
 /// Rates plus counts: {"rates": {...}, "gaps": {...}, "recovered": {...}, "total_rate": ...}.
 nlohmann::json toJson(const IdRecoveryResult& r);

@@ -1,7 +1,6 @@
 #pragma once
-// results.json (docs/results-json.md): {"scenario", "seed", "methods": [{"method", "mota", ...,
-// "timing_ms"}]}. Key names are stable: tests, sweeps and users' scripts read them. NaN is written
-// as null.
+// results.json (docs/results-json.md): {"scenario", "seed", "methods": [{"method", "mota", ...}]}.
+// Key names are stable: tests, sweeps and users' scripts read them. NaN is written as null.
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,5 @@
 #pragma once
-// Spinning LiDAR model parameters (docs/simulation.md, "LiDAR"). Defaults are a Velodyne HDL-64E S3
-// at 10 Hz.
+// Spinning LiDAR model parameters (docs/simulation.md). Defaults: a Velodyne HDL-64E S3 at 10 Hz.
 
 #include <cstdint>
 #include <filesystem>

@@ -1,10 +1,9 @@
 #pragma once
-// Visible fraction per object (docs/simulation.md, "Visibility"): rays that hit the object in the
-// scan / rays that would hit it if every other object were removed. Only rays that can reach the
-// object's swept box are considered; for each, the unoccluded answer is an exact ray-box test
-// against the object (the same interpolated transform Embree uses) compared with the static
-// geometry behind: the scan's own hit when that was static, else a re-cast against the static scene
-// alone.
+// Visible fraction per object (docs/simulation.md): rays that hit the object in the scan / rays
+// that would hit it with every other object removed. Only rays that can reach the object's swept
+// box count; for each, the unoccluded answer is an exact ray-box test against the object (the
+// same interpolated transform Embree uses) compared with the static geometry behind: the scan's
+// own hit when that was static, else a re-cast against the static scene alone.
 
 #include <vector>
 

@@ -1,6 +1,5 @@
 #pragma once
-// Frame/box conversions between SUMO, KITTI and the project's conventions
-// (docs/frames-and-conventions.md).
+// Frame/box conversions between SUMO, KITTI and our conventions (docs/frames-and-conventions.md).
 // Each is one tested function.
 
 #include <Eigen/Core>

@@ -1,6 +1,5 @@
 #pragma once
-// Configuration of the joint ego-object factor graph (paper Sec. III-E, Eq. 8-13;
-// docs/method.md, "Joint factor graph").
+// Configuration of the joint ego-object factor graph (paper Sec. III-E, Eq. 8-13; docs/method.md).
 // The object half (window length, noise, association) is the tracker's TrackerConfig; this struct
 // holds what the joint graph adds on top: the ego keyframe window, the prior, and the solve guard.
 

@@ -1,8 +1,7 @@
 #pragma once
 // Configuration of the whole SLAMMOT pipeline and the methods compared in every table
-// (docs/method.md, "The methods compared"): the joint solve with each factor-graph tracker variant,
-// the AB3DMOT filter on odometry poses, and `separate` (odometry, then conf tracking, no joint
-// solve).
+// (docs/method.md): the joint solve with each factor-graph tracker variant, the AB3DMOT filter on
+// odometry poses, and `separate` (odometry, then conf tracking, no joint solve).
 
 #include <optional>
 #include <string_view>
