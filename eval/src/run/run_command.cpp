@@ -100,7 +100,8 @@ ResolvedInputs resolveInputs(const RunOptions& o, const std::vector<std::string>
 
 nlohmann::json runConfigJson(const RunOptions& o, const ResolvedInputs& in,
                              const std::vector<std::string>& methods, std::size_t frames) {
-  return {{"scenario", in.scenario.name},
+  return {{"schema_version", kJsonSchemaVersion},
+          {"scenario", in.scenario.name},
           {"scenario_description", in.scenario.description},
           {"version", version()},
           {"scenario_file", in.scenario.file.string()},
