@@ -35,10 +35,10 @@ MethodScores sampleScores() {
   return s;
 }
 
-TEST(ResultsJson, KeysAreExactlyThoseOfDesignSection7) {
+TEST(ResultsJson, KeysAreExactlyThoseOfResultsJsonDoc) {
   const RunResults r{"intersection-occlusion", 42, {sampleScores()}};
   const nlohmann::json j = toJson(r);
-  // DESIGN 7 and schema_version (docs/schemas/run-results.schema.json).
+  // docs/results-json.md and schema_version (docs/schemas/run-results.schema.json).
   EXPECT_EQ(keysOf(j), (std::set<std::string>{"schema_version", "scenario", "seed", "methods"}));
   EXPECT_EQ(j.at("schema_version").get<int>(), kJsonSchemaVersion);
   ASSERT_EQ(j.at("methods").size(), 1u);

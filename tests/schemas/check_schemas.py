@@ -2,7 +2,7 @@
 """Validates real outputs of `slammot run`, `slammot kitti` and `slammot eval` against the JSON
 Schemas in docs/schemas (python3-jsonschema), checks that every JSON file they write carries
 schema_version, and that a copy with one key renamed or removed fails its schema (so the schemas
-are strict enough to catch a renamed DESIGN 7 key)."""
+are strict enough to catch a renamed key of docs/results-json.md)."""
 
 import argparse
 import copy
