@@ -4,7 +4,7 @@
 //   expected:
 //     frames: 150                 # the shortened run the figures apply to (first N frames)
 //     conf: {mota_min: 0.8, hota_min: 0.6, idsw_max: 12, ate_rmse_max_m: 0.5}
-//     ...                         # one entry per method of DESIGN 4.8, every bound optional
+//     ...                         # one entry per method of docs/method.md, every bound optional
 //     classes:                    # optional: the same per KITTI evaluation class
 //       pedestrian:               # car | pedestrian | cyclist (results.json methods[].classes)
 //         conf: {mota_min: 0.5, hota_min: 0.4, idsw_max: 9}

@@ -1,5 +1,5 @@
 #pragma once
-// KITTI tracking calibration files (calib/<seq>.txt), both spellings (DESIGN 2).
+// Tracking calibration files (calib/<seq>.txt), both spellings (docs/frames-and-conventions.md).
 
 #include <filesystem>
 #include <string>

@@ -30,7 +30,7 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
                                                    const KittiReplayResult& result,
                                                    const KittiReplayReportConfig& report_config);
 
-/// results.json (DESIGN 7): {"command": "kitti", "version", "mode", "ego_motion",
+/// results.json (docs/results-json.md): {"command": "kitti", "version", "mode", "ego_motion",
 /// "score_calibration", ..., "methods": [{"method", <Car metrics at the first threshold: mota,
 /// motp, hota, deta, assa, idsw, frag, recall, precision, samota, best_mota>, "timing_ms": {...},
 /// "frames", "replay_s", "ms_per_frame", "evaluations": [<per class and threshold, with

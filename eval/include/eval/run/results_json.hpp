@@ -1,5 +1,5 @@
 #pragma once
-// results.json (DESIGN 7): {"scenario", "seed", "methods": [{"method", "mota", ..., "timing_ms"}]}.
+// results.json (docs/results-json.md): {"scenario", "seed", "methods": [{"method", "mota", ...}]}.
 // Key names are stable: tests, sweeps and users' scripts read them. NaN is written as null.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the whole SLAMMOT pipeline and the methods compared in every table
-// (DESIGN 4.8): the joint solve with each factor-graph tracker variant, the AB3DMOT filter on
+// (docs/method.md): the joint solve with each factor-graph tracker variant, the AB3DMOT filter on
 // odometry poses, and `separate` (odometry, then conf tracking, no joint solve).
 
 #include <optional>
