@@ -1,0 +1,119 @@
+"""Transfer check (issue 20, item 5): per class and metric, rank the four trackers on the bench
+suite (mean over scenarios of `slammot run` results.json) and on a `slammot kitti` replay
+(results.json), and give Kendall's tau-b between the two rankings."""
+
+import json
+import math
+import pathlib
+
+from fidelity.kitti_root import InputError
+
+TRACKERS = ("conf", "conf-pred", "fg3dmot", "ab3dmot")
+METRICS = ("hota", "mota")
+CLASSES = ("car", "pedestrian", "cyclist")
+GOAL = 2.0 / 3.0
+
+
+def _load(path):
+    path = pathlib.Path(path)
+    if path.is_dir():
+        path = path / "results.json"
+    try:
+        return path, json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        raise InputError(f"{path}: {e}") from None
+
+
+def _finite(v):
+    return isinstance(v, (int, float)) and math.isfinite(v)
+
+
+def sim_value(method, cls, metric):
+    """Per-class figure (`methods[].classes.<cls>`); a run without per-class figures simulated cars
+    only, so its all-class figure is the car figure."""
+    if "classes" in method:
+        v = method["classes"].get(cls, {}).get(metric)
+    else:
+        v = method.get(metric) if cls == "car" else None
+    return v if _finite(v) else None
+
+
+def kitti_value(method, cls, metric):
+    evals = [e for e in method.get("evaluations", []) if str(e.get("class", "")).lower() == cls
+             and e.get("has_ground_truth", True)]
+    if not evals:
+        return None
+    e = min(evals, key=lambda e: e.get("iou_threshold", 1.0))  # the first (0.25) threshold
+    v = e.get("combined", {}).get(metric)
+    return v if _finite(v) else None
+
+
+def kendall_tau_b(a, b):
+    n = len(a)
+    conc = disc = ta = tb = 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            da, db = a[i] - a[j], b[i] - b[j]
+            if da == 0 and db == 0:
+                continue
+            if da == 0:
+                ta += 1
+            elif db == 0:
+                tb += 1
+            elif da * db > 0:
+                conc += 1
+            else:
+                disc += 1
+    denom = math.sqrt((conc + disc + ta) * (conc + disc + tb))
+    return (conc - disc) / denom if denom else float("nan")
+
+
+def _methods(doc, path):
+    ms = {m.get("method"): m for m in doc.get("methods", [])}
+    missing = [t for t in TRACKERS if t not in ms]
+    if missing:
+        raise InputError(f"{path}: methods[] lacks {', '.join(missing)} (run with --method all)")
+    return ms
+
+
+def transfer(sim_paths, kitti_path):
+    sims = [(p, _methods(d, p)) for p, d in (_load(s) for s in sim_paths)]
+    kp, kdoc = _load(kitti_path)
+    kitti = _methods(kdoc, kp)
+    out = {"suite": [str(p) for p, _ in sims], "kitti": str(kp), "trackers": list(TRACKERS),
+           "goal": GOAL, "entries": []}
+    for cls in CLASSES:
+        for metric in METRICS:
+            per_run = [[sim_value(ms[t], cls, metric) for t in TRACKERS] for _, ms in sims]
+            used = [v for v in per_run if all(x is not None for x in v)]
+            real = [kitti_value(kitti[t], cls, metric) for t in TRACKERS]
+            e = {"class": cls, "metric": metric, "scenarios_used": len(used)}
+            if not used or any(x is None for x in real):
+                e.update({"tau": None, "verdict": "no data"})
+            else:
+                mean = [sum(v[i] for v in used) / len(used) for i in range(len(TRACKERS))]
+                tau = kendall_tau_b(mean, real)
+                e.update({"suite_mean": dict(zip(TRACKERS, mean)), "kitti": dict(zip(TRACKERS, real)),
+                          "suite_rank": _rank(mean), "kitti_rank": _rank(real), "tau": tau,
+                          "verdict": "pass" if tau >= GOAL - 1e-9 else "fail"})
+            out["entries"].append(e)
+    return out
+
+
+def _rank(values):
+    order = sorted(range(len(values)), key=lambda i: -values[i])
+    return [TRACKERS[i] for i in order]
+
+
+def table_text(doc):
+    out = [f"Kendall tau-b between tracker rankings, bench suite ({len(doc['suite'])} runs, mean) vs "
+           f"{doc['kitti']}; goal tau >= 2/3", "",
+           "| class | metric | suite ranking (mean) | KITTI ranking | tau | verdict |", "|---|---|---|---|---|---|"]
+    for e in doc["entries"]:
+        if e["tau"] is None:
+            out.append(f"| {e['class']} | {e['metric']} | - | - | - | no data |")
+            continue
+        s = " > ".join(f"{t} {e['suite_mean'][t]:.3f}" for t in e["suite_rank"])
+        k = " > ".join(f"{t} {e['kitti'][t]:.3f}" for t in e["kitti_rank"])
+        out.append(f"| {e['class']} | {e['metric']} | {s} | {k} | {e['tau']:.3f} | {e['verdict']} |")
+    return "\n".join(out) + "\n"
