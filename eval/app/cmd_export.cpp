@@ -1,4 +1,4 @@
-// `slammot export SCENARIO --out DIR [--sequence 0000] [--frames N] [--seed N]` (DESIGN 7).
+// `slammot export SCENARIO --out DIR [--sequence 0000] [--frames N] [--seed N] [--profile P] [--set detector.K=V]` (DESIGN 7).
 
 #include <iostream>
 
@@ -20,6 +20,9 @@ void setupExport(CLI::App& app, int& exit_code) {
   cmd->add_option("--sequence", opts->sequence, "Sequence name")->capture_default_str();
   cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
       ->check(nonNegative());
+  cmd->add_option("--profile", opts->profile, "Detector profile (pvrcnn|pointrcnn|second; default: "
+                                              "the scenario's)");
+  cmd->add_option("--set", opts->detector_sets, "detector.KEY=VALUE override (repeatable)");
   auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)")
                        ->check(unsignedInteger());
   cmd->callback([opts, seed, seed_opt, &exit_code]() {

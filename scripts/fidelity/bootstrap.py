@@ -22,7 +22,7 @@ class Resampler:
         self.units = units
         self.index = {}
         for name, tab in tables.items():
-            u = np.array([str(x) for x in tab.get("unit", [])])
+            u = np.array([str(x) for x in tab.get("unit", [])], dtype=str)
             self.index[name] = {k: np.flatnonzero(u == k) for k in units}
 
     def replicate(self, rng):

@@ -58,9 +58,21 @@ def _match(gts, dets, radius):
     return pairs
 
 
+# The columns of every table, so that an empty table (a class nothing was simulated of) still has them.
+SCHEMA = {
+    "gt": ("unit", "hit", "range", "occluded", "points", "points_only"),
+    "det": ("unit", "score", "tp", "fp"),
+    "pair": ("unit", "score", "iou", "range", "along", "across", "dh", "dw", "dl", "yaw", "flip"),
+    "frame": ("unit", "fp"),
+    "fp": ("unit", "recur"),
+    "chain": ("unit", "length"),
+    "lag": ("unit", "along0", "along1", "across0", "across1", "yaw0", "yaw1"),
+}
+
+
 class Tables:
     def __init__(self):
-        self.rows = {k: [] for k in ("gt", "det", "pair", "frame", "fp", "chain", "lag")}
+        self.rows = {k: [] for k in SCHEMA}
 
     def add(self, table, **row):
         self.rows[table].append(row)
@@ -68,8 +80,7 @@ class Tables:
     def arrays(self):
         out = {}
         for k, rows in self.rows.items():
-            keys = rows[0].keys() if rows else ["unit"]
-            out[k] = {c: np.array([r[c] for r in rows]) for c in keys}
+            out[k] = {c: np.array([r[c] for r in rows]) for c in SCHEMA[k]}
         return out
 
 

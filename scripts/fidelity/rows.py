@@ -50,14 +50,12 @@ def pearson(a, b):
 
 def _gt(t, sel=None):
     g = t["gt"]
-    keep = ~g["points_only"].astype(bool) if len(g.get("points_only", [])) else np.zeros(0, bool)
+    keep = ~g["points_only"].astype(bool)
     return g["hit"][keep & sel(g)] if sel else g["hit"][keep]
 
 
 def _points(t, lo, hi):
     g = t["gt"]
-    if "points" not in g:
-        return np.zeros(0)
     n = g["points"]
     sel = (n >= lo) & (n <= (hi if hi is not None else np.inf))
     return g["hit"][sel]
@@ -65,16 +63,12 @@ def _points(t, lo, hi):
 
 def _pair_range(t, col, lo, hi):
     p = t["pair"]
-    if col not in p:
-        return np.zeros(0)
     sel = (p["range"] >= lo) & (p["range"] < hi)
     return p[col][sel]
 
 
 def _col(t, table, col, where=None):
     d = t[table]
-    if col not in d:
-        return np.zeros(0)
     return d[col][d[where] > 0] if where else d[col]
 
 

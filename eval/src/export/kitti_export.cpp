@@ -12,6 +12,7 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "eval/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
@@ -51,6 +52,18 @@ std::string calibText(const KittiCalib& calib) {
   std::string p3 = rest.substr(0, after_p2);
   p3.replace(0, 3, "P3:");
   return out + rest.substr(0, after_p2) + p3 + rest.substr(after_p2);
+}
+
+/// --profile and --set detector.KEY=VALUE, as `slammot run` applies them (none: the scenario as is).
+void applyDetectorOverrides(const ExportOptions& options, sim::Scenario& scenario) {
+  std::string& yaml = scenario.detector_yaml;
+  if (!options.profile.empty()) yaml = setYamlKey(yaml, "profile", options.profile, "--profile");
+  for (const std::string& text : options.detector_sets) {
+    const SetOverride s = parseSetOverride(text);
+    if (s.block != "detector")
+      throw std::invalid_argument("export: --set " + text + ": only detector.KEY=VALUE applies here");
+    yaml = setYamlKey(yaml, s.path, s.value, "--set " + text);
+  }
 }
 
 }  // namespace
@@ -101,6 +114,7 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
     throw std::invalid_argument("export: bad sequence name '" + options.sequence + "'");
   sim::Scenario scenario = sim::loadScenario(options.scenario);
   if (options.seed) scenario.seed = *options.seed;
+  applyDetectorOverrides(options, scenario);
   const fs::path root = options.out_dir;
   const fs::path scans = root / "velodyne" / options.sequence;
   for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times"}) fs::create_directories(root / d);

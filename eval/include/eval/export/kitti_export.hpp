@@ -16,6 +16,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "eval/kitti/kitti_types.hpp"
 #include "slammot/core/ground_truth.hpp"
@@ -28,6 +29,8 @@ struct ExportOptions {
   std::string sequence = "0000";                    ///< Sequence name (4 digits in KITTI).
   int frames = 0;                                   ///< Stop after N frames (0: whole run).
   std::optional<std::uint64_t> seed;                ///< Overrides the scenario's seed.
+  std::string profile;                              ///< Detector profile (empty: the scenario's).
+  std::vector<std::string> detector_sets;           ///< `detector.KEY=VALUE` overrides (--set).
 };
 
 struct ExportSummary {

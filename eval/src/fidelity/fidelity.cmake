@@ -1,0 +1,1 @@
+target_sources(slammot_driver PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fidelity_command.cpp)

@@ -1,0 +1,158 @@
+// `slammot fidelity` on the smoke scenario (40 frames) against two shared KITTI sequences: the
+// table and fidelity.json have every row and class, verdicts follow the tolerance rule, and two
+// runs agree bit for bit. The transfer mode's Kendall tau on small results.json files.
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "eval/fidelity/fidelity_command.hpp"
+#include "test_paths.hpp"
+
+namespace slammot::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("slammot-fidelity-test-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+FidelityOptions shortRun(const fs::path& out) {
+  FidelityOptions o;
+  o.kitti_root = test::kittiDir();
+  o.profile = "pointrcnn";
+  o.scenarios = {"smoke"};
+  o.frames = 40;
+  o.out_dir = out;
+  o.seqmap = out.parent_path() / "slammot-fidelity-test.seqmap";
+  std::ofstream(o.seqmap) << "0001 empty 000000 000120\n0006 empty 000000 000120\n";
+  return o;
+}
+
+nlohmann::json runShort(const std::string& name, std::string* table = nullptr) {
+  const fs::path out = tempDir(name);
+  std::ostringstream text, log;
+  EXPECT_EQ(fidelityCommand(shortRun(out), text, log), 0);
+  if (table) *table = text.str();
+  return nlohmann::json::parse(slurp(out / "fidelity.json"));
+}
+
+TEST(Fidelity, TableAndJsonHaveEveryClassRowAndAComputedVerdict) {
+  SLAMMOT_REQUIRE_KITTI();
+  std::string table;
+  const nlohmann::json doc = runShort("a", &table);
+  EXPECT_EQ(doc["schema_version"], 1);
+  EXPECT_EQ(doc["basis"], "measured");
+  EXPECT_EQ(doc["real"]["sequences"], nlohmann::json::array({"0001", "0006"}));
+  ASSERT_EQ(doc["classes"].size(), 3u);
+  for (const auto& c : doc["classes"]) {
+    EXPECT_NE(table.find("### " + c["class"].get<std::string>()), std::string::npos);
+    ASSERT_GE(c["rows"].size(), 30u);
+    int judged = 0;
+    for (const auto& r : c["rows"]) {
+      const std::string v = r["verdict"];
+      ASSERT_TRUE(v == "pass" || v == "fail" || v == "no data") << r.dump();
+      EXPECT_NE(table.find("| " + r["label"].get<std::string>() + " |"), std::string::npos);
+      if (v == "no data") continue;
+      ++judged;
+      const double d = std::abs(r["emulator"].get<double>() - r["real"].get<double>());
+      EXPECT_EQ(v == "pass", d <= r["tolerance"].get<double>()) << r.dump();
+      EXPECT_GE(r["tolerance"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(c["rows_judged"], judged);
+  }
+  const auto& car = doc["classes"][0];
+  EXPECT_EQ(car["class"], "Car");
+  EXPECT_EQ(car["status"], "ok");                   // smoke has cars
+  EXPECT_GE(car["rows_judged"].get<int>(), 20);     // recall, scores, errors are all measured
+  EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "slammot-fidelity-test-a" / "report.html"));
+  EXPECT_NE(table.find("Overall: "), std::string::npos);
+}
+
+TEST(Fidelity, TwoRunsGiveTheSameStatisticsAndVerdicts) {
+  SLAMMOT_REQUIRE_KITTI();
+  EXPECT_EQ(runShort("b")["classes"].dump(), runShort("c")["classes"].dump());
+}
+
+TEST(Fidelity, BadProfileAndMissingDataAreNamed) {
+  FidelityOptions o = shortRun(tempDir("bad"));
+  o.profile = "yolo";
+  std::ostringstream text, log;
+  try {
+    fidelityCommand(o, text, log);
+    ADD_FAILURE() << "accepted profile yolo";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pointrcnn"), std::string::npos) << e.what();
+  }
+  o.profile = "pointrcnn";
+  o.kitti_root = "/nonexistent/kitti";
+  EXPECT_THROW(fidelityCommand(o, text, log), std::invalid_argument);
+}
+
+void writeResults(const fs::path& p, const nlohmann::json& methods) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << nlohmann::json{{"methods", methods}}.dump();
+}
+
+nlohmann::json simMethod(const std::string& name, double hota, double mota) {
+  return {{"method", name}, {"hota", hota}, {"mota", mota}};
+}
+
+nlohmann::json kittiMethod(const std::string& name, double hota, double mota) {
+  nlohmann::json e = {{"class", "car"}, {"iou_threshold", 0.25}, {"has_ground_truth", true},
+                      {"combined", {{"hota", hota}, {"mota", mota}}}};
+  return {{"method", name}, {"evaluations", nlohmann::json::array({e})}};
+}
+
+TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
+  const fs::path d = tempDir("transfer");
+  // Suite means: HOTA conf .70 > conf-pred .65 > fg3dmot .60 > ab3dmot .50 (two runs averaged).
+  writeResults(d / "s1" / "results.json", {simMethod("conf", .75, .9), simMethod("conf-pred", .6, .8),
+                                           simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
+  writeResults(d / "s2" / "results.json", {simMethod("conf", .65, .9), simMethod("conf-pred", .7, .8),
+                                           simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
+  // KITTI: HOTA swaps conf-pred and fg3dmot (tau 2/3); MOTA is the suite's order reversed (-1).
+  writeResults(d / "k" / "results.json", {kittiMethod("conf", .68, .1), kittiMethod("conf-pred", .64, .2),
+                                          kittiMethod("fg3dmot", .66, .3), kittiMethod("ab3dmot", .60, .4)});
+  FidelityOptions o;
+  o.transfer = true;
+  o.suite_results = {d / "s1", d / "s2" / "results.json"};
+  o.kitti_results = d / "k";
+  o.out_dir = d / "out";
+  std::ostringstream text, log;
+  ASSERT_EQ(fidelityCommand(o, text, log), 0);
+  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  EXPECT_EQ(doc["schema_version"], 1);
+  for (const auto& e : doc["entries"]) {
+    if (e["class"] != "car") {
+      EXPECT_EQ(e["verdict"], "no data") << e.dump();  // no per-class figures in these runs
+      continue;
+    }
+    if (e["metric"] == "hota") {
+      EXPECT_NEAR(e["tau"].get<double>(), 2.0 / 3.0, 1e-12);
+      EXPECT_EQ(e["verdict"], "pass");
+    } else {
+      EXPECT_NEAR(e["tau"].get<double>(), -1.0, 1e-12);
+      EXPECT_EQ(e["verdict"], "fail");
+    }
+  }
+  EXPECT_NE(text.str().find("| car | hota |"), std::string::npos) << text.str();
+}
+
+}  // namespace
+}  // namespace slammot::eval
