@@ -1,4 +1,4 @@
-// `slammot fidelity` on the smoke scenario (40 frames) against two shared KITTI sequences: the
+// `slammot fidelity` on the roundabout scenario (60 frames) against two shared KITTI sequences: the
 // table and fidelity.json have every row and class, verdicts follow the tolerance rule, and two
 // runs agree bit for bit. The transfer mode's Kendall tau on small results.json files.
 
@@ -36,8 +36,8 @@ FidelityOptions shortRun(const fs::path& out) {
   FidelityOptions o;
   o.kitti_root = test::kittiDir();
   o.profile = "pointrcnn";
-  o.scenarios = {"smoke"};
-  o.frames = 40;
+  o.scenarios = {"roundabout"};  // cars in the camera's view from the first frames
+  o.frames = 60;
   o.out_dir = out;
   o.seqmap = out.parent_path() / "slammot-fidelity-test.seqmap";
   std::ofstream(o.seqmap) << "0001 empty 000000 000120\n0006 empty 000000 000120\n";
@@ -78,7 +78,7 @@ TEST(Fidelity, TableAndJsonHaveEveryClassRowAndAComputedVerdict) {
   }
   const auto& car = doc["classes"][0];
   EXPECT_EQ(car["class"], "Car");
-  EXPECT_EQ(car["status"], "ok");                   // smoke has cars
+  EXPECT_EQ(car["status"], "ok");
   EXPECT_GE(car["rows_judged"].get<int>(), 20);     // recall, scores, errors are all measured
   EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "slammot-fidelity-test-a" / "report.html"));
   EXPECT_NE(table.find("Overall: "), std::string::npos);
