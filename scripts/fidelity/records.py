@@ -100,7 +100,11 @@ def _sequence(side, cls, seq, first, bound, t, points_only):
         if points_only and scan is None:
             continue
         pts = None
-        if scan is not None:
+        gt_type = kr.CLASSES[cls][2]
+        wanted = any(o["type"] == gt_type and geo.in_fov(o["xyz"][0], o["xyz"][2]) for o in labels.get(fr, []))
+        if points_only and not wanted:
+            continue
+        if scan is not None and wanted:  # a scan only matters where it has boxes to count in
             if velo_to_rect is None:
                 velo_to_rect = kr.read_calib_velo_to_rect(side.root / "calib" / f"{seq}.txt")
             raw = kr.read_scan(scan)
