@@ -2,6 +2,7 @@
 // table and fidelity.json have every row and class, verdicts follow the tolerance rule, and two
 // runs agree bit for bit. The transfer mode's Kendall tau on small results.json files.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "eval/export/kitti_export.hpp"
 #include "eval/fidelity/fidelity_command.hpp"
 #include "test_paths.hpp"
 
@@ -102,6 +104,36 @@ TEST(Fidelity, BadProfileAndMissingDataAreNamed) {
   o.profile = "pointrcnn";
   o.kitti_root = "/nonexistent/kitti";
   EXPECT_THROW(fidelityCommand(o, text, log), std::invalid_argument);
+}
+
+/// Highest raw score of an export's car detections (AB3DMOT layout: column 7).
+double maxCarScore(const ExportOptions& e) {
+  std::ostringstream log;
+  exportKittiDataset(e, log);
+  std::istringstream in(slurp(e.out_dir / "detections" / "Car" / "0000.txt"));
+  double best = -1e9;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream f(line);
+    std::string cell;
+    for (int c = 0; c < 7 && std::getline(f, cell, ','); ++c)
+      if (c == 6) best = std::max(best, std::stod(cell));
+  }
+  return best;
+}
+
+TEST(FidelityExport, ProfileAndSetOverrideTheScenariosDetector) {
+  ExportOptions e;
+  e.scenario = "roundabout";  // pointrcnn: unbounded logits
+  e.frames = 5;
+  e.out_dir = tempDir("export-pointrcnn");
+  EXPECT_GT(maxCarScore(e), 1.0);
+  e.profile = "pvrcnn";  // sigmoid scores
+  e.out_dir = tempDir("export-pvrcnn");
+  EXPECT_LE(maxCarScore(e), 1.0);
+  e.detector_sets = {"detector.no_such_key=1"};
+  EXPECT_THROW(maxCarScore(e), std::exception);
+  e.detector_sets = {"tracker.beta=20"};
+  EXPECT_THROW(maxCarScore(e), std::invalid_argument);
 }
 
 void writeResults(const fs::path& p, const nlohmann::json& methods) {
