@@ -7,6 +7,7 @@
 #include "eval/replay/kitti_replay.hpp"
 #include "eval/replay/kitti_replay_report.hpp"
 #include "eval/replay/replay_trajectories.hpp"
+#include "eval/report/report.hpp"
 #include "eval/run/core_settings.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/run_folder.hpp"
@@ -49,7 +50,16 @@ KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
   KittiReplayConfig config;
   config.inputs.root = options.root;
   config.inputs.detections = options.detections;
+  // A root written by `slammot export` carries its detections and seqmap.
+  const std::filesystem::path root(options.root);
+  if (options.detections.empty()) {
+    if (!std::filesystem::is_directory(root / "detections"))
+      throw std::invalid_argument("--detections is required (no folder " + (root / "detections").string() + ")");
+    config.inputs.detections = root / "detections";
+  }
   if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
+  else if (std::filesystem::exists(root / "evaluate_tracking.seqmap"))
+    config.inputs.seqmap = root / "evaluate_tracking.seqmap";
   config.inputs.allow_seqmap_mismatch = options.allow_seqmap_mismatch;
   if (!options.poses.empty()) config.inputs.poses_dir = options.poses;
   config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
@@ -98,6 +108,11 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
           << ": result files written, nothing scored\n";
     }
     writeKittiReplayOutputs(config, result, reports);
+    if (options.report) {
+      const ReportOutcome report = writeKittiReport(
+          config.out, reports.empty() ? "nothing scored (no label_02)\n" : kittiReplayTable(reports));
+      if (!report.warning.empty()) err << "slammot kitti: warning: " << report.warning << "\n";
+    }
     const double total_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out << "kitti: wrote " << (config.out / "results.json").string() << " (" << total_s

@@ -61,6 +61,7 @@ void validateClassModel(const ClassModel& m, const std::string& p) {
   require(m.max_missed_frames >= 0, p + "max_missed_frames", ">= 0", m.max_missed_frames);
   require(m.max_reported_misses >= 0, p + "max_reported_misses", ">= 0", m.max_reported_misses);
   requirePositive(m.birth_max_speed_mps, p + "birth_max_speed_mps");
+  requireUnit(m.duplicate_min_bev_iou, p + "duplicate_min_bev_iou");
 }
 
 void validateAb3dmot(const Ab3dmotConfig& a) {
@@ -102,6 +103,8 @@ void validateTrackerConfig(const TrackerConfig& c) {
   require(c.solver_max_iterations >= 1, "solver_max_iterations", ">= 1", c.solver_max_iterations);
   require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
           c.max_association_rounds);
+  require(c.flood_warning_detections >= 1, "flood_warning_detections", ">= 1",
+          c.flood_warning_detections);
   requirePositive(c.unknown_ego_sigma_xy_m_per_sqrt_s, "unknown_ego_sigma_xy_m_per_sqrt_s");
   requirePositive(c.unknown_ego_gate_max_sigma_m, "unknown_ego_gate_max_sigma_m");
   requireNonNegative(c.unknown_ego_gate_accel_across_mps2, "unknown_ego_gate_accel_across_mps2");

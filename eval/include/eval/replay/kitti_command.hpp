@@ -1,6 +1,6 @@
 #pragma once
 // `slammot kitti` (DESIGN 7): replay a KITTI tracking root, write per-method result folders,
-// results.json, and print the evaluation table.
+// results.json and report.html, and print the evaluation table.
 
 #include <ostream>
 #include <string>
@@ -10,8 +10,9 @@ namespace slammot::eval {
 
 struct KittiCommandOptions {
   std::string root;                 ///< KITTI tracking root (calib/, label_02/, [velodyne/, oxts/]).
-  std::string detections;           ///< Detector folder (AB3DMOT or KITTI object-result layout).
-  std::string seqmap;               ///< Empty: every label_02 sequence.
+  std::string detections;           ///< Detector folder (AB3DMOT or KITTI object-result layout);
+                                    ///< empty: <root>/detections (an export's), else an error.
+  std::string seqmap;               ///< Empty: <root>/evaluate_tracking.seqmap, else every label_02 sequence.
   std::string poses;                ///< Pose folder (<seq>.txt, KITTI odometry format); empty: none.
   std::string poses_frame = "camera";  ///< camera | lidar: which sensor the pose files describe.
   std::string methods = "all";      ///< all | name | comma list.
@@ -23,6 +24,7 @@ struct KittiCommandOptions {
   bool quiet = false;               ///< No progress bar.
   bool allow_seqmap_mismatch = false;  ///< Seqmap/label disagreement: warning, not error.
   bool force = false;               ///< Clear a non-empty run folder first (run_folder.hpp).
+  bool report = true;               ///< report.html (scripts/report.py --kitti).
   /// tracker.KEY=VALUE, odometry.KEY=VALUE or joint.KEY=VALUE (core_settings.hpp).
   std::vector<std::string> sets;
 };
