@@ -46,6 +46,23 @@ def metrics_table(results):
             "known start.</p>")
 
 
+def class_table(results):
+    """Per KITTI evaluation class (results.json methods[].classes), the classes with figures."""
+    rows = []
+    for m in results.get("methods", []):
+        for name, c in sorted(m.get("classes", {}).items()):
+            if c.get("mota") is None:
+                continue
+            rows.append([esc(m["method"]), esc(name), cell(c.get("mota"), "{:.4f}"),
+                         cell(c.get("hota"), "{:.4f}"), cell(c.get("idsw"), "{}"),
+                         cell(c.get("recall"), "{:.4f}"), cell(c.get("precision"), "{:.4f}")])
+    if not rows:
+        return ""
+    head = ["method", "class", "MOTA", "HOTA", "IDSW", "recall", "precision"]
+    return (table(head, rows) + "<p class='note'>KITTI evaluation classes: van, truck and bus "
+            "count as car.</p>")
+
+
 def recovery_table(results):
     ks = sorted({int(k) for m in results.get("methods", []) for k in m.get("id_recovery", {})})
     if not ks:
@@ -98,6 +115,8 @@ def run_report(run_dir):
     gt = read_csv(os.path.join(run_dir, "gt_objects.csv"))
     body = [header(results, config, methods),
             section("metrics", "Metrics", metrics_table(results)),
+            section("classes", "Metrics per class", class_table(results))
+            if class_table(results) else "",
             section("id-recovery", "ID recovery rate per gap length", recovery_table(results)),
             section("plots", "Plots", plots(run_dir, methods, gt)) if HAVE_MPL
             else no_mpl_warning("run report"),
