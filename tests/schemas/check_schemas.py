@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Validates real outputs of `slammot run`, `slammot kitti` and `slammot eval` against the JSON
+"""Validates real outputs of `slammot run`, `slammot kitti`, `slammot eval` and `slammot fidelity` against the JSON
 Schemas in docs/schemas (python3-jsonschema), checks that every JSON file they write carries
 schema_version, and that a copy with one key renamed or removed fails its schema (so the schemas
 are strict enough to catch a renamed key of docs/results-json.md)."""
@@ -37,7 +37,12 @@ def produce(slammot, work):
     run([slammot, "eval", "--gt", work / "export", "--results", work / "kitti_full" / "conf" / "data",
          "--seqmap", work / "export" / "evaluate_tracking.seqmap", "--class", "all", "--sweep",
          "--out", work / "eval"])
+    # fidelity with the export as both sides (a KITTI root either way): the schema, not the verdicts
+    run([slammot, "fidelity", "--kitti", work / "export", "--detections", work / "export" / "detections",
+         "--seqmap", work / "export" / "evaluate_tracking.seqmap", "--poses", work / "export" / "poses",
+         "--profile", "pvrcnn", "--scenario", "smoke", "--frames", "6", "--out", work / "fidelity"])
     return {
+        work / "fidelity" / "fidelity.json": "fidelity",
         work / "run" / "results.json": "run-results",
         work / "run" / "run_config.json": "run-config",
         work / "kitti_full" / "results.json": "kitti-results",
