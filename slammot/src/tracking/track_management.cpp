@@ -113,7 +113,7 @@ void TrackManager::step(ObjectWindow& window) {
     if (confirms(config_.model(t.cls), t)) t.confirmed = true;
   }
   std::vector<char> drop(tracks.size(), 0);
-  for (std::size_t i : duplicateTracks(config_, tracks)) drop[i] = 1;
+  for (std::size_t i : mergeDuplicateTracks(config_, tracks)) drop[i] = 1;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     const ClassModel& m = config_.model(tracks[i].cls);

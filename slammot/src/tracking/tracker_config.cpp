@@ -41,6 +41,9 @@ ClassModels defaultClassModels() {
   m.pedestrian.prediction_gate_accel_across_mps2 = 1.0;
   // Cyclists likewise (measured 0.05-0.17 m along, 0.04-0.08 across, yaw 0.09 rad).
   m.cyclist.detection_noise = {0.15, 0.10, 0.15, 0.20};
+  // Duplicate merging (duplicate_tracks.hpp) pays in a crowd (school-crossing) but not along
+  // parked rows, where the identity it restores counts as a switch (eval/BENCHMARKS.md).
+  m.car.duplicate_min_bev_iou = 0.0;
   return m;
 }
 

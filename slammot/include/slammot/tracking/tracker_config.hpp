@@ -89,7 +89,8 @@ struct ClassModel {
   int max_reported_misses = 2;
   double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
   /// Two confirmed tracks of the class whose BEV boxes overlap at least this much follow one
-  /// object and one of them ends (duplicate_tracks.hpp); 0 = off (fg3dmot, ab3dmot as published).
+  /// object and are merged (duplicate_tracks.hpp); 0 = off (cars, and fg3dmot and ab3dmot as
+  /// published).
   double duplicate_min_bev_iou = 0.5;
 };
 
