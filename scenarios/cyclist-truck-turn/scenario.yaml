@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: 0.75, hota_min: 0.54, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8042 / 0.6000 / 3 / 0.027
-  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8424 / 0.6125 / 3 / 0.023
-  fg3dmot:   {mota_min: 0.78, hota_min: 0.55, idsw_max: 14, ate_rmse_max_m: 0.24}  # measured 0.8390 / 0.6074 / 8 / 0.030
+  conf:      {mota_min: 0.78, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8339 / 0.6162 / 3 / 0.027
+  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8441 / 0.6142 / 3 / 0.023
+  fg3dmot:   {mota_min: 0.77, hota_min: 0.53, idsw_max: 16, ate_rmse_max_m: 0.25}  # measured 0.8220 / 0.5885 / 10 / 0.034
   ab3dmot:   {mota_min: 0.49, hota_min: 0.36, idsw_max: 41, ate_rmse_max_m: 0.24}  # measured 0.5415 / 0.4103 / 29 / 0.028
-  separate:  {mota_min: 0.75, hota_min: 0.54, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8025 / 0.5994 / 3 / 0.029
+  separate:  {mota_min: 0.78, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8339 / 0.6155 / 3 / 0.029
   classes:
     car:
-      conf:      {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7464 / 0
+      conf:      {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7466 / 0
       conf-pred: {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7413 / 0
       fg3dmot:   {mota_min: 0.80, hota_min: 0.68, idsw_max: 6}  # measured 0.8557 / 0.7381 / 2
       ab3dmot:   {mota_min: 0.43, hota_min: 0.41, idsw_max: 15}  # measured 0.4804 / 0.4679 / 9
-      separate:  {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7453 / 0
+      separate:  {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7452 / 0
     pedestrian:
-      conf:      {mota_min: 0.54, hota_min: 0.30, idsw_max: 3}  # measured 0.5973 / 0.3561 / 0
-      conf-pred: {mota_min: 0.65, hota_min: 0.34, idsw_max: 3}  # measured 0.7035 / 0.3991 / 0
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.33, idsw_max: 6}  # measured 0.6903 / 0.3805 / 2
+      conf:      {mota_min: 0.63, hota_min: 0.35, idsw_max: 3}  # measured 0.6858 / 0.4024 / 0
+      conf-pred: {mota_min: 0.66, hota_min: 0.35, idsw_max: 3}  # measured 0.7124 / 0.4045 / 0
+      fg3dmot:   {mota_min: 0.61, hota_min: 0.29, idsw_max: 6}  # measured 0.6637 / 0.3475 / 2
       ab3dmot:   {mota_min: 0.20, hota_min: 0.13, idsw_max: 13}  # measured 0.2566 / 0.1845 / 7
-      separate:  {mota_min: 0.53, hota_min: 0.30, idsw_max: 3}  # measured 0.5885 / 0.3559 / 0
+      separate:  {mota_min: 0.63, hota_min: 0.35, idsw_max: 3}  # measured 0.6858 / 0.4019 / 0
     cyclist:
-      conf:      {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5092 / 3
-      conf-pred: {mota_min: 0.85, hota_min: 0.47, idsw_max: 7}  # measured 0.9083 / 0.5293 / 3
-      fg3dmot:   {mota_min: 0.84, hota_min: 0.47, idsw_max: 9}  # measured 0.8934 / 0.5278 / 4
+      conf:      {mota_min: 0.84, hota_min: 0.48, idsw_max: 7}  # measured 0.8955 / 0.5329 / 3
+      conf-pred: {mota_min: 0.85, hota_min: 0.48, idsw_max: 7}  # measured 0.9083 / 0.5310 / 3
+      fg3dmot:   {mota_min: 0.81, hota_min: 0.43, idsw_max: 11}  # measured 0.8635 / 0.4832 / 6
       ab3dmot:   {mota_min: 0.69, hota_min: 0.37, idsw_max: 20}  # measured 0.7420 / 0.4211 / 13
-      separate:  {mota_min: 0.81, hota_min: 0.45, idsw_max: 7}  # measured 0.8635 / 0.5093 / 3
+      separate:  {mota_min: 0.84, hota_min: 0.48, idsw_max: 7}  # measured 0.8955 / 0.5330 / 3
 # END expected

@@ -34,22 +34,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.83, hota_min: 0.51, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8828 / 0.5677 / 6 / 0.022
-  conf-pred: {mota_min: 0.85, hota_min: 0.52, idsw_max: 19, ate_rmse_max_m: 0.23}  # measured 0.9048 / 0.5758 / 12 / 0.023
-  fg3dmot:   {mota_min: 0.82, hota_min: 0.43, idsw_max: 88, ate_rmse_max_m: 0.23}  # measured 0.8761 / 0.4863 / 65 / 0.020
+  conf:      {mota_min: 0.85, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9092 / 0.5955 / 4 / 0.020
+  conf-pred: {mota_min: 0.86, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9148 / 0.5977 / 4 / 0.022
+  fg3dmot:   {mota_min: 0.82, hota_min: 0.44, idsw_max: 81, ate_rmse_max_m: 0.23}  # measured 0.8752 / 0.4951 / 60 / 0.022
   ab3dmot:   {mota_min: 0.68, hota_min: 0.28, idsw_max: 162, ate_rmse_max_m: 0.24}  # measured 0.7351 / 0.3329 / 122 / 0.024
-  separate:  {mota_min: 0.83, hota_min: 0.51, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8832 / 0.5676 / 6 / 0.023
+  separate:  {mota_min: 0.85, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9092 / 0.5953 / 4 / 0.022
   classes:
     car:
-      conf:      {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7095 / 1
-      conf-pred: {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9085 / 0.7023 / 1
+      conf:      {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7096 / 1
+      conf-pred: {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9085 / 0.7022 / 1
       fg3dmot:   {mota_min: 0.82, hota_min: 0.58, idsw_max: 36}  # measured 0.8707 / 0.6391 / 25
       ab3dmot:   {mota_min: 0.63, hota_min: 0.40, idsw_max: 52}  # measured 0.6895 / 0.4516 / 37
-      separate:  {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7092 / 1
+      separate:  {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7091 / 1
     pedestrian:
-      conf:      {mota_min: 0.82, hota_min: 0.41, idsw_max: 10}  # measured 0.8709 / 0.4603 / 5
-      conf-pred: {mota_min: 0.85, hota_min: 0.42, idsw_max: 18}  # measured 0.9028 / 0.4798 / 11
-      fg3dmot:   {mota_min: 0.82, hota_min: 0.31, idsw_max: 55}  # measured 0.8790 / 0.3700 / 40
+      conf:      {mota_min: 0.86, hota_min: 0.45, idsw_max: 7}  # measured 0.9116 / 0.5072 / 3
+      conf-pred: {mota_min: 0.86, hota_min: 0.46, idsw_max: 7}  # measured 0.9183 / 0.5156 / 3
+      fg3dmot:   {mota_min: 0.82, hota_min: 0.33, idsw_max: 49}  # measured 0.8776 / 0.3852 / 35
       ab3dmot:   {mota_min: 0.72, hota_min: 0.18, idsw_max: 114}  # measured 0.7734 / 0.2373 / 85
-      separate:  {mota_min: 0.82, hota_min: 0.41, idsw_max: 10}  # measured 0.8716 / 0.4605 / 5
+      separate:  {mota_min: 0.86, hota_min: 0.45, idsw_max: 7}  # measured 0.9116 / 0.5072 / 3
 # END expected

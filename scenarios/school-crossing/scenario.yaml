@@ -35,22 +35,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.22, hota_min: 0.24, idsw_max: 638, ate_rmse_max_m: 0.22}  # measured 0.2757 / 0.2984 / 488 / 0.011
-  conf-pred: {mota_min: 0.47, hota_min: 0.26, idsw_max: 708, ate_rmse_max_m: 0.22}  # measured 0.5295 / 0.3140 / 542 / 0.012
-  fg3dmot:   {mota_min: 0.68, hota_min: 0.30, idsw_max: 284, ate_rmse_max_m: 0.22}  # measured 0.7302 / 0.3555 / 216 / 0.010
+  conf:      {mota_min: 0.58, hota_min: 0.31, idsw_max: 291, ate_rmse_max_m: 0.22}  # measured 0.6377 / 0.3618 / 221 / 0.010
+  conf-pred: {mota_min: 0.69, hota_min: 0.33, idsw_max: 244, ate_rmse_max_m: 0.22}  # measured 0.7450 / 0.3840 / 185 / 0.011
+  fg3dmot:   {mota_min: 0.70, hota_min: 0.32, idsw_max: 211, ate_rmse_max_m: 0.22}  # measured 0.7511 / 0.3705 / 160 / 0.009
   ab3dmot:   {mota_min: 0.59, hota_min: 0.18, idsw_max: 412, ate_rmse_max_m: 0.22}  # measured 0.6467 / 0.2363 / 314 / 0.011
-  separate:  {mota_min: 0.22, hota_min: 0.25, idsw_max: 590, ate_rmse_max_m: 0.22}  # measured 0.2755 / 0.3013 / 451 / 0.010
+  separate:  {mota_min: 0.58, hota_min: 0.31, idsw_max: 308, ate_rmse_max_m: 0.22}  # measured 0.6339 / 0.3602 / 234 / 0.010
   classes:
     car:
-      conf:      {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7182 / 1
-      conf-pred: {mota_min: 0.82, hota_min: 0.66, idsw_max: 5}  # measured 0.8704 / 0.7147 / 1
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.58, idsw_max: 41}  # measured 0.8067 / 0.6352 / 29
+      conf:      {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7181 / 1
+      conf-pred: {mota_min: 0.82, hota_min: 0.66, idsw_max: 5}  # measured 0.8704 / 0.7150 / 1
+      fg3dmot:   {mota_min: 0.75, hota_min: 0.58, idsw_max: 41}  # measured 0.8075 / 0.6352 / 29
       ab3dmot:   {mota_min: 0.54, hota_min: 0.28, idsw_max: 62}  # measured 0.5974 / 0.3309 / 45
       separate:  {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7182 / 1
     pedestrian:
-      conf:      {mota_min: 0.12, hota_min: 0.12, idsw_max: 637}  # measured 0.1743 / 0.1706 / 487
-      conf-pred: {mota_min: 0.42, hota_min: 0.13, idsw_max: 707}  # measured 0.4705 / 0.1894 / 541
-      fg3dmot:   {mota_min: 0.66, hota_min: 0.22, idsw_max: 247}  # measured 0.7170 / 0.2713 / 187
+      conf:      {mota_min: 0.54, hota_min: 0.20, idsw_max: 289}  # measured 0.5989 / 0.2535 / 220
+      conf-pred: {mota_min: 0.67, hota_min: 0.23, idsw_max: 243}  # measured 0.7233 / 0.2835 / 184
+      fg3dmot:   {mota_min: 0.69, hota_min: 0.24, idsw_max: 174}  # measured 0.7414 / 0.2906 / 131
       ab3dmot:   {mota_min: 0.61, hota_min: 0.15, idsw_max: 353}  # measured 0.6603 / 0.2062 / 269
-      separate:  {mota_min: 0.12, hota_min: 0.12, idsw_max: 588}  # measured 0.1741 / 0.1759 / 450
+      separate:  {mota_min: 0.54, hota_min: 0.20, idsw_max: 306}  # measured 0.5944 / 0.2515 / 233
 # END expected
