@@ -62,7 +62,7 @@ struct Ab3dmotConfig {
 
 /// What differs between a car, a pedestrian and a cyclist: the detector's noise, the motion
 /// model's process noise, the gate's caps and the track life cycle. Every class has one; the
-/// simulated scenarios (vehicles only) use `car`, whose defaults are the values tuned there.
+/// defaults (defaultClassModels) say where each class's values come from.
 struct ClassModel {
   DetectionNoiseConfig detection_noise;
   CtrvNoiseConfig process_noise;
