@@ -4,6 +4,7 @@ slammot_add_test(NAME test_detector
     detector_config_test.cpp
     class_profiles_test.cpp
     detector_emulator_test.cpp
+    detector_false_positive_test.cpp
     detector_noise_test.cpp
     detector_stats_test.cpp
     persistent_fp_test.cpp

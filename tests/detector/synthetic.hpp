@@ -61,4 +61,29 @@ inline sim::DetectorConfig configFor(const std::string& profile, std::uint64_t s
   return c;
 }
 
+/// A wall of building returns at x = 25 m, ground returns, and a parked car with its returns.
+struct ClutterScene {
+  Frame frame;
+  GroundTruthFrame gt;
+};
+inline ClutterScene clutterScene(int index) {
+  ClutterScene s;
+  s.frame = emptyFrame(index);
+  s.gt = gtFrame(index, {});
+  GroundTruthObject parked = carAt(500, 12.0, -1.2, 300, 1.0, s.gt.T_world_ego, -1.2);
+  parked.parked = true;
+  s.gt.objects.push_back(parked);
+  const Box3 pb = sensorBox(s.gt, parked);
+  for (int i = 0; i < 400; ++i) {
+    const float y = -20.0f + 0.1f * i;
+    s.frame.points.xyz_m.emplace_back(25.0f, y, -1.0f + 0.004f * i);
+    s.gt.point_hit_id.push_back(kHitBuilding);
+    s.frame.points.xyz_m.emplace_back(5.0f + 0.05f * i, -8.0f + 0.04f * i, -1.73f);
+    s.gt.point_hit_id.push_back(kHitGround);
+    s.frame.points.xyz_m.emplace_back((pb.center_m + Eigen::Vector3d(0.0, 0.0, 0.3)).cast<float>());
+    s.gt.point_hit_id.push_back(500);
+  }
+  return s;
+}
+
 }  // namespace slammot::test

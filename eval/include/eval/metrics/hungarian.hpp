@@ -1,6 +1,8 @@
 #pragma once
 // Minimum-cost rectangular assignment (Hungarian method, shortest augmenting paths with
 // potentials, O(n^2 m)). Own implementation; used by every matching step of the evaluator.
+// It is deliberately not shared with the tracker's assignment (slammot/tracking/hungarian.hpp):
+// the scorer must not share code with what it scores, so a bug in one cannot hide in the other.
 
 #include <vector>
 

@@ -1,0 +1,150 @@
+// False positives (count, placement on clutter) and detection scores of the emulator.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "sim/detector/detector_model.hpp"
+#include "sim/detector/detector_stats.hpp"
+#include "slammot/core/iou.hpp"
+#include "synthetic.hpp"
+
+namespace slammot::sim {
+namespace {
+
+using test::carAt;
+using test::clutterScene;
+using test::ClutterScene;
+using test::configFor;
+using test::emptyFrame;
+using test::gtFrame;
+
+int countFrom(const DetectorEmulator& e, int id) {
+  return static_cast<int>(std::count(e.lastSourceIds().begin(), e.lastSourceIds().end(), id));
+}
+
+TEST(DetectorEmulator, FalsePositiveCountIsPoissonAtTheConfiguredRate) {
+  for (double rate : {0.3, 2.0}) {
+    DetectorConfig cfg = configFor("second", 21);
+    cfg.profile.fp_rate_per_frame = rate;
+    DetectorEmulator emu(cfg);
+    const int n = 3000;
+    double sum = 0.0, sum2 = 0.0;
+    for (int f = 0; f < n; ++f) {
+      emu.detect(emptyFrame(f), gtFrame(f, {}));
+      const double c = static_cast<double>(countFrom(emu, -1));
+      sum += c;
+      sum2 += c * c;
+    }
+    const double mean = sum / n;
+    const double var = sum2 / n - mean * mean;
+    EXPECT_NEAR(mean, rate, 3.0 * std::sqrt(rate / n)) << rate;
+    EXPECT_NEAR(var / mean, 1.0, 0.15) << rate;  // Poisson dispersion, not a fixed count
+  }
+}
+
+TEST(DetectorEmulator, FalsePositivesSitMostlyOnClutterWithCarSizes) {
+  DetectorConfig cfg = configFor("pvrcnn", 4);
+  cfg.profile.fp_rate_per_frame = 3.0;
+  DetectorEmulator emu(cfg);
+  int fps = 0, on_wall = 0, in_row = 0;
+  for (int f = 0; f < 300; ++f) {
+    const ClutterScene s = clutterScene(f);
+    const auto dets = emu.detect(s.frame, s.gt);
+    const Box3 parked = test::sensorBox(s.gt, s.gt.objects[0]);
+    for (std::size_t i = 0; i < dets.size(); ++i) {
+      if (emu.lastSourceIds()[i] != -1) continue;
+      const Box3& b = dets[i].box_sensor;
+      ++fps;
+      EXPECT_GE(b.length_m, 2.8);
+      EXPECT_LE(b.length_m, 5.5);
+      EXPECT_GE(b.width_m, 1.3);
+      EXPECT_LE(b.width_m, 2.1);
+      EXPECT_NEAR(b.center_m.z() - 0.5 * b.height_m, -1.73, 0.05);  // stands on the ground
+      on_wall += std::abs(b.center_m.x() - 25.0) < 1.2 && std::abs(b.center_m.y()) < 21.0;
+      in_row += (b.center_m - parked.center_m).norm() < 6.0 && iou3d(b, parked) == 0.0;
+    }
+  }
+  ASSERT_GT(fps, 700);
+  EXPECT_GT(static_cast<double>(on_wall + in_row) / fps, 0.7);  // configured 0.8
+  EXPECT_GT(in_row, 0.25 * fps);  // chosen per return: wall and parked car have as many
+  EXPECT_GT(on_wall, 0.25 * fps);
+}
+
+// Shared stream for the score tests: objects over a spread of ranges, points and occlusion.
+struct ScoredStream {
+  std::vector<double> tp_conf, tp_iou, fp_conf, tp_raw, fp_raw;
+};
+ScoredStream scoredStream(const std::string& profile, std::uint64_t seed) {
+  DetectorConfig cfg = configFor(profile, seed);
+  DetectorEmulator emu(cfg);
+  ScoredStream out;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> range(5.0, 60.0), vis(0.15, 1.0);
+  std::vector<GroundTruthObject> objs;
+  for (int i = 0; i < 30; ++i) {
+    const double r = range(rng);
+    objs.push_back(carAt(i, r, 0.2 * i, static_cast<int>(20000.0 / (r * r) * vis(rng)) + 1, vis(rng), test::testEgoPose()));
+  }
+  for (int f = 0; f < 150; ++f) {
+    const GroundTruthFrame gt = gtFrame(f, objs);
+    const auto dets = emu.detect(emptyFrame(f), gt);
+    for (std::size_t i = 0; i < dets.size(); ++i) {
+      const int src = emu.lastSourceIds()[i];
+      if (src < 0) {
+        out.fp_conf.push_back(dets[i].confidence);
+        out.fp_raw.push_back(dets[i].raw_score);
+      } else {
+        out.tp_conf.push_back(dets[i].confidence);
+        out.tp_raw.push_back(dets[i].raw_score);
+        out.tp_iou.push_back(iou3d(dets[i].box_sensor, test::sensorBox(gt, objs[static_cast<std::size_t>(src)])));
+      }
+    }
+  }
+  return out;
+}
+
+TEST(DetectorEmulator, ConfidenceIsInformativeButNotAnOracle) {
+  for (const auto& name : detectorProfileNames()) {
+    const ScoredStream s = scoredStream(name, 31);
+    ASSERT_GT(s.tp_conf.size(), 2000u) << name;
+    const double rho = spearmanCorrelation(s.tp_conf, s.tp_iou);
+    EXPECT_GT(rho, 0.4) << name;
+    EXPECT_LT(rho, 0.95) << name;
+    for (double c : s.tp_conf) ASSERT_TRUE(c >= 0.0 && c <= 1.0);
+  }
+}
+
+TEST(DetectorEmulator, FalsePositiveScoresMostlyBelowTheMedianTruePositive) {
+  for (const auto& name : detectorProfileNames()) {
+    const ScoredStream s = scoredStream(name, 32);
+    ASSERT_GT(s.fp_conf.size(), 150u) << name;
+    const double med = median(s.tp_conf);
+    const auto below = std::count_if(s.fp_conf.begin(), s.fp_conf.end(), [&](double c) { return c < med; });
+    // "More often than not", with a margin a score blind to TP/FP (about 0.5) fails.
+    EXPECT_GT(static_cast<double>(below) / s.fp_conf.size(), 0.75) << name;
+    // The raw scores keep the same order (the mapping is monotone).
+    const double med_raw = median(s.tp_raw);
+    const auto below_raw = std::count_if(s.fp_raw.begin(), s.fp_raw.end(), [&](double r) { return r < med_raw; });
+    EXPECT_EQ(below, below_raw) << name;
+  }
+}
+
+TEST(DetectorEmulator, RawScoresSpanEachDetectorsRange) {
+  const ScoredStream pv = scoredStream("pvrcnn", 33);
+  const ScoredStream pr = scoredStream("pointrcnn", 33);
+  for (double r : pv.tp_raw) ASSERT_TRUE(r >= 0.0 && r <= 1.0);
+  for (double r : pv.fp_raw) ASSERT_TRUE(r >= 0.1 - 1e-9 && r <= 1.0);  // OpenPCDet threshold 0.1
+  const auto [lo, hi] = std::minmax_element(pr.tp_raw.begin(), pr.tp_raw.end());
+  const auto fp_lo = *std::min_element(pr.fp_raw.begin(), pr.fp_raw.end());
+  EXPECT_GT(*hi, 10.0);  // unbounded logits, KITTI PointRCNN files reach ~16
+  EXPECT_LT(*hi, 25.0);
+  EXPECT_LT(std::min(*lo, fp_lo), 0.0);
+  EXPECT_GE(std::min(*lo, fp_lo), -0.85 - 1e-9);
+}
+
+}  // namespace
+}  // namespace slammot::sim
