@@ -63,114 +63,178 @@ Eigen::Vector3d LidarScanner::direction(int column, int ring) const {
   return Eigen::Vector3d(cos_el_[r] * cos_az_[c], cos_el_[r] * sin_az_[c], sin_el_[r]);
 }
 
+/// What shading an object hit needs, per object, computed once per scan: the box's size (instance
+/// normals come in unit-box space) and its heading.
+struct ObjectNormalFrame {
+  float length_m, width_m, height_m, cos_yaw, sin_yaw;
+};
+
+namespace {
+
+std::vector<ObjectNormalFrame> objectNormalFrames(const std::vector<SceneObject>& objects) {
+  std::vector<ObjectNormalFrame> frames;
+  frames.reserve(objects.size());
+  for (const SceneObject& o : objects) {
+    const Box3& b = o.box_start_world;
+    frames.push_back({float(b.length_m), float(b.width_m), float(b.height_m),
+                      std::cos(float(b.yaw_rad)), std::sin(float(b.yaw_rad))});
+  }
+  return frames;
+}
+
+/// The 16 rays of one packet: beams r0 .. r0 + 15 of a column fired from `o` along R_c d.
+void fillPacket(RTCRayHit16& rh, int* valid, int r0, int R, const Eigen::Matrix3f& R_c,
+                const Eigen::Vector3f& o, float cos_az, float sin_az, const float* cos_el,
+                const float* sin_el, const LidarConfig& config, double s) {
+  for (int i = 0; i < 16; ++i) {
+    const int r = r0 + i;
+    valid[i] = r < R ? -1 : 0;
+    const auto rr = static_cast<std::size_t>(std::min(r, R - 1));
+    const Eigen::Vector3f d = R_c * Eigen::Vector3f(cos_el[rr] * cos_az, cos_el[rr] * sin_az,
+                                                    sin_el[rr]);
+    rh.ray.org_x[i] = o.x();
+    rh.ray.org_y[i] = o.y();
+    rh.ray.org_z[i] = o.z();
+    rh.ray.dir_x[i] = d.x();
+    rh.ray.dir_y[i] = d.y();
+    rh.ray.dir_z[i] = d.z();
+    rh.ray.tnear[i] = static_cast<float>(config.min_range_m);
+    rh.ray.tfar[i] = static_cast<float>(config.max_range_m);
+    rh.ray.time[i] = static_cast<float>(s);
+    rh.ray.mask[i] = ~0u;
+    rh.ray.id[i] = static_cast<unsigned>(r);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+/// Intensity of a return: reflectivity, incidence and atmospheric attenuation.
+float returnIntensity(const RTCRayHit16& rh, int i, std::int32_t code, int obj,
+                      const std::vector<ObjectNormalFrame>& frames, float range,
+                      const LidarConfig& config) {
+  Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
+  if (obj >= 0) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
+    const ObjectNormalFrame& f = frames[static_cast<std::size_t>(obj)];
+    const Eigen::Vector3f ns(n.x() / f.length_m, n.y() / f.width_m, n.z() / f.height_m);
+    n = Eigen::Vector3f(f.cos_yaw * ns.x() - f.sin_yaw * ns.y(),
+                        f.sin_yaw * ns.x() + f.cos_yaw * ns.y(), ns.z());
+  }
+  const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+  const float n_norm = n.norm();
+  const float cos_inc = n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
+  return std::clamp(reflectivity(code) * cos_inc *
+                        std::exp(-static_cast<float>(config.atmosphere_attenuation_per_m) * range),
+                    0.0f, 1.0f);
+}
+
+}  // namespace
+
 void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sensor_start,
                         const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
                         ScanResult& out) const {
   const int R = config_.rings(), N = config_.azimuth_steps;
   const std::size_t n_rays = static_cast<std::size_t>(R) * static_cast<std::size_t>(N);
-  const Scene::Impl& m = scene.impl();
   out.ray_hit.assign(n_rays, kHitNothing);
   out.ray_range_m.assign(n_rays, static_cast<float>(config_.max_range_m));
   out.T_world_sensor_column.resize(static_cast<std::size_t>(N));
   out.ray_point.resize(n_rays);
   out.ray_intensity.resize(n_rays);
   out.ray_kept.assign(n_rays, 0);
-  const Eigen::Isometry3d T_start_world = T_world_sensor_start.inverse();
-  const auto& objects = scene.objects();
+  std::vector<int> kept_in_column(static_cast<std::size_t>(N), 0);
+  const std::vector<ObjectNormalFrame> frames = objectNormalFrames(scene.objects());
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, N, 32),
+      [&](const tbb::blocked_range<int>& cols) {
+        for (int c = cols.begin(); c != cols.end(); ++c)
+          kept_in_column[static_cast<std::size_t>(c)] =
+              castColumn(scene, frames, c, T_world_sensor_start, T_world_sensor_end, seed, out);
+      },
+      tbb::static_partitioner());
+  compactReturns(kept_in_column, out);
+}
 
-  auto cast_columns = [&](const tbb::blocked_range<int>& cols) {
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    RTCIntersectContext ctx;
+int LidarScanner::castColumn(const Scene& scene, const std::vector<ObjectNormalFrame>& frames,
+                             int c, const Eigen::Isometry3d& T_world_sensor_start,
+                             const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
+                             ScanResult& out) const {
+  const Scene::Impl& m = scene.impl();
+  const int R = config_.rings(), N = config_.azimuth_steps;
+  const auto cs = static_cast<std::size_t>(c);
+  const double s = static_cast<double>(c) / N;
+  const Eigen::Isometry3d T_c = interpolatePose(T_world_sensor_start, T_world_sensor_end, s);
+  out.T_world_sensor_column[cs] = T_c;
+  // Returns go to the sweep-start frame (motion compensated) or to the column's own frame.
+  const Eigen::Isometry3d T_out_world =
+      config_.motion_compensated ? T_world_sensor_start.inverse() : T_c.inverse();
+  const Eigen::Matrix3f R_c = T_c.linear().cast<float>();
+  const Eigen::Vector3f o = T_c.translation().cast<float>();
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  RTCIntersectContext ctx;
+  int kept = 0;
+  for (int r0 = 0; r0 < R; r0 += 16) {
+    fillPacket(rh, valid, r0, R, R_c, o, cos_az_[cs], sin_az_[cs], cos_el_.data(), sin_el_.data(),
+               config_, s);
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, m.top, &ctx, &rh);
+    for (int i = 0; i < 16 && r0 + i < R; ++i) {
+      const std::size_t k = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
+      const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);
+      if (code == kHitNothing) continue;
+      const float range = rh.ray.tfar[i];
+      out.ray_hit[k] = code;
+      out.ray_range_m[k] = range;
+      const float intensity = returnIntensity(rh, i, code, m.objectIndex(rh.hit.instID[0][i]),
+                                              frames, range, config_);
+      const double noisy = range + config_.range_noise_sigma_m * hashGaussian(seed, k);
+      double p_drop = config_.dropout_probability;
+      if (intensity < config_.weak_intensity_limit)
+        p_drop += config_.weak_dropout_probability *
+                  (1.0 - intensity / config_.weak_intensity_limit);
+      if (noisy < config_.min_range_m || hashUniform(seed, k, 3) < p_drop) continue;
+      const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+      const Eigen::Vector3d p_world = T_c.translation() + noisy * d.cast<double>();
+      out.ray_point[k] = (T_out_world * p_world).cast<float>();
+      out.ray_intensity[k] = intensity;
+      out.ray_kept[k] = 1;
+      ++kept;
+    }
+  }
+  return kept;
+}
+
+void LidarScanner::compactReturns(const std::vector<int>& kept_in_column, ScanResult& out) const {
+  const int R = config_.rings(), N = config_.azimuth_steps;
+  // Column c's returns start at first[c]: the cloud keeps ray order, filled column-parallel.
+  std::vector<std::size_t> first(static_cast<std::size_t>(N) + 1, 0);
+  for (std::size_t c = 0; c < kept_in_column.size(); ++c)
+    first[c + 1] = first[c] + static_cast<std::size_t>(kept_in_column[c]);
+  PointCloud& pc = out.points;
+  const std::size_t n = first.back();
+  pc.xyz_m.resize(n);
+  pc.intensity.resize(n);
+  pc.time_offset_s.resize(n);
+  pc.ring.resize(n);
+  out.hit_id.resize(n);
+  tbb::parallel_for(tbb::blocked_range<int>(0, N, 64), [&](const tbb::blocked_range<int>& cols) {
     for (int c = cols.begin(); c != cols.end(); ++c) {
-      const auto cs = static_cast<std::size_t>(c);
-      const double s = static_cast<double>(c) / N;
-      const Eigen::Isometry3d T_c = interpolatePose(T_world_sensor_start, T_world_sensor_end, s);
-      out.T_world_sensor_column[cs] = T_c;
-      const Eigen::Matrix3f R_c = T_c.linear().cast<float>();
-      const Eigen::Vector3f o = T_c.translation().cast<float>();
-      for (int r0 = 0; r0 < R; r0 += 16) {
-        for (int i = 0; i < 16; ++i) {
-          const int r = r0 + i;
-          valid[i] = r < R ? -1 : 0;
-          const int rr = std::min(r, R - 1);
-          const Eigen::Vector3f d_s(cos_el_[static_cast<std::size_t>(rr)] * cos_az_[cs],
-                                    cos_el_[static_cast<std::size_t>(rr)] * sin_az_[cs],
-                                    sin_el_[static_cast<std::size_t>(rr)]);
-          const Eigen::Vector3f d = R_c * d_s;
-          rh.ray.org_x[i] = o.x();
-          rh.ray.org_y[i] = o.y();
-          rh.ray.org_z[i] = o.z();
-          rh.ray.dir_x[i] = d.x();
-          rh.ray.dir_y[i] = d.y();
-          rh.ray.dir_z[i] = d.z();
-          rh.ray.tnear[i] = static_cast<float>(config_.min_range_m);
-          rh.ray.tfar[i] = static_cast<float>(config_.max_range_m);
-          rh.ray.time[i] = static_cast<float>(s);
-          rh.ray.mask[i] = ~0u;
-          rh.ray.id[i] = static_cast<unsigned>(r);
-          rh.ray.flags[i] = 0;
-          rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        rtcIntersect16(valid, m.top, &ctx, &rh);
-        for (int i = 0; i < 16 && r0 + i < R; ++i) {
-          const std::size_t k = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
-          const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);
-          if (code == kHitNothing) continue;
-          const float range = rh.ray.tfar[i];
-          out.ray_hit[k] = code;
-          out.ray_range_m[k] = range;
-          Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
-          const int obj = m.objectIndex(rh.hit.instID[0][i]);
-          if (obj >= 0) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
-            const Box3& b = objects[static_cast<std::size_t>(obj)].box_start_world;
-            const Eigen::Vector3f ns(n.x() / float(b.length_m), n.y() / float(b.width_m),
-                                     n.z() / float(b.height_m));
-            const float cy = std::cos(float(b.yaw_rad)), sy = std::sin(float(b.yaw_rad));
-            n = Eigen::Vector3f(cy * ns.x() - sy * ns.y(), sy * ns.x() + cy * ns.y(), ns.z());
-          }
-          const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-          const float n_norm = n.norm();
-          const float cos_inc = n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
-          const float intensity = std::clamp(
-              reflectivity(code) * cos_inc *
-                  std::exp(-static_cast<float>(config_.atmosphere_attenuation_per_m) * range),
-              0.0f, 1.0f);
-          const double noisy = range + config_.range_noise_sigma_m * hashGaussian(seed, k);
-          double p_drop = config_.dropout_probability;
-          if (intensity < config_.weak_intensity_limit)
-            p_drop += config_.weak_dropout_probability *
-                      (1.0 - intensity / config_.weak_intensity_limit);
-          if (noisy < config_.min_range_m || hashUniform(seed, k, 3) < p_drop) continue;
-          const Eigen::Vector3d p_world = T_c.translation() + noisy * d.cast<double>();
-          out.ray_point[k] = config_.motion_compensated
-                                 ? (T_start_world * p_world).cast<float>()
-                                 : (T_c.inverse() * p_world).cast<float>();
-          out.ray_intensity[k] = intensity;
-          out.ray_kept[k] = 1;
-        }
+      std::size_t j = first[static_cast<std::size_t>(c)];
+      const auto time = static_cast<float>(columnTime_s(c));
+      for (int r = 0; r < R; ++r) {
+        const std::size_t k = static_cast<std::size_t>(c) * static_cast<std::size_t>(R) +
+                              static_cast<std::size_t>(r);
+        if (!out.ray_kept[k]) continue;
+        pc.xyz_m[j] = out.ray_point[k];
+        pc.intensity[j] = out.ray_intensity[k];
+        pc.time_offset_s[j] = time;
+        pc.ring[j] = static_cast<std::uint16_t>(r);
+        out.hit_id[j] = out.ray_hit[k];
+        ++j;
       }
     }
-  };
-  tbb::parallel_for(tbb::blocked_range<int>(0, N, 32), cast_columns, tbb::static_partitioner());
-
-  PointCloud& pc = out.points;
-  pc.clear();
-  pc.reserve(n_rays);
-  out.hit_id.clear();
-  out.hit_id.reserve(n_rays);
-  for (std::size_t k = 0; k < n_rays; ++k) {
-    if (!out.ray_kept[k]) continue;
-    const int c = static_cast<int>(k / static_cast<std::size_t>(R));
-    pc.xyz_m.push_back(out.ray_point[k]);
-    pc.intensity.push_back(out.ray_intensity[k]);
-    pc.time_offset_s.push_back(static_cast<float>(columnTime_s(c)));
-    pc.ring.push_back(static_cast<std::uint16_t>(k % static_cast<std::size_t>(R)));
-    out.hit_id.push_back(out.ray_hit[k]);
-  }
+  });
 }
 
 }  // namespace slammot::sim

@@ -15,6 +15,8 @@
 
 namespace slammot::sim {
 
+struct ObjectNormalFrame;  // lidar_scanner.cpp: per-object shading data of one scan
+
 /// One scan: the emitted points plus the per-ray record the visibility pass re-uses.
 struct ScanResult {
   PointCloud points;                   ///< Sensor frame at sweep start.
@@ -50,6 +52,14 @@ class LidarScanner {
             ScanResult& out) const;
 
  private:
+  /// Casts, shades and records column `c`'s rays; returns how many returns it kept.
+  int castColumn(const Scene& scene, const std::vector<ObjectNormalFrame>& frames, int c,
+                 const Eigen::Isometry3d& T_world_sensor_start,
+                 const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
+                 ScanResult& out) const;
+  /// The kept returns, in ray order, into out.points and out.hit_id.
+  void compactReturns(const std::vector<int>& kept_in_column, ScanResult& out) const;
+
   LidarConfig config_;
   std::vector<float> cos_el_, sin_el_, cos_az_, sin_az_;
 };
