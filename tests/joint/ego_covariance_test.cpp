@@ -2,6 +2,8 @@
 // window reports the full batch's covariance of its newest keyframe (held anchors make it
 // over-confident); the odometry-only chain agrees; NEES of errors drawn from P averages 6.
 
+#include <algorithm>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -31,31 +33,54 @@ std::vector<test::JointSequenceFrame> egoOnlySequence() {
 }
 
 /// Covariance of the last keyframe of a batch over every keyframe (prior + odometry factors).
-Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const JointConfig& jc) {
-  std::vector<EgoPoseBlock> poses;
-  ceres::Problem problem;
+/// With `shuffled_storage` keyframe k lives at a shuffled slot, so the blocks' addresses do not
+/// follow the order they are added in; with `ceres_covariance` ceres::Covariance computes it.
+Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const JointConfig& jc,
+                         bool shuffled_storage = false, bool ceres_covariance = false) {
+  std::vector<EgoPoseBlock> storage;
   for (const auto& f : seq) {
-    if (f.odometry.is_keyframe) poses.push_back(toEgoPoseBlock(f.odometry.T_world_ego));
+    if (f.odometry.is_keyframe) storage.push_back(toEgoPoseBlock(f.odometry.T_world_ego));
   }
+  std::vector<std::size_t> slot(storage.size());
+  for (std::size_t k = 0; k < slot.size(); ++k) slot[k] = k;
+  if (shuffled_storage) {  // a fixed shuffle: addresses unrelated to the order of addition
+    std::mt19937 shuffle_rng(5);
+    std::shuffle(slot.begin(), slot.end(), shuffle_rng);
+    std::vector<EgoPoseBlock> moved(storage.size());
+    for (std::size_t k = 0; k < slot.size(); ++k) moved[slot[k]] = storage[k];
+    storage = moved;
+  }
+  std::vector<EgoPoseBlock*> poses;
+  for (std::size_t k = 0; k < storage.size(); ++k) poses.push_back(&storage[slot[k]]);
+  ceres::Problem problem;
   std::size_t k = 0;
   for (const auto& f : seq) {
     if (!f.odometry.is_keyframe) continue;
-    problem.AddParameterBlock(poses[k].data(), kEgoPoseSize, makeEgoPoseManifold().release());
+    problem.AddParameterBlock(poses[k]->data(), kEgoPoseSize, makeEgoPoseManifold().release());
     if (k == 0) {
       problem.AddResidualBlock(EgoPosePriorFactor::Create(f.odometry.T_world_ego, jc.prior_sigma_translation_m,
                                                           jc.prior_sigma_rotation_rad),
-                               nullptr, poses[0].data());
+                               nullptr, poses[0]->data());
     } else {
       const Matrix6d S = poseSqrtInformation(f.odometry.covariance_prevkf_kf, jc.min_odometry_sigma_translation_m,
                                              jc.min_odometry_sigma_rotation_rad,
                                              jc.fallback_odometry_sigma_translation_m,
                                              jc.fallback_odometry_sigma_rotation_rad);
-      problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr, poses[k - 1].data(),
-                               poses[k].data());
+      problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr, poses[k - 1]->data(),
+                               poses[k]->data());
     }
     ++k;
   }
-  return *egoBlockCovariance(problem, poses.back().data());
+  if (ceres_covariance) {
+    ceres::Covariance covariance{ceres::Covariance::Options()};
+    const double* last = poses.back()->data();
+    const std::vector<std::pair<const double*, const double*>> blocks{{last, last}};
+    EXPECT_TRUE(covariance.Compute(blocks, &problem));
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> P;
+    EXPECT_TRUE(covariance.GetCovarianceBlockInTangentSpace(last, last, P.data()));
+    return P;
+  }
+  return *egoBlockCovariance(problem, poses.back()->data());
 }
 
 Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq, const JointConfig& jc) {
@@ -89,6 +114,20 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
   jc.marginalize_ego_keyframes = false;
   const Matrix6d held = lastWindowCovariance(seq, jc);
   EXPECT_LT(held.trace(), 0.5 * batch.trace());  // the anchor was treated as exact
+}
+
+// ceres::Covariance orders its columns by block address, which made the joint graph's NEES differ
+// in its last bits between identical runs: ours must not depend on where the blocks live, and
+// must agree with Ceres.
+TEST(EgoCovariance, SameBitsWhereverTheBlocksLiveAndAgreesWithCeres) {
+  const auto seq = egoOnlySequence();
+  JointConfig jc;
+  const Matrix6d forward = batchCovariance(seq, jc);
+  const Matrix6d shuffled = batchCovariance(seq, jc, true);
+  EXPECT_EQ(0, std::memcmp(forward.data(), shuffled.data(), sizeof(Matrix6d)))
+      << forward << "\n\n" << shuffled;
+  const Matrix6d ceres = batchCovariance(seq, jc, false, true);
+  EXPECT_LT((forward - ceres).norm(), 1e-9 * ceres.norm()) << forward << "\n\n" << ceres;
 }
 
 TEST(EgoCovariance, NeesOfErrorsDrawnFromTheCovarianceAveragesSix) {

@@ -3,9 +3,12 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <unordered_set>
+#include <vector>
 
-#include <ceres/covariance.h>
+#include <ceres/crs_matrix.h>
 #include <Eigen/Cholesky>
+#include <Eigen/SparseCholesky>
 
 #include "slammot/joint/marginal_prior_factor.hpp"
 #include "slammot/tracking/ego_pose_block.hpp"
@@ -19,19 +22,55 @@ JointConfig chainConfig(JointConfig c) {
   return c;
 }
 
+/// The blocks the covariance is over: free ones in at least one residual, in the order the
+/// residuals were added (GetParameterBlocks would give address order).
+std::vector<double*> activeBlocks(ceres::Problem& problem) {
+  std::vector<ceres::ResidualBlockId> residuals;
+  problem.GetResidualBlocks(&residuals);
+  std::unordered_set<const double*> seen;
+  std::vector<double*> in_residual, active;
+  for (ceres::ResidualBlockId r : residuals) {
+    problem.GetParameterBlocksForResidualBlock(r, &in_residual);
+    for (double* block : in_residual)
+      if (!problem.IsParameterBlockConstant(block) && seen.insert(block).second)
+        active.push_back(block);
+  }
+  return active;
+}
+
 }  // namespace
 
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block) {
-  if (!problem.HasParameterBlock(ego_block) || problem.IsParameterBlockConstant(ego_block)) return std::nullopt;
-  ceres::Covariance::Options options;
-  options.num_threads = 1;
-  ceres::Covariance covariance(options);
-  const std::vector<std::pair<const double*, const double*>> blocks{{ego_block, ego_block}};
-  if (!covariance.Compute(blocks, &problem)) return std::nullopt;
-  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> P;
-  if (!covariance.GetCovarianceBlockInTangentSpace(ego_block, ego_block, P.data())) return std::nullopt;
+  if (!problem.HasParameterBlock(ego_block) || problem.IsParameterBlockConstant(ego_block))
+    return std::nullopt;
+  // P = [(J^T J)^-1]_ego with J the tangent-space Jacobian at the solution. ceres::Covariance
+  // computes the same but orders its columns by parameter-block address, which made the NEES
+  // change in its last bits between identical runs; here the columns keep the problem's order.
+  ceres::Problem::EvaluateOptions options;
+  int ego_column = -1, columns = 0;
+  for (double* block : activeBlocks(problem)) {
+    if (block == ego_block) ego_column = columns;
+    options.parameter_blocks.push_back(block);
+    columns += problem.ParameterBlockTangentSize(block);
+  }
+  ceres::CRSMatrix crs;
+  if (ego_column < 0 || !problem.Evaluate(options, nullptr, nullptr, nullptr, &crs))
+    return std::nullopt;
+  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> J(
+      crs.num_rows, crs.num_cols, static_cast<Eigen::Index>(crs.values.size()), crs.rows.data(),
+      crs.cols.data(), crs.values.data());
+  const Eigen::SparseMatrix<double> H = (J.transpose() * J).pruned();
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
+  if (ldlt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::VectorXd D = ldlt.vectorD();
+  // Rank deficient where ceres' QR would say so (its min_reciprocal_condition_number, 1e-14).
+  if (D.minCoeff() <= 1e-14 * D.maxCoeff()) return std::nullopt;
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(columns, 6);
+  E.block<6, 6>(ego_column, 0).setIdentity();
+  const Eigen::MatrixXd X = ldlt.solve(E);
+  const Matrix6d P = X.block<6, 6>(ego_column, 0);
   if (!P.allFinite()) return std::nullopt;
-  return Matrix6d(P);
+  return Matrix6d(0.5 * (P + P.transpose()));
 }
 
 double egoNees(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_true,
