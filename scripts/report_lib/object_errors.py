@@ -58,10 +58,12 @@ def plot_object_errors(run_dir, method, rows):
 
 
 def object_table(methods, errors, gt_rows):
-    """Rows: GT objects; per method the RMSEs; yaw RMSEs above YAW_FLAG_RAD in bold red."""
+    """Rows: GT objects, longest ground truth first; per method the RMSEs; yaw RMSEs above
+    YAW_FLAG_RAD in bold red."""
     cls = {r["gt_id"]: r["class"] for r in gt_rows}
     em = {m: {r["gt_id"]: r for r in rs} for m, rs in by_method(errors).items()}
-    ids = sorted({r["gt_id"] for r in errors}, key=int)
+    frames = {r["gt_id"]: int(r["gt_frames"]) for r in errors}
+    ids = sorted(frames, key=lambda g: (-frames[g], int(g)))  # longest first, as in Table 4
     head = ["gt id", "class", "frames"] + [f"{m} {k}" for m in methods
                                            for k in ("long [m]", "lat [m]", "yaw [rad]")]
     rows = []
