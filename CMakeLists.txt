@@ -21,6 +21,8 @@ endif()
 add_subdirectory(slammot)
 add_subdirectory(sim)
 add_subdirectory(eval)
+add_subdirectory(driver)
+add_subdirectory(cli)
 
 if(SLAMMOT_BUILD_TESTS)
   enable_testing()

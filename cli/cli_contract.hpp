@@ -2,7 +2,7 @@
 // The CLI contract shared by every subcommand (README "Exit codes"): one validator per kind of
 // numeric option, so `kitti --iou 2` fails exactly like `eval --iou 2`, and the exit codes
 // 0 done, 1 input or runtime error, 2 usage or configuration error; 128 + signal (130, 143) when
-// stopped by SIGINT/SIGTERM (eval/run/stop_signal.hpp).
+// stopped by SIGINT/SIGTERM (driver/run/stop_signal.hpp).
 
 #include <cerrno>
 #include <cmath>

@@ -5,14 +5,14 @@
 
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
-#include "eval/export/kitti_export.hpp"
+#include "driver/export/kitti_export.hpp"
 
 namespace slammot::cli {
 namespace {
 
 void setupExport(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("export", "Write a simulated run as a KITTI tracking dataset");
-  auto opts = std::make_shared<eval::ExportOptions>();
+  auto opts = std::make_shared<driver::ExportOptions>();
   auto seed = std::make_shared<std::uint64_t>(0);
   cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
       ->required();
@@ -27,9 +27,9 @@ void setupExport(CLI::App& app, int& exit_code) {
   auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)")
                        ->check(unsignedInteger());
   cmd->callback([opts, seed, seed_opt, &exit_code]() {
-    eval::ExportOptions o = *opts;
+    driver::ExportOptions o = *opts;
     if (seed_opt->count() > 0) o.seed = *seed;
-    eval::exportKittiDataset(o, std::cout);
+    driver::exportKittiDataset(o, std::cout);
     exit_code = 0;
   });
 }

@@ -6,7 +6,7 @@
 
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
-#include "eval/fidelity/fidelity_command.hpp"
+#include "driver/fidelity/fidelity_command.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -15,7 +15,7 @@ void setupFidelity(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "fidelity", "Compare the detector emulator's statistics with real KITTI detections, or "
                   "(--transfer) tracker rankings on the bench suite with those on KITTI");
-  auto o = std::make_shared<eval::FidelityOptions>();
+  auto o = std::make_shared<driver::FidelityOptions>();
   cmd->add_option("--kitti", o->kitti_root, "Real KITTI tracking root (label_02, poses, seqmaps)");
   cmd->add_option("--detections", o->detections,
                   "Real detections, <Class>/<seq>.txt (default <kitti>/detections/pointrcnn_val)");
@@ -30,7 +30,7 @@ void setupFidelity(CLI::App& app, int& exit_code) {
   cmd->add_flag("--transfer", o->transfer, "Kendall tau of tracker rankings, suite vs KITTI");
   cmd->add_option("--suite", o->suite_results, "--transfer: `slammot run` folders or results.json");
   cmd->add_option("--kitti-results", o->kitti_results, "--transfer: `slammot kitti` folder or results.json");
-  cmd->callback([o, &exit_code]() { exit_code = eval::fidelityCommand(*o, std::cout, std::cerr); });
+  cmd->callback([o, &exit_code]() { exit_code = driver::fidelityCommand(*o, std::cout, std::cerr); });
 }
 
 const RegisterCommand kRegister{55, "fidelity", setupFidelity};

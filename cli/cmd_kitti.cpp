@@ -6,7 +6,7 @@
 
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
-#include "eval/replay/kitti_command.hpp"
+#include "driver/replay/kitti_command.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -15,7 +15,7 @@ void setupKitti(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "kitti", "Replay a KITTI tracking root (full SLAMMOT with scans, else tracking-only), write "
                "KITTI result files and score them");
-  auto o = std::make_shared<eval::KittiCommandOptions>();
+  auto o = std::make_shared<driver::KittiCommandOptions>();
   cmd->add_option("--root", o->root, "KITTI tracking root: calib/, label_02/, [velodyne/, oxts/]")
       ->required();
   cmd->add_option("--detections", o->detections,
@@ -51,7 +51,7 @@ void setupKitti(CLI::App& app, int& exit_code) {
                 "Clear --out first when it is a non-empty run folder (else it is refused)");
   cmd->add_flag("--allow-seqmap-mismatch", o->allow_seqmap_mismatch,
                 "Seqmap frame ranges that disagree with the labels: warn instead of failing");
-  cmd->callback([o, &exit_code]() { exit_code = eval::kittiCommand(*o, std::cout, std::cerr); });
+  cmd->callback([o, &exit_code]() { exit_code = driver::kittiCommand(*o, std::cout, std::cerr); });
 }
 
 const RegisterCommand kRegister{30, "kitti", setupKitti};

@@ -4,7 +4,7 @@
 
 #include "cli_contract.hpp"
 #include "command_registry.hpp"
-#include "eval/run/run_command.hpp"
+#include "driver/run/run_command.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -12,7 +12,7 @@ namespace {
 void setupRun(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "run", "Simulate a scenario once and run every selected method on the same frame stream");
-  auto opts = std::make_shared<eval::RunOptions>();
+  auto opts = std::make_shared<driver::RunOptions>();
   auto seed = std::make_shared<std::uint64_t>(0);
   cmd->add_option("scenario", opts->scenario, "Scenario name in scenarios/ or a path to its YAML")
       ->capture_default_str();
@@ -49,10 +49,10 @@ void setupRun(CLI::App& app, int& exit_code) {
   auto no_report = std::make_shared<bool>(false);
   cmd->add_flag("--no-report", *no_report, "Skip report.html (plots)");
   cmd->callback([opts, seed, seed_opt, no_report, &exit_code]() {
-    eval::RunOptions o = *opts;
+    driver::RunOptions o = *opts;
     if (seed_opt->count() > 0) o.seed = *seed;
     o.report = !*no_report;
-    exit_code = eval::runCommand(o, std::cout, std::cerr);
+    exit_code = driver::runCommand(o, std::cout, std::cerr);
   });
 }
 

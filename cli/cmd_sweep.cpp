@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
-#include "eval/sweep/sweep_command.hpp"
+#include "driver/sweep/sweep_command.hpp"
 
 namespace slammot::cli {
 namespace {
@@ -12,7 +12,7 @@ namespace {
 void setupSweep(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "sweep", "Run a study (one `slammot run` process per job) and merge the per-run results");
-  auto opts = std::make_shared<eval::SweepOptions>();
+  auto opts = std::make_shared<driver::SweepOptions>();
   auto no_report = std::make_shared<bool>(false);
   auto* study = cmd->add_option("study", opts->study, "Study YAML (e.g. scenarios/studies/gaps.yaml)");
   cmd->add_option("--jobs,-j", opts->jobs, "Processes at once")
@@ -29,9 +29,9 @@ void setupSweep(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", opts->quiet, "No progress bar");
   cmd->add_flag("--no-report", *no_report, "Skip sweep_report.html");
   cmd->callback([opts, no_report, &exit_code]() {
-    eval::SweepOptions o = *opts;
+    driver::SweepOptions o = *opts;
     o.report = !*no_report;
-    exit_code = eval::sweepCommand(o, std::cout, std::cerr);
+    exit_code = driver::sweepCommand(o, std::cout, std::cerr);
   });
 }
 

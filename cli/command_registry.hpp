@@ -1,5 +1,5 @@
 #pragma once
-// Subcommands register themselves here (one app/cmd_<name>.cpp each), so adding a command touches
+// Subcommands register themselves here (one cli/cmd_<name>.cpp each), so adding a command touches
 // no shared file.
 
 #include <functional>

@@ -9,7 +9,7 @@
 Plots are made with matplotlib. Without matplotlib the HTML is still written, with the tables and
 a warning instead of the plots. Every file is written to a temporary name and renamed, so an
 existing report stays whole if this script fails. The commands run this script themselves
-(eval/src/report/report.cpp); scripts/screenshot-report renders a page to a PNG.
+(driver/src/report/report.cpp); scripts/screenshot-report renders a page to a PNG.
 """
 
 import os

@@ -1,7 +1,7 @@
-#include "eval/version.hpp"
+#include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 const char* version() { return "0.1.0"; }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/results_json.hpp"
-#include "eval/run/results_table.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/results_table.hpp"
 
 namespace slammot::eval {
 namespace {

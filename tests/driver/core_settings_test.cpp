@@ -1,4 +1,4 @@
-// The core's configs from YAML (eval/run/core_settings.hpp): the field table, its errors, the
+// The core's configs from YAML (driver/run/core_settings.hpp): the field table, its errors, the
 // validators behind it, and the paths that feed it (scenario blocks, --set, studies).
 
 #include <gtest/gtest.h>
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "eval/run/core_settings.hpp"
-#include "eval/run/yaml_overrides.hpp"
-#include "eval/sweep/study.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/yaml_overrides.hpp"
+#include "driver/sweep/study.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "test_paths.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "eval/run/method_runner.hpp"
-#include "eval/run/run_loop.hpp"
+#include "driver/run/method_runner.hpp"
+#include "driver/run/run_loop.hpp"
 #include "slammot/core/se3.hpp"
 
 namespace slammot::test {

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "eval/run/frame_source.hpp"
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/frame_source.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/run_record.hpp"
 
 namespace slammot::test {
 

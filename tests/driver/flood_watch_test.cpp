@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "eval/kitti/input_warnings.hpp"
-#include "eval/run/flood_watch.hpp"
+#include "driver/run/flood_watch.hpp"
 #include "slammot/tracking/tracker_config.hpp"
 
 namespace slammot::eval {

@@ -19,7 +19,7 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/run/run_folder.hpp"
+#include "driver/run/run_folder.hpp"
 #include "kitti/kitti_test_util.hpp"
 
 extern char** environ;

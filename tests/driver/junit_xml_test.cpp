@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/check/junit_xml.hpp"
+#include "driver/check/junit_xml.hpp"
 
 namespace slammot::eval {
 namespace {

@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "driver_test_stream.hpp"
-#include "eval/sweep/process_pool.hpp"
+#include "driver/sweep/process_pool.hpp"
 
 namespace slammot::eval {
 namespace {

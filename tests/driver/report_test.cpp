@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "driver_test_stream.hpp"
-#include "eval/report/report.hpp"
-#include "eval/run/run_outputs.hpp"
+#include "driver/report/report.hpp"
+#include "driver/run/run_outputs.hpp"
 
 namespace slammot::eval {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <set>
 
-#include "eval/run/results_json.hpp"
-#include "eval/run/results_table.hpp"
-#include "eval/version.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/results_table.hpp"
+#include "driver/version.hpp"
 
 namespace slammot::eval {
 namespace {

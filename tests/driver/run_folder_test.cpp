@@ -1,7 +1,7 @@
 // The --out lifecycle: a non-empty folder is refused unless --force, which clears only run
 // folders of ours; a failed run leaves no empty folder behind; sweep job files survive.
 
-#include "eval/run/run_folder.hpp"
+#include "driver/run/run_folder.hpp"
 
 #include <fstream>
 

@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "driver_test_stream.hpp"
-#include "eval/run/results_json.hpp"
-#include "eval/run/method_runner.hpp"
-#include "eval/run/run_loop.hpp"
-#include "eval/run/run_outputs.hpp"
-#include "eval/run/run_tables.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/method_runner.hpp"
+#include "driver/run/run_loop.hpp"
+#include "driver/run/run_outputs.hpp"
+#include "driver/run/run_tables.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot::eval {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "eval/map/static_map_pcd.hpp"
+#include "driver/map/static_map_pcd.hpp"
 
 namespace slammot::eval {
 namespace {

@@ -4,12 +4,12 @@
 #include <sstream>
 
 #include "driver_test_stream.hpp"
-#include "eval/run/results_json.hpp"
+#include "driver/run/results_json.hpp"
 #include "eval/run_paths.hpp"
-#include "eval/sweep/study.hpp"
-#include "eval/sweep/sweep_command.hpp"
-#include "eval/sweep/sweep_jobs.hpp"
-#include "eval/sweep/sweep_merge.hpp"
+#include "driver/sweep/study.hpp"
+#include "driver/sweep/sweep_command.hpp"
+#include "driver/sweep/sweep_jobs.hpp"
+#include "driver/sweep/sweep_merge.hpp"
 
 namespace slammot::eval {
 namespace {

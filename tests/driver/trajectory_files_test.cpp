@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "driver_test_stream.hpp"
-#include "eval/run/trajectory_outputs.hpp"
+#include "driver/run/trajectory_outputs.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
 namespace slammot::eval {

@@ -2,10 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "eval/run/eval_settings.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/run_command.hpp"
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/run/eval_settings.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/run_command.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "sim/detector/detector_config.hpp"
 
 namespace slammot::eval {

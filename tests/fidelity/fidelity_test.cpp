@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "eval/export/kitti_export.hpp"
-#include "eval/fidelity/fidelity_command.hpp"
+#include "driver/export/kitti_export.hpp"
+#include "driver/fidelity/fidelity_command.hpp"
 #include "test_paths.hpp"
 
 namespace slammot::eval {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "eval/replay/kitti_command.hpp"
+#include "driver/replay/kitti_command.hpp"
 #include "test_paths.hpp"
 
 namespace slammot::eval {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "eval/kitti/poses.hpp"
-#include "eval/replay/kitti_replay.hpp"
-#include "eval/replay/kitti_replay_report.hpp"
+#include "driver/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay_report.hpp"
 #include "replay_test_util.hpp"
 #include "slammot/core/se3.hpp"
 #include "test_paths.hpp"

@@ -1,12 +1,12 @@
-#include "eval/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay.hpp"
 
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "eval/kitti/poses.hpp"
-#include "eval/replay/kitti_command.hpp"
-#include "eval/replay/kitti_replay_report.hpp"
+#include "driver/replay/kitti_command.hpp"
+#include "driver/replay/kitti_replay_report.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::eval {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "eval/kitti/poses.hpp"
-#include "eval/replay/kitti_command.hpp"
+#include "driver/replay/kitti_command.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::eval {

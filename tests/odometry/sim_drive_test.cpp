@@ -10,7 +10,7 @@
 #include <string>
 #include <tuple>
 
-#include "eval/run/sim_frame_source.hpp"
+#include "driver/run/sim_frame_source.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "slammot/core/se3.hpp"

@@ -1,8 +1,8 @@
 #pragma once
-// The regression figures live in eval (eval/check/expected_figures.hpp), shared with
+// The regression figures live in eval (driver/check/expected_figures.hpp), shared with
 // `slammot check`; the tests name them in their own namespace.
 
-#include "eval/check/expected_figures.hpp"
+#include "driver/check/expected_figures.hpp"
 
 namespace slammot::test {
 

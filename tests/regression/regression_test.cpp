@@ -11,12 +11,12 @@
 #include <gtest/gtest.h>
 
 #include "../scenarios/scenario_list.hpp"
-#include "eval/run/core_settings.hpp"
-#include "eval/run/eval_settings.hpp"
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/run_loop.hpp"
-#include "eval/run/sim_frame_source.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/eval_settings.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/run_loop.hpp"
+#include "driver/run/sim_frame_source.hpp"
 #include "expected_figures.hpp"
 #include "sim/scenario/scenario.hpp"
 

@@ -29,13 +29,13 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "eval/export/kitti_export.hpp"
+#include "driver/export/kitti_export.hpp"
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
-#include "eval/replay/kitti_command.hpp"
-#include "eval/run/run_command.hpp"
+#include "driver/replay/kitti_command.hpp"
+#include "driver/run/run_command.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot {

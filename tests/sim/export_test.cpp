@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "eval/export/kitti_export.hpp"
-#include "eval/replay/kitti_command.hpp"
+#include "driver/export/kitti_export.hpp"
+#include "driver/replay/kitti_command.hpp"
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/tracking_file.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// `schema_version` of every JSON file the tool writes (results.json of run and kitti,
 /// run_config.json, eval.json, study.json, job.json; schemas in docs/schemas/). Keys are only
@@ -10,4 +10,4 @@ constexpr int kJsonSchemaVersion = 1;
 /// Project version, as CMake's project() states it.
 const char* version();
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/check/check_command.hpp"
+#include "driver/check/check_command.hpp"
 
 #include <unistd.h>
 
@@ -12,19 +12,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/check/expected_figures.hpp"
-#include "eval/check/junit_xml.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/results_json.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/stop_signal.hpp"
+#include "driver/check/expected_figures.hpp"
+#include "driver/check/junit_xml.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
-#include "eval/sweep/process_pool.hpp"
+#include "driver/sweep/process_pool.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct Target {
@@ -162,7 +162,7 @@ std::vector<std::string> committedScenarioNames() {
 
 int checkCommand(const CheckOptions& o, std::ostream& out, std::ostream& err) {
   const fs::path dir = o.out_dir.empty()
-                           ? defaultRunDir(fs::current_path(), "check", std::time(nullptr))
+                           ? eval::defaultRunDir(fs::current_path(), "check", std::time(nullptr))
                            : o.out_dir;
   std::vector<Target> targets;
   try {
@@ -184,7 +184,7 @@ int checkCommand(const CheckOptions& o, std::ostream& out, std::ostream& err) {
       }
     }
     if (!o.junit.empty()) {
-      writeFileAtomic(o.junit, junitXml("slammot check", suites));
+      eval::writeFileAtomic(o.junit, junitXml("slammot check", suites));
       out << "JUnit XML: " << o.junit.string() << "\n";
     }
     out << "check: " << (broken ? "REGRESSION: " : "ok: ") << cases - broken << " of " << cases
@@ -198,4 +198,4 @@ int checkCommand(const CheckOptions& o, std::ostream& out, std::ostream& err) {
   }
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/check/expected_figures.hpp"
+#include "driver/check/expected_figures.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,9 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "eval/run/method_names.hpp"
+#include "driver/run/method_names.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& what) {
@@ -151,4 +151,4 @@ std::vector<std::string> checkFigures(const std::string& scenario, const MethodS
   return broken;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

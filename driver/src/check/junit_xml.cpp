@@ -1,8 +1,8 @@
-#include "eval/check/junit_xml.hpp"
+#include "driver/check/junit_xml.hpp"
 
 #include <cstdio>
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct Counts {
@@ -79,4 +79,4 @@ std::string junitXml(const std::string& name, const std::vector<JunitSuite>& sui
          body + "</testsuites>\n";
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

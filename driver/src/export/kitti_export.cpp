@@ -1,4 +1,4 @@
-#include "eval/export/kitti_export.hpp"
+#include "driver/export/kitti_export.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,16 +14,16 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/stop_signal.hpp"
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/stop_signal.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
 #include "sim/simulation.hpp"
 #include "slammot/core/conversions.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,7 +35,7 @@ std::string frameName(int frame) {
 }
 
 /// P0, P1, P3 lines ahead of the project's calib text: some third-party readers need all four.
-std::string calibText(const KittiCalib& calib) {
+std::string calibText(const eval::KittiCalib& calib) {
   std::string out;
   for (const char* key : {"P0:", "P1:"}) {
     Eigen::Matrix<double, 3, 4> P = calib.P2;
@@ -51,7 +51,7 @@ std::string calibText(const KittiCalib& calib) {
       }
     out += "\n";
   }
-  std::string rest = formatKittiCalib(calib);
+  std::string rest = eval::formatKittiCalib(calib);
   const std::size_t after_p2 = rest.find('\n') + 1;
   std::string p3 = rest.substr(0, after_p2);
   p3.replace(0, 3, "P3:");
@@ -82,8 +82,8 @@ constexpr const char* kPosesFrameNote =
 
 }  // namespace
 
-KittiCalib syntheticKittiCalib() {
-  KittiCalib c;
+eval::KittiCalib syntheticKittiCalib() {
+  eval::KittiCalib c;
   c.P2 << 721.5377, 0.0, 609.5593, 44.85728, 0.0, 721.5377, 172.854, 0.2163791, 0.0, 0.0, 1.0,
       0.002745884;
   c.R_rect.setIdentity();
@@ -93,25 +93,25 @@ KittiCalib syntheticKittiCalib() {
 }
 
 // Labels and results spell classes the same way; one table for both.
-std::string kittiTypeName(ObjectClass cls) { return kittiResultType(cls); }
+std::string kittiTypeName(ObjectClass cls) { return eval::kittiResultType(cls); }
 
-KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
-                               const KittiCalib& calib, int frame) {
+eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
+                               const eval::KittiCalib& calib, int frame) {
   const Box3 box_velo = transformBox(T_world_velo.inverse(), o.box_world);
-  const KittiCameraBox cam = kittiLidarToCamera(box_velo, rectFromVelo(calib));
-  KittiTrackingRow row;
+  const KittiCameraBox cam = kittiLidarToCamera(box_velo, eval::rectFromVelo(calib));
+  eval::KittiTrackingRow row;
   row.frame = frame;
   row.track_id = o.id;
   row.type = kittiTypeName(o.cls);
   row.occluded = o.visible_fraction >= 0.8 ? 0 : o.visible_fraction >= 0.4 ? 1 : 2;
-  row.alpha = observationAlpha(cam);
+  row.alpha = eval::observationAlpha(cam);
   row.h = cam.h_m;
   row.w = cam.w_m;
   row.l = cam.l_m;
   row.location = cam.bottom_center_rect_m;
   row.rotation_y = cam.rotation_y_rad;
-  const auto bbox = projectBoxToImage(cam, calib.P2);
-  const auto unclipped = projectBoxToImage(cam, calib.P2, ImageSize{1 << 20, 1 << 20});
+  const auto bbox = eval::projectBoxToImage(cam, calib.P2);
+  const auto unclipped = eval::projectBoxToImage(cam, calib.P2, eval::ImageSize{1 << 20, 1 << 20});
   if (!bbox) {
     row.truncated = 2;
     row.bbox_2d.setZero();
@@ -126,16 +126,16 @@ namespace {
 
 /// What the export gathers frame by frame and writes once the run ends.
 struct SequenceBuffers {
-  KittiTrackingSequence labels;
+  eval::KittiTrackingSequence labels;
   std::vector<Eigen::Isometry3d> T_world_velo;
   std::vector<double> stamps_s;
-  DetectionsPerFrame detections;
+  eval::DetectionsPerFrame detections;
   std::string sim_gt =
       "frame,track_id,name,class,points_on_object,visible_fraction,speed_mps,yaw_rate_radps,"
       "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
 };
 
-void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const KittiCalib& calib, int k) {
+void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::KittiCalib& calib, int k) {
   b.T_world_velo.push_back(f.gt.T_world_ego);
   b.stamps_s.push_back(f.frame.stamp_s);
   for (const GroundTruthObject& o : f.gt.objects) {
@@ -153,44 +153,44 @@ void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const KittiCalib
 
 /// Camera-0 poses T_cam0_camk (KITTI odometry convention) of the LiDAR poses.
 std::vector<Eigen::Isometry3d> cameraPoses(const std::vector<Eigen::Isometry3d>& T_world_velo,
-                                           const KittiCalib& calib) {
-  const Eigen::Affine3d T_cam_velo = rectFromVelo(calib);
+                                           const eval::KittiCalib& calib) {
+  const Eigen::Affine3d T_cam_velo = eval::rectFromVelo(calib);
   std::vector<Eigen::Isometry3d> out;
   for (const auto& T : T_world_velo) {
     const Eigen::Isometry3d T_v0_vk = T_world_velo.front().inverse() * T;
-    out.push_back(nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
+    out.push_back(eval::nearestIsometry(T_cam_velo * T_v0_vk * T_cam_velo.inverse()));
   }
   return out;
 }
 
 void writeSequence(const fs::path& root, const std::string& seq, const SequenceBuffers& b,
-                   const KittiCalib& calib) {
-  writeFileAtomic(root / "label_02" / (seq + ".txt"), formatKittiTracking(b.labels, false));
-  writeFileAtomic(root / "calib" / (seq + ".txt"), calibText(calib));
-  writeKittiPoses(root / "poses" / (seq + ".txt"), cameraPoses(b.T_world_velo, calib));
-  writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
+                   const eval::KittiCalib& calib) {
+  eval::writeFileAtomic(root / "label_02" / (seq + ".txt"), eval::formatKittiTracking(b.labels, false));
+  eval::writeFileAtomic(root / "calib" / (seq + ".txt"), calibText(calib));
+  eval::writeKittiPoses(root / "poses" / (seq + ".txt"), cameraPoses(b.T_world_velo, calib));
+  eval::writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
   // The ego's ground truth as GPS/IMU records (the SUMO world is east-north-up): what the KITTI
   // devkit, pykitti and `slammot kitti` (its ego source when no --poses) read.
-  writeOxts(root / "oxts" / (seq + ".txt"), lidarPosesToOxts(b.T_world_velo, b.stamps_s, calib));
-  writeFileAtomic(root / "sim_gt" / (seq + ".csv"), b.sim_gt);
+  eval::writeOxts(root / "oxts" / (seq + ".txt"), eval::lidarPosesToOxts(b.T_world_velo, b.stamps_s, calib));
+  eval::writeFileAtomic(root / "sim_gt" / (seq + ".csv"), b.sim_gt);
   // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
   // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
   // --root OUT` read.
-  writeAb3dmotDetections(root / "detections", seq, b.detections, calib);
+  eval::writeAb3dmotDetections(root / "detections", seq, b.detections, calib);
   // Every detection, the camera's view or not (2D box 0 outside it): what `slammot run` feeds
   // its methods, so a replay of these (`--detections OUT/detections_all`) sees the same input.
-  DetectionWriteOptions all;
+  eval::DetectionWriteOptions all;
   all.skip_outside_image = false;
-  writeAb3dmotDetections(root / "detections_all", seq, b.detections, calib, all);
+  eval::writeAb3dmotDetections(root / "detections_all", seq, b.detections, calib, all);
   const int frames = static_cast<int>(b.stamps_s.size());
-  writeFileAtomic(root / "evaluate_tracking.seqmap", seq + " empty 000000 " + frameName(frames) + "\n");
+  eval::writeFileAtomic(root / "evaluate_tracking.seqmap", seq + " empty 000000 " + frameName(frames) + "\n");
   std::string times;
   for (const double t : b.stamps_s) {
     char stamp[32];
     std::snprintf(stamp, sizeof stamp, "%.6e\n", t);
     times += stamp;
   }
-  writeFileAtomic(root / "times" / (seq + ".txt"), times);
+  eval::writeFileAtomic(root / "times" / (seq + ".txt"), times);
 }
 
 }  // namespace
@@ -205,13 +205,13 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   const fs::path root = options.out_dir;
   RunFolder folder(root, false, "export", FolderClaim::kAsIs);
   const fs::path scans = root / "velodyne" / options.sequence;
-  const fs::path times_dir = pointTimesDir(root, options.sequence);
+  const fs::path times_dir = eval::pointTimesDir(root, options.sequence);
   for (const char* d : {"label_02", "calib", "poses", "sim_gt", "times", "oxts"})
     fs::create_directories(root / d);
   fs::create_directories(scans);
   fs::create_directories(times_dir);
 
-  const KittiCalib calib = syntheticKittiCalib();
+  const eval::KittiCalib calib = syntheticKittiCalib();
   sim::SimulatedRun run(scenario);
   // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
   sim::DetectorEmulator detector(sim::detectorConfigFromYaml(scenario.detector_yaml, scenario.file.string()));
@@ -221,9 +221,9 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   while ((options.frames <= 0 || summary.frames < options.frames) && run.next(f)) {
     throwIfStopped();
     const int k = summary.frames;
-    writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
+    eval::writeVelodyneBin(scans / (frameName(k) + ".bin"), f.frame.points);
     if (f.frame.points.time_offset_s.size() == f.frame.points.size())
-      writePointTimes(times_dir / (frameName(k) + ".bin"), f.frame.points.time_offset_s);
+      eval::writePointTimes(times_dir / (frameName(k) + ".bin"), f.frame.points.time_offset_s);
     buffers.detections.push_back(detector.detect(f.frame, f.gt));
     summary.detections += static_cast<int>(buffers.detections.back().size());
     addGroundTruth(buffers, f, calib, k);
@@ -240,4 +240,4 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   return summary;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/fidelity/fidelity_command.hpp"
+#include "driver/fidelity/fidelity_command.hpp"
 
 #include <unistd.h>
 
@@ -8,13 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "eval/export/kitti_export.hpp"
-#include "eval/report/report.hpp"
+#include "driver/export/kitti_export.hpp"
+#include "driver/report/report.hpp"
 #include "eval/run_paths.hpp"
-#include "eval/sweep/process_pool.hpp"
+#include "driver/sweep/process_pool.hpp"
 #include "sim/detector/detector_profile.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -75,7 +75,7 @@ void exportScenarios(const FidelityOptions& o, const fs::path& root, std::ostrea
     std::snprintf(line, sizeof line, "%s empty 000000 %06d\n", seq, s.frames);
     seqmap += line;
   }
-  writeFileAtomic(root / "evaluate_tracking.seqmap", seqmap);  // each export wrote only its own
+  eval::writeFileAtomic(root / "evaluate_tracking.seqmap", seqmap);  // each export wrote only its own
 }
 
 int statistics(FidelityOptions o, const fs::path& out_dir, std::ostream& out, std::ostream& log) {
@@ -132,4 +132,4 @@ int fidelityCommand(const FidelityOptions& options, std::ostream& out, std::ostr
   return options.transfer ? transfer(options, out_dir, out) : statistics(options, out_dir, out, log);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

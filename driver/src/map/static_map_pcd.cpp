@@ -1,4 +1,4 @@
-#include "eval/map/static_map_pcd.hpp"
+#include "driver/map/static_map_pcd.hpp"
 
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
@@ -9,7 +9,7 @@
 #include <string>
 #include <system_error>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 void writeStaticMapPcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points_world) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
@@ -70,4 +70,4 @@ std::vector<Eigen::Vector3f> readPcdPoints(const std::filesystem::path& path) {
   return out;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,21 +1,21 @@
-#include "eval/replay/kitti_command.hpp"
+#include "driver/replay/kitti_command.hpp"
 
 #include <chrono>
 #include <ctime>
 #include <exception>
 
-#include "eval/replay/kitti_replay.hpp"
-#include "eval/replay/kitti_replay_report.hpp"
-#include "eval/replay/replay_trajectories.hpp"
-#include "eval/report/report.hpp"
-#include "eval/run/core_settings.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/stop_signal.hpp"
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay_report.hpp"
+#include "driver/replay/replay_trajectories.hpp"
+#include "driver/report/report.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/stop_signal.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 namespace {
 
@@ -67,10 +67,10 @@ KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
   config.methods = parseMethodSelection(options.methods);
   config.core = coreSettingsFromSets(options.sets, config.methods);
   config.score_calibration = options.score_calibration;
-  if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
+  if (config.score_calibration != "auto") eval::parseScoreCalibration(config.score_calibration);
   config.mode = parseMode(options.mode);
   config.progress = !options.quiet;
-  config.out = options.out.empty() ? defaultRunDir(".", "kitti", std::time(nullptr))
+  config.out = options.out.empty() ? eval::defaultRunDir(".", "kitti", std::time(nullptr))
                                    : std::filesystem::path(options.out);
   if (options.iou_thresholds.empty()) throw std::invalid_argument("--iou needs a threshold");
   for (const double iou : options.iou_thresholds)
@@ -127,4 +127,4 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
   }
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,13 +10,13 @@
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
-#include "eval/run/flood_watch.hpp"
-#include "eval/replay/replay_trajectories.hpp"
-#include "eval/run/progress_bar.hpp"
-#include "eval/run/stop_signal.hpp"
+#include "driver/run/flood_watch.hpp"
+#include "driver/replay/replay_trajectories.hpp"
+#include "driver/run/progress_bar.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 namespace {
 
@@ -31,8 +31,8 @@ std::vector<KittiSequenceInput> loadAll(const KittiReplayConfig& config,
                                         const std::vector<SequenceSpec>& specs,
                                         KittiReplayResult& result) {
   const bool automatic = config.score_calibration == "auto";
-  ScoreCalibration cal = automatic ? parseScoreCalibration("sigmoid")
-                                   : parseScoreCalibration(config.score_calibration);
+  eval::ScoreCalibration cal = automatic ? eval::parseScoreCalibration("sigmoid")
+                                   : eval::parseScoreCalibration(config.score_calibration);
   std::vector<KittiSequenceInput> inputs;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const SequenceSpec& spec : specs) {
@@ -51,13 +51,13 @@ std::vector<KittiSequenceInput> loadAll(const KittiReplayConfig& config,
                 result.raw_score_max);
   if (automatic) {
     if (result.detections == 0 || (lo >= 0.0 && hi <= 1.0)) {
-      cal = parseScoreCalibration("identity");
+      cal = eval::parseScoreCalibration("identity");
       for (auto& in : inputs)
         for (auto& frame : in.detections)
           for (Detection& d : frame) d.confidence = d.raw_score;
     }
     result.score_calibration_note = std::string("auto: ") + range +
-                                    (cal.kind == ScoreCalibration::kIdentity
+                                    (cal.kind == eval::ScoreCalibration::kIdentity
                                          ? ", inside [0, 1]: identity"
                                          : ", not inside [0, 1]: logits, sigmoid") +
                                     " (override with --score-calibration)";
@@ -133,10 +133,10 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       frame.index = f;
       frame.stamp_s = f * config.frame_period_s;
       frame.detections = in.detections[static_cast<std::size_t>(f)];
-      if (full_mode) frame.points = readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
+      if (full_mode) frame.points = eval::readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
       flood.observe(f, frame.detections.size());
       if (full_mode && !in.point_times.empty())
-        frame.points.time_offset_s = readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
+        frame.points.time_offset_s = eval::readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
       const Eigen::Isometry3d given =
           in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
       const auto t0 = Clock::now();
@@ -151,8 +151,8 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       ++r.frames;
       bar.update(static_cast<int>(r.frames), static_cast<int>(total_frames));
     }
-    writeKittiResultFile(r.data_dir, in.spec.name, tracksToKittiRows(tracks, T_world_ego, in.calib));
-    writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
+    eval::writeKittiResultFile(r.data_dir, in.spec.name, eval::tracksToKittiRows(tracks, T_world_ego, in.calib));
+    eval::writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
     r.T_world_ego.push_back(std::move(T_world_ego));
   }
   bar.finish();
@@ -194,4 +194,4 @@ KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& 
   return result;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

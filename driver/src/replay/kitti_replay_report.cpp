@@ -1,11 +1,11 @@
-#include "eval/replay/kitti_replay_report.hpp"
+#include "driver/replay/kitti_replay_report.hpp"
 
 #include <cstdio>
 
 #include "eval/run_paths.hpp"
-#include "eval/version.hpp"
+#include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 namespace fs = std::filesystem;
 
@@ -43,22 +43,22 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
     std::snprintf(line, sizeof(line), "%s empty %06d %06d\n", s.name.c_str(), 0, s.num_frames - 1);
     seqmap += line;
   }
-  writeFileAtomic(seqmapPath(config), seqmap);
+  eval::writeFileAtomic(seqmapPath(config), seqmap);
   std::vector<KittiMethodReport> out;
   for (const MethodReplayResult& m : result.methods) {
-    const KittiDataset data = loadKittiDataset(config.inputs.root, m.data_dir, seqmapPath(config),
-                                               SeqmapLayout::kLastFrameIndex,
+    const eval::KittiDataset data = eval::loadKittiDataset(config.inputs.root, m.data_dir, seqmapPath(config),
+                                               eval::SeqmapLayout::kLastFrameIndex,
                                                config.inputs.allow_seqmap_mismatch);
     KittiMethodReport report;
     report.method = m.method;
-    for (const KittiClass cls : report_config.classes) {
+    for (const eval::KittiClass cls : report_config.classes) {
       for (const double thr : report_config.iou_thresholds) {
-        KittiEvalConfig ec;
+        eval::KittiEvalConfig ec;
         ec.cls = cls;
         ec.threshold = thr;
         ec.trackeval_threshold = thr;
         ec.sweep = report_config.sweep;
-        report.reports.push_back(evaluateKittiClass(data, ec));
+        report.reports.push_back(eval::evaluateKittiClass(data, ec));
       }
     }
     out.push_back(std::move(report));
@@ -105,7 +105,7 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
     for (const KittiMethodReport& r : reports) {
       if (r.method != m.method) continue;
       mj["evaluations"] = nlohmann::json::array();
-      for (const KittiClassReport& c : r.reports) mj["evaluations"].push_back(toJson(c));
+      for (const eval::KittiClassReport& c : r.reports) mj["evaluations"].push_back(toJson(c));
       // The headline keys of a run's results.json (docs/results-json.md): Car, first threshold.
       if (!r.reports.empty()) {
         const nlohmann::json first = toJson(r.reports.front());
@@ -129,7 +129,7 @@ std::string kittiReplayTable(const std::vector<KittiMethodReport>& reports) {
       "method      class       IoU    MOTA    MOTP  IDSW  FRAG    HOTA    DetA    AssA  sAMOTA  bestMOTA\n";
   char buf[256];
   for (const KittiMethodReport& r : reports) {
-    for (const KittiClassReport& c : r.reports) {
+    for (const eval::KittiClassReport& c : r.reports) {
       if (!hasGroundTruth(c.devkit)) {
         std::snprintf(buf, sizeof(buf), "%-11s %-10s %4.2f no ground truth (FP %ld)\n",
                       r.method.c_str(), std::string(toString(c.cls)).c_str(), c.threshold,
@@ -155,14 +155,14 @@ std::string kittiReplayTable(const std::vector<KittiMethodReport>& reports) {
 void writeKittiReplayOutputs(const KittiReplayConfig& config, const KittiReplayResult& result,
                              const std::vector<KittiMethodReport>& reports) {
   for (const KittiMethodReport& r : reports) {
-    for (const KittiClassReport& c : r.reports) {
-      writeFileAtomic(config.out / r.method /
+    for (const eval::KittiClassReport& c : r.reports) {
+      eval::writeFileAtomic(config.out / r.method /
                           ("eval_" + std::string(toString(c.cls)) + "_iou" + thresholdTag(c.threshold) + ".csv"),
                       toCsv(c));
     }
   }
-  if (!reports.empty()) writeFileAtomic(config.out / "table.txt", kittiReplayTable(reports));
-  writeFileAtomic(config.out / "results.json", kittiReplayJson(config, result, reports).dump(2) + "\n");
+  if (!reports.empty()) eval::writeFileAtomic(config.out / "table.txt", kittiReplayTable(reports));
+  eval::writeFileAtomic(config.out / "results.json", kittiReplayJson(config, result, reports).dump(2) + "\n");
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/replay/kitti_sequence.hpp"
+#include "driver/replay/kitti_sequence.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "eval/kitti/seqmap_check.hpp"
 #include "eval/kitti/tracking_file.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 namespace fs = std::filesystem;
 
@@ -25,7 +25,7 @@ int lastLabelFrame(const fs::path& labels, const std::string& seq) {
   const fs::path file = labels / (seq + ".txt");
   if (!fs::exists(file)) return -1;
   int last = -1;
-  for (const auto& row : readKittiTrackingFile(file, KittiTrackingKind::kLabels))
+  for (const auto& row : eval::readKittiTrackingFile(file, eval::KittiTrackingKind::kLabels))
     last = std::max(last, row.frame);
   return last;
 }
@@ -44,15 +44,15 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
   std::vector<SequenceSpec> specs;
   if (paths.seqmap) {
     if (!fs::exists(*paths.seqmap)) throw std::runtime_error("seqmap not found: " + paths.seqmap->string());
-    const auto entries = readSeqmap(*paths.seqmap, SeqmapLayout::kLastFrameIndex);
+    const auto entries = eval::readSeqmap(*paths.seqmap, eval::SeqmapLayout::kLastFrameIndex);
     std::vector<int> last_gt;
     for (const auto& e : entries) last_gt.push_back(lastLabelFrame(labels, e.sequence));
     const bool have_labels =
         std::all_of(last_gt.begin(), last_gt.end(), [](int f) { return f >= 0; });
-    const SeqmapLayout layout =
-        have_labels ? guessSeqmapLayout(entries, last_gt) : SeqmapLayout::kLastFrameIndex;
-    const auto resolved = readSeqmap(*paths.seqmap, layout);
-    checkSeqmapAgainstLabels(resolved, last_gt, paths.seqmap->string(),
+    const eval::SeqmapLayout layout =
+        have_labels ? eval::guessSeqmapLayout(entries, last_gt) : eval::SeqmapLayout::kLastFrameIndex;
+    const auto resolved = eval::readSeqmap(*paths.seqmap, layout);
+    eval::checkSeqmapAgainstLabels(resolved, last_gt, paths.seqmap->string(),
                              paths.allow_seqmap_mismatch);
     for (const auto& e : resolved) specs.push_back({e.sequence, e.last_frame + 1});
   } else {
@@ -68,39 +68,39 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
 }
 
 KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const SequenceSpec& spec,
-                                     const ScoreCalibration& calibration) {
+                                     const eval::ScoreCalibration& calibration) {
   KittiSequenceInput in;
   in.spec = spec;
   const fs::path calib_file = paths.root / "calib" / (spec.name + ".txt");
   if (!fs::exists(calib_file)) throw std::runtime_error("calibration not found: " + calib_file.string());
-  in.calib = readKittiCalib(calib_file);
+  in.calib = eval::readKittiCalib(calib_file);
 
   requireDir(paths.detections, "detections");
-  DetectionReadOptions options;
+  eval::DetectionReadOptions options;
   options.score_calibration = calibration;
   options.num_frames = spec.num_frames;
-  if (detectDetectionLayout(paths.detections, spec.name) == DetectionLayout::kAb3dmot) {
+  if (eval::detectDetectionLayout(paths.detections, spec.name) == eval::DetectionLayout::kAb3dmot) {
     std::vector<ObjectClass> classes;
     for (const ObjectClass cls : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist})
-      if (fs::is_directory(paths.detections / ab3dmotClassFolder(cls))) classes.push_back(cls);
-    in.detections = readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
+      if (fs::is_directory(paths.detections / eval::ab3dmotClassFolder(cls))) classes.push_back(cls);
+    in.detections = eval::readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
   } else {
-    in.detections = readKittiObjectDetections(paths.detections, spec.name, in.calib, options);
+    in.detections = eval::readKittiObjectDetections(paths.detections, spec.name, in.calib, options);
   }
 
   std::vector<Eigen::Isometry3d> poses;
   if (paths.poses_dir) {
     const fs::path file = *paths.poses_dir / (spec.name + ".txt");
     if (!fs::exists(file)) throw std::runtime_error("pose file not found: " + file.string());
-    poses = readKittiPoses(file);
+    poses = eval::readKittiPoses(file);
     if (paths.poses_frame == PoseFileFrame::kCamera) {
-      poses = posesOfMountedSensor(poses, rectFromVelo(in.calib));
+      poses = eval::posesOfMountedSensor(poses, eval::rectFromVelo(in.calib));
       in.ego_source = "poses (camera frame) " + file.string();
     } else {
       in.ego_source = "poses (LiDAR frame) " + file.string();
     }
   } else if (fs::exists(paths.root / "oxts" / (spec.name + ".txt"))) {
-    poses = oxtsToLidarPoses(readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
+    poses = eval::oxtsToLidarPoses(eval::readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
     in.ego_source = "oxts";
   } else {
     in.ego_source = "none (sensor frame)";
@@ -127,7 +127,7 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
     }
     if (in.scans_found == spec.num_frames) in.scans = std::move(scans);
   }
-  const fs::path times = pointTimesDir(paths.root, spec.name);
+  const fs::path times = eval::pointTimesDir(paths.root, spec.name);
   if (!in.scans.empty() && fs::is_directory(times)) {
     for (int f = 0; f < spec.num_frames; ++f) {
       const fs::path file = times / frameFile(f);
@@ -140,4 +140,4 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
   return in;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

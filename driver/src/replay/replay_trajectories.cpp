@@ -1,4 +1,4 @@
-#include "eval/replay/replay_trajectories.hpp"
+#include "driver/replay/replay_trajectories.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "eval/run_paths.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
@@ -25,16 +25,16 @@ std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
 
 }  // namespace
 
-std::optional<AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
+std::optional<eval::AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
                                    const std::vector<std::vector<Eigen::Isometry3d>>& estimate) {
   if (inputs.empty() || inputs.size() != estimate.size()) return std::nullopt;
-  AteResult pooled;
+  eval::AteResult pooled;
   double squares = 0.0, sum = 0.0;
   for (std::size_t s = 0; s < inputs.size(); ++s) {
     const auto& gt = inputs[s].T_world_ego;
     if (gt.empty() || gt.size() != estimate[s].size()) return std::nullopt;
     const Eigen::Isometry3d T_gt_est = gt.front() * estimate[s].front().inverse();
-    const AteResult a = absoluteTrajectoryError(toTrajectory(gt), toTrajectory(estimate[s]), T_gt_est);
+    const eval::AteResult a = eval::absoluteTrajectoryError(eval::toTrajectory(gt), eval::toTrajectory(estimate[s]), T_gt_est);
     squares += a.rmse_m * a.rmse_m * a.num_poses;
     sum += a.mean_m * a.num_poses;
     pooled.max_m = std::max(pooled.max_m, a.max_m);
@@ -49,10 +49,10 @@ std::optional<AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs
 void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayResult& result) {
   for (const MethodReplayResult& m : result.methods) {
     for (std::size_t s = 0; s < m.T_world_ego.size() && s < result.sequences.size(); ++s)
-      writeTumTrajectory(m.poses_dir / (result.sequences[s].name + ".tum"),
-                         toTrajectory(m.T_world_ego[s], config.frame_period_s));
-    writeFileAtomic(m.poses_dir / "FRAME.txt", frameNote(result, config.frame_period_s));
+      eval::writeTumTrajectory(m.poses_dir / (result.sequences[s].name + ".tum"),
+                         eval::toTrajectory(m.T_world_ego[s], config.frame_period_s));
+    eval::writeFileAtomic(m.poses_dir / "FRAME.txt", frameNote(result, config.frame_period_s));
   }
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

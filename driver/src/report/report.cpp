@@ -1,4 +1,4 @@
-#include "eval/report/report.hpp"
+#include "driver/report/report.hpp"
 
 #include <unistd.h>
 
@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "eval/run_paths.hpp"
-#include "eval/sweep/process_pool.hpp"
+#include "driver/sweep/process_pool.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string escape(const std::string& s) {
@@ -96,7 +96,7 @@ ReportOutcome writeReport(const std::vector<std::string>& args, const fs::path& 
     return out;
   }
   out.warning = why;
-  writeFileAtomic(html, fallback(why));
+  eval::writeFileAtomic(html, fallback(why));
   return out;
 }
 
@@ -166,4 +166,4 @@ ReportOutcome writeSweepReport(const fs::path& sweep_dir, const std::string& tab
                      });
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

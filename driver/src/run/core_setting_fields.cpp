@@ -1,6 +1,6 @@
 #include "core_setting_fields.hpp"
 
-namespace slammot::eval::core_fields {
+namespace slammot::driver::core_fields {
 
 #define SLAMMOT_FIELD(S, f) Field<S>{#f, &S::f}
 
@@ -114,4 +114,4 @@ const Table<JointConfig>& jointFields() {
 
 #undef SLAMMOT_FIELD
 
-}  // namespace slammot::eval::core_fields
+}  // namespace slammot::driver::core_fields

@@ -1,14 +1,14 @@
 #pragma once
 // The table behind core_settings.cpp: every settable field of TrackerConfig (with its nested
 // DetectionNoiseConfig, CtrvNoiseConfig, Ab3dmotConfig), OdometryConfig and JointConfig, by its
-// YAML name (= the member's name). Private to eval/src/run.
+// YAML name (= the member's name). Private to driver/src/run.
 
 #include <variant>
 #include <vector>
 
 #include "slammot/joint/slam_mot_config.hpp"
 
-namespace slammot::eval::core_fields {
+namespace slammot::driver::core_fields {
 
 /// One settable field: its YAML name and where it lives in the struct.
 template <typename S>
@@ -29,4 +29,4 @@ const Table<TrackerConfig>& trackerFields();
 const Table<OdometryConfig>& odometryFields();
 const Table<JointConfig>& jointFields();
 
-}  // namespace slammot::eval::core_fields
+}  // namespace slammot::driver::core_fields

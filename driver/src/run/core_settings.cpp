@@ -1,4 +1,4 @@
-#include "eval/run/core_settings.hpp"
+#include "driver/run/core_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,9 +14,9 @@
 #include "core_setting_fields.hpp"
 #include "yaml_mapping.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
-#include "eval/run/edit_distance.hpp"
+#include "driver/run/edit_distance.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 using namespace core_fields;
@@ -262,4 +262,4 @@ void checkCoreSettings(const CoreSettingsYaml& settings, const std::vector<std::
   for (const PipelineMethod m : list) coreConfigFor(m, settings, where);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,9 +1,9 @@
-#include "eval/run/edit_distance.hpp"
+#include "driver/run/edit_distance.hpp"
 
 #include <algorithm>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -20,4 +20,4 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

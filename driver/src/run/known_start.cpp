@@ -1,8 +1,8 @@
 #include <stdexcept>
 
-#include "eval/run/method_evaluation.hpp"
+#include "driver/run/method_evaluation.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 // The estimate lives in the method's own world frame (odometry starts at identity); the known
 // start puts its first pose on the ground truth's first pose, with no other fitting.
@@ -11,4 +11,4 @@ Eigen::Isometry3d knownStartAlignment(const RunRecord& run, const MethodRecord& 
   return run.stream.gt.front().T_world_ego * method.estimate.front().T_world_ego.inverse();
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

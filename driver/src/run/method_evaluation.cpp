@@ -1,4 +1,4 @@
-#include "eval/run/method_evaluation.hpp"
+#include "driver/run/method_evaluation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "slammot/core/iou.hpp"
 #include "slammot/joint/ego_covariance.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 bool gtIgnored(const GroundTruthObject& o, const Box3& box_sensor, const EvalSettings& s) {
@@ -57,9 +57,9 @@ bool inClass(ObjectClass cls, std::optional<ObjectClass> only) {
 
 /// The method's tracks and the GT in the sensor frame of each frame (KITTI devkit convention),
 /// restricted to one evaluation class when `only` is given.
-MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalSettings& s,
+eval::MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalSettings& s,
                         std::optional<ObjectClass> only) {
-  MotSequence seq;
+  eval::MotSequence seq;
   seq.name = run.stream.scenario + "/" + m.method;
   const std::size_t n = std::min(run.stream.gt.size(), m.tracks.size());
   seq.frames.resize(n);
@@ -79,7 +79,7 @@ MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalS
           {t.id, b, t.score, b.center_m.head<2>().norm() > s.max_range_m});
     }
   }
-  computeSimilarities(seq, s.similarity);
+  eval::computeSimilarities(seq, s.similarity);
   return seq;
 }
 
@@ -121,7 +121,7 @@ void egoNeesScores(const RunRecord& run, const MethodRecord& m, MethodScores* s)
 }
 
 /// Whether any frame has a scored (not ignored) GT object.
-bool anyScoredGt(const MotSequence& seq) {
+bool anyScoredGt(const eval::MotSequence& seq) {
   for (const auto& f : seq.frames)
     for (const auto& g : f.gt)
       if (!g.ignored) return true;
@@ -140,18 +140,18 @@ struct RunContext {
 /// CLEAR MOT, HOTA, ATE and ID recovery of one method on the objects of `only` (all when empty);
 /// `matches` gets the CLEAR MOT assignment behind them.
 MethodScores scoreMethod(const RunContext& ctx, const MethodRecord& m,
-                         std::optional<ObjectClass> only, MotSequence& seq,
-                         SequenceMatches& matches) {
+                         std::optional<ObjectClass> only, eval::MotSequence& seq,
+                         eval::SequenceMatches& matches) {
   const EvalSettings& settings = ctx.settings;
   MethodScores s;
   s.method = m.method;
   seq = motSequence(ctx.run, m, settings, only);
 
-  ClearMotConfig clear_cfg;
-  clear_cfg.protocol = ClearMotProtocol::kTrackEval;
+  eval::ClearMotConfig clear_cfg;
+  clear_cfg.protocol = eval::ClearMotProtocol::kTrackEval;
   clear_cfg.threshold = settings.iou_threshold;
   clear_cfg.ignore_match_threshold = settings.iou_threshold;
-  const ClearMotResult clear = evaluateClearMot(seq, clear_cfg, &matches);
+  const eval::ClearMotResult clear = eval::evaluateClearMot(seq, clear_cfg, &matches);
   s.mota = clear.mota;
   s.motp = clear.motp;
   s.idsw = static_cast<int>(clear.idsw);
@@ -159,22 +159,22 @@ MethodScores scoreMethod(const RunContext& ctx, const MethodRecord& m,
   s.recall = clear.recall;
   s.precision = clear.precision;
 
-  HotaConfig hota_cfg;
+  eval::HotaConfig hota_cfg;
   hota_cfg.ignore_match_threshold = settings.iou_threshold;
-  const HotaResult hota = evaluateHota(seq, hota_cfg);
+  const eval::HotaResult hota = eval::evaluateHota(seq, hota_cfg);
   s.hota = hota.hota_mean;
   s.deta = hota.deta_mean;
   s.assa = hota.assa_mean;
 
   if (!m.estimate.empty() && m.estimate.size() == ctx.gt_traj.size()) {
-    const AteResult ate =
-        absoluteTrajectoryError(ctx.gt_traj, m.estimate, knownStartAlignment(ctx.run, m));
+    const eval::AteResult ate =
+        eval::absoluteTrajectoryError(ctx.gt_traj, m.estimate, knownStartAlignment(ctx.run, m));
     s.ate_rmse = ate.rmse_m;
     s.ate_mean = ate.mean_m;
     egoNeesScores(ctx.run, m, &s);
   }
 
-  const IdRecoveryResult recovery = evaluateIdRecovery(seq, matches, ctx.undetected);
+  const eval::IdRecoveryResult recovery = eval::evaluateIdRecovery(seq, matches, ctx.undetected);
   for (const auto& [k, count] : recovery.by_gap) {
     if (k > settings.max_recovery_gap || count.gaps == 0) continue;
     s.id_recovery[k] = count.rate();
@@ -204,18 +204,18 @@ RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
 
   for (const auto& m : run.methods) {
     MethodEvaluation me;
-    MotSequence seq;
-    SequenceMatches matches;
+    eval::MotSequence seq;
+    eval::SequenceMatches matches;
     me.scores = scoreMethod(ctx, m, std::nullopt, seq, matches);
     me.matches.resize(matches.size());
     for (std::size_t f = 0; f < matches.size(); ++f)
       for (const auto& fm : matches[f]) me.matches[f].emplace_back(fm.gt_id, fm.track_id);
-    ObjectErrorSummary object_errors = evaluateObjectErrors(seq, matches);
+    eval::ObjectErrorSummary object_errors = eval::evaluateObjectErrors(seq, matches);
     me.object_errors = std::move(object_errors.objects);
     me.object_error_samples = std::move(object_errors.samples);
     for (const ObjectClass c : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist}) {
-      MotSequence class_seq;
-      SequenceMatches class_matches;
+      eval::MotSequence class_seq;
+      eval::SequenceMatches class_matches;
       me.scores.classes.push_back(
           {std::string(toString(c)), scoreMethod(ctx, m, c, class_seq, class_matches)});
     }
@@ -224,4 +224,4 @@ RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
   return out;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,10 +1,10 @@
-#include "eval/run/method_names.hpp"
+#include "driver/run/method_names.hpp"
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 const std::vector<std::string>& allMethodNames() {
   static const std::vector<std::string> names{"conf", "conf-pred", "fg3dmot", "ab3dmot",
@@ -35,4 +35,4 @@ std::vector<std::string> parseMethodSelection(const std::string& text) {
   return out;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

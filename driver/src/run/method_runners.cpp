@@ -1,11 +1,11 @@
 #include <stdexcept>
 
-#include "eval/run/flood_watch.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/method_runner.hpp"
+#include "driver/run/flood_watch.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/method_runner.hpp"
 #include "slammot/joint/slam_mot.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 class SlamMotRunner : public MethodRunner {
@@ -59,4 +59,4 @@ std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool p
   return std::make_unique<SlamMotRunner>(method, std::move(config), poses_given);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

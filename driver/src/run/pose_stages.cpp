@@ -1,6 +1,6 @@
-#include "eval/run/method_runner.hpp"
+#include "driver/run/method_runner.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 class GroundTruthPoseStage : public PoseStage {
@@ -19,4 +19,4 @@ std::unique_ptr<PoseStage> makeGroundTruthPoseStage() {
   return std::make_unique<GroundTruthPoseStage>();
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,10 +1,10 @@
-#include "eval/run/progress_bar.hpp"
+#include "driver/run/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 ProgressBar::ProgressBar(std::string label, std::string unit, bool enabled, std::FILE* out)
     : label_(std::move(label)),
@@ -59,4 +59,4 @@ void ProgressBar::finish() {
   std::fflush(out_);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

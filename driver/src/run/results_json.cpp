@@ -1,13 +1,13 @@
-#include "eval/run/results_json.hpp"
+#include "driver/run/results_json.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "eval/version.hpp"
+#include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 using nlohmann::json;
@@ -166,4 +166,4 @@ RunResults readRunResults(const std::string& path) {
   return runResultsFromJson(j, path);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,10 +1,10 @@
-#include "eval/run/results_table.hpp"
+#include "driver/run/results_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string fmt(double v, const char* spec) {
@@ -78,4 +78,4 @@ std::string formatResultsTable(const std::string& scenario, int frames,
   return out + classRows(methods);
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

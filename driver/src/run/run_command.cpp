@@ -1,4 +1,4 @@
-#include "eval/run/run_command.hpp"
+#include "driver/run/run_command.hpp"
 
 #include <ctime>
 #include <ostream>
@@ -7,28 +7,28 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/map/static_map_pcd.hpp"
-#include "eval/report/report.hpp"
-#include "eval/run/core_settings.hpp"
-#include "eval/run/eval_settings.hpp"
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/progress_bar.hpp"
-#include "eval/run/results_table.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/run_loop.hpp"
-#include "eval/run/run_outputs.hpp"
-#include "eval/run/stop_signal.hpp"
-#include "eval/run/sim_frame_source.hpp"
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/map/static_map_pcd.hpp"
+#include "driver/report/report.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/eval_settings.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/progress_bar.hpp"
+#include "driver/run/results_table.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/run_loop.hpp"
+#include "driver/run/run_outputs.hpp"
+#include "driver/run/stop_signal.hpp"
+#include "driver/run/sim_frame_source.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
-#include "eval/version.hpp"
+#include "driver/version.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 /// The scenario's blocks after every override, checked before anything runs.
@@ -140,7 +140,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     methods = parseMethodSelection(o.methods);
     in = resolveInputs(o, methods);
     dir = o.out_dir;
-    if (dir.empty()) dir = defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
+    if (dir.empty()) dir = eval::defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
     checkRunFolder(dir, o.force, "run");  // before minutes of simulation, not after
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";
@@ -181,7 +181,7 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     nlohmann::json config = runConfigJson(o, in, methods, record.frameCount());
     config["static_map"] = static_map_method.empty() ? nlohmann::json() : nlohmann::json{
         {"file", "static_map.pcd"}, {"method", static_map_method}};
-    writeFileAtomic(dir / "run_config.json", config.dump(2) + "\n");
+    eval::writeFileAtomic(dir / "run_config.json", config.dump(2) + "\n");
     const RunResults results = runResults(record, evaluation);
     if (!o.quiet)
       out << formatResultsTable(in.scenario.name, static_cast<int>(record.frameCount()),
@@ -203,4 +203,4 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

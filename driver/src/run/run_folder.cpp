@@ -1,4 +1,4 @@
-#include "eval/run/run_folder.hpp"
+#include "driver/run/run_folder.hpp"
 
 #include <unistd.h>
 
@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/run/stop_signal.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 namespace {
 
@@ -38,7 +38,7 @@ void writeMarker(const fs::path& dir, const std::string& command, const std::str
                  int signal = 0) {
   nlohmann::json j = {{"command", command}, {"status", status}, {"pid", ::getpid()}};
   if (signal != 0) j["signal"] = signalName(signal);
-  writeFileAtomic(dir / kRunFolderMarker, j.dump() + "\n");
+  eval::writeFileAtomic(dir / kRunFolderMarker, j.dump() + "\n");
 }
 
 /// Removes every *.tmp under `dir` (a write cut short); never throws.
@@ -159,4 +159,4 @@ void requireCompleteFolder(const fs::path& dir, const std::string& what) {
                               "; its files may be partial. Rerun it (--force clears it)");
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

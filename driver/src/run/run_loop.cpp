@@ -1,4 +1,4 @@
-#include "eval/run/run_loop.hpp"
+#include "driver/run/run_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 
 #include <tbb/parallel_for.h>
 
-#include "eval/run/stop_signal.hpp"
+#include "driver/run/stop_signal.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 bool anyUsesSharedPose(const std::vector<std::unique_ptr<MethodRunner>>& runners) {
@@ -65,4 +65,4 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
   return record;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

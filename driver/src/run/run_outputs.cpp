@@ -1,10 +1,10 @@
-#include "eval/run/run_outputs.hpp"
+#include "driver/run/run_outputs.hpp"
 
-#include "eval/run/run_tables.hpp"
-#include "eval/run/trajectory_outputs.hpp"
+#include "driver/run/run_tables.hpp"
+#include "driver/run/trajectory_outputs.hpp"
 #include "eval/run_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 RunResults runResults(const RunRecord& run, const RunEvaluation& eval) {
   RunResults r;
@@ -22,12 +22,12 @@ std::vector<std::string> writeRunOutputs(const std::filesystem::path& dir, const
   std::vector<std::pair<std::string, std::string>> files = runTrajectoryFiles(run);
   for (const auto& table : runTables(run, eval)) files.push_back(table);
   for (const auto& [name, text] : files) {
-    writeFileAtomic(dir / name, text);
+    eval::writeFileAtomic(dir / name, text);
     written.push_back(name);
   }
-  writeFileAtomic(dir / "results.json", toJson(runResults(run, eval)).dump(2) + "\n");
+  eval::writeFileAtomic(dir / "results.json", toJson(runResults(run, eval)).dump(2) + "\n");
   written.push_back("results.json");
   return written;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

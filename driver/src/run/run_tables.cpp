@@ -1,4 +1,4 @@
-#include "eval/run/run_tables.hpp"
+#include "driver/run/run_tables.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "slammot/core/object_class.hpp"
 #include "slammot/core/se3.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 /// Appends fields as one CSV row; numbers with up to 6 significant decimals, NaN as empty.
@@ -194,4 +194,4 @@ std::map<std::string, std::string> runTables(const RunRecord& run, const RunEval
           {"object_error_frames.csv", objectErrorFramesCsv(run, eval)}};
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

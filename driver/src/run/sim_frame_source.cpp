@@ -1,4 +1,4 @@
-#include "eval/run/sim_frame_source.hpp"
+#include "driver/run/sim_frame_source.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "sim/scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 class SimFrameSource : public FrameSource {
@@ -49,4 +49,4 @@ int scenarioFrameCount(const sim::Scenario& scenario) {
   return static_cast<int>(std::lround(scenario.duration_s / 0.1));
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

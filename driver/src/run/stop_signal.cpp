@@ -1,8 +1,8 @@
-#include "eval/run/stop_signal.hpp"
+#include "driver/run/stop_signal.hpp"
 
 #include <csignal>
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;
@@ -38,4 +38,4 @@ std::string signalName(int signal) {
 
 void clearStopSignalForTest() { g_stop_signal = 0; }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

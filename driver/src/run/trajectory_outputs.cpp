@@ -1,10 +1,10 @@
-#include "eval/run/trajectory_outputs.hpp"
+#include "driver/run/trajectory_outputs.hpp"
 
 #include "eval/kitti/poses.hpp"
-#include "eval/run/method_evaluation.hpp"
+#include "driver/run/method_evaluation.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 constexpr const char* kFramesNote =
@@ -26,8 +26,8 @@ void addTrajectory(std::vector<std::pair<std::string, std::string>>& files,
   std::vector<Eigen::Isometry3d> matrices;
   matrices.reserve(poses.size());
   for (const auto& p : poses) matrices.push_back(p.T_world_ego);
-  files.emplace_back("trajectories/" + name + "_ego.tum", formatTumTrajectory(poses));
-  files.emplace_back("trajectories/" + name + "_ego_lidar.txt", formatKittiPoses(matrices));
+  files.emplace_back("trajectories/" + name + "_ego.tum", eval::formatTumTrajectory(poses));
+  files.emplace_back("trajectories/" + name + "_ego_lidar.txt", eval::formatKittiPoses(matrices));
 }
 
 }  // namespace
@@ -49,4 +49,4 @@ std::vector<std::pair<std::string, std::string>> runTrajectoryFiles(const RunRec
   return files;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/run/yaml_overrides.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -6,10 +6,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "eval/run/core_settings.hpp"
+#include "driver/run/core_settings.hpp"
 #include "yaml_mapping.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 // yaml-cpp nodes share storage; Clone keeps the base untouched while merging.
@@ -95,4 +95,4 @@ SetOverride parseSetOverride(const std::string& text) {
   return o;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/sweep/process_pool.hpp"
+#include "driver/sweep/process_pool.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "eval/run/stop_signal.hpp"
+#include "driver/run/stop_signal.hpp"
 
 extern char** environ;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 /// fork + exec, the child in its own process group (so ending it ends its own children too) and
@@ -126,4 +126,4 @@ std::vector<int> runProcessPool(const std::vector<ProcessSpec>& specs, int jobs,
   return status;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -1,4 +1,4 @@
-#include "eval/sweep/study.hpp"
+#include "driver/sweep/study.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -10,12 +10,12 @@
 
 #include "sim/scenario/text_file.hpp"
 
-#include "eval/run/core_settings.hpp"
-#include "eval/run/method_names.hpp"
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "sim/scenario/scenario.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& msg) {
@@ -211,4 +211,4 @@ Study loadStudy(const std::string& path) {
   return s;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

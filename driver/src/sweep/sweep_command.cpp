@@ -1,4 +1,4 @@
-#include "eval/sweep/sweep_command.hpp"
+#include "driver/sweep/sweep_command.hpp"
 
 #include <unistd.h>
 
@@ -6,19 +6,19 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "eval/report/report.hpp"
-#include "eval/run/progress_bar.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/stop_signal.hpp"
+#include "driver/report/report.hpp"
+#include "driver/run/progress_bar.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
-#include "eval/sweep/process_pool.hpp"
-#include "eval/sweep/study.hpp"
-#include "eval/sweep/sweep_jobs.hpp"
-#include "eval/sweep/sweep_merge.hpp"
+#include "driver/sweep/process_pool.hpp"
+#include "driver/sweep/study.hpp"
+#include "driver/sweep/sweep_jobs.hpp"
+#include "driver/sweep/sweep_merge.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string selfExecutable() {
@@ -49,8 +49,8 @@ int partialVerdict(const MergeOutcome& merged, bool allow_partial, std::ostream&
 
 MergeOutcome mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) {
   const SweepMerge merge = mergeSweep(dir);
-  writeFileAtomic(dir / "sweep_runs.csv", sweepRunsCsv(merge));
-  writeFileAtomic(dir / "sweep_curve.csv", sweepCurveCsv(merge));
+  eval::writeFileAtomic(dir / "sweep_runs.csv", sweepRunsCsv(merge));
+  eval::writeFileAtomic(dir / "sweep_curve.csv", sweepCurveCsv(merge));
   MergeOutcome outcome{formatSweepTable(merge), merge.missing_why};
   if (report) {
     const ReportOutcome r = writeSweepReport(dir, outcome.table);
@@ -85,22 +85,22 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     err << "slammot sweep: error: " << e.what() << "\n";
     return 2;
   }
-  const fs::path dir = o.out_dir.empty() ? defaultRunDir(fs::current_path(), "sweep-" + study.name,
+  const fs::path dir = o.out_dir.empty() ? eval::defaultRunDir(fs::current_path(), "sweep-" + study.name,
                                                          std::time(nullptr))
                                          : o.out_dir;
   try {
     RunFolder folder(dir, false, "sweep", FolderClaim::kAsIs);
     const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;
     const std::vector<SweepJob> jobs = expandJobs(study, dir);
-    writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
+    eval::writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
     std::string lines;
     for (const auto& job : jobs) {
-      writeFileAtomic(job.out_dir / "job.json", jobJson(job, binary).dump(2) + "\n");
+      eval::writeFileAtomic(job.out_dir / "job.json", jobJson(job, binary).dump(2) + "\n");
       lines += jobCommandLine(binary, job) + "\n";
     }
-    writeFileAtomic(dir / "jobs.txt", lines);
+    eval::writeFileAtomic(dir / "jobs.txt", lines);
     if (!o.emit_jobs.empty()) {
-      writeFileAtomic(o.emit_jobs, lines);
+      eval::writeFileAtomic(o.emit_jobs, lines);
       out << jobs.size() << " jobs written to " << o.emit_jobs.string()
           << " (one command per line), e.g.\n  parallel -j " << o.jobs << " < "
           << o.emit_jobs.string() << "\nthen merge with\n  " << binary << " sweep --merge "
@@ -140,4 +140,4 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   }
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

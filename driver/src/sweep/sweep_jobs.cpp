@@ -1,10 +1,10 @@
-#include "eval/sweep/sweep_jobs.hpp"
+#include "driver/sweep/sweep_jobs.hpp"
 
 #include <cstdio>
 
-#include "eval/version.hpp"
+#include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 std::vector<SweepJob> expandJobs(const Study& study, const std::filesystem::path& sweep_dir) {
   // Odometer over the axes (last axis fastest), seeds innermost.
@@ -91,4 +91,4 @@ nlohmann::json studyJson(const Study& study) {
           {"curve_axis", study.curve_axis}};
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

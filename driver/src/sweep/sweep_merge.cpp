@@ -1,4 +1,4 @@
-#include "eval/sweep/sweep_merge.hpp"
+#include "driver/sweep/sweep_merge.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,13 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/run/results_json.hpp"
-#include "eval/run/run_folder.hpp"
-#include "eval/run/run_tables.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/run_folder.hpp"
+#include "driver/run/run_tables.hpp"
 
 namespace fs = std::filesystem;
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 nlohmann::json readJson(const fs::path& path) {
@@ -254,4 +254,4 @@ std::string formatSweepTable(const SweepMerge& m) {
   return out;
 }
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

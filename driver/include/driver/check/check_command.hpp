@@ -2,7 +2,7 @@
 // `slammot check [SCENARIO ...|--all] [--junit FILE] [--out DIR]`: runs each scenario shortened to
 // its `expected.frames` (one `slammot run` process each, as scripts/measure-expected measures the
 // figures; libsumo allows one simulation per process) and checks every method's figures against
-// the scenario's `expected:` block (eval/check/expected_figures.hpp). Prints PASS/FAIL per method
+// the scenario's `expected:` block (driver/check/expected_figures.hpp). Prints PASS/FAIL per method
 // and bound, writes JUnit XML for CI systems.
 
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct CheckOptions {
   std::vector<std::string> scenarios;  ///< Names in scenarios/ or paths to scenario.yaml.
@@ -29,4 +29,4 @@ int checkCommand(const CheckOptions& options, std::ostream& out, std::ostream& e
 /// The scenario names under sim::scenariosDir() (folders with a scenario.yaml), sorted.
 std::vector<std::string> committedScenarioNames();
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

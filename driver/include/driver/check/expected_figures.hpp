@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "eval/run/method_scores.hpp"
+#include "driver/run/method_scores.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Bounds on one method's figures; an absent bound is not checked.
 struct MethodBounds {
@@ -66,4 +66,4 @@ std::vector<BoundCheck> checkClassBounds(const std::string& scenario, const Meth
 std::vector<std::string> checkFigures(const std::string& scenario, const MethodScores& scores,
                                       const MethodBounds& bounds);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

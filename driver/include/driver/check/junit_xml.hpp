@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct JunitCase {
   std::string classname;  ///< "smoke.conf"
@@ -28,4 +28,4 @@ std::string junitXml(const std::string& name, const std::vector<JunitSuite>& sui
 /// `text` with &, <, >, " and ' escaped (and control characters other than tab/newline dropped).
 std::string xmlEscape(const std::string& text);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

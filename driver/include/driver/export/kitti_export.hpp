@@ -21,7 +21,7 @@
 #include "eval/kitti/kitti_types.hpp"
 #include "slammot/core/ground_truth.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct ExportOptions {
   std::string scenario = "intersection-occlusion";  ///< Name in scenarios/ or a YAML path.
@@ -42,16 +42,16 @@ struct ExportSummary {
 /// A KITTI-like calibration: Tr_velo_cam = the axis permutation velodyne (x fwd, y left, z up)
 /// -> camera (x right, y down, z fwd) with KITTI's ~0.27 m offset, R_rect = I, and the P2 of
 /// KITTI tracking sequence 0000. Exactly orthonormal, so poses convert without loss.
-KittiCalib syntheticKittiCalib();
+eval::KittiCalib syntheticKittiCalib();
 
 /// KITTI type name of a class (bus -> "Tram", two-wheelers -> "Cyclist", unknown -> "Misc").
 std::string kittiTypeName(ObjectClass cls);
 
 /// One label row of a ground-truth object seen from the LiDAR pose T_world_velo.
-KittiTrackingRow kittiLabelRow(const GroundTruthObject& object, const Eigen::Isometry3d& T_world_velo,
-                               const KittiCalib& calib, int frame);
+eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& object, const Eigen::Isometry3d& T_world_velo,
+                               const eval::KittiCalib& calib, int frame);
 
 /// Runs the scenario through the simulator and writes the dataset; progress lines go to `log`.
 ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

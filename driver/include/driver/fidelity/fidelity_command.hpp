@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct FidelityOptions {
   std::filesystem::path kitti_root;              ///< Real KITTI tracking root (label_02, ...).
@@ -41,4 +41,4 @@ std::string detectorNameOf(const std::filesystem::path& detections);
 /// when rows fail: verdicts are results). Throws std::invalid_argument on bad options.
 int fidelityCommand(const FidelityOptions& options, std::ostream& out, std::ostream& log);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

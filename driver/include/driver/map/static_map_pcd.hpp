@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Writes the points (world frame of the method) to `path` atomically (temporary file + rename).
 /// Throws std::invalid_argument for an empty map (PCL writes none) and std::runtime_error naming
@@ -16,4 +16,4 @@ void writeStaticMapPcd(const std::filesystem::path& path, const std::vector<Eige
 /// Reads a PCD file's xyz points (for tests and tools); throws std::runtime_error naming the path.
 std::vector<Eigen::Vector3f> readPcdPoints(const std::filesystem::path& path);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct KittiCommandOptions {
   std::string root;                 ///< KITTI tracking root (calib/, label_02/, [velodyne/, oxts/]).
@@ -32,4 +32,4 @@ struct KittiCommandOptions {
 /// Runs the command; returns the exit code (errors are printed to `err`, naming file/line).
 int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ostream& err);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "eval/metrics/trajectory_error.hpp"
-#include "eval/replay/kitti_sequence.hpp"
-#include "eval/run/core_settings.hpp"
+#include "driver/replay/kitti_sequence.hpp"
+#include "driver/run/core_settings.hpp"
 #include "slammot/joint/slam_mot.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 enum class ReplayMode { kAuto, kFull, kTrackingOnly };
 
@@ -44,7 +44,7 @@ struct MethodReplayResult {
   std::vector<std::vector<Eigen::Isometry3d>> T_world_ego;
   /// Full mode with ego poses known for every sequence (oxts or --poses, which the pipeline does
   /// not see then): the ATE of T_world_ego against them, pooled over the sequences.
-  std::optional<AteResult> ate;
+  std::optional<eval::AteResult> ate;
 };
 
 struct KittiReplayResult {
@@ -65,4 +65,4 @@ struct KittiReplayResult {
 /// std::invalid_argument for an unknown method or a forced full mode without scans.
 KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& log);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -8,19 +8,19 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/metrics/kitti_evaluation.hpp"
-#include "eval/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct KittiReplayReportConfig {
   std::vector<double> iou_thresholds = {0.25, 0.5};  ///< Devkit 3D-IoU thresholds, all reported.
-  std::vector<KittiClass> classes = {KittiClass::kCar, KittiClass::kPedestrian, KittiClass::kCyclist};
+  std::vector<eval::KittiClass> classes = {eval::KittiClass::kCar, eval::KittiClass::kPedestrian, eval::KittiClass::kCyclist};
   bool sweep = true;  ///< AB3DMOT's sAMOTA / best-threshold MOTA sweep.
 };
 
 struct KittiMethodReport {
   std::string method;
-  std::vector<KittiClassReport> reports;  ///< classes x thresholds, in config order.
+  std::vector<eval::KittiClassReport> reports;  ///< classes x thresholds, in config order.
 };
 
 /// True when the root has label_02 for every replayed sequence (else nothing can be scored).
@@ -43,4 +43,4 @@ std::string kittiReplayTable(const std::vector<KittiMethodReport>& reports);
 void writeKittiReplayOutputs(const KittiReplayConfig& config, const KittiReplayResult& result,
                              const std::vector<KittiMethodReport>& reports);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

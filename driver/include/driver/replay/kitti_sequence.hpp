@@ -13,7 +13,7 @@
 #include "eval/kitti/kitti_types.hpp"
 #include "eval/kitti/score_calibration.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Which sensor the poses of a pose file describe.
 enum class PoseFileFrame {
@@ -39,8 +39,8 @@ struct SequenceSpec {
 
 struct KittiSequenceInput {
   SequenceSpec spec;
-  KittiCalib calib;
-  DetectionsPerFrame detections;                 ///< Exactly spec.num_frames entries.
+  eval::KittiCalib calib;
+  eval::DetectionsPerFrame detections;                 ///< Exactly spec.num_frames entries.
   std::vector<Eigen::Isometry3d> T_world_ego;    ///< One per frame; empty: no ego motion known.
   std::string ego_source;                        ///< "oxts", "poses (camera frame)", "none".
   std::vector<std::filesystem::path> scans;      ///< Every frame's scan, or empty when incomplete.
@@ -58,6 +58,6 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths);
 /// when poses_dir is set, else oxts/<seq>.txt when present, else none. A pose or oxts file with
 /// fewer records than frames is an error.
 KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const SequenceSpec& spec,
-                                     const ScoreCalibration& calibration);
+                                     const eval::ScoreCalibration& calibration);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

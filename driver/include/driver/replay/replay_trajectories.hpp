@@ -6,18 +6,18 @@
 #include <optional>
 #include <vector>
 
-#include "eval/replay/kitti_replay.hpp"
+#include "driver/replay/kitti_replay.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// ATE of each sequence's `estimate` against its inputs' T_world_ego with the known start (the
 /// first estimated pose put on the first given one, nothing fitted: results.json's ate_rmse of
 /// `slammot run`), pooled over the frames of all sequences (RMSE of all errors, mean, max).
 /// Empty when a sequence has no given poses.
-std::optional<AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
+std::optional<eval::AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
                                    const std::vector<std::vector<Eigen::Isometry3d>>& estimate);
 
 /// Writes `<seq>.tum` per sequence and FRAME.txt into every method's poses folder.
 void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayResult& result);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

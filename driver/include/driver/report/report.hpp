@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "eval/run/results_json.hpp"
+#include "driver/run/results_json.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct ReportOutcome {
   bool with_plots = false;   ///< The script ran and made the plots.
@@ -37,4 +37,4 @@ ReportOutcome writeEvalReport(const std::filesystem::path& dir, const std::strin
 /// The tables-only page (also what the fallback writes).
 std::string fallbackRunReportHtml(const RunResults& results, const std::string& warning);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "eval/run/yaml_overrides.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Raw YAML text of the three blocks ("" = no change), overrides already merged in.
 struct CoreSettingsYaml {
@@ -55,4 +55,4 @@ SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& setti
 void checkCoreSettings(const CoreSettingsYaml& settings, const std::vector<std::string>& methods,
                        const std::string& where);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

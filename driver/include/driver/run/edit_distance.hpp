@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 std::size_t editDistance(const std::string& a, const std::string& b);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

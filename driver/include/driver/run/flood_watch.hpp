@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 class FloodWatch {
  public:
@@ -21,4 +21,4 @@ class FloodWatch {
   bool warned_ = false;
 };
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

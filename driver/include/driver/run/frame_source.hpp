@@ -9,7 +9,7 @@
 #include "slammot/core/frame.hpp"
 #include "slammot/core/ground_truth.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct StreamFrame {
   Frame frame;              ///< Points + detections, what the core sees.
@@ -44,4 +44,4 @@ class VectorFrameSource : public FrameSource {
   std::size_t next_ = 0;
 };
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,11 +11,11 @@
 #include <Eigen/Geometry>
 
 #include "eval/metrics/object_errors.hpp"
-#include "eval/run/eval_settings.hpp"
-#include "eval/run/method_scores.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/eval_settings.hpp"
+#include "driver/run/method_scores.hpp"
+#include "driver/run/run_record.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Which GT objects the detector reported per frame (matched by BEV IoU in the sensor frame).
 using DetectedIds = std::vector<std::vector<int>>;
@@ -25,8 +25,8 @@ using FrameMatches = std::vector<std::vector<std::pair<int, int>>>;
 struct MethodEvaluation {
   MethodScores scores;
   FrameMatches matches;
-  std::vector<ObjectError> object_errors;   ///< Per GT object (paper Table 4).
-  std::vector<ObjectErrorSample> object_error_samples;  ///< Per matched frame (the report's plot).
+  std::vector<eval::ObjectError> object_errors;   ///< Per GT object (paper Table 4).
+  std::vector<eval::ObjectErrorSample> object_error_samples;  ///< Per matched frame (the report's plot).
 };
 
 struct RunEvaluation {
@@ -39,4 +39,4 @@ Eigen::Isometry3d knownStartAlignment(const RunRecord& run, const MethodRecord& 
 
 RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

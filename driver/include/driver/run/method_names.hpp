@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// conf, conf-pred, fg3dmot, ab3dmot, separate (table order).
 const std::vector<std::string>& allMethodNames();
@@ -13,4 +13,4 @@ bool isMethodName(const std::string& name);
 /// std::invalid_argument naming the unknown entry and the valid names.
 std::vector<std::string> parseMethodSelection(const std::string& text);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

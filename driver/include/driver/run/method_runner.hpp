@@ -11,12 +11,12 @@
 
 #include <Eigen/Geometry>
 
-#include "eval/run/core_settings.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/core_settings.hpp"
+#include "driver/run/run_record.hpp"
 #include "slammot/core/frame.hpp"
 #include "slammot/core/trajectory.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Ego pose of one frame from the shared pose stage.
 struct SharedPose {
@@ -64,4 +64,4 @@ std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool p
 /// Replays the ground-truth ego pose (tracking-only evaluation, synthetic streams without points).
 std::unique_ptr<PoseStage> makeGroundTruthPoseStage();
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

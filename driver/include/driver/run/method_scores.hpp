@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct ClassScores;
 
@@ -59,4 +59,4 @@ struct ClassScores {
   MethodScores scores;
 };
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

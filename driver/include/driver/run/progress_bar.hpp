@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 class ProgressBar {
  public:
@@ -31,4 +31,4 @@ class ProgressBar {
   void draw();
 };
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

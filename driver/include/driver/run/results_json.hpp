@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/run/method_scores.hpp"
+#include "driver/run/method_scores.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct RunResults {
   std::string scenario;
@@ -25,4 +25,4 @@ RunResults runResultsFromJson(const nlohmann::json& j, const std::string& where)
 /// Reads and parses a results.json file (errors name the file).
 RunResults readRunResults(const std::string& path);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "eval/run/method_scores.hpp"
+#include "driver/run/method_scores.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 std::string formatResultsTable(const std::string& scenario, int frames,
                                const std::vector<MethodScores>& methods);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct RunOptions {
   std::string scenario = "intersection-occlusion";  ///< Name in scenarios/ or a path.
@@ -39,4 +39,4 @@ int runCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
 /// The forced-gap list for --gap-length (YAML `forced_gaps:` value) over `frame_count` frames.
 std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int frame_count);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Refusal to use or clear an --out folder: a usage error (exit 2).
 class RunFolderError : public std::invalid_argument {
@@ -82,4 +82,4 @@ std::string incompleteReason(const FolderStatus& status);
 /// ours that is not complete. A folder without a marker (foreign data) passes.
 void requireCompleteFolder(const std::filesystem::path& dir, const std::string& what);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -5,11 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "eval/run/frame_source.hpp"
-#include "eval/run/method_runner.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/frame_source.hpp"
+#include "driver/run/method_runner.hpp"
+#include "driver/run/run_record.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Called after every frame with (frames done, expected total).
 using ProgressFn = std::function<void(int, int)>;
@@ -22,4 +22,4 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
                       std::vector<std::unique_ptr<MethodRunner>>& runners, int max_frames,
                       const ProgressFn& progress = {}, bool parallel = true);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

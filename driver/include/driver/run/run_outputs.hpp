@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/results_json.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/run_record.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// RunResults (the results.json content) of an evaluated run.
 RunResults runResults(const RunRecord& run, const RunEvaluation& eval);
@@ -19,4 +19,4 @@ RunResults runResults(const RunRecord& run, const RunEvaluation& eval);
 std::vector<std::string> writeRunOutputs(const std::filesystem::path& dir, const RunRecord& run,
                                          const RunEvaluation& eval);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -13,7 +13,7 @@
 #include "slammot/core/trajectory.hpp"
 #include "slammot/odometry/odometry_result.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Wall time of each core stage for one frame of one method (milliseconds).
 struct StageTimings {
@@ -50,4 +50,4 @@ struct RunRecord {
   std::size_t frameCount() const { return stream.gt.size(); }
 };
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

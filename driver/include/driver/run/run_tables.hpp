@@ -20,10 +20,10 @@
 #include <map>
 #include <string>
 
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/run_record.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// File name -> CSV text, for every table above.
 std::map<std::string, std::string> runTables(const RunRecord& run, const RunEvaluation& eval);
@@ -31,4 +31,4 @@ std::map<std::string, std::string> runTables(const RunRecord& run, const RunEval
 /// Quotes a CSV field when it holds a comma, quote or newline.
 std::string csvField(const std::string& s);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -4,13 +4,13 @@
 
 #include <memory>
 
-#include "eval/run/frame_source.hpp"
+#include "driver/run/frame_source.hpp"
 
 namespace slammot::sim {
 struct Scenario;
 }
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// `detector_yaml` replaces the scenario's `detector:` block (overrides already applied).
 std::unique_ptr<FrameSource> makeSimFrameSource(const sim::Scenario& scenario,
@@ -19,4 +19,4 @@ std::unique_ptr<FrameSource> makeSimFrameSource(const sim::Scenario& scenario,
 /// Frame count of the scenario's simulation without starting it (duration / 0.1 s).
 int scenarioFrameCount(const sim::Scenario& scenario);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

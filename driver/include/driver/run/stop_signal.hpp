@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Thrown by throwIfStopped() once a stop signal arrived; commands map it to 128 + signal.
 class Interrupted : public std::runtime_error {
@@ -43,4 +43,4 @@ inline int failureExitCode(int otherwise) {
 /// For tests: forget a recorded signal.
 void clearStopSignalForTest();
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -10,12 +10,12 @@
 #include <utility>
 #include <vector>
 
-#include "eval/run/run_record.hpp"
+#include "driver/run/run_record.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// (file name relative to the run folder, content), ground truth first, then methods in order.
 /// A method whose estimate does not have one pose per frame gets no file (it has no ATE either).
 std::vector<std::pair<std::string, std::string>> runTrajectoryFiles(const RunRecord& run);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

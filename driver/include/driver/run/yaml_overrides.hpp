@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 /// Deep-merges the mapping `override_yaml` into the mapping `base_yaml` (maps merge key by key,
 /// anything else replaces) and returns the result as YAML text. Throws std::invalid_argument
@@ -29,4 +29,4 @@ struct SetOverride {
 /// Throws std::invalid_argument on a missing '=', an empty path or an unknown block.
 SetOverride parseSetOverride(const std::string& text);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

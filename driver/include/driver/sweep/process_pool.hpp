@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct ProcessSpec {
   std::vector<std::string> argv;      ///< argv[0] is the executable's path.
@@ -25,4 +25,4 @@ using PoolProgressFn = std::function<void(int, int, int)>;
 std::vector<int> runProcessPool(const std::vector<ProcessSpec>& specs, int jobs,
                                 const PoolProgressFn& progress = {});
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

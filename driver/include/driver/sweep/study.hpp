@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct StudyAxis {
   std::string name;                 ///< Column name in the merged tables.
@@ -50,4 +50,4 @@ Study loadStudy(const std::string& path);
 /// Same, from text (`where` names the source in errors).
 Study parseStudy(const std::string& yaml_text, const std::string& where);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct SweepOptions {
   std::string study;                    ///< Study YAML path (not with merge_dir).
@@ -34,4 +34,4 @@ struct MergeOutcome {
 /// Merges `dir` and writes sweep_runs.csv, sweep_curve.csv (and the report).
 MergeOutcome mergeAndWrite(const std::filesystem::path& dir, bool report, std::ostream& err);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

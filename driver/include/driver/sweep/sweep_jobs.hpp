@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/sweep/study.hpp"
+#include "driver/sweep/study.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct SweepJob {
   std::string id;                                           ///< "job-0001", ...
@@ -36,4 +36,4 @@ nlohmann::json jobJson(const SweepJob& job, const std::string& binary);
 /// study.json: the resolved study, so `--merge` knows the axes and the curve axis.
 nlohmann::json studyJson(const Study& study);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "eval/run/method_scores.hpp"
+#include "driver/run/method_scores.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 
 struct SweepRow {
   std::string job;
@@ -42,4 +42,4 @@ std::string sweepRunsCsv(const SweepMerge& merge);
 std::string sweepCurveCsv(const SweepMerge& merge);
 std::string formatSweepTable(const SweepMerge& merge);
 
-}  // namespace slammot::eval
+}  // namespace slammot::driver

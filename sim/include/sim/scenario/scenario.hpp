@@ -77,7 +77,7 @@ struct Scenario {
   std::string detector_yaml;     ///< key detector (detector emulator module).
   std::string evaluation_yaml;   ///< key evaluation.
   /// keys tracker, odometry, joint: the core's configs on top of each method's defaults
-  /// (eval/run/core_settings.hpp turns them into TrackerConfig, OdometryConfig, JointConfig).
+  /// (driver/run/core_settings.hpp turns them into TrackerConfig, OdometryConfig, JointConfig).
   std::string tracker_yaml;
   std::string odometry_yaml;
   std::string joint_yaml;
