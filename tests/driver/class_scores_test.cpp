@@ -9,7 +9,7 @@
 #include "driver/run/results_json.hpp"
 #include "driver/run/results_table.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 Box3 boxAt(double x, double y, double l, double w, double h) {
@@ -126,4 +126,4 @@ TEST(ClassScores, MalformedClassesAreNamed) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

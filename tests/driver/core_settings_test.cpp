@@ -17,7 +17,7 @@
 #include "sim/scenario/scenario.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -286,4 +286,4 @@ TEST(CoreSettings, ClassModelsTakeTopLevelKeysForEveryClassAndClassKeysForOne) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

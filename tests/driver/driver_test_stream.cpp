@@ -8,13 +8,13 @@
 
 namespace slammot::test {
 
-std::vector<eval::StreamFrame> syntheticStream(const SyntheticStreamConfig& c) {
+std::vector<driver::StreamFrame> syntheticStream(const SyntheticStreamConfig& c) {
   std::mt19937 rng(c.seed);
   std::normal_distribution<double> noise(0.0, 0.05);
-  std::vector<eval::StreamFrame> frames;
+  std::vector<driver::StreamFrame> frames;
   for (int f = 0; f < c.frames; ++f) {
     const double t = 0.1 * f;
-    eval::StreamFrame sf;
+    driver::StreamFrame sf;
     sf.frame.index = sf.gt.index = f;
     sf.frame.stamp_s = sf.gt.stamp_s = t;
     sf.gt.T_world_ego = poseFromXyzRpy(5.0 * t, 0.0, 1.73, 0.0, 0.0, 0.0);
@@ -52,15 +52,15 @@ std::vector<eval::StreamFrame> syntheticStream(const SyntheticStreamConfig& c) {
 
 SyntheticRun runSynthetic(const std::vector<std::string>& methods,
                           const SyntheticStreamConfig& config, bool parallel) {
-  eval::VectorFrameSource source(syntheticStream(config));
-  std::vector<std::unique_ptr<eval::MethodRunner>> runners;
-  for (const auto& m : methods) runners.push_back(eval::makeMethodRunner(m, true));
-  auto poses = eval::makeGroundTruthPoseStage();
+  driver::VectorFrameSource source(syntheticStream(config));
+  std::vector<std::unique_ptr<driver::MethodRunner>> runners;
+  for (const auto& m : methods) runners.push_back(driver::makeMethodRunner(m, true));
+  auto poses = driver::makeGroundTruthPoseStage();
   SyntheticRun out;
-  out.record = eval::runLockstep(source, poses.get(), runners, 0, {}, parallel);
+  out.record = driver::runLockstep(source, poses.get(), runners, 0, {}, parallel);
   out.record.stream.scenario = "synthetic";
   out.record.stream.seed = config.seed;
-  out.evaluation = eval::evaluateRun(out.record, eval::EvalSettings{});
+  out.evaluation = driver::evaluateRun(out.record, driver::EvalSettings{});
   return out;
 }
 

@@ -19,12 +19,12 @@ struct SyntheticStreamConfig {
   unsigned seed = 7;
 };
 
-std::vector<eval::StreamFrame> syntheticStream(const SyntheticStreamConfig& config = {});
+std::vector<driver::StreamFrame> syntheticStream(const SyntheticStreamConfig& config = {});
 
 /// The stream run through the given methods on ground-truth ego poses, and its evaluation.
 struct SyntheticRun {
-  eval::RunRecord record;
-  eval::RunEvaluation evaluation;
+  driver::RunRecord record;
+  driver::RunEvaluation evaluation;
 };
 SyntheticRun runSynthetic(const std::vector<std::string>& methods,
                           const SyntheticStreamConfig& config = {}, bool parallel = true);

@@ -11,13 +11,13 @@
 #include "driver/run/flood_watch.hpp"
 #include "slammot/tracking/tracker_config.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct Warnings {
   std::vector<std::string> seen;
-  Warnings() { setInputWarningSink([this](const std::string& m) { seen.push_back(m); }); }
-  ~Warnings() { setInputWarningSink({}); }
+  Warnings() { eval::setInputWarningSink([this](const std::string& m) { seen.push_back(m); }); }
+  ~Warnings() { eval::setInputWarningSink({}); }
 };
 
 TEST(FloodWatch, NamesTheStreamFrameAndCountOnce) {
@@ -43,4 +43,4 @@ TEST(FloodWatch, DefaultLimitIsValidAndInvalidLimitsAreRejected) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -104,7 +104,7 @@ int runCli(const std::vector<std::string>& args, const fs::path& log, std::strin
 
 struct Killed {
   int exit_code;
-  eval::FolderStatus status;
+  driver::FolderStatus status;
   std::string log;
 };
 
@@ -118,7 +118,7 @@ Killed killRun(const fs::path& dir, int frames, int signal, const std::function<
   EXPECT_TRUE(waitFor(moment, 120s)) << "the moment to stop " << dir << " never came";
   kill(pid, signal);
   const int code = waitExit(pid);
-  return {code, eval::runFolderStatus(dir), slurp(log)};
+  return {code, driver::runFolderStatus(dir), slurp(log)};
 }
 
 
@@ -135,7 +135,7 @@ TEST(Interrupt, SigtermMidRunMarksTheFolderAndLeavesNoTmp) {
   test::TempDir tmp("interrupt");
   const fs::path dir = tmp.path() / "sweep" / "job-0001";  // a sweep job, for `sweep --merge`
   const Killed k = killRun(dir, 300, SIGTERM, [&] {
-    return fs::exists(dir / eval::kRunFolderMarker) && (std::this_thread::sleep_for(3s), true);
+    return fs::exists(dir / driver::kRunFolderMarker) && (std::this_thread::sleep_for(3s), true);
   });
   EXPECT_EQ(k.exit_code, 143) << k.log;
   EXPECT_FALSE(fs::exists(dir / "results.json")) << "stopped too late to be mid-run";
@@ -169,7 +169,7 @@ TEST(Interrupt, SigkillAtAnyMomentLeavesRunningOrNothing) {
 
   const fs::path mid = tmp.path() / "mid" / "job-0001";
   const Killed b = killRun(mid, 300, SIGKILL, [&] {
-    return fs::exists(mid / eval::kRunFolderMarker) && (std::this_thread::sleep_for(2s), true);
+    return fs::exists(mid / driver::kRunFolderMarker) && (std::this_thread::sleep_for(2s), true);
   });
   EXPECT_EQ(b.status.status, "running");
   expectRefused(mid, tmp.path());
@@ -194,7 +194,7 @@ TEST(Interrupt, SigtermEarlyAndAnUninterruptedRun) {
   std::string out;
   ASSERT_EQ(runCli({"run", "smoke", "--method", "conf", "--frames", "10", "--out", done.string(),
                     "--quiet", "--no-report"}, tmp.path() / "d.log", out), 0) << out;
-  EXPECT_EQ(eval::runFolderStatus(done).status, "complete");
+  EXPECT_EQ(driver::runFolderStatus(done).status, "complete");
   EXPECT_TRUE(tmpFiles(done).empty());
 }
 

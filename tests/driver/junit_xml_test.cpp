@@ -4,7 +4,7 @@
 
 #include "driver/check/junit_xml.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 TEST(JunitXml, CountsFailuresAndErrorsPerSuiteAndInAll) {
@@ -30,4 +30,4 @@ TEST(JunitXml, EscapesMarkupAndDropsControlCharacters) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

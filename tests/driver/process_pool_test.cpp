@@ -5,7 +5,7 @@
 #include "driver_test_stream.hpp"
 #include "driver/sweep/process_pool.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 TEST(ProcessPool, ExitStatusesInOrderAndLogsCaptured) {
@@ -36,4 +36,4 @@ TEST(ProcessPool, RejectsZeroJobs) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,7 +11,7 @@
 #include "driver/report/report.hpp"
 #include "driver/run/run_outputs.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string readFile(const std::filesystem::path& p) {
@@ -82,4 +82,4 @@ TEST(Report, AFailingScriptIsAWarningAndAFallbackPage) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -6,7 +6,7 @@
 #include "driver/run/results_table.hpp"
 #include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::set<std::string> keysOf(const nlohmann::json& j) {
@@ -124,4 +124,4 @@ TEST(ResultsTable, OneRowPerMethodWithTheFigures) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -9,7 +9,7 @@
 
 #include "kitti/kitti_test_util.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -135,4 +135,4 @@ TEST(RunFolder, AsIsClaimKeepsFilesAndForeignFoldersPass) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,7 +11,7 @@
 #include "driver/run/run_tables.hpp"
 #include "eval/run_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::string header(const std::string& csv) { return csv.substr(0, csv.find('\n')); }
@@ -138,16 +138,16 @@ TEST(RunOutputs, WritesResultsJsonAndTables) {
 
 TEST(AtomicWrite, FailureKeepsTheOldFile) {
   const auto dir = test::freshTempDir("atomic");
-  writeFileAtomic(dir / "results.json", "old\n");
+  eval::writeFileAtomic(dir / "results.json", "old\n");
   // A directory where the temporary file must go makes the write fail (works as root too).
   std::filesystem::create_directories(dir / "results.json.tmp");
-  EXPECT_THROW(writeFileAtomic(dir / "results.json", "new\n"), std::runtime_error);
+  EXPECT_THROW(eval::writeFileAtomic(dir / "results.json", "new\n"), std::runtime_error);
   EXPECT_EQ(readFile(dir / "results.json"), "old\n");
 }
 
 TEST(AtomicWrite, FailingTableLeavesThePreviousResultsJson) {
   const auto dir = test::freshTempDir("atomic_run");
-  writeFileAtomic(dir / "results.json", "previous\n");
+  eval::writeFileAtomic(dir / "results.json", "previous\n");
   std::filesystem::create_directories(dir / "tracks.csv.tmp");
   const auto run = test::runSynthetic({"ab3dmot"});
   EXPECT_THROW(writeRunOutputs(dir, run.record, run.evaluation), std::runtime_error);
@@ -155,4 +155,4 @@ TEST(AtomicWrite, FailingTableLeavesThePreviousResultsJson) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

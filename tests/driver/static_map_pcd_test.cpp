@@ -9,7 +9,7 @@
 
 #include "driver/map/static_map_pcd.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,4 +53,4 @@ TEST(StaticMapPcd, ErrorsNameTheFile) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,7 +11,7 @@
 #include "driver/sweep/sweep_jobs.hpp"
 #include "driver/sweep/sweep_merge.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 const char* kStudy = R"(
@@ -116,7 +116,7 @@ TEST(SweepJobs, ShellQuoting) {
 
 TEST(SweepCommand, EmitJobsWritesOneCommandPerLineAndRunsNothing) {
   const auto dir = test::freshTempDir("emit");
-  writeFileAtomic(dir / "study.yaml", kStudy);
+  eval::writeFileAtomic(dir / "study.yaml", kStudy);
   SweepOptions o;
   o.study = (dir / "study.yaml").string();
   o.emit_jobs = dir / "jobs.list";
@@ -140,7 +140,7 @@ void fabricateJob(const std::filesystem::path& dir, int n, int k, std::uint64_t 
   std::snprintf(id, sizeof(id), "job-%04d", n);
   const auto job = dir / id;
   nlohmann::json params = {{"gap_length", std::to_string(k)}};
-  writeFileAtomic(job / "job.json",
+  eval::writeFileAtomic(job / "job.json",
                   nlohmann::json{{"id", id}, {"seed", seed}, {"params", params}}.dump());
   RunResults r{"smoke", seed, {}};
   for (const char* m : {"conf", "ab3dmot"}) {
@@ -151,7 +151,7 @@ void fabricateJob(const std::filesystem::path& dir, int n, int k, std::uint64_t 
     if (k > 0) s.id_recovery[k] = std::string(m) == "conf" ? 1.0 : 0.5 / static_cast<double>(seed);
     r.methods.push_back(s);
   }
-  writeFileAtomic(job / "results.json", toJson(r).dump(2));
+  eval::writeFileAtomic(job / "results.json", toJson(r).dump(2));
 }
 
 TEST(SweepMerge, AggregatesFabricatedRuns) {
@@ -189,16 +189,16 @@ std::filesystem::path partialSweep(const std::string& name) {
   const auto dir = test::freshTempDir(name);
   fabricateJob(dir, 1, 0, 1);
   fabricateJob(dir, 2, 4, 1);
-  writeFileAtomic(dir / "job-0003" / "log.txt", "slammot run: error: boom\n");
+  eval::writeFileAtomic(dir / "job-0003" / "log.txt", "slammot run: error: boom\n");
   fabricateJob(dir, 4, 8, 1);
   auto cut = nlohmann::json::parse(std::ifstream(dir / "job-0004" / "results.json"));
   cut["status"] = "running";
-  writeFileAtomic(dir / "job-0004" / "results.json", cut.dump());
+  eval::writeFileAtomic(dir / "job-0004" / "results.json", cut.dump());
   std::string jobs;
   for (int n = 1; n <= 5; ++n)
     jobs += "/opt/slammot run smoke --seed 1 --out '" + dir.string() + "/job-000" +
             std::to_string(n) + "' --quiet --no-report\n";
-  writeFileAtomic(dir / "jobs.txt", jobs);
+  eval::writeFileAtomic(dir / "jobs.txt", jobs);
   return dir;
 }
 
@@ -250,4 +250,4 @@ TEST(SweepMerge, EmptyFolderIsAnError) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -12,7 +12,7 @@
 #include "driver/run/trajectory_outputs.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
@@ -24,7 +24,7 @@ Eigen::Isometry3d pose(double x, double y, double z, double yaw) {
 
 TEST(TumFile, OneLineTimestampPositionQuaternionXyzw) {
   const Trajectory t{{0.1, pose(1, 2, 3, M_PI / 2)}, {0.2, pose(-4.5, 0, 0.25, 1.5 * M_PI)}};
-  EXPECT_EQ(formatTumTrajectory(t),
+  EXPECT_EQ(eval::formatTumTrajectory(t),
             "0.100000 1.000000000 2.000000000 3.000000000 0.000000000 0.000000000 0.707106781 "
             "0.707106781\n"
             "0.200000 -4.500000000 0.000000000 0.250000000 0.000000000 0.000000000 -0.707106781 "
@@ -34,9 +34,9 @@ TEST(TumFile, OneLineTimestampPositionQuaternionXyzw) {
 
 TEST(TumFile, InvalidPoseIsAnError) {
   Trajectory t{{0.0, pose(0, 0, 0, 0)}, {0.1, pose(std::nan(""), 0, 0, 0)}};
-  EXPECT_THROW(formatTumTrajectory(t), std::invalid_argument);
+  EXPECT_THROW(eval::formatTumTrajectory(t), std::invalid_argument);
   t[1] = {std::numeric_limits<double>::infinity(), pose(0, 0, 0, 0)};
-  EXPECT_THROW(formatTumTrajectory(t), std::invalid_argument);
+  EXPECT_THROW(eval::formatTumTrajectory(t), std::invalid_argument);
 }
 
 /// The first pose of every line-based file, as its numbers.
@@ -80,4 +80,4 @@ TEST(RunTrajectoryFiles, EstimateMovedByTheKnownStartIntoTheWorldFrame) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

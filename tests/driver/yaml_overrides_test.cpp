@@ -8,7 +8,7 @@
 #include "driver/run/yaml_overrides.hpp"
 #include "sim/detector/detector_config.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 TEST(YamlOverrides, DeepMergeKeepsUntouchedKeys) {
@@ -60,7 +60,7 @@ TEST(EvalSettings, ParsesKnownKeysAndRejectsOthers) {
       evalSettingsFromYaml("iou_threshold: 0.25\nsimilarity: iou_bev\nmin_points_on_object: 10\n",
                            "scen.yaml");
   EXPECT_DOUBLE_EQ(s.iou_threshold, 0.25);
-  EXPECT_EQ(s.similarity.kind, SimilarityKind::kIouBev);
+  EXPECT_EQ(s.similarity.kind, eval::SimilarityKind::kIouBev);
   EXPECT_EQ(s.min_points_on_object, 10);
   EXPECT_EQ(evalSettingsFromYaml("", "x").max_recovery_gap, 20);
   try {
@@ -88,4 +88,4 @@ TEST(MethodNames, SelectionSyntax) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

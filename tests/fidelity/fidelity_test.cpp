@@ -15,7 +15,7 @@
 #include "driver/fidelity/fidelity_command.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -187,4 +187,4 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

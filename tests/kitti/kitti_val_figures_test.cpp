@@ -12,7 +12,7 @@
 #include "driver/replay/kitti_command.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct Figures {
@@ -71,4 +71,4 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMota) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

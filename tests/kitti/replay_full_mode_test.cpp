@@ -14,7 +14,7 @@
 #include "slammot/core/se3.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 /// The 12 numbers after "Tr:" in calib_Tr_only.txt.
@@ -35,12 +35,12 @@ TEST(KittiReplayFullMode, OdometrySequence00RunsEndToEndAndFollowsGroundTruth) {
   const auto odom = test::kittiDir() / "odometry";
   test::TempDir dir("full_mode");
   const auto root = dir.path() / "kitti";
-  KittiCalib calib = test::syntheticCalib();
+  eval::KittiCalib calib = test::syntheticCalib();
   calib.Tr_velo_cam = readOdometryTr(odom / "sequences/00/calib_Tr_only.txt");  // already rectified
-  writeKittiCalib(root / "calib/0000.txt", calib);
+  eval::writeKittiCalib(root / "calib/0000.txt", calib);
   std::filesystem::create_directories(root / "velodyne");
   std::filesystem::create_directory_symlink(odom / "sequences/00/velodyne", root / "velodyne/0000");
-  writeAb3dmotDetections(dir.path() / "dets", "0000", DetectionsPerFrame(6), calib);
+  eval::writeAb3dmotDetections(dir.path() / "dets", "0000", eval::DetectionsPerFrame(6), calib);
   test::writeText(dir.path() / "seqmap", "0000 empty 000000 000005\n");
 
   KittiReplayConfig config;
@@ -56,9 +56,9 @@ TEST(KittiReplayFullMode, OdometrySequence00RunsEndToEndAndFollowsGroundTruth) {
   EXPECT_FALSE(canEvaluateKittiReplay(config, result));  // no labels: files only
 
   // Ground truth: camera-0 poses -> LiDAR poses with the same Tr.
-  std::vector<Eigen::Isometry3d> gt_cam = readKittiPoses(odom / "poses/00.txt");
+  std::vector<Eigen::Isometry3d> gt_cam = eval::readKittiPoses(odom / "poses/00.txt");
   gt_cam.resize(6);
-  const auto gt = posesOfMountedSensor(gt_cam, rectFromVelo(calib));
+  const auto gt = eval::posesOfMountedSensor(gt_cam, eval::rectFromVelo(calib));
   for (const MethodReplayResult& m : result.methods) {
     EXPECT_EQ(m.frames, 6);
     EXPECT_GT(m.total.odometry_ms, 0.0) << m.method;
@@ -80,4 +80,4 @@ TEST(KittiReplayFullMode, OdometrySequence00RunsEndToEndAndFollowsGroundTruth) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -9,7 +9,7 @@
 #include "driver/replay/kitti_replay_report.hpp"
 #include "replay_test_util.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct SyntheticRoot {
@@ -50,11 +50,11 @@ TEST(KittiReplay, TrackingOnlyOnOracleDetectionsScoresHigh) {
     EXPECT_EQ(m.frames, 50);
     ASSERT_TRUE(std::filesystem::exists(m.data_dir / "0001.txt")) << m.method;
     EXPECT_EQ(std::filesystem::file_size(m.data_dir / "0001.txt"), 0u);  // one file even if empty
-    EXPECT_EQ(readKittiPoses(m.poses_dir / "0000.txt").size(), 40u);
+    EXPECT_EQ(eval::readKittiPoses(m.poses_dir / "0000.txt").size(), 40u);
   }
   ASSERT_TRUE(canEvaluateKittiReplay(config, result));
   KittiReplayReportConfig rc;
-  rc.classes = {KittiClass::kCar};
+  rc.classes = {eval::KittiClass::kCar};
   rc.iou_thresholds = {0.5};
   const auto reports = evaluateKittiReplay(config, result, rc);
   ASSERT_EQ(reports.size(), 2u);
@@ -100,7 +100,7 @@ TEST(KittiReplay, StatedCalibrationIsUsedAndBadInputIsNamed) {
   try {
     runKittiReplay(config, log);
     ADD_FAILURE() << "corrupt detections accepted";
-  } catch (const KittiParseError& e) {
+  } catch (const eval::KittiParseError& e) {
     EXPECT_EQ(e.line(), 1);
     EXPECT_NE(std::string(e.what()).find("Car/0001.txt"), std::string::npos) << e.what();
   }
@@ -121,4 +121,4 @@ TEST(KittiReplay, CommandReportsErrorsWithExitCode) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,7 +11,7 @@
 #include "driver/replay/kitti_command.hpp"
 #include "replay_test_util.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::vector<std::vector<double>> numberLines(const std::filesystem::path& path) {
@@ -40,7 +40,7 @@ TEST(KittiReplayTrajectories, TumBesideKittiPosesAndTheFrameNamed) {
   ASSERT_EQ(kittiCommand(o, out, err), 0) << err.str();
 
   const auto poses = dir.path() / "out" / "conf" / "poses";
-  const auto kitti = readKittiPoses(poses / "0000.txt");
+  const auto kitti = eval::readKittiPoses(poses / "0000.txt");
   const auto tum = numberLines(poses / "0000.tum");
   ASSERT_EQ(tum.size(), 30u);
   ASSERT_EQ(kitti.size(), 30u);
@@ -71,4 +71,4 @@ TEST(KittiReplayTrajectories, TumBesideKittiPosesAndTheFrameNamed) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

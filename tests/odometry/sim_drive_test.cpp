@@ -82,9 +82,9 @@ INSTANTIATE_TEST_SUITE_P(Odometry, SimDrive,
 
 TEST(SimDrivePipeline, SeparateDriftUnderHalfPercent) {
   const sim::Scenario scenario = sim::loadScenario("smoke");
-  auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
+  auto source = driver::makeSimFrameSource(scenario, scenario.detector_yaml);
   SlamMot pipeline(slamMotConfigFor(PipelineMethod::kSeparate));
-  eval::StreamFrame sf;
+  driver::StreamFrame sf;
   Eigen::Isometry3d T_align = Eigen::Isometry3d::Identity();
   DriveFigures f;
   for (int n = 0; n < 100 && source->next(sf); ++n) {

@@ -6,11 +6,11 @@
 
 namespace slammot::test {
 
-using eval::checkBounds;
-using eval::checkClassBounds;
-using eval::checkFigures;
-using eval::ExpectedFigures;
-using eval::MethodBounds;
-using eval::parseExpectedFigures;
+using driver::checkBounds;
+using driver::checkClassBounds;
+using driver::checkFigures;
+using driver::ExpectedFigures;
+using driver::MethodBounds;
+using driver::parseExpectedFigures;
 
 }  // namespace slammot::test

@@ -55,8 +55,8 @@ TEST(ExpectedFigures, RejectsBadBlocks) {
   expectError("frames: [100", "does not parse");
 }
 
-eval::MethodScores scores(double mota, double hota, int idsw, double ate) {
-  eval::MethodScores s;
+driver::MethodScores scores(double mota, double hota, int idsw, double ate) {
+  driver::MethodScores s;
   s.method = "conf";
   s.mota = mota;
   s.hota = hota;
@@ -116,7 +116,7 @@ TEST(ExpectedFigures, ParsesAndChecksClassBounds) {
       "s.yaml");
   ASSERT_EQ(f.classes.size(), 2u);
   EXPECT_DOUBLE_EQ(*f.classes.at("pedestrian").at("conf").mota_min, 0.6);
-  eval::MethodScores s = scores(0.9, 0.8, 1, 0.1);
+  driver::MethodScores s = scores(0.9, 0.8, 1, 0.1);
   s.classes.push_back({"pedestrian", scores(0.55, 0.5, 2, 0.1)});
   const auto checks = checkClassBounds("school", s, f);
   ASSERT_EQ(checks.size(), 3u);  // two pedestrian bounds, one cyclist bound (class missing)

@@ -29,30 +29,30 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   const sim::Scenario scenario = sim::loadScenario(GetParam());
   const std::string where = scenario.file.string();
   const ExpectedFigures expected = parseExpectedFigures(scenario.expected_yaml, where);
-  const eval::EvalSettings settings = eval::evalSettingsFromYaml(scenario.evaluation_yaml, where);
+  const driver::EvalSettings settings = driver::evalSettingsFromYaml(scenario.evaluation_yaml, where);
 
   // Every method must have figures: a method without them could regress unnoticed.
-  for (const auto& m : eval::allMethodNames())
+  for (const auto& m : driver::allMethodNames())
     ASSERT_TRUE(expected.methods.count(m)) << where << ": expected: no figures for method " << m;
-  ASSERT_LE(expected.frames, eval::scenarioFrameCount(scenario))
+  ASSERT_LE(expected.frames, driver::scenarioFrameCount(scenario))
       << where << ": expected.frames is longer than the scenario";
 
   // The scenario's own tracker/odometry/joint blocks, as `slammot run` applies them.
-  const eval::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml, scenario.joint_yaml};
-  std::vector<std::unique_ptr<eval::MethodRunner>> runners;
-  for (const auto& m : eval::allMethodNames())
-    runners.push_back(eval::makeMethodRunner(m, false, true, core, where));
-  auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
-  eval::RunRecord record = eval::runLockstep(*source, nullptr, runners, expected.frames);
+  const driver::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml, scenario.joint_yaml};
+  std::vector<std::unique_ptr<driver::MethodRunner>> runners;
+  for (const auto& m : driver::allMethodNames())
+    runners.push_back(driver::makeMethodRunner(m, false, true, core, where));
+  auto source = driver::makeSimFrameSource(scenario, scenario.detector_yaml);
+  driver::RunRecord record = driver::runLockstep(*source, nullptr, runners, expected.frames);
   ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
       << scenario.name << ": the stream ended before expected.frames";
   record.stream.scenario = scenario.name;
   record.stream.seed = scenario.seed;
 
-  const eval::RunEvaluation evaluation = eval::evaluateRun(record, settings);
+  const driver::RunEvaluation evaluation = driver::evaluateRun(record, settings);
   ASSERT_EQ(evaluation.methods.size(), runners.size());
   for (const auto& method : evaluation.methods) {
-    const eval::MethodScores& s = method.scores;
+    const driver::MethodScores& s = method.scores;
     // The measured figures, so a log shows the margin left even when every bound holds.
     std::printf("%s / %s (%d frames): MOTA %.4f HOTA %.4f IDSW %d ATE RMSE %.3f m\n",
                 scenario.name.c_str(), s.method.c_str(), expected.frames, s.mota, s.hota, s.idsw,

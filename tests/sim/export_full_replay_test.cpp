@@ -116,7 +116,7 @@ json replayCar(const json& m) {
 
 json replay(const fs::path& root, const std::string& detections, const std::vector<std::string>& sets,
             const fs::path& out) {
-  eval::KittiCommandOptions o;
+  driver::KittiCommandOptions o;
   o.root = root.string();  // calib, label_02, velodyne(+ point times), oxts, seqmap: the export's
   if (!detections.empty()) o.detections = (root / detections).string();
   o.methods = "conf,separate";
@@ -126,13 +126,13 @@ json replay(const fs::path& root, const std::string& detections, const std::vect
   o.out = out.string();
   o.quiet = true;
   std::ostringstream log, err;
-  EXPECT_EQ(eval::kittiCommand(o, log, err), 0) << err.str();
+  EXPECT_EQ(driver::kittiCommand(o, log, err), 0) << err.str();
   EXPECT_NE(log.str().find("full SLAMMOT"), std::string::npos) << log.str();
   return readJson(out / "results.json");
 }
 
 fs::path runScenario(const fs::path& out, bool keep_dynamic_points) {
-  eval::RunOptions o;
+  driver::RunOptions o;
   o.scenario = kScenario;
   o.methods = "conf,separate";
   o.frames = kFrames;
@@ -141,19 +141,19 @@ fs::path runScenario(const fs::path& out, bool keep_dynamic_points) {
   o.report = false;
   o.keep_dynamic_points = keep_dynamic_points;
   std::ostringstream log, err;
-  EXPECT_EQ(eval::runCommand(o, log, err), 0) << err.str();
+  EXPECT_EQ(driver::runCommand(o, log, err), 0) << err.str();
   return out;
 }
 
 TEST(KittiExportRoundTrip, FullModeReplayMatchesTheDirectRun) {
   const fs::path dir = fs::temp_directory_path() / "slammot_export_full_replay_test";
   fs::remove_all(dir);
-  eval::ExportOptions options;
+  driver::ExportOptions options;
   options.scenario = kScenario;
   options.out_dir = dir / "export";
   options.frames = kFrames;
   std::ostringstream log;
-  ASSERT_EQ(eval::exportKittiDataset(options, log).frames, kFrames);
+  ASSERT_EQ(driver::exportKittiDataset(options, log).frames, kFrames);
   const fs::path run = runScenario(dir / "run", false);
   const fs::path run_keep = runScenario(dir / "run_keep", true);
   const json run_results = readJson(run / "results.json");

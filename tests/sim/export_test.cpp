@@ -27,13 +27,13 @@ namespace fs = std::filesystem;
 TEST(KittiExport, RoundTripThroughTheProjectReaders) {
   const fs::path out = fs::temp_directory_path() / "slammot_export_test";
   fs::remove_all(out);
-  eval::ExportOptions options;
+  driver::ExportOptions options;
   options.scenario = "smoke";
   options.out_dir = out;
   options.sequence = "0003";
   options.frames = 12;
   std::ostringstream log;
-  const eval::ExportSummary summary = eval::exportKittiDataset(options, log);
+  const driver::ExportSummary summary = driver::exportKittiDataset(options, log);
   ASSERT_EQ(summary.frames, 12);
   ASSERT_GT(summary.label_rows, 12);
 
@@ -80,7 +80,7 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
       EXPECT_NEAR(read.width_m, truth.width_m, 1e-5);
       EXPECT_NEAR(read.height_m, truth.height_m, 1e-5);
       EXPECT_NEAR(angleDiff(read.yaw_rad, truth.yaw_rad), 0.0, 1e-5);
-      EXPECT_EQ(row.type, eval::kittiTypeName(o.cls));
+      EXPECT_EQ(row.type, driver::kittiTypeName(o.cls));
       ++compared;
     }
   }
@@ -93,12 +93,12 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
 TEST(KittiExport, WritesDetectionsAndASeqmapThatTheReplayScores) {
   const fs::path out = fs::temp_directory_path() / "slammot_export_replay_test";
   fs::remove_all(out);
-  eval::ExportOptions options;
+  driver::ExportOptions options;
   options.scenario = "smoke";
   options.out_dir = out;
   options.frames = 40;
   std::ostringstream log;
-  const eval::ExportSummary summary = eval::exportKittiDataset(options, log);
+  const driver::ExportSummary summary = driver::exportKittiDataset(options, log);
   ASSERT_GT(summary.detections, 40);
   int lines = 0;
   for (const char* cls : {"Car", "Pedestrian", "Cyclist"}) {
@@ -116,7 +116,7 @@ TEST(KittiExport, WritesDetectionsAndASeqmapThatTheReplayScores) {
   std::getline(seqmap, line);
   EXPECT_EQ(line, "0000 empty 000000 000040");
 
-  eval::KittiCommandOptions o;
+  driver::KittiCommandOptions o;
   o.root = out.string();
   o.detections = (out / "detections").string();
   o.seqmap = (out / "evaluate_tracking.seqmap").string();
@@ -126,7 +126,7 @@ TEST(KittiExport, WritesDetectionsAndASeqmapThatTheReplayScores) {
   o.out = (out / "replay").string();
   o.quiet = true;
   std::ostringstream replay_log, err;
-  ASSERT_EQ(eval::kittiCommand(o, replay_log, err), 0) << err.str();
+  ASSERT_EQ(driver::kittiCommand(o, replay_log, err), 0) << err.str();
   std::ifstream in(out / "replay" / "results.json");
   const nlohmann::json r = nlohmann::json::parse(in);
   bool scored = false;
