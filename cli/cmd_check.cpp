@@ -18,7 +18,8 @@ void setupCheck(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", opts->junit, "Write JUnit XML (one testsuite per scenario) here");
   cmd->add_option("--out", opts->out_dir, "Run folders go here (default runs/check-<time>/)");
   cmd->add_flag("--quiet", opts->quiet, "Print only broken bounds and the summary");
-  cmd->callback([opts, &exit_code]() { exit_code = driver::checkCommand(*opts, std::cout, std::cerr); });
+  cmd->callback(
+      [opts, &exit_code]() { exit_code = driver::checkCommand(*opts, std::cout, std::cerr); });
 }
 
 const RegisterCommand kRegister{45, "check", setupCheck};

@@ -30,7 +30,8 @@ void setupFidelity(CLI::App& app, int& exit_code) {
   cmd->add_flag("--transfer", o->transfer, "Kendall tau of tracker rankings, suite vs KITTI");
   cmd->add_option("--suite", o->suite_results, "--transfer: `slammot run` folders or results.json");
   cmd->add_option("--kitti-results", o->kitti_results, "--transfer: `slammot kitti` folder or results.json");
-  cmd->callback([o, &exit_code]() { exit_code = driver::fidelityCommand(*o, std::cout, std::cerr); });
+  cmd->callback(
+      [o, &exit_code]() { exit_code = driver::fidelityCommand(*o, std::cout, std::cerr); });
 }
 
 const RegisterCommand kRegister{55, "fidelity", setupFidelity};

@@ -48,17 +48,17 @@ std::vector<std::string> forbiddenIncludes(const std::string& text,
 
 const std::vector<std::regex>& coreForbidden() {
   static const std::vector<std::regex> kForbidden = {
-      std::regex(R"(^libsumo/)"), std::regex(R"(^utils/traci)"), std::regex(R"(^embree\d?/)"),
-      std::regex(R"(^yaml-cpp/)"), std::regex(R"(^fstream$)"),   std::regex(R"(^iostream$)"),
-      std::regex(R"(^sim/)"),      std::regex(R"(^eval/)"),      std::regex(R"(^driver/)"),
-      std::regex(R"(^CLI/)"),      std::regex(R"(^nlohmann/)"),  std::regex(R"(^cstdio$)"),
+      std::regex(R"(^libsumo/)"),  std::regex(R"(^utils/traci)"), std::regex(R"(^embree\d?/)"),
+      std::regex(R"(^yaml-cpp/)"), std::regex(R"(^fstream$)"),    std::regex(R"(^iostream$)"),
+      std::regex(R"(^sim/)"),      std::regex(R"(^eval/)"),       std::regex(R"(^driver/)"),
+      std::regex(R"(^CLI/)"),      std::regex(R"(^nlohmann/)"),   std::regex(R"(^cstdio$)"),
       std::regex(R"(^stdio\.h$)")};
   return kForbidden;
 }
 
 const std::vector<std::regex>& evalForbidden() {
   static const std::vector<std::regex> kForbidden = {
-      std::regex(R"(^sim/)"), std::regex(R"(^driver/)"), std::regex(R"(^yaml-cpp/)"),
+      std::regex(R"(^sim/)"),     std::regex(R"(^driver/)"),    std::regex(R"(^yaml-cpp/)"),
       std::regex(R"(^libsumo/)"), std::regex(R"(^embree\d?/)"), std::regex(R"(^CLI/)")};
   return kForbidden;
 }
@@ -84,15 +84,16 @@ int loopStatements(const std::string& text) {
   static const std::regex kComment(R"(//[^\n]*|/\*[\s\S]*?\*/)");
   static const std::regex kString(R"("(\\.|[^"\\\n])*")");
   static const std::regex kLoop(R"(\b(for|while)\s*\()");
-  const std::string code = std::regex_replace(std::regex_replace(text, kString, "\"\""),
-                                              kComment, " ");
-  return static_cast<int>(std::distance(std::sregex_iterator(code.begin(), code.end(), kLoop),
-                                        std::sregex_iterator()));
+  const std::string code =
+      std::regex_replace(std::regex_replace(text, kString, "\"\""), kComment, " ");
+  return static_cast<int>(
+      std::distance(std::sregex_iterator(code.begin(), code.end(), kLoop), std::sregex_iterator()));
 }
 
 /// Calls `check(path, text)` for every C++ source under sourceDir()/`folder`; returns the count.
-int forEachSource(const std::string& folder,
-                  const std::function<void(const std::filesystem::path&, const std::string&)>& check) {
+int forEachSource(
+    const std::string& folder,
+    const std::function<void(const std::filesystem::path&, const std::string&)>& check) {
   const auto root = slammot::test::sourceDir() / folder;
   EXPECT_TRUE(std::filesystem::exists(root)) << root;
   if (!std::filesystem::exists(root)) return 0;
@@ -130,9 +131,10 @@ TEST(Purity, CheckerFlagsForbiddenIncludes) {
 }
 
 TEST(Purity, CheckerFlagsCliIncludesAndLoops) {
-  EXPECT_TRUE(cliForeignIncludes("#include <iostream>\n#include <CLI/CLI.hpp>\n"
-                                 "#include \"cli_contract.hpp\"\n#include \"driver/run/run_command.hpp\"\n")
-                  .empty());
+  EXPECT_TRUE(
+      cliForeignIncludes("#include <iostream>\n#include <CLI/CLI.hpp>\n"
+                         "#include \"cli_contract.hpp\"\n#include \"driver/run/run_command.hpp\"\n")
+          .empty());
   EXPECT_EQ(cliForeignIncludes("#include \"sim/simulation.hpp\"\n").size(), 1u);
   EXPECT_EQ(cliForeignIncludes("#include \"eval/metrics/hota.hpp\"\n").size(), 1u);
   EXPECT_EQ(cliForeignIncludes("#include <yaml-cpp/yaml.h>\n#include <Eigen/Core>\n").size(), 2u);

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/kitti/input_warnings.hpp"
 #include "driver/run/flood_watch.hpp"
+#include "eval/kitti/input_warnings.hpp"
 #include "slammot/tracking/tracker_config.hpp"
 
 namespace slammot::driver {
@@ -16,7 +16,9 @@ namespace {
 
 struct Warnings {
   std::vector<std::string> seen;
-  Warnings() { eval::setInputWarningSink([this](const std::string& m) { seen.push_back(m); }); }
+  Warnings() {
+    eval::setInputWarningSink([this](const std::string& m) { seen.push_back(m); });
+  }
   ~Warnings() { eval::setInputWarningSink({}); }
 };
 

@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "driver_test_stream.hpp"
 #include "driver/sweep/process_pool.hpp"
+#include "driver_test_stream.hpp"
 
 namespace slammot::driver {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_test_stream.hpp"
 #include "driver/report/report.hpp"
 #include "driver/run/run_outputs.hpp"
+#include "driver_test_stream.hpp"
 
 namespace slammot::driver {
 namespace {

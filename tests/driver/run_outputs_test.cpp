@@ -3,12 +3,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_test_stream.hpp"
-#include "driver/run/results_json.hpp"
 #include "driver/run/method_runner.hpp"
+#include "driver/run/results_json.hpp"
 #include "driver/run/run_loop.hpp"
 #include "driver/run/run_outputs.hpp"
 #include "driver/run/run_tables.hpp"
+#include "driver_test_stream.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot::driver {

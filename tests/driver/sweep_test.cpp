@@ -3,13 +3,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_test_stream.hpp"
 #include "driver/run/results_json.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/sweep/study.hpp"
 #include "driver/sweep/sweep_command.hpp"
 #include "driver/sweep/sweep_jobs.hpp"
 #include "driver/sweep/sweep_merge.hpp"
+#include "driver_test_stream.hpp"
+#include "eval/run_paths.hpp"
 
 namespace slammot::driver {
 namespace {
@@ -141,7 +141,7 @@ void fabricateJob(const std::filesystem::path& dir, int n, int k, std::uint64_t 
   const auto job = dir / id;
   nlohmann::json params = {{"gap_length", std::to_string(k)}};
   eval::writeFileAtomic(job / "job.json",
-                  nlohmann::json{{"id", id}, {"seed", seed}, {"params", params}}.dump());
+                        nlohmann::json{{"id", id}, {"seed", seed}, {"params", params}}.dump());
   RunResults r{"smoke", seed, {}};
   for (const char* m : {"conf", "ab3dmot"}) {
     MethodScores s;

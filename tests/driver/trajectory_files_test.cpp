@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "driver_test_stream.hpp"
 #include "driver/run/trajectory_outputs.hpp"
+#include "driver_test_stream.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
 namespace slammot::driver {

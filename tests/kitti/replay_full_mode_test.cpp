@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/kitti/poses.hpp"
 #include "driver/replay/kitti_replay.hpp"
 #include "driver/replay/kitti_replay_report.hpp"
+#include "eval/kitti/poses.hpp"
 #include "replay_test_util.hpp"
 #include "slammot/core/se3.hpp"
 #include "test_paths.hpp"

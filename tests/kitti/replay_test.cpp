@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/kitti/poses.hpp"
 #include "driver/replay/kitti_command.hpp"
 #include "driver/replay/kitti_replay_report.hpp"
+#include "eval/kitti/poses.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::driver {

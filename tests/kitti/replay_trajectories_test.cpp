@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/kitti/poses.hpp"
 #include "driver/replay/kitti_command.hpp"
+#include "eval/kitti/poses.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::driver {

@@ -29,7 +29,8 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   const sim::Scenario scenario = sim::loadScenario(GetParam());
   const std::string where = scenario.file.string();
   const ExpectedFigures expected = parseExpectedFigures(scenario.expected_yaml, where);
-  const driver::EvalSettings settings = driver::evalSettingsFromYaml(scenario.evaluation_yaml, where);
+  const driver::EvalSettings settings =
+      driver::evalSettingsFromYaml(scenario.evaluation_yaml, where);
 
   // Every method must have figures: a method without them could regress unnoticed.
   for (const auto& m : driver::allMethodNames())
@@ -38,7 +39,8 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
       << where << ": expected.frames is longer than the scenario";
 
   // The scenario's own tracker/odometry/joint blocks, as `slammot run` applies them.
-  const driver::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml, scenario.joint_yaml};
+  const driver::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml,
+                                      scenario.joint_yaml};
   std::vector<std::unique_ptr<driver::MethodRunner>> runners;
   for (const auto& m : driver::allMethodNames())
     runners.push_back(driver::makeMethodRunner(m, false, true, core, where));

@@ -30,12 +30,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "driver/export/kitti_export.hpp"
+#include "driver/replay/kitti_command.hpp"
+#include "driver/run/run_command.hpp"
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/metrics/kitti_evaluation.hpp"
-#include "driver/replay/kitti_command.hpp"
-#include "driver/run/run_command.hpp"
 #include "eval/run_paths.hpp"
 
 namespace slammot {

@@ -52,7 +52,8 @@ int benchCommand(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     err << "slammot bench: the scenario produced no frames\n";
     return 1;
   }
-  const char* names[5] = {"SUMO step", "scene update", "ray cast", "GT / visibility", "whole frame"};
+  const char* names[5] = {"SUMO step", "scene update", "ray cast", "GT / visibility",
+                          "whole frame"};
   // docs/targets.md's targets on the mean per frame (0: none); a missed one is marked, not an
   // error, since a loaded machine misses it without any regression in the code.
   const double targets[5] = {0, 0, 5, 0, 15};
@@ -70,10 +71,9 @@ int benchCommand(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     if (targets[i] > 0) std::snprintf(target, sizeof(target), "<= %g", targets[i]);
     const bool miss = targets[i] > 0 && !(mean <= targets[i]);
     missed += miss ? 1 : 0;
-    print(out, "%-16s %9.2f %9.2f %9.2f %9.2f %8s %s\n", names[i], mean,
-          percentile(stages[i], 0.5), percentile(stages[i], 0.95),
-          *std::max_element(stages[i].begin(), stages[i].end()), target,
-          targets[i] > 0 ? (miss ? "MISSED" : "met") : "");
+    print(out, "%-16s %9.2f %9.2f %9.2f %9.2f %8s %s\n", names[i], mean, percentile(stages[i], 0.5),
+          percentile(stages[i], 0.95), *std::max_element(stages[i].begin(), stages[i].end()),
+          target, targets[i] > 0 ? (miss ? "MISSED" : "met") : "");
   }
   double ray_sum = 0;
   for (double x : stages[2]) ray_sum += x;

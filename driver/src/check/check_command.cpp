@@ -18,8 +18,8 @@
 #include "driver/run/results_json.hpp"
 #include "driver/run/run_folder.hpp"
 #include "driver/run/stop_signal.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/sweep/process_pool.hpp"
+#include "eval/run_paths.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;

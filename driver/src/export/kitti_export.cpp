@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "driver/run/run_folder.hpp"
+#include "driver/run/stop_signal.hpp"
+#include "driver/run/yaml_overrides.hpp"
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/detections_file.hpp"
 #include "eval/kitti/image_projection.hpp"
@@ -14,9 +17,6 @@
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/tracking_file.hpp"
 #include "eval/kitti/velodyne.hpp"
-#include "driver/run/run_folder.hpp"
-#include "driver/run/stop_signal.hpp"
-#include "driver/run/yaml_overrides.hpp"
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
@@ -95,8 +95,9 @@ eval::KittiCalib syntheticKittiCalib() {
 // Labels and results spell classes the same way; one table for both.
 std::string kittiTypeName(ObjectClass cls) { return eval::kittiResultType(cls); }
 
-eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
-                               const eval::KittiCalib& calib, int frame) {
+eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& o,
+                                     const Eigen::Isometry3d& T_world_velo,
+                                     const eval::KittiCalib& calib, int frame) {
   const Box3 box_velo = transformBox(T_world_velo.inverse(), o.box_world);
   const KittiCameraBox cam = kittiLidarToCamera(box_velo, eval::rectFromVelo(calib));
   eval::KittiTrackingRow row;
@@ -135,7 +136,8 @@ struct SequenceBuffers {
       "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
 };
 
-void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::KittiCalib& calib, int k) {
+void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::KittiCalib& calib,
+                    int k) {
   b.T_world_velo.push_back(f.gt.T_world_ego);
   b.stamps_s.push_back(f.frame.stamp_s);
   for (const GroundTruthObject& o : f.gt.objects) {
@@ -165,13 +167,15 @@ std::vector<Eigen::Isometry3d> cameraPoses(const std::vector<Eigen::Isometry3d>&
 
 void writeSequence(const fs::path& root, const std::string& seq, const SequenceBuffers& b,
                    const eval::KittiCalib& calib) {
-  eval::writeFileAtomic(root / "label_02" / (seq + ".txt"), eval::formatKittiTracking(b.labels, false));
+  eval::writeFileAtomic(root / "label_02" / (seq + ".txt"),
+                        eval::formatKittiTracking(b.labels, false));
   eval::writeFileAtomic(root / "calib" / (seq + ".txt"), calibText(calib));
   eval::writeKittiPoses(root / "poses" / (seq + ".txt"), cameraPoses(b.T_world_velo, calib));
   eval::writeFileAtomic(root / "poses" / "FRAME.txt", kPosesFrameNote);
   // The ego's ground truth as GPS/IMU records (the SUMO world is east-north-up): what the KITTI
   // devkit, pykitti and `slammot kitti` (its ego source when no --poses) read.
-  eval::writeOxts(root / "oxts" / (seq + ".txt"), eval::lidarPosesToOxts(b.T_world_velo, b.stamps_s, calib));
+  eval::writeOxts(root / "oxts" / (seq + ".txt"),
+                  eval::lidarPosesToOxts(b.T_world_velo, b.stamps_s, calib));
   eval::writeFileAtomic(root / "sim_gt" / (seq + ".csv"), b.sim_gt);
   // The emulator's detections in AB3DMOT's layout with their raw scores, a seqmap (frame count,
   // like the val seqmap) and the frame stamps: what a third-party tracker and `slammot kitti
@@ -183,7 +187,8 @@ void writeSequence(const fs::path& root, const std::string& seq, const SequenceB
   all.skip_outside_image = false;
   eval::writeAb3dmotDetections(root / "detections_all", seq, b.detections, calib, all);
   const int frames = static_cast<int>(b.stamps_s.size());
-  eval::writeFileAtomic(root / "evaluate_tracking.seqmap", seq + " empty 000000 " + frameName(frames) + "\n");
+  eval::writeFileAtomic(root / "evaluate_tracking.seqmap",
+                        seq + " empty 000000 " + frameName(frames) + "\n");
   std::string times;
   for (const double t : b.stamps_s) {
     char stamp[32];

@@ -10,8 +10,8 @@
 
 #include "driver/export/kitti_export.hpp"
 #include "driver/report/report.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/sweep/process_pool.hpp"
+#include "eval/run_paths.hpp"
 #include "sim/detector/detector_profile.hpp"
 
 namespace slammot::driver {
@@ -75,7 +75,8 @@ void exportScenarios(const FidelityOptions& o, const fs::path& root, std::ostrea
     std::snprintf(line, sizeof line, "%s empty 000000 %06d\n", seq, s.frames);
     seqmap += line;
   }
-  eval::writeFileAtomic(root / "evaluate_tracking.seqmap", seqmap);  // each export wrote only its own
+  // Each export wrote only its own sequence.
+  eval::writeFileAtomic(root / "evaluate_tracking.seqmap", seqmap);
 }
 
 int statistics(FidelityOptions o, const fs::path& out_dir, std::ostream& out, std::ostream& log) {

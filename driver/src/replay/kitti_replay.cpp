@@ -6,14 +6,14 @@
 #include <map>
 #include <stdexcept>
 
+#include "driver/replay/replay_trajectories.hpp"
+#include "driver/run/flood_watch.hpp"
+#include "driver/run/progress_bar.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
 #include "eval/kitti/velodyne.hpp"
-#include "driver/run/flood_watch.hpp"
-#include "driver/replay/replay_trajectories.hpp"
-#include "driver/run/progress_bar.hpp"
-#include "driver/run/stop_signal.hpp"
 #include "slammot/joint/slam_mot_config.hpp"
 
 namespace slammot::driver {
@@ -32,7 +32,7 @@ std::vector<KittiSequenceInput> loadAll(const KittiReplayConfig& config,
                                         KittiReplayResult& result) {
   const bool automatic = config.score_calibration == "auto";
   eval::ScoreCalibration cal = automatic ? eval::parseScoreCalibration("sigmoid")
-                                   : eval::parseScoreCalibration(config.score_calibration);
+                                         : eval::parseScoreCalibration(config.score_calibration);
   std::vector<KittiSequenceInput> inputs;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const SequenceSpec& spec : specs) {
@@ -56,11 +56,11 @@ std::vector<KittiSequenceInput> loadAll(const KittiReplayConfig& config,
         for (auto& frame : in.detections)
           for (Detection& d : frame) d.confidence = d.raw_score;
     }
-    result.score_calibration_note = std::string("auto: ") + range +
-                                    (cal.kind == eval::ScoreCalibration::kIdentity
-                                         ? ", inside [0, 1]: identity"
-                                         : ", not inside [0, 1]: logits, sigmoid") +
-                                    " (override with --score-calibration)";
+    result.score_calibration_note =
+        std::string("auto: ") + range +
+        (cal.kind == eval::ScoreCalibration::kIdentity ? ", inside [0, 1]: identity"
+                                                       : ", not inside [0, 1]: logits, sigmoid") +
+        " (override with --score-calibration)";
   } else {
     result.score_calibration_note = std::string("given: ") + range;
   }
@@ -136,7 +136,8 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       if (full_mode) frame.points = eval::readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
       flood.observe(f, frame.detections.size());
       if (full_mode && !in.point_times.empty())
-        frame.points.time_offset_s = eval::readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
+        frame.points.time_offset_s =
+            eval::readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
       const Eigen::Isometry3d given =
           in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
       const auto t0 = Clock::now();
@@ -151,7 +152,8 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
       ++r.frames;
       bar.update(static_cast<int>(r.frames), static_cast<int>(total_frames));
     }
-    eval::writeKittiResultFile(r.data_dir, in.spec.name, eval::tracksToKittiRows(tracks, T_world_ego, in.calib));
+    eval::writeKittiResultFile(r.data_dir, in.spec.name,
+                               eval::tracksToKittiRows(tracks, T_world_ego, in.calib));
     eval::writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
     r.T_world_ego.push_back(std::move(T_world_ego));
   }

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "eval/run_paths.hpp"
 #include "driver/version.hpp"
+#include "eval/run_paths.hpp"
 
 namespace slammot::driver {
 
@@ -46,9 +46,9 @@ std::vector<KittiMethodReport> evaluateKittiReplay(const KittiReplayConfig& conf
   eval::writeFileAtomic(seqmapPath(config), seqmap);
   std::vector<KittiMethodReport> out;
   for (const MethodReplayResult& m : result.methods) {
-    const eval::KittiDataset data = eval::loadKittiDataset(config.inputs.root, m.data_dir, seqmapPath(config),
-                                               eval::SeqmapLayout::kLastFrameIndex,
-                                               config.inputs.allow_seqmap_mismatch);
+    const eval::KittiDataset data = eval::loadKittiDataset(
+        config.inputs.root, m.data_dir, seqmapPath(config), eval::SeqmapLayout::kLastFrameIndex,
+        config.inputs.allow_seqmap_mismatch);
     KittiMethodReport report;
     report.method = m.method;
     for (const eval::KittiClass cls : report_config.classes) {
@@ -157,12 +157,14 @@ void writeKittiReplayOutputs(const KittiReplayConfig& config, const KittiReplayR
   for (const KittiMethodReport& r : reports) {
     for (const eval::KittiClassReport& c : r.reports) {
       eval::writeFileAtomic(config.out / r.method /
-                          ("eval_" + std::string(toString(c.cls)) + "_iou" + thresholdTag(c.threshold) + ".csv"),
-                      toCsv(c));
+                                ("eval_" + std::string(toString(c.cls)) + "_iou" +
+                                 thresholdTag(c.threshold) + ".csv"),
+                            toCsv(c));
     }
   }
   if (!reports.empty()) eval::writeFileAtomic(config.out / "table.txt", kittiReplayTable(reports));
-  eval::writeFileAtomic(config.out / "results.json", kittiReplayJson(config, result, reports).dump(2) + "\n");
+  eval::writeFileAtomic(config.out / "results.json",
+                        kittiReplayJson(config, result, reports).dump(2) + "\n");
 }
 
 }  // namespace slammot::driver

@@ -49,11 +49,11 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
     for (const auto& e : entries) last_gt.push_back(lastLabelFrame(labels, e.sequence));
     const bool have_labels =
         std::all_of(last_gt.begin(), last_gt.end(), [](int f) { return f >= 0; });
-    const eval::SeqmapLayout layout =
-        have_labels ? eval::guessSeqmapLayout(entries, last_gt) : eval::SeqmapLayout::kLastFrameIndex;
+    const eval::SeqmapLayout layout = have_labels ? eval::guessSeqmapLayout(entries, last_gt)
+                                                  : eval::SeqmapLayout::kLastFrameIndex;
     const auto resolved = eval::readSeqmap(*paths.seqmap, layout);
     eval::checkSeqmapAgainstLabels(resolved, last_gt, paths.seqmap->string(),
-                             paths.allow_seqmap_mismatch);
+                                   paths.allow_seqmap_mismatch);
     for (const auto& e : resolved) specs.push_back({e.sequence, e.last_frame + 1});
   } else {
     requireDir(labels, "label_02 (or pass --seqmap)");
@@ -82,8 +82,10 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
   if (eval::detectDetectionLayout(paths.detections, spec.name) == eval::DetectionLayout::kAb3dmot) {
     std::vector<ObjectClass> classes;
     for (const ObjectClass cls : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist})
-      if (fs::is_directory(paths.detections / eval::ab3dmotClassFolder(cls))) classes.push_back(cls);
-    in.detections = eval::readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
+      if (fs::is_directory(paths.detections / eval::ab3dmotClassFolder(cls)))
+        classes.push_back(cls);
+    in.detections =
+        eval::readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
   } else {
     in.detections = eval::readKittiObjectDetections(paths.detections, spec.name, in.calib, options);
   }
@@ -100,7 +102,8 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
       in.ego_source = "poses (LiDAR frame) " + file.string();
     }
   } else if (fs::exists(paths.root / "oxts" / (spec.name + ".txt"))) {
-    poses = eval::oxtsToLidarPoses(eval::readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
+    poses = eval::oxtsToLidarPoses(eval::readOxts(paths.root / "oxts" / (spec.name + ".txt")),
+                                   in.calib);
     in.ego_source = "oxts";
   } else {
     in.ego_source = "none (sensor frame)";

@@ -25,8 +25,9 @@ std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
 
 }  // namespace
 
-std::optional<eval::AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
-                                   const std::vector<std::vector<Eigen::Isometry3d>>& estimate) {
+std::optional<eval::AteResult> replayAte(
+    const std::vector<KittiSequenceInput>& inputs,
+    const std::vector<std::vector<Eigen::Isometry3d>>& estimate) {
   if (inputs.empty() || inputs.size() != estimate.size()) return std::nullopt;
   eval::AteResult pooled;
   double squares = 0.0, sum = 0.0;
@@ -34,7 +35,8 @@ std::optional<eval::AteResult> replayAte(const std::vector<KittiSequenceInput>& 
     const auto& gt = inputs[s].T_world_ego;
     if (gt.empty() || gt.size() != estimate[s].size()) return std::nullopt;
     const Eigen::Isometry3d T_gt_est = gt.front() * estimate[s].front().inverse();
-    const eval::AteResult a = eval::absoluteTrajectoryError(eval::toTrajectory(gt), eval::toTrajectory(estimate[s]), T_gt_est);
+    const eval::AteResult a = eval::absoluteTrajectoryError(
+        eval::toTrajectory(gt), eval::toTrajectory(estimate[s]), T_gt_est);
     squares += a.rmse_m * a.rmse_m * a.num_poses;
     sum += a.mean_m * a.num_poses;
     pooled.max_m = std::max(pooled.max_m, a.max_m);
@@ -50,7 +52,7 @@ void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayR
   for (const MethodReplayResult& m : result.methods) {
     for (std::size_t s = 0; s < m.T_world_ego.size() && s < result.sequences.size(); ++s)
       eval::writeTumTrajectory(m.poses_dir / (result.sequences[s].name + ".tum"),
-                         eval::toTrajectory(m.T_world_ego[s], config.frame_period_s));
+                               eval::toTrajectory(m.T_world_ego[s], config.frame_period_s));
     eval::writeFileAtomic(m.poses_dir / "FRAME.txt", frameNote(result, config.frame_period_s));
   }
 }

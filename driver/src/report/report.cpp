@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "eval/run_paths.hpp"
 #include "driver/sweep/process_pool.hpp"
+#include "eval/run_paths.hpp"
 
 namespace fs = std::filesystem;
 

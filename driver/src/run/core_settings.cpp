@@ -12,9 +12,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core_setting_fields.hpp"
-#include "yaml_mapping.hpp"
-#include "slammot/odometry/lidar_odometry.hpp"
 #include "driver/run/edit_distance.hpp"
+#include "slammot/odometry/lidar_odometry.hpp"
+#include "yaml_mapping.hpp"
 
 namespace slammot::driver {
 namespace {

@@ -42,9 +42,12 @@ EvalSettings evalSettingsFromYaml(const std::string& yaml_text, const std::strin
   if (root["iou_threshold"]) s.iou_threshold = get<double>(root, "iou_threshold", where);
   if (root["similarity"]) {
     const auto kind = get<std::string>(root, "similarity", where);
-    if (kind == "iou3d") s.similarity.kind = eval::SimilarityKind::kIou3d;
-    else if (kind == "iou_bev") s.similarity.kind = eval::SimilarityKind::kIouBev;
-    else if (kind == "center_distance") s.similarity.kind = eval::SimilarityKind::kCenterDistance;
+    if (kind == "iou3d")
+      s.similarity.kind = eval::SimilarityKind::kIou3d;
+    else if (kind == "iou_bev")
+      s.similarity.kind = eval::SimilarityKind::kIouBev;
+    else if (kind == "center_distance")
+      s.similarity.kind = eval::SimilarityKind::kCenterDistance;
     else
       throw std::invalid_argument(where + ": key 'evaluation.similarity': '" + kind +
                                   "' (expected iou3d | iou_bev | center_distance)");

@@ -58,7 +58,7 @@ bool inClass(ObjectClass cls, std::optional<ObjectClass> only) {
 /// The method's tracks and the GT in the sensor frame of each frame (KITTI devkit convention),
 /// restricted to one evaluation class when `only` is given.
 eval::MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const EvalSettings& s,
-                        std::optional<ObjectClass> only) {
+                              std::optional<ObjectClass> only) {
   eval::MotSequence seq;
   seq.name = run.stream.scenario + "/" + m.method;
   const std::size_t n = std::min(run.stream.gt.size(), m.tracks.size());

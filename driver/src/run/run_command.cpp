@@ -18,11 +18,11 @@
 #include "driver/run/run_folder.hpp"
 #include "driver/run/run_loop.hpp"
 #include "driver/run/run_outputs.hpp"
-#include "driver/run/stop_signal.hpp"
 #include "driver/run/sim_frame_source.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "driver/run/yaml_overrides.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/version.hpp"
+#include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -140,7 +140,8 @@ int runCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     methods = parseMethodSelection(o.methods);
     in = resolveInputs(o, methods);
     dir = o.out_dir;
-    if (dir.empty()) dir = eval::defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
+    if (dir.empty())
+      dir = eval::defaultRunDir(fs::current_path(), in.scenario.name, std::time(nullptr));
     checkRunFolder(dir, o.force, "run");  // before minutes of simulation, not after
   } catch (const std::exception& e) {
     err << "slammot run: error: " << e.what() << "\n";

@@ -1,7 +1,7 @@
 #include "driver/run/trajectory_outputs.hpp"
 
-#include "eval/kitti/poses.hpp"
 #include "driver/run/method_evaluation.hpp"
+#include "eval/kitti/poses.hpp"
 #include "eval/trajectory/tum_file.hpp"
 
 namespace slammot::driver {

@@ -23,8 +23,8 @@ int evalCommand(const EvalCommandOptions& o, std::ostream& out, std::ostream& er
   if (o.seqmap_layout == "count") layout = eval::SeqmapLayout::kFrameCount;
   requireCompleteFolder(o.gt, "--gt");
   requireCompleteFolder(o.results, "--results");
-  const eval::KittiDataset data = eval::loadKittiDataset(o.gt, o.results, seqmap, layout,
-                                                          o.allow_seqmap_mismatch);
+  const eval::KittiDataset data =
+      eval::loadKittiDataset(o.gt, o.results, seqmap, layout, o.allow_seqmap_mismatch);
 
   std::vector<eval::KittiClass> classes;
   if (o.cls == "all")

@@ -10,11 +10,11 @@
 #include "driver/run/progress_bar.hpp"
 #include "driver/run/run_folder.hpp"
 #include "driver/run/stop_signal.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/sweep/process_pool.hpp"
 #include "driver/sweep/study.hpp"
 #include "driver/sweep/sweep_jobs.hpp"
 #include "driver/sweep/sweep_merge.hpp"
+#include "eval/run_paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -85,9 +85,10 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     err << "slammot sweep: error: " << e.what() << "\n";
     return 2;
   }
-  const fs::path dir = o.out_dir.empty() ? eval::defaultRunDir(fs::current_path(), "sweep-" + study.name,
-                                                         std::time(nullptr))
-                                         : o.out_dir;
+  const fs::path dir =
+      o.out_dir.empty()
+          ? eval::defaultRunDir(fs::current_path(), "sweep-" + study.name, std::time(nullptr))
+          : o.out_dir;
   try {
     RunFolder folder(dir, false, "sweep", FolderClaim::kAsIs);
     const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;

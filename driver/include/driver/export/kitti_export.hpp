@@ -48,8 +48,9 @@ eval::KittiCalib syntheticKittiCalib();
 std::string kittiTypeName(ObjectClass cls);
 
 /// One label row of a ground-truth object seen from the LiDAR pose T_world_velo.
-eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& object, const Eigen::Isometry3d& T_world_velo,
-                               const eval::KittiCalib& calib, int frame);
+eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& object,
+                                     const Eigen::Isometry3d& T_world_velo,
+                                     const eval::KittiCalib& calib, int frame);
 
 /// Runs the scenario through the simulator and writes the dataset; progress lines go to `log`.
 ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log);

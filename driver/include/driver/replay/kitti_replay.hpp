@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "eval/metrics/trajectory_error.hpp"
 #include "driver/replay/kitti_sequence.hpp"
 #include "driver/run/core_settings.hpp"
+#include "eval/metrics/trajectory_error.hpp"
 #include "slammot/joint/slam_mot.hpp"
 
 namespace slammot::driver {

@@ -7,14 +7,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "eval/metrics/kitti_evaluation.hpp"
 #include "driver/replay/kitti_replay.hpp"
+#include "eval/metrics/kitti_evaluation.hpp"
 
 namespace slammot::driver {
 
 struct KittiReplayReportConfig {
   std::vector<double> iou_thresholds = {0.25, 0.5};  ///< Devkit 3D-IoU thresholds, all reported.
-  std::vector<eval::KittiClass> classes = {eval::KittiClass::kCar, eval::KittiClass::kPedestrian, eval::KittiClass::kCyclist};
+  std::vector<eval::KittiClass> classes = {eval::KittiClass::kCar, eval::KittiClass::kPedestrian,
+                                           eval::KittiClass::kCyclist};
   bool sweep = true;  ///< AB3DMOT's sAMOTA / best-threshold MOTA sweep.
 };
 

@@ -40,7 +40,7 @@ struct SequenceSpec {
 struct KittiSequenceInput {
   SequenceSpec spec;
   eval::KittiCalib calib;
-  eval::DetectionsPerFrame detections;                 ///< Exactly spec.num_frames entries.
+  eval::DetectionsPerFrame detections;           ///< Exactly spec.num_frames entries.
   std::vector<Eigen::Isometry3d> T_world_ego;    ///< One per frame; empty: no ego motion known.
   std::string ego_source;                        ///< "oxts", "poses (camera frame)", "none".
   std::vector<std::filesystem::path> scans;      ///< Every frame's scan, or empty when incomplete.

@@ -14,8 +14,9 @@ namespace slammot::driver {
 /// first estimated pose put on the first given one, nothing fitted: results.json's ate_rmse of
 /// `slammot run`), pooled over the frames of all sequences (RMSE of all errors, mean, max).
 /// Empty when a sequence has no given poses.
-std::optional<eval::AteResult> replayAte(const std::vector<KittiSequenceInput>& inputs,
-                                   const std::vector<std::vector<Eigen::Isometry3d>>& estimate);
+std::optional<eval::AteResult> replayAte(
+    const std::vector<KittiSequenceInput>& inputs,
+    const std::vector<std::vector<Eigen::Isometry3d>>& estimate);
 
 /// Writes `<seq>.tum` per sequence and FRAME.txt into every method's poses folder.
 void writeReplayTrajectories(const KittiReplayConfig& config, const KittiReplayResult& result);

@@ -10,10 +10,10 @@
 
 #include <Eigen/Geometry>
 
-#include "eval/metrics/object_errors.hpp"
 #include "driver/run/eval_settings.hpp"
 #include "driver/run/method_scores.hpp"
 #include "driver/run/run_record.hpp"
+#include "eval/metrics/object_errors.hpp"
 
 namespace slammot::driver {
 
@@ -25,8 +25,9 @@ using FrameMatches = std::vector<std::vector<std::pair<int, int>>>;
 struct MethodEvaluation {
   MethodScores scores;
   FrameMatches matches;
-  std::vector<eval::ObjectError> object_errors;   ///< Per GT object (paper Table 4).
-  std::vector<eval::ObjectErrorSample> object_error_samples;  ///< Per matched frame (the report's plot).
+  std::vector<eval::ObjectError> object_errors;  ///< Per GT object (paper Table 4).
+  /// Per matched frame (the report's plot).
+  std::vector<eval::ObjectErrorSample> object_error_samples;
 };
 
 struct RunEvaluation {
