@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/results_json.hpp"
-#include "eval/run/results_table.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/results_table.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 Box3 boxAt(double x, double y, double l, double w, double h) {
@@ -126,4 +126,4 @@ TEST(ClassScores, MalformedClassesAreNamed) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "eval/run/frame_source.hpp"
-#include "eval/run/method_evaluation.hpp"
-#include "eval/run/run_record.hpp"
+#include "driver/run/frame_source.hpp"
+#include "driver/run/method_evaluation.hpp"
+#include "driver/run/run_record.hpp"
 
 namespace slammot::test {
 
@@ -19,12 +19,12 @@ struct SyntheticStreamConfig {
   unsigned seed = 7;
 };
 
-std::vector<eval::StreamFrame> syntheticStream(const SyntheticStreamConfig& config = {});
+std::vector<driver::StreamFrame> syntheticStream(const SyntheticStreamConfig& config = {});
 
 /// The stream run through the given methods on ground-truth ego poses, and its evaluation.
 struct SyntheticRun {
-  eval::RunRecord record;
-  eval::RunEvaluation evaluation;
+  driver::RunRecord record;
+  driver::RunEvaluation evaluation;
 };
 SyntheticRun runSynthetic(const std::vector<std::string>& methods,
                           const SyntheticStreamConfig& config = {}, bool parallel = true);

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/check/junit_xml.hpp"
+#include "driver/check/junit_xml.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 TEST(JunitXml, CountsFailuresAndErrorsPerSuiteAndInAll) {
@@ -30,4 +30,4 @@ TEST(JunitXml, EscapesMarkupAndDropsControlCharacters) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

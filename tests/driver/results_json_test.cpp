@@ -2,11 +2,11 @@
 
 #include <set>
 
-#include "eval/run/results_json.hpp"
-#include "eval/run/results_table.hpp"
-#include "eval/version.hpp"
+#include "driver/run/results_json.hpp"
+#include "driver/run/results_table.hpp"
+#include "driver/version.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 std::set<std::string> keysOf(const nlohmann::json& j) {
@@ -124,4 +124,4 @@ TEST(ResultsTable, OneRowPerMethodWithTheFigures) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -11,11 +11,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "eval/export/kitti_export.hpp"
-#include "eval/fidelity/fidelity_command.hpp"
+#include "driver/export/kitti_export.hpp"
+#include "driver/fidelity/fidelity_command.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -187,4 +187,4 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "eval/replay/kitti_command.hpp"
+#include "driver/replay/kitti_command.hpp"
 #include "test_paths.hpp"
 
-namespace slammot::eval {
+namespace slammot::driver {
 namespace {
 
 struct Figures {
@@ -71,4 +71,4 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMota) {
 }
 
 }  // namespace
-}  // namespace slammot::eval
+}  // namespace slammot::driver

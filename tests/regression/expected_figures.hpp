@@ -1,16 +1,16 @@
 #pragma once
-// The regression figures live in eval (eval/check/expected_figures.hpp), shared with
+// The regression figures live in eval (driver/check/expected_figures.hpp), shared with
 // `slammot check`; the tests name them in their own namespace.
 
-#include "eval/check/expected_figures.hpp"
+#include "driver/check/expected_figures.hpp"
 
 namespace slammot::test {
 
-using eval::checkBounds;
-using eval::checkClassBounds;
-using eval::checkFigures;
-using eval::ExpectedFigures;
-using eval::MethodBounds;
-using eval::parseExpectedFigures;
+using driver::checkBounds;
+using driver::checkClassBounds;
+using driver::checkFigures;
+using driver::ExpectedFigures;
+using driver::MethodBounds;
+using driver::parseExpectedFigures;
 
 }  // namespace slammot::test

@@ -1,0 +1,62 @@
+#include <stdexcept>
+
+#include "driver/run/flood_watch.hpp"
+#include "driver/run/method_names.hpp"
+#include "driver/run/method_runner.hpp"
+#include "slammot/joint/slam_mot.hpp"
+
+namespace slammot::driver {
+namespace {
+
+class SlamMotRunner : public MethodRunner {
+ public:
+  SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given)
+      : name_(std::move(name)),
+        poses_given_(poses_given),
+        flood_("the simulated detection stream", config.tracker.flood_warning_detections),
+        pipeline_(std::move(config)) {}
+
+  const std::string& name() const override { return name_; }
+  bool usesSharedPose() const override { return poses_given_; }
+
+  MethodStep step(const Frame& frame, const SharedPose& shared) override {
+    flood_.observe(frame.index, frame.detections.size());
+    const SlamMotFrameResult r =
+        pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
+    MethodStep out;
+    out.T_world_ego = r.T_world_ego;
+    out.tracks = r.tracks;  // reported tracks only (SlamMot applies max_reported_misses)
+    out.timings.odometry_ms = r.timings.odometry_ms;
+    out.timings.association_ms = r.timings.association_ms;
+    out.timings.solve_ms = r.timings.solve_ms;
+    out.timings.core_ms = r.timings.core_ms;
+    out.ego_covariance = r.ego_covariance;
+    return out;
+  }
+
+  std::vector<Eigen::Vector3f> staticMap() const override {
+    return poses_given_ ? std::vector<Eigen::Vector3f>{} : pipeline_.staticMapPoints();
+  }
+
+ private:
+  std::string name_;
+  bool poses_given_;
+  FloodWatch flood_;
+  SlamMot pipeline_;
+};
+
+}  // namespace
+
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
+                                               bool remove_dynamic_points,
+                                               const CoreSettingsYaml& core,
+                                               const std::string& where) {
+  const auto pipeline_method = parsePipelineMethod(method);
+  if (!isMethodName(method) || !pipeline_method)
+    throw std::invalid_argument("unknown method '" + method + "'");
+  SlamMotConfig config = coreConfigFor(*pipeline_method, core, where);
+  config.remove_dynamic_points = remove_dynamic_points;
+  return std::make_unique<SlamMotRunner>(method, std::move(config), poses_given);
+}
+
+}  // namespace slammot::driver
