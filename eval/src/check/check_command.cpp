@@ -15,12 +15,13 @@
 #include "eval/check/expected_figures.hpp"
 #include "eval/check/junit_xml.hpp"
 #include "eval/run/method_names.hpp"
+#include "eval/run/resolved_run.hpp"
 #include "eval/run/results_json.hpp"
 #include "eval/run/run_folder.hpp"
 #include "eval/run/stop_signal.hpp"
 #include "eval/run_paths.hpp"
 #include "eval/sweep/process_pool.hpp"
-#include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -42,16 +43,43 @@ std::string selfExecutable() {
   return std::string(buf, static_cast<std::size_t>(n));
 }
 
-/// Every scenario loads and has a valid `expected:` block before anything runs.
+/// The checked methods in table order.
+std::vector<std::string> methodsOf(const ExpectedFigures& e) {
+  std::vector<std::string> out;
+  for (const auto& m : allMethodNames())
+    if (e.methods.count(m)) out.push_back(m);
+  return out;
+}
+
+/// "conf,ab3dmot": the --method of the run.
+std::string methodList(const ExpectedFigures& e) {
+  std::string methods;
+  for (const auto& m : methodsOf(e)) methods += (methods.empty() ? "" : ",") + m;
+  return methods;
+}
+
+/// What runSpec passes to `slammot run`, as the run resolves it.
+RunOptions runOptions(const Target& t) {
+  RunOptions o;
+  o.scenario = t.arg;
+  o.methods = methodList(t.expected);
+  o.frames = t.expected.frames;
+  return o;
+}
+
+/// Every scenario loads, has a valid `expected:` block and resolves (resolved_run.hpp) before
+/// anything runs.
 std::vector<Target> resolveTargets(const CheckOptions& o, const fs::path& out_dir) {
   if (o.all == !o.scenarios.empty()) throw std::invalid_argument("give SCENARIO ... or --all");
   std::vector<Target> targets;
   for (const auto& arg : o.all ? committedScenarioNames() : o.scenarios) {
-    const sim::Scenario s = sim::loadScenario(arg);
+    const sim::ScenarioFile file = sim::loadScenarioFile(arg);
+    const sim::Scenario& s = file.scenario;
     Target t{arg, s.name, s.file.string(), {}, {}};
-    if (s.expected_yaml.empty())
+    if (!file.yaml["expected"])
       throw std::invalid_argument(t.where + ": no expected: block to check against");
-    t.expected = parseExpectedFigures(s.expected_yaml, t.where);
+    t.expected = parseExpectedFigures(file.yaml["expected"], t.where);
+    resolveRun(file, runOptions(t));  // the run's configuration is valid before any run starts
     t.run_dir = out_dir / s.name;
     for (int n = 2; std::any_of(targets.begin(), targets.end(),
                                 [&](const Target& x) { return x.run_dir == t.run_dir; });
@@ -63,18 +91,8 @@ std::vector<Target> resolveTargets(const CheckOptions& o, const fs::path& out_di
   return targets;
 }
 
-/// The checked methods in table order.
-std::vector<std::string> methodsOf(const ExpectedFigures& e) {
-  std::vector<std::string> out;
-  for (const auto& m : allMethodNames())
-    if (e.methods.count(m)) out.push_back(m);
-  return out;
-}
-
 ProcessSpec runSpec(const Target& t, const std::string& binary) {
-  std::string methods;
-  for (const auto& m : methodsOf(t.expected)) methods += (methods.empty() ? "" : ",") + m;
-  return {{binary, "run", t.arg, "--method", methods, "--frames", std::to_string(t.expected.frames),
+  return {{binary, "run", t.arg, "--method", methodList(t.expected), "--frames", std::to_string(t.expected.frames),
            "--out", t.run_dir.string(), "--quiet", "--no-report"},
           t.run_dir.string() + ".log"};
 }

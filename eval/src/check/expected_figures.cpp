@@ -80,7 +80,11 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(where + ": expected: does not parse: " + e.what());
   }
-  if (!root.IsMap()) throw std::invalid_argument(where + ": expected: missing or not a map");
+  return parseExpectedFigures(root, where);
+}
+
+ExpectedFigures parseExpectedFigures(const YAML::Node& root, const std::string& where) {
+  if (!root || !root.IsMap()) throw std::invalid_argument(where + ": expected: missing or not a map");
   ExpectedFigures fig;
   bool have_frames = false;
   for (const auto& kv : root) {

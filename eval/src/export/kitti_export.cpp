@@ -20,6 +20,7 @@
 #include "eval/run_paths.hpp"
 #include "sim/detector/detector_config.hpp"
 #include "sim/detector/detector_emulator.hpp"
+#include "sim/scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 #include "slammot/core/conversions.hpp"
 
@@ -58,16 +59,18 @@ std::string calibText(const KittiCalib& calib) {
   return out + rest.substr(0, after_p2) + p3 + rest.substr(after_p2);
 }
 
-/// --profile and --set detector.KEY=VALUE, as `slammot run` applies them (none: the scenario as is).
-void applyDetectorOverrides(const ExportOptions& options, sim::Scenario& scenario) {
-  std::string& yaml = scenario.detector_yaml;
-  if (!options.profile.empty()) yaml = setYamlKey(yaml, "profile", options.profile, "--profile");
+/// The scenario's `detector:` block with --profile and --set detector.KEY=VALUE merged in, as
+/// `slammot run` applies them (none: the scenario as is), parsed once.
+sim::DetectorConfig exportDetector(const ExportOptions& options, const sim::ScenarioFile& file) {
+  YamlBlock block = fileBlock(file.yaml, "detector");
+  if (!options.profile.empty()) setYamlKey(block, "profile", options.profile, "--profile");
   for (const std::string& text : options.detector_sets) {
     const SetOverride s = parseSetOverride(text);
     if (s.block != "detector")
       throw std::invalid_argument("export: --set " + text + ": only detector.KEY=VALUE applies here");
-    yaml = setYamlKey(yaml, s.path, s.value, "--set " + text);
+    setYamlKey(block, s.path, s.value, "--set " + text);
   }
+  return sim::detectorConfigFromNode(block.node, file.scenario.file.string());
 }
 
 // The pose files stay headerless (KITTI odometry readers take 12 numbers a line); their frame
@@ -199,9 +202,11 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   if (options.out_dir.empty()) throw std::invalid_argument("export: --out is required");
   if (options.sequence.empty() || options.sequence.find('/') != std::string::npos)
     throw std::invalid_argument("export: bad sequence name '" + options.sequence + "'");
-  sim::Scenario scenario = sim::loadScenario(options.scenario);
+  const sim::ScenarioFile file = sim::loadScenarioFile(options.scenario);
+  sim::Scenario scenario = file.scenario;
   if (options.seed) scenario.seed = *options.seed;
-  applyDetectorOverrides(options, scenario);
+  // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
+  sim::DetectorEmulator detector(exportDetector(options, file));
   const fs::path root = options.out_dir;
   RunFolder folder(root, false, "export", FolderClaim::kAsIs);
   const fs::path scans = root / "velodyne" / options.sequence;
@@ -213,8 +218,6 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
 
   const KittiCalib calib = syntheticKittiCalib();
   sim::SimulatedRun run(scenario);
-  // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
-  sim::DetectorEmulator detector(sim::detectorConfigFromYaml(scenario.detector_yaml, scenario.file.string()));
   SequenceBuffers buffers;
   sim::SimFrame f;
   ExportSummary summary;

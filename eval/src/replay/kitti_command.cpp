@@ -32,17 +32,16 @@ PoseFileFrame parsePoseFrame(const std::string& frame) {
   throw std::invalid_argument("--poses-frame '" + frame + "': use camera or lidar");
 }
 
-CoreSettingsYaml coreSettingsFromSets(const std::vector<std::string>& sets,
-                                      const std::vector<std::string>& methods) {
-  CoreSettingsYaml core;
+/// The --set overrides merged into the (empty) core blocks: no scenario, so no other block.
+CoreBlocks coreBlocksFromSets(const std::vector<std::string>& sets) {
+  CoreBlocks core;
   for (const std::string& text : sets) {
     const SetOverride s = parseSetOverride(text);
     if (!isCoreBlock(s.block))
       throw std::invalid_argument("--set '" + text + "': slammot kitti takes tracker.*, odometry.* "
                                   "or joint.* (no scenario, so no " + s.block + " block)");
-    setCoreKey(core, s, "--set " + text);
+    setYamlKey(coreBlock(core, s.block), s.path, s.value, "--set " + text);
   }
-  checkCoreSettings(core, methods, "--set");
   return core;
 }
 
@@ -64,8 +63,10 @@ KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
   config.inputs.allow_seqmap_mismatch = options.allow_seqmap_mismatch;
   if (!options.poses.empty()) config.inputs.poses_dir = options.poses;
   config.inputs.poses_frame = parsePoseFrame(options.poses_frame);
-  config.methods = parseMethodSelection(options.methods);
-  config.core = coreSettingsFromSets(options.sets, config.methods);
+  // One core config per method, resolved once, before any input is read.
+  const std::vector<PipelineMethod> methods = parseMethodSelection(options.methods);
+  config.core = coreBlocksFromSets(options.sets);
+  config.methods = resolveMethods(methods, config.core, "--set");
   config.score_calibration = options.score_calibration;
   if (config.score_calibration != "auto") parseScoreCalibration(config.score_calibration);
   config.mode = parseMode(options.mode);

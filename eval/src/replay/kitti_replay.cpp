@@ -5,16 +5,14 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
-#include "eval/kitti/point_times.hpp"
 #include "eval/kitti/poses.hpp"
 #include "eval/kitti/result_writer.hpp"
-#include "eval/kitti/velodyne.hpp"
-#include "eval/run/flood_watch.hpp"
+#include "eval/replay/kitti_frame_source.hpp"
 #include "eval/replay/replay_trajectories.hpp"
 #include "eval/run/progress_bar.hpp"
-#include "eval/run/stop_signal.hpp"
-#include "slammot/joint/slam_mot_config.hpp"
+#include "eval/run/run_loop.hpp"
 
 namespace slammot::eval {
 
@@ -107,65 +105,65 @@ void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequence
                     : "tracking-only (" + scan_note + "; ego poses: " + result.ego_source + ")";
 }
 
-MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::string& method,
-                                const std::vector<KittiSequenceInput>& inputs, bool full_mode,
-                                long total_frames) {
-  const auto pipeline_method = parsePipelineMethod(method);
-  if (!pipeline_method) throw std::invalid_argument("unknown method '" + method + "'");
-  MethodReplayResult r;
-  r.method = method;
-  r.data_dir = config.out / method / "data";
-  r.poses_dir = config.out / method / "poses";
-  ProgressBar bar(method, "frames", config.progress);
-  const SlamMotConfig method_config = coreConfigFor(*pipeline_method, config.core, "--set");
-  SlamMotConfig sensor_frame_config = method_config;
-  sensor_frame_config.tracker = withUnknownEgoMotion(method_config.tracker);
+/// Every method in lockstep over one sequence, each on a fresh pipeline: the loop and runners of
+/// `slammot run`, fed by the sequence instead of the simulator.
+RunRecord replaySequence(const KittiReplayConfig& config, const KittiSequenceInput& in,
+                         bool full_mode, const ProgressFn& progress) {
+  // Tracking-only without poses runs in the sensor frame: the ego motion is unknown.
+  const bool ego_unknown = !full_mode && in.T_world_ego.empty();
+  std::vector<std::unique_ptr<MethodRunner>> runners;
+  for (MethodSetup setup : config.methods) {
+    if (ego_unknown) setup.config.tracker = withUnknownEgoMotion(setup.config.tracker);
+    runners.push_back(makeMethodRunner(setup, !full_mode, "sequence " + in.spec.name));
+  }
+  auto source = makeKittiFrameSource(in, full_mode, config.frame_period_s);
+  auto poses = full_mode ? nullptr : makeGivenPoseStage(in.T_world_ego);
+  return runLockstep(*source, poses.get(), runners, 0, progress);
+}
+
+/// One method's part of a replayed sequence: its result and pose files, timings and poses.
+void addSequence(const KittiSequenceInput& in, const MethodRecord& rec, MethodReplayResult& r) {
+  std::vector<Eigen::Isometry3d> T_world_ego;
+  for (const StampedPose& p : rec.estimate) T_world_ego.push_back(p.T_world_ego);
+  for (const StageTimings& t : rec.timings) {
+    r.wall_s += t.core_ms / 1000.0;
+    r.total.odometry_ms += t.odometry_ms;
+    r.total.association_ms += t.association_ms;
+    r.total.solve_ms += t.solve_ms;
+    r.total.core_ms += t.core_ms;
+  }
+  r.frames += static_cast<long>(rec.timings.size());
+  writeKittiResultFile(r.data_dir, in.spec.name, tracksToKittiRows(rec.tracks, T_world_ego, in.calib));
+  writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
+  r.T_world_ego.push_back(std::move(T_world_ego));
+}
+
+void replayAll(const KittiReplayConfig& config, const std::vector<KittiSequenceInput>& inputs,
+               long total_frames, KittiReplayResult& result) {
+  for (const MethodSetup& m : config.methods) {
+    MethodReplayResult r;
+    r.method = m.name();
+    r.data_dir = config.out / r.method / "data";
+    r.poses_dir = config.out / r.method / "poses";
+    result.methods.push_back(std::move(r));
+  }
+  ProgressBar bar("kitti", "frames", config.progress);
+  int before = 0;
   for (const KittiSequenceInput& in : inputs) {
-    // Tracking-only without poses runs in the sensor frame: the ego motion is unknown.
-    const bool ego_unknown = !full_mode && in.T_world_ego.empty();
-    SlamMot pipeline(ego_unknown ? sensor_frame_config : method_config);
-    FloodWatch flood("sequence " + in.spec.name, method_config.tracker.flood_warning_detections);
-    std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
-    std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
-    for (int f = 0; f < in.spec.num_frames; ++f) {
-      throwIfStopped();
-      Frame frame;
-      frame.index = f;
-      frame.stamp_s = f * config.frame_period_s;
-      frame.detections = in.detections[static_cast<std::size_t>(f)];
-      if (full_mode) frame.points = readVelodyneBin(in.scans[static_cast<std::size_t>(f)]);
-      flood.observe(f, frame.detections.size());
-      if (full_mode && !in.point_times.empty())
-        frame.points.time_offset_s = readPointTimes(in.point_times[static_cast<std::size_t>(f)], frame.points.size());
-      const Eigen::Isometry3d given =
-          in.T_world_ego.empty() ? Eigen::Isometry3d::Identity() : in.T_world_ego[static_cast<std::size_t>(f)];
-      const auto t0 = Clock::now();
-      SlamMotFrameResult out = pipeline.process(frame, full_mode ? nullptr : &given);
-      r.wall_s += secondsSince(t0);
-      r.total.odometry_ms += out.timings.odometry_ms;
-      r.total.association_ms += out.timings.association_ms;
-      r.total.solve_ms += out.timings.solve_ms;
-      r.total.core_ms += out.timings.core_ms;
-      T_world_ego[static_cast<std::size_t>(f)] = out.T_world_ego;
-      tracks[static_cast<std::size_t>(f)] = std::move(out.tracks);
-      ++r.frames;
-      bar.update(static_cast<int>(r.frames), static_cast<int>(total_frames));
-    }
-    writeKittiResultFile(r.data_dir, in.spec.name, tracksToKittiRows(tracks, T_world_ego, in.calib));
-    writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
-    r.T_world_ego.push_back(std::move(T_world_ego));
+    const RunRecord record = replaySequence(config, in, result.full_mode, [&](int done, int) {
+      bar.update(before + done, static_cast<int>(total_frames));
+    });
+    for (std::size_t i = 0; i < record.methods.size(); ++i)
+      addSequence(in, record.methods[i], result.methods[i]);
+    before += static_cast<int>(record.frameCount());
   }
   bar.finish();
-  return r;
 }
 
 }  // namespace
 
 KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& log) {
   if (config.methods.empty()) throw std::invalid_argument("no method to replay");
-  for (const auto& m : config.methods)
-    if (!parsePipelineMethod(m)) throw std::invalid_argument("unknown method '" + m + "'");
-  checkCoreSettings(config.core, config.methods, "--set");  // before any input is read
   KittiReplayResult result;
   const auto t_load = Clock::now();
   result.sequences = listKittiSequences(config.inputs);
@@ -179,16 +177,15 @@ KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& 
       << "kitti: mode: " << result.mode << "\n"
       << "kitti: score calibration " << result.score_calibration << " ("
       << result.score_calibration_note << ")\n";
-  for (const std::string& method : config.methods) {
-    result.methods.push_back(replayMethod(config, method, inputs, result.full_mode, total_frames));
-    MethodReplayResult& m = result.methods.back();
+  replayAll(config, inputs, total_frames, result);
+  for (MethodReplayResult& m : result.methods) {
     // Only full mode estimates the ego; tracking-only runs on the given poses (ATE 0 by design).
     if (result.full_mode) m.ate = replayAte(inputs, m.T_world_ego);
-    log << "kitti: " << method << ": " << m.frames << " frames in " << m.wall_s << " s ("
+    log << "kitti: " << m.method << ": " << m.frames << " frames in " << m.wall_s << " s ("
         << (m.frames ? 1000.0 * m.wall_s / static_cast<double>(m.frames) : 0.0)
         << " ms/frame), results in " << m.data_dir.string() << "\n";
     if (m.ate)
-      log << "kitti: " << method << ": ATE RMSE " << m.ate->rmse_m << " m against "
+      log << "kitti: " << m.method << ": ATE RMSE " << m.ate->rmse_m << " m against "
           << result.ego_source << "\n";
   }
   return result;

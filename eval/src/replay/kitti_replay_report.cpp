@@ -82,9 +82,9 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
   j["raw_score_range"] = {result.raw_score_min, result.raw_score_max};
   j["detections_total"] = result.detections;
   j["load_s"] = result.load_s;
-  j["tracker_yaml"] = config.core.tracker_yaml;
-  j["odometry_yaml"] = config.core.odometry_yaml;
-  j["joint_yaml"] = config.core.joint_yaml;
+  j["tracker_yaml"] = config.core.tracker.recordedText();
+  j["odometry_yaml"] = config.core.odometry.recordedText();
+  j["joint_yaml"] = config.core.joint.recordedText();
   j["sequences"] = nlohmann::json::array();
   for (const auto& s : result.sequences)
     j["sequences"].push_back({{"sequence", s.name}, {"num_frames", s.num_frames}});

@@ -12,7 +12,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core_setting_fields.hpp"
-#include "yaml_mapping.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
 #include "eval/run/edit_distance.hpp"
 
@@ -92,8 +91,11 @@ void addNames(const Table<S>& table, const std::string& prefix, std::vector<std:
       (best.empty() ? "" : " (did you mean '" + block + "." + best + "'?)"));
 }
 
-YAML::Node parseBlock(const std::string& text, const std::string& where, const std::string& block) {
-  return parseYamlMapping(text, where, "key '" + block + "'");
+/// A block's mapping: none when absent or null; anything but a mapping is an error.
+YAML::Node blockMapping(const YamlBlock& b, const std::string& where, const std::string& block) {
+  if (!b.node || b.node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!b.node.IsMap()) throw std::invalid_argument(where + ": key '" + block + "' is not a mapping");
+  return b.node;
 }
 
 /// One key of a class model: a field, or `detection_noise.x` / `process_noise.x`.
@@ -201,21 +203,20 @@ bool isCoreBlock(const std::string& block) {
   return block == "tracker" || block == "odometry" || block == "joint";
 }
 
-std::string& coreBlockYaml(CoreSettingsYaml& settings, const std::string& block) {
-  if (block == "tracker") return settings.tracker_yaml;
-  if (block == "odometry") return settings.odometry_yaml;
-  if (block == "joint") return settings.joint_yaml;
+YamlBlock& coreBlock(CoreBlocks& blocks, const std::string& block) {
+  if (block == "tracker") return blocks.tracker;
+  if (block == "odometry") return blocks.odometry;
+  if (block == "joint") return blocks.joint;
   throw std::invalid_argument("'" + block + "' is not a core block (tracker, odometry, joint)");
 }
 
-void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& where,
-                       SlamMotConfig& config) {
+void applyCoreSettings(const CoreBlocks& blocks, const std::string& where, SlamMotConfig& config) {
   std::set<std::string> seen;
-  for (const auto& kv : parseBlock(settings.tracker_yaml, where, "tracker"))
+  for (const auto& kv : blockMapping(blocks.tracker, where, "tracker"))
     applyTrackerKey(kv.first.as<std::string>(), kv.second, where, config.tracker, seen);
-  applyFlat(parseBlock(settings.odometry_yaml, where, "odometry"), odometryFields(), "odometry",
-            where, config.odometry, "remove_dynamic", "--keep-dynamic-points");
-  applyFlat(parseBlock(settings.joint_yaml, where, "joint"), jointFields(), "joint", where,
+  applyFlat(blockMapping(blocks.odometry, where, "odometry"), odometryFields(), "odometry", where,
+            config.odometry, "remove_dynamic", "--keep-dynamic-points");
+  applyFlat(blockMapping(blocks.joint, where, "joint"), jointFields(), "joint", where,
             config.joint, nullptr, nullptr);
   // AB3DMOT reports up to max_age - 1 predicted frames (trackerConfigFor); keep that rule.
   const bool ab3dmot =
@@ -236,30 +237,21 @@ void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& wher
   }
 }
 
-void setCoreKey(CoreSettingsYaml& settings, const SetOverride& set, const std::string& where) {
-  std::string& block = coreBlockYaml(settings, set.block);
-  block = setYamlKey(block, set.path, set.value, where);
-}
-
-SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& settings,
-                            const std::string& where) {
+SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks, const std::string& where) {
   SlamMotConfig config = slamMotConfigFor(method);
-  applyCoreSettings(settings, where, config);
+  applyCoreSettings(blocks, where, config);
   return config;
 }
 
-void checkCoreSettings(const CoreSettingsYaml& settings, const std::vector<std::string>& methods,
-                       const std::string& where) {
-  std::vector<PipelineMethod> list;
-  for (const std::string& m : methods) {
-    const auto pm = parsePipelineMethod(m);
-    if (!pm) throw std::invalid_argument("unknown method '" + m + "'");
-    list.push_back(*pm);
+std::vector<MethodSetup> resolveMethods(const std::vector<PipelineMethod>& methods,
+                                        const CoreBlocks& blocks, const std::string& where,
+                                        bool remove_dynamic_points) {
+  std::vector<MethodSetup> out;
+  for (const PipelineMethod m : methods) {
+    out.push_back({m, coreConfigFor(m, blocks, where)});
+    out.back().config.remove_dynamic_points = remove_dynamic_points;
   }
-  if (list.empty())
-    list = {PipelineMethod::kConf, PipelineMethod::kConfPred, PipelineMethod::kFg3dmot,
-            PipelineMethod::kAb3dmot, PipelineMethod::kSeparate};
-  for (const PipelineMethod m : list) coreConfigFor(m, settings, where);
+  return out;
 }
 
 }  // namespace slammot::eval

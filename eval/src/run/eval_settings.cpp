@@ -21,14 +21,18 @@ T get(const YAML::Node& node, const char* key, const std::string& where) {
 }  // namespace
 
 EvalSettings evalSettingsFromYaml(const std::string& yaml_text, const std::string& where) {
-  EvalSettings s;
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(where + ": key 'evaluation' does not parse: " + e.what());
   }
-  if (root.IsNull()) return s;
+  return evalSettingsFromNode(root, where);
+}
+
+EvalSettings evalSettingsFromNode(const YAML::Node& root, const std::string& where) {
+  EvalSettings s;
+  if (!root || root.IsNull()) return s;
   if (!root.IsMap()) throw std::invalid_argument(where + ": key 'evaluation' is not a mapping");
   static const std::set<std::string> known{"iou_threshold",        "similarity",
                                            "max_center_distance_m", "min_points_on_object",

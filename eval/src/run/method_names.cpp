@@ -6,30 +6,42 @@
 
 namespace slammot::eval {
 
+const std::vector<PipelineMethod>& allMethods() {
+  // Table order. The core has no list of its enumerators yet, so this is the one place that
+  // names them; the names themselves come from toString.
+  static const std::vector<PipelineMethod> methods{
+      PipelineMethod::kConf, PipelineMethod::kConfPred, PipelineMethod::kFg3dmot,
+      PipelineMethod::kAb3dmot, PipelineMethod::kSeparate};
+  return methods;
+}
+
+std::vector<std::string> methodNames(const std::vector<PipelineMethod>& methods) {
+  std::vector<std::string> out;
+  for (const PipelineMethod m : methods) out.emplace_back(toString(m));
+  return out;
+}
+
 const std::vector<std::string>& allMethodNames() {
-  static const std::vector<std::string> names{"conf", "conf-pred", "fg3dmot", "ab3dmot",
-                                              "separate"};
+  static const std::vector<std::string> names = methodNames(allMethods());
   return names;
 }
 
-bool isMethodName(const std::string& name) {
-  const auto& names = allMethodNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
+bool isMethodName(const std::string& name) { return parsePipelineMethod(name).has_value(); }
 
-std::vector<std::string> parseMethodSelection(const std::string& text) {
-  if (text == "all") return allMethodNames();
-  std::vector<std::string> out;
+std::vector<PipelineMethod> parseMethodSelection(const std::string& text) {
+  if (text == "all") return allMethods();
+  std::vector<PipelineMethod> out;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item == "all") return allMethodNames();
-    if (!isMethodName(item)) {
+    if (item == "all") return allMethods();
+    const auto method = parsePipelineMethod(item);
+    if (!method) {
       std::string valid;
       for (const auto& n : allMethodNames()) valid += (valid.empty() ? "" : "|") + n;
       throw std::invalid_argument("unknown method '" + item + "' (expected " + valid + "|all)");
     }
-    if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+    if (std::find(out.begin(), out.end(), *method) == out.end()) out.push_back(*method);
   }
   if (out.empty()) throw std::invalid_argument("empty --method selection");
   return out;

@@ -1,7 +1,7 @@
 #include <stdexcept>
+#include <utility>
 
 #include "eval/run/flood_watch.hpp"
-#include "eval/run/method_names.hpp"
 #include "eval/run/method_runner.hpp"
 #include "slammot/joint/slam_mot.hpp"
 
@@ -10,10 +10,10 @@ namespace {
 
 class SlamMotRunner : public MethodRunner {
  public:
-  SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given)
+  SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given, std::string stream)
       : name_(std::move(name)),
         poses_given_(poses_given),
-        flood_("the simulated detection stream", config.tracker.flood_warning_detections),
+        flood_(std::move(stream), config.tracker.flood_warning_detections),
         pipeline_(std::move(config)) {}
 
   const std::string& name() const override { return name_; }
@@ -47,16 +47,16 @@ class SlamMotRunner : public MethodRunner {
 
 }  // namespace
 
-std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
-                                               bool remove_dynamic_points,
-                                               const CoreSettingsYaml& core,
-                                               const std::string& where) {
+std::unique_ptr<MethodRunner> makeMethodRunner(const MethodSetup& setup, bool poses_given,
+                                               std::string stream) {
+  return std::make_unique<SlamMotRunner>(setup.name(), setup.config, poses_given, std::move(stream));
+}
+
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given) {
   const auto pipeline_method = parsePipelineMethod(method);
-  if (!isMethodName(method) || !pipeline_method)
-    throw std::invalid_argument("unknown method '" + method + "'");
-  SlamMotConfig config = coreConfigFor(*pipeline_method, core, where);
-  config.remove_dynamic_points = remove_dynamic_points;
-  return std::make_unique<SlamMotRunner>(method, std::move(config), poses_given);
+  if (!pipeline_method) throw std::invalid_argument("unknown method '" + method + "'");
+  return makeMethodRunner(MethodSetup{*pipeline_method, slamMotConfigFor(*pipeline_method)},
+                          poses_given);
 }
 
 }  // namespace slammot::eval

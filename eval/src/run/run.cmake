@@ -11,6 +11,7 @@ target_sources(slammot_driver PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/method_runners.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pose_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/progress_bar.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/resolved_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/results_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/results_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_command.cpp

@@ -13,9 +13,8 @@ namespace {
 
 class SimFrameSource : public FrameSource {
  public:
-  SimFrameSource(const sim::Scenario& scenario, const std::string& detector_yaml)
-      : run_(scenario),
-        detector_(sim::detectorConfigFromYaml(detector_yaml, scenario.file.string())) {}
+  SimFrameSource(const sim::Scenario& scenario, const sim::DetectorConfig& detector)
+      : run_(scenario), detector_(detector) {}
 
   bool next(StreamFrame& out) override {
     if (!run_.next(sim_frame_)) return false;
@@ -41,8 +40,8 @@ class SimFrameSource : public FrameSource {
 }  // namespace
 
 std::unique_ptr<FrameSource> makeSimFrameSource(const sim::Scenario& scenario,
-                                                const std::string& detector_yaml) {
-  return std::make_unique<SimFrameSource>(scenario, detector_yaml);
+                                                const sim::DetectorConfig& detector) {
+  return std::make_unique<SimFrameSource>(scenario, detector);
 }
 
 int scenarioFrameCount(const sim::Scenario& scenario) {

@@ -12,7 +12,7 @@
 namespace slammot::eval {
 namespace {
 
-// yaml-cpp nodes share storage; Clone keeps the base untouched while merging.
+// Merges `over` into `base` in place (yaml-cpp nodes share storage: blocks are clones of the file).
 void merge(YAML::Node base, const YAML::Node& over) {
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
@@ -27,7 +27,15 @@ void merge(YAML::Node base, const YAML::Node& over) {
 std::string emit(const YAML::Node& node) {
   YAML::Emitter out;
   out << node;
-  return std::string(out.c_str()) + "\n";
+  return out.c_str();
+}
+
+/// An absent or null block is an empty mapping; anything else but a mapping cannot take a key.
+void mergeInto(YamlBlock& block, const YAML::Node& over, const std::string& where) {
+  if (!block.node || block.node.IsNull()) block.node.reset(YAML::Node(YAML::NodeType::Map));
+  if (!block.node.IsMap()) throw std::invalid_argument(where + ": base block is not a mapping");
+  merge(block.node, over);
+  block.overridden = true;
 }
 
 }  // namespace
@@ -44,15 +52,25 @@ YAML::Node parseYamlMapping(const std::string& text, const std::string& where, c
   return node;
 }
 
-std::string mergeYamlOverride(const std::string& base_yaml, const std::string& override_yaml,
-                              const std::string& where) {
-  YAML::Node base = YAML::Clone(parseYamlMapping(base_yaml, where, "base block"));
-  merge(base, parseYamlMapping(override_yaml, where, "override"));
-  return emit(base);
+std::string YamlBlock::recordedText() const {
+  if (!node) return "";
+  return overridden ? emit(node) + "\n" : emit(node);
 }
 
-std::string setYamlKey(const std::string& base_yaml, const std::string& dotted_path,
-                       const std::string& value_yaml, const std::string& where) {
+YamlBlock fileBlock(const YAML::Node& root, const std::string& key) {
+  const YAML::Node node = root[key];
+  YamlBlock block;
+  if (node) block.node.reset(YAML::Clone(node));
+  return block;
+}
+
+void mergeYamlOverride(YamlBlock& block, const std::string& override_yaml, const std::string& where) {
+  const YAML::Node over = parseYamlMapping(override_yaml, where, "override");
+  mergeInto(block, over, where);
+}
+
+void setYamlKey(YamlBlock& block, const std::string& dotted_path, const std::string& value_yaml,
+                const std::string& where) {
   std::vector<std::string> keys;
   std::stringstream ss(dotted_path);
   for (std::string k; std::getline(ss, k, '.');) {
@@ -74,7 +92,7 @@ std::string setYamlKey(const std::string& base_yaml, const std::string& dotted_p
     cursor.reset(cursor[keys[i]]);
   }
   cursor[keys.back()] = value;
-  return mergeYamlOverride(base_yaml, emit(over), where);
+  mergeInto(block, over, where);
 }
 
 SetOverride parseSetOverride(const std::string& text) {

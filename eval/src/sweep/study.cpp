@@ -68,20 +68,12 @@ std::vector<std::string> scalarList(const YAML::Node& node, const std::string& w
 void checkCoreSet(const std::string& set, const std::string& methods, const std::string& where) {
   const SetOverride o = parseSetOverride(set);
   if (!isCoreBlock(o.block)) return;
-  CoreSettingsYaml core;
-  setCoreKey(core, o, where);
-  checkCoreSettings(core, parseMethodSelection(methods), where);
+  CoreBlocks core;
+  setYamlKey(coreBlock(core, o.block), o.path, o.value, where);
+  resolveMethods(parseMethodSelection(methods), core, where);
 }
 
-}  // namespace
-
-bool isStudyFlag(const std::string& flag) {
-  return flag == "--gap-length" || flag == "--gap-start" || flag == "--gap-period";
-}
-
-bool isStudySwitch(const std::string& flag) { return flag == "--gt-ego" || flag == "--keep-dynamic-points"; }
-
-Study parseStudy(const std::string& yaml_text, const std::string& where) {
+YAML::Node parseRoot(const std::string& yaml_text, const std::string& where) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -96,96 +88,132 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
   } catch (const sim::ScenarioError& e) {
     throw std::invalid_argument(e.what());
   }
+  return root;
+}
+
+std::string methodsOf(const YAML::Node& node, const std::string& where) {
+  std::string sel;
+  for (const auto& m : scalarList(node, where, "methods")) sel += (sel.empty() ? "" : ",") + m;
+  try {
+    parseMethodSelection(sel);
+  } catch (const std::invalid_argument& e) {
+    fail(where, "methods", e.what());
+  }
+  return sel;
+}
+
+int framesOf(const YAML::Node& node, const std::string& where) {
+  int frames = 0;
+  try {
+    frames = node.as<int>();
+  } catch (const YAML::Exception&) {
+    fail(where, "frames", "expected an integer");
+  }
+  if (frames < 0) fail(where, "frames", "must be >= 0");
+  return frames;
+}
+
+std::vector<std::uint64_t> seedsOf(const YAML::Node& node, const std::string& where) {
+  const std::vector<std::string> seeds =
+      node ? scalarList(node, where, "seeds") : std::vector<std::string>{"1"};
+  std::vector<std::uint64_t> out;
+  for (const auto& v : seeds) {
+    try {
+      out.push_back(std::stoull(v));
+    } catch (const std::exception&) {
+      fail(where, "seeds", "'" + v + "' is not a non-negative integer");
+    }
+  }
+  return out;
+}
+
+StudyAxis axisOf(const YAML::Node& a, const std::string& key, const std::string& methods,
+                 const std::string& where) {
+  if (!a.IsMap()) fail(where, key, "expected {name, set, values}");
+  checkKeys(a, {"name", "set", "flag", "values"}, where, key + ".");
+  for (const char* k : {"name", "values"})
+    if (!a[k]) fail(where, key + "." + k, "missing");
+  if (!a["set"] == !a["flag"]) fail(where, key, "give exactly one of 'set' and 'flag'");
+  StudyAxis axis{a["name"].as<std::string>(), a["set"] ? a["set"].as<std::string>() : "",
+                 a["flag"] ? a["flag"].as<std::string>() : "",
+                 scalarList(a["values"], where, key + ".values")};
+  if (!axis.flag.empty() && !isStudyFlag(axis.flag))
+    fail(where, key + ".flag", "'" + axis.flag +
+                                   "' (expected --gap-length, --gap-start or --gap-period)");
+  if (!axis.set_key.empty()) {
+    try {
+      parseSetOverride(axis.set_key + "=0");
+    } catch (const std::invalid_argument& e) {
+      fail(where, key + ".set", e.what());
+    }
+    for (const auto& v : axis.values) checkCoreSet(axis.set_key + "=" + v, methods, where);
+  }
+  return axis;
+}
+
+void readAxes(const YAML::Node& node, const std::string& where, Study& s) {
+  if (!node.IsSequence()) fail(where, "axes", "expected a list");
+  std::set<std::string> names;
+  int i = 0;
+  for (const auto& a : node) {
+    const std::string key = "axes[" + std::to_string(i++) + "]";
+    StudyAxis axis = axisOf(a, key, s.methods, where);
+    if (!names.insert(axis.name).second || axis.name == "seed" || axis.name == "method")
+      fail(where, key + ".name", "'" + axis.name + "' is reserved or used twice");
+    s.axes.push_back(std::move(axis));
+  }
+}
+
+/// One `fixed:` entry: a switch, a study flag with its value, or a BLOCK.KEY set.
+void readFixed(const std::string& key, const YAML::Node& v, const std::string& where, Study& s) {
+  YAML::Emitter value;
+  value << YAML::Flow << v;
+  if (isStudySwitch(key)) {
+    const std::string on = v.IsScalar() ? v.as<std::string>() : "";
+    if (on != "true" && on != "false") fail(where, "fixed." + key, "expected true or false");
+    if (on == "true") s.fixed_flags.push_back(key);
+    return;
+  }
+  if (key.rfind("--", 0) == 0) {
+    if (!isStudyFlag(key)) fail(where, "fixed." + key, "not a flag a study may pass");
+    s.fixed_flags.push_back(key);
+    s.fixed_flags.push_back(value.c_str());
+    return;
+  }
+  const std::string set = key + "=" + value.c_str();
+  try {
+    parseSetOverride(set);
+  } catch (const std::invalid_argument& e) {
+    fail(where, "fixed." + key, e.what());
+  }
+  checkCoreSet(set, s.methods, where);
+  s.fixed.push_back(set);
+}
+
+}  // namespace
+
+bool isStudyFlag(const std::string& flag) {
+  return flag == "--gap-length" || flag == "--gap-start" || flag == "--gap-period";
+}
+
+bool isStudySwitch(const std::string& flag) { return flag == "--gt-ego" || flag == "--keep-dynamic-points"; }
+
+Study parseStudy(const std::string& yaml_text, const std::string& where) {
+  const YAML::Node root = parseRoot(yaml_text, where);
   checkKeys(root, {"scenario", "methods", "frames", "seeds", "axes", "fixed", "curve_axis"},
             where, "");
   Study s;
   if (!root["scenario"]) fail(where, "scenario", "missing");
   s.scenario = root["scenario"].as<std::string>();
-  if (root["methods"]) {
-    std::string sel;
-    for (const auto& m : scalarList(root["methods"], where, "methods"))
-      sel += (sel.empty() ? "" : ",") + m;
-    try {
-      parseMethodSelection(sel);
-    } catch (const std::invalid_argument& e) {
-      fail(where, "methods", e.what());
-    }
-    s.methods = sel;
-  }
-  if (root["frames"]) {
-    try {
-      s.frames = root["frames"].as<int>();
-    } catch (const YAML::Exception&) {
-      fail(where, "frames", "expected an integer");
-    }
-    if (s.frames < 0) fail(where, "frames", "must be >= 0");
-  }
-  const std::vector<std::string> seeds =
-      root["seeds"] ? scalarList(root["seeds"], where, "seeds") : std::vector<std::string>{"1"};
-  for (const auto& v : seeds) {
-    try {
-      s.seeds.push_back(std::stoull(v));
-    } catch (const std::exception&) {
-      fail(where, "seeds", "'" + v + "' is not a non-negative integer");
-    }
-  }
-  if (root["axes"]) {
-    if (!root["axes"].IsSequence()) fail(where, "axes", "expected a list");
-    std::set<std::string> names;
-    int i = 0;
-    for (const auto& a : root["axes"]) {
-      const std::string key = "axes[" + std::to_string(i++) + "]";
-      if (!a.IsMap()) fail(where, key, "expected {name, set, values}");
-      checkKeys(a, {"name", "set", "flag", "values"}, where, key + ".");
-      for (const char* k : {"name", "values"})
-        if (!a[k]) fail(where, key + "." + k, "missing");
-      if (!a["set"] == !a["flag"]) fail(where, key, "give exactly one of 'set' and 'flag'");
-      StudyAxis axis{a["name"].as<std::string>(), a["set"] ? a["set"].as<std::string>() : "",
-                     a["flag"] ? a["flag"].as<std::string>() : "",
-                     scalarList(a["values"], where, key + ".values")};
-      if (!axis.flag.empty() && !isStudyFlag(axis.flag))
-        fail(where, key + ".flag", "'" + axis.flag +
-                                       "' (expected --gap-length, --gap-start or --gap-period)");
-      if (!axis.set_key.empty()) {
-        try {
-          parseSetOverride(axis.set_key + "=0");
-        } catch (const std::invalid_argument& e) {
-          fail(where, key + ".set", e.what());
-        }
-        for (const auto& v : axis.values) checkCoreSet(axis.set_key + "=" + v, s.methods, where);
-      }
-      if (!names.insert(axis.name).second || axis.name == "seed" || axis.name == "method")
-        fail(where, key + ".name", "'" + axis.name + "' is reserved or used twice");
-      s.axes.push_back(std::move(axis));
-    }
-  }
-  if (root["fixed"]) {
-    if (!root["fixed"].IsMap()) fail(where, "fixed", "expected a mapping BLOCK.KEY: value");
-    for (const auto& kv : root["fixed"]) {
+  if (root["methods"]) s.methods = methodsOf(root["methods"], where);
+  if (root["frames"]) s.frames = framesOf(root["frames"], where);
+  s.seeds = seedsOf(root["seeds"], where);
+  if (root["axes"]) readAxes(root["axes"], where, s);
+  if (const YAML::Node fixed = root["fixed"]) {
+    if (!fixed.IsMap()) fail(where, "fixed", "expected a mapping BLOCK.KEY: value");
+    for (const auto& kv : fixed) {
       if (!kv.first.IsScalar()) fail(where, "fixed", "a key must be a plain name, not a list or map");
-      const std::string key = kv.first.as<std::string>();
-      YAML::Emitter value;
-      value << YAML::Flow << kv.second;
-      if (isStudySwitch(key)) {
-        const std::string on = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
-        if (on != "true" && on != "false") fail(where, "fixed." + key, "expected true or false");
-        if (on == "true") s.fixed_flags.push_back(key);
-        continue;
-      }
-      if (key.rfind("--", 0) == 0) {
-        if (!isStudyFlag(key)) fail(where, "fixed." + key, "not a flag a study may pass");
-        s.fixed_flags.push_back(key);
-        s.fixed_flags.push_back(value.c_str());
-        continue;
-      }
-      const std::string set = key + "=" + value.c_str();
-      try {
-        parseSetOverride(set);
-      } catch (const std::invalid_argument& e) {
-        fail(where, "fixed." + key, e.what());
-      }
-      checkCoreSet(set, s.methods, where);
-      s.fixed.push_back(set);
+      readFixed(kv.first.as<std::string>(), kv.second, where, s);
     }
   }
   if (root["curve_axis"]) {

@@ -1,4 +1,4 @@
-// YAML edge of the detector emulator: text in, DetectorConfig / DetectorProfile out.
+// YAML edge of the detector emulator: text or a node in, DetectorConfig / DetectorProfile out.
 
 #include <cmath>
 #include <stdexcept>
@@ -118,9 +118,13 @@ DetectorProfile detectorProfileFromYaml(const std::string& yaml_text, const std:
 }
 
 DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::string& where) {
+  return detectorConfigFromNode(parseMap(yaml_text, where), where);
+}
+
+DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string& where) {
   DetectorConfig cfg;
-  const YAML::Node root = parseMap(yaml_text, where);
-  if (root.IsNull()) return cfg;
+  if (!root || root.IsNull()) return cfg;
+  if (!root.IsMap()) throw std::runtime_error(where + ": expected a map");
 
   // The profile first, so that shortcuts and overrides apply on top of it whatever the key order.
   if (const YAML::Node prof = root["profile"]) cfg.profile = profileOf(prof, where, "profile");

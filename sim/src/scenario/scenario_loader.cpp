@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <set>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,6 +9,7 @@
 #include "block_buildings.hpp"
 #include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_file.hpp"
 #include "sim/scenario/text_file.hpp"
 #include "sumo_xml.hpp"
 #include "yaml_keys.hpp"
@@ -86,13 +88,6 @@ Box3 placedBox(const YAML::Node& node, const Ctx& ctx, double ground_z, std::set
   b.yaw_rad = getOr<double>(node, "yaw_deg", ctx, 0.0) * kDeg;
   b.center_m = {xy.x(), xy.y(), getOr<double>(node, "z_m", ctx, ground_z) + 0.5 * size[2]};
   return b;
-}
-
-std::string rawYaml(const YAML::Node& node) {
-  if (!node) return "";
-  YAML::Emitter out;
-  out << node;
-  return out.c_str();
 }
 
 void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
@@ -212,7 +207,7 @@ fs::path resolveScenarioPath(const fs::path& name_or_path) {
 
 namespace {
 
-Scenario loadScenarioUnguarded(const fs::path& name_or_path) {
+ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   const fs::path file = resolveScenarioPath(name_or_path);
   if (!fs::is_regular_file(file))
     throw ScenarioError(file.string() + ": scenario file not found (from '" +
@@ -280,19 +275,14 @@ Scenario loadScenarioUnguarded(const fs::path& name_or_path) {
   s.world.ground_max_m = net.boundary_max_m + Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
   if (root["scene"]) readScene(root["scene"], ctx / "scene", dir, net, s);
 
-  s.detector_yaml = rawYaml(root["detector"]);
-  s.evaluation_yaml = rawYaml(root["evaluation"]);
-  s.tracker_yaml = rawYaml(root["tracker"]);
-  s.odometry_yaml = rawYaml(root["odometry"]);
-  s.joint_yaml = rawYaml(root["joint"]);
-  s.expected_yaml = rawYaml(root["expected"]);
-  s.methods_yaml = rawYaml(root["methods"]);
-  return s;
+  return {std::move(s), root};
 }
 
 }  // namespace
 
-Scenario loadScenario(const fs::path& name_or_path) {
+Scenario loadScenario(const fs::path& name_or_path) { return loadScenarioFile(name_or_path).scenario; }
+
+ScenarioFile loadScenarioFile(const fs::path& name_or_path) {
   try {
     return loadScenarioUnguarded(name_or_path);
   } catch (const YAML::Exception& e) {  // a conversion the checks above did not foresee (fuzzing)

@@ -9,8 +9,8 @@
 //       pedestrian:               # car | pedestrian | cyclist (results.json methods[].classes)
 //         conf: {mota_min: 0.5, hota_min: 0.4, idsw_max: 9}
 //
-// and the check of a scored method against them, parsed from the raw text that sim::Scenario keeps
-// (`expected_yaml`). Shared by the regression test (tests/regression) and `slammot check`.
+// and the check of a scored method against them, parsed from the scenario file's node
+// (sim/scenario/scenario_file.hpp). Shared by the regression test (tests/regression) and `slammot check`.
 
 #include <map>
 #include <optional>
@@ -18,6 +18,10 @@
 #include <vector>
 
 #include "eval/run/method_scores.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace slammot::eval {
 
@@ -39,6 +43,8 @@ struct ExpectedFigures {
 /// Parses the block. Missing `frames`, an unknown key or method name, a non-numeric or
 /// non-finite value, or an empty block -> std::invalid_argument naming `where` and the key.
 ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::string& where);
+/// As above, on the block's node (sim::ScenarioFile::yaml["expected"]).
+ExpectedFigures parseExpectedFigures(const YAML::Node& block, const std::string& where);
 
 /// One bound checked against a measured figure.
 struct BoundCheck {

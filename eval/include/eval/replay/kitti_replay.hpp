@@ -21,7 +21,9 @@ enum class ReplayMode { kAuto, kFull, kTrackingOnly };
 
 struct KittiReplayConfig {
   KittiInputPaths inputs;
-  std::vector<std::string> methods;  ///< Pipeline method names (conf, conf-pred, ...).
+  /// The methods with their core configs, resolved once at the edge (resolveMethods; the
+  /// replay gives a sensor-frame tracker to sequences without ego poses).
+  std::vector<MethodSetup> methods;
   std::filesystem::path out;         ///< Results go to <out>/<method>/data/<seq>.txt.
   /// Score calibration spec (parseScoreCalibration), or "auto": identity when every raw score of
   /// the replayed detections lies in [0, 1], else sigmoid; the choice is printed and recorded.
@@ -29,14 +31,15 @@ struct KittiReplayConfig {
   ReplayMode mode = ReplayMode::kAuto;
   double frame_period_s = 0.1;  ///< KITTI sweeps are 10 Hz.
   bool progress = true;         ///< Progress bar on stderr.
-  /// tracker/odometry/joint settings (`--set tracker.beta=20`), on every method's defaults.
-  CoreSettingsYaml core;
+  /// The tracker/odometry/joint blocks (`--set tracker.beta=20`) behind `methods`, kept to be
+  /// recorded in results.json.
+  CoreBlocks core;
 };
 
 struct MethodReplayResult {
   std::string method;
   long frames = 0;
-  double wall_s = 0.0;     ///< Time inside the pipeline's process() calls, all sequences.
+  double wall_s = 0.0;     ///< Time inside the pipeline (StageTimings::core_ms), all sequences.
   StageTimings total;      ///< Stage timings summed over frames.
   std::filesystem::path data_dir;   ///< <out>/<method>/data: KITTI result files.
   std::filesystem::path poses_dir;  ///< <out>/<method>/poses: T_world_ego per frame, LiDAR frame.
@@ -62,7 +65,8 @@ struct KittiReplayResult {
 
 /// Runs every method over every sequence; `log` receives the mode line and per-method summaries.
 /// Throws std::runtime_error for missing inputs (naming them), KittiParseError for bad files,
-/// std::invalid_argument for an unknown method or a forced full mode without scans.
+/// std::invalid_argument for no method or a forced full mode without scans. Every method runs in
+/// lockstep over each sequence in turn (run_loop.hpp, kitti_frame_source.hpp).
 KittiReplayResult runKittiReplay(const KittiReplayConfig& config, std::ostream& log);
 
 }  // namespace slammot::eval

@@ -1,6 +1,7 @@
 #pragma once
 // The core's configs (TrackerConfig, OdometryConfig, JointConfig) from YAML: the scenario's
-// `tracker:`, `odometry:` and `joint:` blocks and `--set tracker.KEY=VALUE` (yaml_overrides.hpp).
+// `tracker:`, `odometry:` and `joint:` blocks with `--set tracker.KEY=VALUE` merged in
+// (yaml_overrides.hpp), turned into one SlamMotConfig per method (resolved_run.hpp).
 // The blocks apply on top of each method's defaults (slamMotConfigFor), key by key:
 //
 //   tracker:
@@ -21,17 +22,17 @@
 
 namespace slammot::eval {
 
-/// Raw YAML text of the three blocks ("" = no change), overrides already merged in.
-struct CoreSettingsYaml {
-  std::string tracker_yaml;
-  std::string odometry_yaml;
-  std::string joint_yaml;
+/// The three blocks as nodes, overrides already merged in (an absent block changes nothing).
+struct CoreBlocks {
+  YamlBlock tracker;
+  YamlBlock odometry;
+  YamlBlock joint;
 };
 
 /// True for "tracker", "odometry" and "joint".
 bool isCoreBlock(const std::string& block);
-/// The text of `block` (one of isCoreBlock); throws std::invalid_argument for any other.
-std::string& coreBlockYaml(CoreSettingsYaml& settings, const std::string& block);
+/// The block named `block` (one of isCoreBlock); throws std::invalid_argument for any other.
+YamlBlock& coreBlock(CoreBlocks& blocks, const std::string& block);
 
 /// Writes every key of the blocks into `config` (keeping what a block does not name), then
 /// validates (validateTrackerConfig, validateOdometryConfig, validateJointConfig). Throws
@@ -39,20 +40,22 @@ std::string& coreBlockYaml(CoreSettingsYaml& settings, const std::string& block)
 /// ("unknown key 'tracker.betta' (did you mean 'tracker.beta'?)"), a value of the wrong type, a
 /// non-finite number, or a value out of range. For ab3dmot, max_reported_misses follows a new
 /// ab3dmot.max_age_frames (its own output rule) unless the block sets it too.
-void applyCoreSettings(const CoreSettingsYaml& settings, const std::string& where,
-                       SlamMotConfig& config);
+void applyCoreSettings(const CoreBlocks& blocks, const std::string& where, SlamMotConfig& config);
 
-/// Writes one `--set tracker.KEY=VALUE` (or odometry./joint.) into its block's YAML; `where`
-/// names it in a parse error. Checked by applyCoreSettings / checkCoreSettings.
-void setCoreKey(CoreSettingsYaml& settings, const SetOverride& set, const std::string& where);
+/// slamMotConfigFor(method) with the blocks applied.
+SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks, const std::string& where);
 
-/// slamMotConfigFor(method) with the settings applied.
-SlamMotConfig coreConfigFor(PipelineMethod method, const CoreSettingsYaml& settings,
-                            const std::string& where);
+/// One selected method with its core config: the method's defaults, the blocks, validated once.
+struct MethodSetup {
+  PipelineMethod method = PipelineMethod::kConf;
+  SlamMotConfig config;
+  std::string name() const { return std::string(toString(method)); }
+};
 
-/// Applies the settings to the defaults of each method named (pipeline names; every method when
-/// empty) and discards the result: the check that runs before anything is written.
-void checkCoreSettings(const CoreSettingsYaml& settings, const std::vector<std::string>& methods,
-                       const std::string& where);
+/// coreConfigFor each method, in order, with `remove_dynamic_points` (--keep-dynamic-points) set:
+/// the configs every runner of a run gets. Errors as applyCoreSettings.
+std::vector<MethodSetup> resolveMethods(const std::vector<PipelineMethod>& methods,
+                                        const CoreBlocks& blocks, const std::string& where,
+                                        bool remove_dynamic_points = true);
 
 }  // namespace slammot::eval

@@ -8,6 +8,10 @@
 
 #include "eval/metrics/mot_sequence.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace slammot::eval {
 
 struct EvalSettings {
@@ -24,5 +28,7 @@ struct EvalSettings {
 /// Parses the block; "" gives the defaults. Unknown key or bad value -> std::invalid_argument
 /// naming `where` and the key.
 EvalSettings evalSettingsFromYaml(const std::string& yaml_text, const std::string& where);
+/// As evalSettingsFromYaml, on the block's node (undefined or null: the defaults).
+EvalSettings evalSettingsFromNode(const YAML::Node& block, const std::string& where);
 
 }  // namespace slammot::eval

@@ -50,16 +50,15 @@ class PoseStage {
   virtual SharedPose step(const Frame& frame, const GroundTruthFrame& gt) = 0;
 };
 
-/// The SLAMMOT pipeline of the given method (conf, conf-pred, fg3dmot: joint graph; ab3dmot,
-/// separate: tracking on the odometry poses). With `poses_given` it uses the shared stage's poses
-/// instead of registering scans. Throws std::invalid_argument on an unknown method name.
-/// `remove_dynamic_points`: the odometry leaves out the points of detections and tracks.
-/// `core`: the scenario's tracker/odometry/joint blocks, applied on the method's defaults
-/// (core_settings.hpp; errors name `where`).
-std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given,
-                                               bool remove_dynamic_points = true,
-                                               const CoreSettingsYaml& core = {},
-                                               const std::string& where = "core settings");
+/// The SLAMMOT pipeline of one method (conf, conf-pred, fg3dmot: joint graph; ab3dmot,
+/// separate: tracking on the odometry poses) with its resolved config (resolved_run.hpp). With
+/// `poses_given` it uses the shared stage's poses instead of registering scans. `stream` names
+/// the input in the detection-flood warning (flood_watch.hpp).
+std::unique_ptr<MethodRunner> makeMethodRunner(const MethodSetup& setup, bool poses_given,
+                                               std::string stream = "the simulated detection stream");
+/// The method's defaults (synthetic streams, tests). Throws std::invalid_argument on an unknown
+/// method name.
+std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given);
 
 /// Replays the ground-truth ego pose (tracking-only evaluation, synthetic streams without points).
 std::unique_ptr<PoseStage> makeGroundTruthPoseStage();

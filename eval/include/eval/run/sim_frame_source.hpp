@@ -8,13 +8,14 @@
 
 namespace slammot::sim {
 struct Scenario;
+struct DetectorConfig;
 }
 
 namespace slammot::eval {
 
-/// `detector_yaml` replaces the scenario's `detector:` block (overrides already applied).
+/// `detector`: the scenario's `detector:` block with its overrides (resolved_run.hpp).
 std::unique_ptr<FrameSource> makeSimFrameSource(const sim::Scenario& scenario,
-                                                const std::string& detector_yaml);
+                                                const sim::DetectorConfig& detector);
 
 /// Frame count of the scenario's simulation without starting it (duration / 0.1 s).
 int scenarioFrameCount(const sim::Scenario& scenario);

@@ -9,6 +9,10 @@
 #include "sim/detector/detector_profile.hpp"
 #include "slammot/core/object_class.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace slammot::sim {
 
 /// Forces `length_frames` consecutive missed frames from `start_frame` (GroundTruthFrame::index)
@@ -61,6 +65,8 @@ struct DetectorConfig {
 /// An empty text gives the defaults. Unknown key, bad value -> std::runtime_error naming `where`
 /// and the key.
 DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::string& where);
+/// As detectorConfigFromYaml, on the block's node (undefined or null: the defaults).
+DetectorConfig detectorConfigFromNode(const YAML::Node& block, const std::string& where);
 
 /// Parses a profile file (scenarios/detectors/<name>.yaml): `name`, optional `base`,
 /// `raw_score_kind` (sigmoid | linear) and any numeric field of DetectorProfile.

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario (scenarios/<name>/scenario.yaml): SUMO network and routes, the ego, duration, seed,
-// sensor, static scene extras, and raw YAML sections other modules parse themselves.
+// sensor and static scene extras. The file's other blocks (detector, evaluation, expected,
+// methods, tracker, odometry, joint) are the driver's to parse: scenario_file.hpp hands them over.
 
 #include <cstdint>
 #include <filesystem>
@@ -73,16 +74,6 @@ struct Scenario {
   BlockBuildings block_buildings;
   StreetFurniture street_furniture;
   std::vector<ParkedVehicle> parked;
-  /// Raw YAML text of pass-through sections ("" when absent).
-  std::string detector_yaml;     ///< key detector (detector emulator module).
-  std::string evaluation_yaml;   ///< key evaluation.
-  /// keys tracker, odometry, joint: the core's configs on top of each method's defaults
-  /// (eval/run/core_settings.hpp turns them into TrackerConfig, OdometryConfig, JointConfig).
-  std::string tracker_yaml;
-  std::string odometry_yaml;
-  std::string joint_yaml;
-  std::string expected_yaml;     ///< key expected (regression figures).
-  std::string methods_yaml;      ///< key methods (optional).
 };
 
 /// $SLAMMOT_SCENARIOS_DIR, or <repo>/scenarios.
@@ -94,8 +85,8 @@ std::filesystem::path resolveScenarioPath(const std::filesystem::path& name_or_p
 /// ScenarioError naming the file and key.
 Scenario loadScenario(const std::filesystem::path& name_or_path);
 /// "<file>:<line>:<column>" of a dotted key (`tracker.beta`, `detector.noise.sigma_m`) in a YAML
-/// file, or "" when the file does not hold it: the blocks the scenario passes on as text lose
-/// their line numbers, so errors about them look the key up here.
+/// file, or "" when the file does not hold it: the parsers of the blocks the driver reads name
+/// keys, not places, so errors about them look the key up here.
 std::string yamlKeyLocation(const std::filesystem::path& file, const std::string& dotted_key);
 /// Throws ScenarioError "<where>:<line>:<col>: <path>: duplicate key '<k>' (first on line <n>)"
 /// when a mapping of the YAML text holds a key twice (yaml-cpp keeps the first silently). Text
