@@ -12,6 +12,8 @@
 #include <string>
 
 #include "eval/run/core_settings.hpp"
+#include "eval/run/method_names.hpp"
+#include "eval/run/resolved_run.hpp"
 #include "eval/run/yaml_overrides.hpp"
 #include "eval/sweep/study.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -33,10 +35,22 @@ std::string errorOf(F&& f) {
   return "";
 }
 
+/// A block as the scenario file would hand it over ("" = absent).
+YamlBlock block(const std::string& text) {
+  YamlBlock b;
+  if (!text.empty()) b.node.reset(YAML::Load(text));
+  return b;
+}
+
+CoreBlocks blocks(const std::string& tracker, const std::string& odometry = "",
+                  const std::string& joint = "") {
+  return {block(tracker), block(odometry), block(joint)};
+}
+
 SlamMotConfig applied(const std::string& tracker, const std::string& odometry = "",
                       const std::string& joint = "", PipelineMethod m = PipelineMethod::kConf) {
   SlamMotConfig c = slamMotConfigFor(m);
-  applyCoreSettings({tracker, odometry, joint}, "test.yaml", c);
+  applyCoreSettings(blocks(tracker, odometry, joint), "test.yaml", c);
   return c;
 }
 
@@ -103,8 +117,8 @@ TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
       const auto& [block, prefix] = blocks.at(name);
       for (const std::string& f : fields) {
         if (block == "odometry" && f == "remove_dynamic") continue;  // --keep-dynamic-points
-        CoreSettingsYaml core;
-        coreBlockYaml(core, block) = prefix + f + ": 1\n";  // a value error is fine, not unknown
+        CoreBlocks core;
+        coreBlock(core, block) = slammot::eval::block(prefix + f + ": 1\n");  // a value error is fine, not unknown
         SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
         const std::string e = errorOf([&] { applyCoreSettings(core, "t", c); });
         EXPECT_EQ(e.find("unknown key"), std::string::npos) << e;
@@ -201,24 +215,31 @@ TEST(CoreSettings, SetOverridesReachTheBlocks) {
   EXPECT_EQ(s.value, "20");
   EXPECT_NO_THROW(parseSetOverride("odometry.voxel_size_m=0.8"));
   EXPECT_NO_THROW(parseSetOverride("joint.window_keyframes=10"));
-  CoreSettingsYaml core;
+  CoreBlocks core = blocks("beta: 10\n");
   const SetOverride nested = parseSetOverride("tracker.detection_noise.sigma_along_ray_m=0.5");
-  coreBlockYaml(core, nested.block) = setYamlKey("beta: 10\n", nested.path, nested.value, "--set");
+  setYamlKey(coreBlock(core, nested.block), nested.path, nested.value, "--set");
   SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
   applyCoreSettings(core, "--set", c);
   EXPECT_DOUBLE_EQ(c.tracker.beta, 10.0);
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.5);
   EXPECT_FALSE(isCoreBlock("detector"));
-  EXPECT_THROW(coreBlockYaml(core, "detector"), std::invalid_argument);
+  EXPECT_THROW(coreBlock(core, "detector"), std::invalid_argument);
 }
 
 TEST(CoreSettings, CheckRunsOnTheSelectedMethods) {
-  EXPECT_NO_THROW(checkCoreSettings({"beta: 20\n", "", ""}, {"conf", "ab3dmot"}, "w"));
+  const std::vector<MethodSetup> two =
+      resolveMethods({PipelineMethod::kConf, PipelineMethod::kAb3dmot}, blocks("beta: 20\n"), "w");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].name(), "ab3dmot");
+  EXPECT_DOUBLE_EQ(two[0].config.tracker.beta, 20.0);
   EXPECT_NE(errorOf([] {
-              checkCoreSettings({"betta: 20\n", "", ""}, {}, "w");
+              resolveMethods(allMethods(), blocks("betta: 20\n"), "w");
             }).find("tracker.betta"),
             std::string::npos);
-  EXPECT_THROW(checkCoreSettings({}, {"kalman"}, "w"), std::invalid_argument);
+  EXPECT_THROW(parseMethodSelection("kalman"), std::invalid_argument);
+  EXPECT_FALSE(resolveMethods({PipelineMethod::kConf}, {}, "w", false)
+                   .front()
+                   .config.remove_dynamic_points);  // --keep-dynamic-points
 }
 
 TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
@@ -230,14 +251,18 @@ TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
       << "\n  routes: " << (smoke / "smoke.rou.xml").string() << "\nego: ego\nduration_s: 5\n"
       << "tracker:\n  beta: 20\n  ab3dmot: {min_hits: 2}\nodometry: {voxel_size_m: 0.9}\n"
       << "joint: {window_keyframes: 9}\n";
-  const sim::Scenario s = sim::loadScenario(dir / "scenario.yaml");
-  const SlamMotConfig c = coreConfigFor(
-      PipelineMethod::kConf, {s.tracker_yaml, s.odometry_yaml, s.joint_yaml}, s.file.string());
+  RunOptions o;
+  o.scenario = (dir / "scenario.yaml").string();
+  o.methods = "conf";
+  const ResolvedRun run = resolveRun(o);
+  ASSERT_EQ(run.methods.size(), 1u);
+  const SlamMotConfig& c = run.methods.front().config;
   EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
   EXPECT_EQ(c.tracker.ab3dmot.min_hits, 2);
   EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.9);
   EXPECT_EQ(c.joint.window_keyframes, 9);
-  EXPECT_TRUE(sim::loadScenario("smoke").odometry_yaml.empty());  // no block: the defaults
+  o.scenario = "smoke";
+  EXPECT_EQ(resolveRun(o).core.odometry.recordedText(), "");  // no block: the defaults
 }
 
 TEST(CoreSettings, StudiesCheckCoreKeysOnLoading) {

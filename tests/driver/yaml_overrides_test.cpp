@@ -11,11 +11,18 @@
 namespace slammot::eval {
 namespace {
 
+/// A block as the scenario file would hand it over.
+YamlBlock block(const std::string& text) {
+  YamlBlock b;
+  if (!text.empty()) b.node.reset(YAML::Load(text));
+  return b;
+}
+
 TEST(YamlOverrides, DeepMergeKeepsUntouchedKeys) {
-  const std::string merged = mergeYamlOverride(
-      "profile: pvrcnn\noverrides: {recall_max: 0.9, fp_rate_per_frame: 1}\n",
-      "overrides: {recall_max: 0.5}\nseed: 3\n", "test");
-  const YAML::Node n = YAML::Load(merged);
+  YamlBlock merged = block("profile: pvrcnn\noverrides: {recall_max: 0.9, fp_rate_per_frame: 1}\n");
+  mergeYamlOverride(merged, "overrides: {recall_max: 0.5}\nseed: 3\n", "test");
+  EXPECT_TRUE(merged.overridden);
+  const YAML::Node n = YAML::Load(merged.recordedText());
   EXPECT_EQ(n["profile"].as<std::string>(), "pvrcnn");
   EXPECT_DOUBLE_EQ(n["overrides"]["recall_max"].as<double>(), 0.5);
   EXPECT_DOUBLE_EQ(n["overrides"]["fp_rate_per_frame"].as<double>(), 1.0);
@@ -23,18 +30,26 @@ TEST(YamlOverrides, DeepMergeKeepsUntouchedKeys) {
 }
 
 TEST(YamlOverrides, SetDottedKeyCreatesMaps) {
-  const YAML::Node n = YAML::Load(setYamlKey("", "overrides.recall_max", "0.7", "test"));
+  YamlBlock empty;
+  EXPECT_EQ(empty.recordedText(), "");
+  setYamlKey(empty, "overrides.recall_max", "0.7", "test");
+  const YAML::Node n = empty.node;
   EXPECT_DOUBLE_EQ(n["overrides"]["recall_max"].as<double>(), 0.7);
-  const YAML::Node list = YAML::Load(setYamlKey("a: 1\n", "b", "[1, 2]", "test"));
+  YamlBlock a = block("a: 1\n");
+  setYamlKey(a, "b", "[1, 2]", "test");
+  const YAML::Node list = a.node;
   EXPECT_EQ(list["b"].size(), 2u);
   EXPECT_EQ(list["a"].as<int>(), 1);
 }
 
 TEST(YamlOverrides, BadInputIsNamed) {
-  EXPECT_THROW(mergeYamlOverride("a: 1\n", "[1, 2]", "--detector-override"), std::invalid_argument);
-  EXPECT_THROW(mergeYamlOverride("a: 1\n", "{unclosed", "--detector-override"),
-               std::invalid_argument);
-  EXPECT_THROW(setYamlKey("", "a..b", "1", "--set"), std::invalid_argument);
+  YamlBlock a = block("a: 1\n");
+  EXPECT_THROW(mergeYamlOverride(a, "[1, 2]", "--detector-override"), std::invalid_argument);
+  EXPECT_THROW(mergeYamlOverride(a, "{unclosed", "--detector-override"), std::invalid_argument);
+  YamlBlock empty;
+  EXPECT_THROW(setYamlKey(empty, "a..b", "1", "--set"), std::invalid_argument);
+  YamlBlock scalar = block("5");
+  EXPECT_THROW(setYamlKey(scalar, "seed", "1", "--seed"), std::invalid_argument);
   EXPECT_THROW(parseSetOverride("detector.profile"), std::invalid_argument);
   EXPECT_THROW(parseSetOverride("sumo.seed=3"), std::invalid_argument);
   EXPECT_THROW(parseSetOverride("detector=3"), std::invalid_argument);
@@ -46,8 +61,9 @@ TEST(YamlOverrides, BadInputIsNamed) {
 
 TEST(ForcedGaps, YamlListTheDetectorAccepts) {
   const std::string gaps = forcedGapsYaml(5, 30, 0, 200);  // period 45: starts 30, 75, 120, 165
-  const sim::DetectorConfig c =
-      sim::detectorConfigFromYaml(setYamlKey("", "forced_gaps", gaps, "t"), "test");
+  YamlBlock detector;
+  setYamlKey(detector, "forced_gaps", gaps, "t");
+  const sim::DetectorConfig c = sim::detectorConfigFromNode(detector.node, "test");
   ASSERT_EQ(c.forced_gaps.size(), 4u);
   EXPECT_EQ(c.forced_gaps[1].start_frame, 75);
   EXPECT_EQ(c.forced_gaps[3].length_frames, 5);
@@ -76,7 +92,9 @@ TEST(EvalSettings, ParsesKnownKeysAndRejectsOthers) {
 TEST(MethodNames, SelectionSyntax) {
   EXPECT_EQ(parseMethodSelection("all").size(), 5u);
   EXPECT_EQ(parseMethodSelection("conf,ab3dmot,conf"),
-            (std::vector<std::string>{"conf", "ab3dmot"}));
+            (std::vector<PipelineMethod>{PipelineMethod::kConf, PipelineMethod::kAb3dmot}));
+  EXPECT_EQ(allMethodNames(),
+            (std::vector<std::string>{"conf", "conf-pred", "fg3dmot", "ab3dmot", "separate"}));
   try {
     parseMethodSelection("conf,kalman");
     FAIL();

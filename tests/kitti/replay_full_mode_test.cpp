@@ -46,7 +46,7 @@ TEST(KittiReplayFullMode, OdometrySequence00RunsEndToEndAndFollowsGroundTruth) {
   KittiReplayConfig config;
   config.inputs = {root, dir.path() / "dets", dir.path() / "seqmap", std::nullopt,
                    PoseFileFrame::kCamera};
-  config.methods = {"separate", "conf"};
+  config.methods = resolveMethods({PipelineMethod::kSeparate, PipelineMethod::kConf}, {}, "test");
   config.out = dir.path() / "out";
   config.progress = false;
   std::ostringstream log;

@@ -7,6 +7,7 @@
 #include "eval/kitti/poses.hpp"
 #include "eval/replay/kitti_command.hpp"
 #include "eval/replay/kitti_replay_report.hpp"
+#include "eval/run/method_names.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::eval {
@@ -27,7 +28,9 @@ struct SyntheticRoot {
     c.inputs.root = root;
     c.inputs.detections = dets;
     c.inputs.seqmap = dir.path() / "seqmap";
-    c.methods = methods;
+    std::string selection;
+    for (const auto& m : methods) selection += (selection.empty() ? "" : ",") + m;
+    c.methods = resolveMethods(parseMethodSelection(selection), {}, "test");
     c.out = dir.path() / "out";
     c.progress = false;
     return c;
@@ -82,10 +85,11 @@ TEST(KittiReplay, StatedCalibrationIsUsedAndBadInputIsNamed) {
   config.mode = ReplayMode::kFull;  // no scans
   EXPECT_THROW(runKittiReplay(config, log), std::invalid_argument);
   config.mode = ReplayMode::kAuto;
-  config.methods = {"kalman"};
+  config.methods.clear();
   EXPECT_THROW(runKittiReplay(config, log), std::invalid_argument);
+  EXPECT_THROW(parseMethodSelection("kalman"), std::invalid_argument);  // before the replay
 
-  config.methods = {"ab3dmot"};
+  config.methods = s.config({"ab3dmot"}).methods;
   test::writeText(s.dir.path() / "seqmap7", "0000 empty 000000 000039\n0007 empty 000000 000009\n");
   config.inputs.seqmap = s.dir.path() / "seqmap7";
   try {

@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "eval/run/resolved_run.hpp"
 #include "eval/run/sim_frame_source.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/simulation.hpp"
@@ -81,8 +82,10 @@ INSTANTIATE_TEST_SUITE_P(Odometry, SimDrive,
                                            DriveParam{"intersection-occlusion", 150, false}));
 
 TEST(SimDrivePipeline, SeparateDriftUnderHalfPercent) {
-  const sim::Scenario scenario = sim::loadScenario("smoke");
-  auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
+  eval::RunOptions smoke;
+  smoke.scenario = "smoke";
+  const eval::ResolvedRun run = eval::resolveRun(smoke);
+  auto source = eval::makeSimFrameSource(run.scenario, run.detector);
   SlamMot pipeline(slamMotConfigFor(PipelineMethod::kSeparate));
   eval::StreamFrame sf;
   Eigen::Isometry3d T_align = Eigen::Isometry3d::Identity();

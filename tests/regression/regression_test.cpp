@@ -11,14 +11,13 @@
 #include <gtest/gtest.h>
 
 #include "../scenarios/scenario_list.hpp"
-#include "eval/run/core_settings.hpp"
-#include "eval/run/eval_settings.hpp"
 #include "eval/run/method_evaluation.hpp"
 #include "eval/run/method_names.hpp"
+#include "eval/run/resolved_run.hpp"
 #include "eval/run/run_loop.hpp"
 #include "eval/run/sim_frame_source.hpp"
 #include "expected_figures.hpp"
-#include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_file.hpp"
 
 namespace slammot::test {
 namespace {
@@ -26,10 +25,17 @@ namespace {
 class ScenarioRegression : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
-  const sim::Scenario scenario = sim::loadScenario(GetParam());
+  const sim::ScenarioFile file = sim::loadScenarioFile(GetParam());
+  const sim::Scenario& scenario = file.scenario;
   const std::string where = scenario.file.string();
-  const ExpectedFigures expected = parseExpectedFigures(scenario.expected_yaml, where);
-  const eval::EvalSettings settings = eval::evalSettingsFromYaml(scenario.evaluation_yaml, where);
+  const ExpectedFigures expected = parseExpectedFigures(file.yaml["expected"], where);
+  // The scenario's own detector/evaluation/tracker/odometry/joint blocks, as `slammot run`
+  // resolves them.
+  eval::RunOptions options;
+  options.scenario = GetParam();
+  options.frames = expected.frames;
+  const eval::ResolvedRun run = eval::resolveRun(file, options);
+  const eval::EvalSettings& settings = run.evaluation;
 
   // Every method must have figures: a method without them could regress unnoticed.
   for (const auto& m : eval::allMethodNames())
@@ -37,12 +43,9 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   ASSERT_LE(expected.frames, eval::scenarioFrameCount(scenario))
       << where << ": expected.frames is longer than the scenario";
 
-  // The scenario's own tracker/odometry/joint blocks, as `slammot run` applies them.
-  const eval::CoreSettingsYaml core{scenario.tracker_yaml, scenario.odometry_yaml, scenario.joint_yaml};
   std::vector<std::unique_ptr<eval::MethodRunner>> runners;
-  for (const auto& m : eval::allMethodNames())
-    runners.push_back(eval::makeMethodRunner(m, false, true, core, where));
-  auto source = eval::makeSimFrameSource(scenario, scenario.detector_yaml);
+  for (const eval::MethodSetup& m : run.methods) runners.push_back(eval::makeMethodRunner(m, false));
+  auto source = eval::makeSimFrameSource(run.scenario, run.detector);
   eval::RunRecord record = eval::runLockstep(*source, nullptr, runners, expected.frames);
   ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
       << scenario.name << ": the stream ended before expected.frames";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario_list.hpp"
+#include "sim/scenario/scenario_file.hpp"
 #include "sim/simulation.hpp"
 
 namespace slammot::sim {
@@ -21,13 +22,14 @@ TEST(ScenarioSuite, HasTheIssueScenarios) {
 }
 
 TEST_P(EveryScenario, LoadsWithItsSections) {
-  const Scenario s = loadScenario(GetParam());
+  const ScenarioFile f = loadScenarioFile(GetParam());
+  const Scenario& s = f.scenario;
   EXPECT_EQ(s.name, GetParam());
   EXPECT_FALSE(s.description.empty());
   EXPECT_GT(s.duration_s, 0.0);
   EXPECT_EQ(s.sensor.rings(), 64) << "the suite uses the HDL-64E";
-  EXPECT_NE(s.detector_yaml.find("profile"), std::string::npos);
-  EXPECT_FALSE(s.evaluation_yaml.empty());
+  EXPECT_TRUE(f.yaml["detector"]["profile"]);
+  EXPECT_TRUE(f.yaml["evaluation"]);
   EXPECT_FALSE(s.world.buildings.empty()) << "every scenario has buildings (odometry needs structure)";
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_file.hpp"
 #include "test_paths.hpp"
 
 namespace slammot::sim {
@@ -55,8 +56,9 @@ TEST(Scenario, SmokeLoadsByName) {
   // One obstacle listed, the rest street poles along both sides of the 400 m road.
   EXPECT_GT(s.world.obstacles.size(), 30u);
   EXPECT_TRUE(s.street_furniture.enabled);
-  EXPECT_NE(s.detector_yaml.find("pvrcnn"), std::string::npos);
-  EXPECT_NE(s.evaluation_yaml.find("iou_threshold"), std::string::npos);
+  const YAML::Node yaml = loadScenarioFile("smoke").yaml;
+  EXPECT_EQ(yaml["detector"]["profile"].as<std::string>(), "pvrcnn");
+  EXPECT_TRUE(yaml["evaluation"]["iou_threshold"]);
 }
 
 TEST(Scenario, StreetPolesStandBesideTheRoadNeverOnIt) {
@@ -134,15 +136,16 @@ TEST(Scenario, SensorPresetAndInlineTable) {
   expectError(writeScenario("rate", base("sensor: {rotation_rate_hz: 20}\n")), "sensor");
 }
 
-TEST(Scenario, PassThroughSectionsStayRawYaml) {
-  const Scenario s = loadScenario(writeScenario(
+TEST(Scenario, PassThroughSectionsReachTheDriverAsNodes) {
+  const ScenarioFile f = loadScenarioFile(writeScenario(
       "raw", base("detector:\n  profile: pointrcnn\n  recall: 0.9\nexpected:\n  mota_min: 0.5\n"
                   "methods: [conf, ab3dmot]\n")));
-  EXPECT_NE(s.detector_yaml.find("pointrcnn"), std::string::npos);
-  EXPECT_NE(s.detector_yaml.find("recall"), std::string::npos);
-  EXPECT_NE(s.expected_yaml.find("mota_min"), std::string::npos);
-  EXPECT_NE(s.methods_yaml.find("ab3dmot"), std::string::npos);
-  EXPECT_TRUE(s.evaluation_yaml.empty());
+  EXPECT_EQ(f.yaml["detector"]["profile"].as<std::string>(), "pointrcnn");
+  EXPECT_TRUE(f.yaml["detector"]["recall"]);
+  EXPECT_TRUE(f.yaml["expected"]["mota_min"]);
+  EXPECT_EQ(f.yaml["methods"][1].as<std::string>(), "ab3dmot");
+  EXPECT_FALSE(f.yaml["detector"].Mark().is_null());  // line numbers kept for error messages
+  EXPECT_FALSE(f.yaml["evaluation"]);
 }
 
 }  // namespace
