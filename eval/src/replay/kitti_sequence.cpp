@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "eval/kitti/calib.hpp"
 #include "eval/kitti/oxts.hpp"
@@ -34,6 +35,76 @@ std::string frameFile(int frame) {
   char name[32];
   std::snprintf(name, sizeof(name), "%06d.bin", frame);
   return name;
+}
+
+DetectionsPerFrame readDetections(const KittiInputPaths& paths, const SequenceSpec& spec,
+                                  const KittiCalib& calib, const ScoreCalibration& calibration) {
+  requireDir(paths.detections, "detections");
+  DetectionReadOptions options;
+  options.score_calibration = calibration;
+  options.num_frames = spec.num_frames;
+  if (detectDetectionLayout(paths.detections, spec.name) != DetectionLayout::kAb3dmot)
+    return readKittiObjectDetections(paths.detections, spec.name, calib, options);
+  std::vector<ObjectClass> classes;
+  for (const ObjectClass cls : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist})
+    if (fs::is_directory(paths.detections / ab3dmotClassFolder(cls))) classes.push_back(cls);
+  return readAb3dmotDetections(paths.detections, spec.name, calib, options, classes);
+}
+
+/// The ego poses of the pose file, else of oxts/<seq>.txt, else none; sets in.ego_source.
+void readEgoPoses(const KittiInputPaths& paths, KittiSequenceInput& in) {
+  const SequenceSpec& spec = in.spec;
+  std::vector<Eigen::Isometry3d> poses;
+  if (paths.poses_dir) {
+    const fs::path file = *paths.poses_dir / (spec.name + ".txt");
+    if (!fs::exists(file)) throw std::runtime_error("pose file not found: " + file.string());
+    poses = readKittiPoses(file);
+    if (paths.poses_frame == PoseFileFrame::kCamera) {
+      poses = posesOfMountedSensor(poses, rectFromVelo(in.calib));
+      in.ego_source = "poses (camera frame) " + file.string();
+    } else {
+      in.ego_source = "poses (LiDAR frame) " + file.string();
+    }
+  } else if (fs::exists(paths.root / "oxts" / (spec.name + ".txt"))) {
+    poses = oxtsToLidarPoses(readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
+    in.ego_source = "oxts";
+  } else {
+    in.ego_source = "none (sensor frame)";
+  }
+  if (poses.empty()) return;
+  if (static_cast<int>(poses.size()) < spec.num_frames) {
+    throw std::runtime_error("sequence " + spec.name + ": " + std::to_string(poses.size()) +
+                             " ego poses (" + in.ego_source + ") for " +
+                             std::to_string(spec.num_frames) + " frames");
+  }
+  poses.resize(static_cast<std::size_t>(spec.num_frames));
+  in.T_world_ego = std::move(poses);
+}
+
+/// Every frame's velodyne scan (or none when one is missing) and their point times.
+void findScans(const KittiInputPaths& paths, KittiSequenceInput& in) {
+  const SequenceSpec& spec = in.spec;
+  const fs::path velo = paths.root / "velodyne" / spec.name;
+  if (fs::is_directory(velo)) {
+    std::vector<fs::path> scans;
+    for (int f = 0; f < spec.num_frames; ++f) {
+      const fs::path scan = velo / frameFile(f);
+      if (fs::exists(scan)) {
+        ++in.scans_found;
+        scans.push_back(scan);
+      }
+    }
+    if (in.scans_found == spec.num_frames) in.scans = std::move(scans);
+  }
+  const fs::path times = pointTimesDir(paths.root, spec.name);
+  if (in.scans.empty() || !fs::is_directory(times)) return;
+  for (int f = 0; f < spec.num_frames; ++f) {
+    const fs::path file = times / frameFile(f);
+    if (!fs::exists(file))  // half a set would deskew some frames only: refuse it
+      throw std::runtime_error("point times missing: " + file.string() + " (" + times.string() +
+                               " must hold one for every scan)");
+    in.point_times.push_back(file);
+  }
 }
 
 }  // namespace
@@ -74,69 +145,9 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
   const fs::path calib_file = paths.root / "calib" / (spec.name + ".txt");
   if (!fs::exists(calib_file)) throw std::runtime_error("calibration not found: " + calib_file.string());
   in.calib = readKittiCalib(calib_file);
-
-  requireDir(paths.detections, "detections");
-  DetectionReadOptions options;
-  options.score_calibration = calibration;
-  options.num_frames = spec.num_frames;
-  if (detectDetectionLayout(paths.detections, spec.name) == DetectionLayout::kAb3dmot) {
-    std::vector<ObjectClass> classes;
-    for (const ObjectClass cls : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist})
-      if (fs::is_directory(paths.detections / ab3dmotClassFolder(cls))) classes.push_back(cls);
-    in.detections = readAb3dmotDetections(paths.detections, spec.name, in.calib, options, classes);
-  } else {
-    in.detections = readKittiObjectDetections(paths.detections, spec.name, in.calib, options);
-  }
-
-  std::vector<Eigen::Isometry3d> poses;
-  if (paths.poses_dir) {
-    const fs::path file = *paths.poses_dir / (spec.name + ".txt");
-    if (!fs::exists(file)) throw std::runtime_error("pose file not found: " + file.string());
-    poses = readKittiPoses(file);
-    if (paths.poses_frame == PoseFileFrame::kCamera) {
-      poses = posesOfMountedSensor(poses, rectFromVelo(in.calib));
-      in.ego_source = "poses (camera frame) " + file.string();
-    } else {
-      in.ego_source = "poses (LiDAR frame) " + file.string();
-    }
-  } else if (fs::exists(paths.root / "oxts" / (spec.name + ".txt"))) {
-    poses = oxtsToLidarPoses(readOxts(paths.root / "oxts" / (spec.name + ".txt")), in.calib);
-    in.ego_source = "oxts";
-  } else {
-    in.ego_source = "none (sensor frame)";
-  }
-  if (!poses.empty()) {
-    if (static_cast<int>(poses.size()) < spec.num_frames) {
-      throw std::runtime_error("sequence " + spec.name + ": " + std::to_string(poses.size()) +
-                               " ego poses (" + in.ego_source + ") for " +
-                               std::to_string(spec.num_frames) + " frames");
-    }
-    poses.resize(static_cast<std::size_t>(spec.num_frames));
-    in.T_world_ego = std::move(poses);
-  }
-
-  const fs::path velo = paths.root / "velodyne" / spec.name;
-  if (fs::is_directory(velo)) {
-    std::vector<fs::path> scans;
-    for (int f = 0; f < spec.num_frames; ++f) {
-      const fs::path scan = velo / frameFile(f);
-      if (fs::exists(scan)) {
-        ++in.scans_found;
-        scans.push_back(scan);
-      }
-    }
-    if (in.scans_found == spec.num_frames) in.scans = std::move(scans);
-  }
-  const fs::path times = pointTimesDir(paths.root, spec.name);
-  if (!in.scans.empty() && fs::is_directory(times)) {
-    for (int f = 0; f < spec.num_frames; ++f) {
-      const fs::path file = times / frameFile(f);
-      if (!fs::exists(file))  // half a set would deskew some frames only: refuse it
-        throw std::runtime_error("point times missing: " + file.string() + " (" + times.string() +
-                                 " must hold one for every scan)");
-      in.point_times.push_back(file);
-    }
-  }
+  in.detections = readDetections(paths, spec, in.calib, calibration);
+  readEgoPoses(paths, in);
+  findScans(paths, in);
   return in;
 }
 

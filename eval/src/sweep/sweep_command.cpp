@@ -59,23 +59,66 @@ MergeOutcome mergeAndWrite(const fs::path& dir, bool report, std::ostream& err) 
   return outcome;
 }
 
-int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
-  if (!o.merge_dir.empty()) {
-    try {
-      const FolderStatus status = runFolderStatus(o.merge_dir);
-      if (!status.complete() && !o.allow_partial)
-        requireCompleteFolder(o.merge_dir, "--merge");
-      if (!status.complete())
-        err << "slammot sweep: warning: " << status.folder.string() << ": "
-            << incompleteReason(status) << "; merging it anyway (--allow-partial)\n";
-      const MergeOutcome merged = mergeAndWrite(o.merge_dir, o.report, err);
-      out << merged.table << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
-      return partialVerdict(merged, o.allow_partial, err);
-    } catch (const std::exception& e) {
-      err << "slammot sweep: error: " << e.what() << "\n";
-      return 1;
-    }
+namespace {
+
+/// `--merge DIR`: merge the finished jobs of a sweep folder.
+int mergeCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const FolderStatus status = runFolderStatus(o.merge_dir);
+    if (!status.complete() && !o.allow_partial) requireCompleteFolder(o.merge_dir, "--merge");
+    if (!status.complete())
+      err << "slammot sweep: warning: " << status.folder.string() << ": "
+          << incompleteReason(status) << "; merging it anyway (--allow-partial)\n";
+    const MergeOutcome merged = mergeAndWrite(o.merge_dir, o.report, err);
+    out << merged.table << "merged into " << (o.merge_dir / "sweep_curve.csv").string() << "\n";
+    return partialVerdict(merged, o.allow_partial, err);
+  } catch (const std::exception& e) {
+    err << "slammot sweep: error: " << e.what() << "\n";
+    return 1;
   }
+}
+
+/// study.json, each job's job.json and jobs.txt (one command line a job); returns jobs.txt.
+std::string writeJobFiles(const Study& study, const std::vector<SweepJob>& jobs,
+                          const fs::path& dir, const std::string& binary) {
+  writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
+  std::string lines;
+  for (const auto& job : jobs) {
+    writeFileAtomic(job.out_dir / "job.json", jobJson(job, binary).dump(2) + "\n");
+    lines += jobCommandLine(binary, job) + "\n";
+  }
+  writeFileAtomic(dir / "jobs.txt", lines);
+  return lines;
+}
+
+/// Runs the jobs `o.jobs` at a time, naming each failed one; returns how many failed.
+int runJobs(const SweepOptions& o, const Study& study, const std::vector<SweepJob>& jobs,
+            const std::string& binary, std::ostream& err) {
+  std::vector<ProcessSpec> specs;
+  for (const auto& job : jobs) {
+    std::vector<std::string> argv{binary};
+    argv.insert(argv.end(), job.args.begin(), job.args.end());
+    specs.push_back({argv, job.out_dir / "log.txt"});
+  }
+  ProgressBar bar("sweep " + study.name, "jobs", !o.quiet);
+  int failed_count = 0;
+  const std::vector<int> status =
+      runProcessPool(specs, o.jobs, [&](int done, int total, int failed) {
+        failed_count = failed;
+        bar.update(done, total);
+      });
+  bar.finish();
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (status[i] != 0)
+      err << "slammot sweep: " << jobs[i].id << " failed (exit " << status[i] << "), see "
+          << (jobs[i].out_dir / "log.txt").string() << "\n";
+  return failed_count;
+}
+
+}  // namespace
+
+int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.merge_dir.empty()) return mergeCommand(o, out, err);
   Study study;
   try {
     if (o.study.empty()) throw std::invalid_argument("give a STUDY.yaml or --merge DIR");
@@ -92,13 +135,7 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     RunFolder folder(dir, false, "sweep", FolderClaim::kAsIs);
     const std::string binary = o.binary.empty() ? selfExecutable() : o.binary;
     const std::vector<SweepJob> jobs = expandJobs(study, dir);
-    writeFileAtomic(dir / "study.json", studyJson(study).dump(2) + "\n");
-    std::string lines;
-    for (const auto& job : jobs) {
-      writeFileAtomic(job.out_dir / "job.json", jobJson(job, binary).dump(2) + "\n");
-      lines += jobCommandLine(binary, job) + "\n";
-    }
-    writeFileAtomic(dir / "jobs.txt", lines);
+    const std::string lines = writeJobFiles(study, jobs, dir, binary);
     if (!o.emit_jobs.empty()) {
       writeFileAtomic(o.emit_jobs, lines);
       out << jobs.size() << " jobs written to " << o.emit_jobs.string()
@@ -108,24 +145,7 @@ int sweepCommand(const SweepOptions& o, std::ostream& out, std::ostream& err) {
       folder.complete();
       return 0;
     }
-    std::vector<ProcessSpec> specs;
-    for (const auto& job : jobs) {
-      std::vector<std::string> argv{binary};
-      argv.insert(argv.end(), job.args.begin(), job.args.end());
-      specs.push_back({argv, job.out_dir / "log.txt"});
-    }
-    ProgressBar bar("sweep " + study.name, "jobs", !o.quiet);
-    int failed_count = 0;
-    const std::vector<int> status =
-        runProcessPool(specs, o.jobs, [&](int done, int total, int failed) {
-          failed_count = failed;
-          bar.update(done, total);
-        });
-    bar.finish();
-    for (std::size_t i = 0; i < jobs.size(); ++i)
-      if (status[i] != 0)
-        err << "slammot sweep: " << jobs[i].id << " failed (exit " << status[i] << "), see "
-            << (jobs[i].out_dir / "log.txt").string() << "\n";
+    const int failed_count = runJobs(o, study, jobs, binary, err);
     const MergeOutcome merged = mergeAndWrite(dir, o.report, err);
     out << merged.table << "sweep folder: " << dir.string() << " ("
         << jobs.size() - static_cast<std::size_t>(failed_count) << "/" << jobs.size()

@@ -95,6 +95,39 @@ DetectorProfile profileOf(const YAML::Node& prof, const std::string& where, cons
   }
 }
 
+/// `forced_gaps: [{object_id, start_frame, length_frames, repeat_every_frames}, ...]`.
+std::vector<ForcedGap> forcedGapsOf(const YAML::Node& v, const std::string& where) {
+  const std::string key = "forced_gaps";
+  std::vector<ForcedGap> gaps;
+  if (!v.IsSequence()) fail(where, key, "expected a list");
+  for (const auto& g : v) {
+    if (!g.IsMap()) fail(where, key, "each gap must be a map");
+    ForcedGap gap;
+    for (const auto& gk : g) {
+      const auto k = gk.first.as<std::string>();
+      if (k == "object_id") {
+        gap.object_id = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "start_frame") {
+        gap.start_frame = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "length_frames") {
+        gap.length_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "repeat_every_frames") {
+        gap.repeat_every_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else {
+        fail(where + ": forced_gaps", k,
+             "unknown key (object_id, start_frame, length_frames, repeat_every_frames)");
+      }
+    }
+    if (gap.length_frames < 0) fail(where + ": forced_gaps", "length_frames", "must be >= 0");
+    if (gap.repeat_every_frames < 0 ||
+        (gap.repeat_every_frames > 0 && gap.repeat_every_frames <= gap.length_frames)) {
+      fail(where + ": forced_gaps", "repeat_every_frames", "must be 0 or longer than length_frames");
+    }
+    gaps.push_back(gap);
+  }
+  return gaps;
+}
+
 }  // namespace
 
 const DetectorProfile& DetectorConfig::profileFor(ObjectClass cls) const {
@@ -159,32 +192,7 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
     } else if (key == "persistent_false_positives") {
       continue;  // after the loop, on top of the profile and its overrides
     } else if (key == "forced_gaps") {
-      if (!v.IsSequence()) fail(where, key, "expected a list");
-      for (const auto& g : v) {
-        if (!g.IsMap()) fail(where, key, "each gap must be a map");
-        ForcedGap gap;
-        for (const auto& gk : g) {
-          const auto k = gk.first.as<std::string>();
-          if (k == "object_id") {
-            gap.object_id = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "start_frame") {
-            gap.start_frame = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "length_frames") {
-            gap.length_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "repeat_every_frames") {
-            gap.repeat_every_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else {
-            fail(where + ": forced_gaps", k,
-                 "unknown key (object_id, start_frame, length_frames, repeat_every_frames)");
-          }
-        }
-        if (gap.length_frames < 0) fail(where + ": forced_gaps", "length_frames", "must be >= 0");
-        if (gap.repeat_every_frames < 0 ||
-            (gap.repeat_every_frames > 0 && gap.repeat_every_frames <= gap.length_frames)) {
-          fail(where + ": forced_gaps", "repeat_every_frames", "must be 0 or longer than length_frames");
-        }
-        cfg.forced_gaps.push_back(gap);
-      }
+      cfg.forced_gaps = forcedGapsOf(v, where);
     } else {
       fail(where, key, "unknown key");
     }

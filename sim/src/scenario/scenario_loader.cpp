@@ -207,6 +207,23 @@ fs::path resolveScenarioPath(const fs::path& name_or_path) {
 
 namespace {
 
+SumoSettings readSumo(const YAML::Node& sumo, const Ctx& sc, const fs::path& dir) {
+  if (!sumo) sc.fail("missing");
+  checkKeys(sumo, sc, {"net", "routes", "additional", "lanechange_duration_s",
+                       "lateral_resolution_m", "context_margin_m"});
+  SumoSettings out;
+  out.net_file = existingFile(dir, get<std::string>(sumo, "net", sc), sc / "net");
+  out.routes_file = existingFile(dir, get<std::string>(sumo, "routes", sc), sc / "routes");
+  for (const auto& a : getOr<std::vector<std::string>>(sumo, "additional", sc, {}))
+    out.additional_files.push_back(existingFile(dir, a, sc / "additional"));
+  out.lanechange_duration_s = getOr(sumo, "lanechange_duration_s", sc, out.lanechange_duration_s);
+  out.lateral_resolution_m = getOr(sumo, "lateral_resolution_m", sc, out.lateral_resolution_m);
+  out.context_margin_m = getOr(sumo, "context_margin_m", sc, out.context_margin_m);
+  if (!(out.lanechange_duration_s > 0.0) && !(out.lateral_resolution_m > 0.0))
+    (sc / "lanechange_duration_s").fail("instant lane changes make ground truth jump; set > 0");
+  return out;
+}
+
 ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   const fs::path file = resolveScenarioPath(name_or_path);
   if (!fs::is_regular_file(file))
@@ -236,21 +253,7 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s)) (ctx / "duration_s").fail("must be > 0");
   s.seed = getOr<std::uint64_t>(root, "seed", ctx, 1);
 
-  const Ctx sc = ctx / "sumo";
-  if (!root["sumo"]) sc.fail("missing");
-  const YAML::Node sumo = root["sumo"];
-  checkKeys(sumo, sc, {"net", "routes", "additional", "lanechange_duration_s",
-                       "lateral_resolution_m", "context_margin_m"});
-  s.sumo.net_file = existingFile(dir, get<std::string>(sumo, "net", sc), sc / "net");
-  s.sumo.routes_file = existingFile(dir, get<std::string>(sumo, "routes", sc), sc / "routes");
-  for (const auto& a : getOr<std::vector<std::string>>(sumo, "additional", sc, {}))
-    s.sumo.additional_files.push_back(existingFile(dir, a, sc / "additional"));
-  s.sumo.lanechange_duration_s = getOr(sumo, "lanechange_duration_s", sc, s.sumo.lanechange_duration_s);
-  s.sumo.lateral_resolution_m = getOr(sumo, "lateral_resolution_m", sc, s.sumo.lateral_resolution_m);
-  s.sumo.context_margin_m = getOr(sumo, "context_margin_m", sc, s.sumo.context_margin_m);
-  if (!(s.sumo.lanechange_duration_s > 0.0) && !(s.sumo.lateral_resolution_m > 0.0))
-    (sc / "lanechange_duration_s").fail("instant lane changes make ground truth jump; set > 0");
-
+  s.sumo = readSumo(root["sumo"], ctx / "sumo", dir);
   const NetInfo net = readNet(s.sumo.net_file);
   for (const auto& [edge, line] : routeEdgeRefs(s.sumo.routes_file))
     if (!net.edges.count(edge))
