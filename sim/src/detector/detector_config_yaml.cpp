@@ -1,4 +1,4 @@
-// YAML edge of the detector emulator: text in, DetectorConfig / DetectorProfile out.
+// YAML edge of the detector emulator: text or a node in, DetectorConfig / DetectorProfile out.
 
 #include <cmath>
 #include <stdexcept>
@@ -95,6 +95,39 @@ DetectorProfile profileOf(const YAML::Node& prof, const std::string& where, cons
   }
 }
 
+/// `forced_gaps: [{object_id, start_frame, length_frames, repeat_every_frames}, ...]`.
+std::vector<ForcedGap> forcedGapsOf(const YAML::Node& v, const std::string& where) {
+  const std::string key = "forced_gaps";
+  std::vector<ForcedGap> gaps;
+  if (!v.IsSequence()) fail(where, key, "expected a list");
+  for (const auto& g : v) {
+    if (!g.IsMap()) fail(where, key, "each gap must be a map");
+    ForcedGap gap;
+    for (const auto& gk : g) {
+      const auto k = gk.first.as<std::string>();
+      if (k == "object_id") {
+        gap.object_id = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "start_frame") {
+        gap.start_frame = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "length_frames") {
+        gap.length_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else if (k == "repeat_every_frames") {
+        gap.repeat_every_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
+      } else {
+        fail(where + ": forced_gaps", k,
+             "unknown key (object_id, start_frame, length_frames, repeat_every_frames)");
+      }
+    }
+    if (gap.length_frames < 0) fail(where + ": forced_gaps", "length_frames", "must be >= 0");
+    if (gap.repeat_every_frames < 0 ||
+        (gap.repeat_every_frames > 0 && gap.repeat_every_frames <= gap.length_frames)) {
+      fail(where + ": forced_gaps", "repeat_every_frames", "must be 0 or longer than length_frames");
+    }
+    gaps.push_back(gap);
+  }
+  return gaps;
+}
+
 }  // namespace
 
 const DetectorProfile& DetectorConfig::profileFor(ObjectClass cls) const {
@@ -118,9 +151,13 @@ DetectorProfile detectorProfileFromYaml(const std::string& yaml_text, const std:
 }
 
 DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::string& where) {
+  return detectorConfigFromNode(parseMap(yaml_text, where), where);
+}
+
+DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string& where) {
   DetectorConfig cfg;
-  const YAML::Node root = parseMap(yaml_text, where);
-  if (root.IsNull()) return cfg;
+  if (!root || root.IsNull()) return cfg;
+  if (!root.IsMap()) throw std::runtime_error(where + ": expected a map");
 
   // The profile first, so that shortcuts and overrides apply on top of it whatever the key order.
   if (const YAML::Node prof = root["profile"]) cfg.profile = profileOf(prof, where, "profile");
@@ -155,32 +192,7 @@ DetectorConfig detectorConfigFromYaml(const std::string& yaml_text, const std::s
     } else if (key == "persistent_false_positives") {
       continue;  // after the loop, on top of the profile and its overrides
     } else if (key == "forced_gaps") {
-      if (!v.IsSequence()) fail(where, key, "expected a list");
-      for (const auto& g : v) {
-        if (!g.IsMap()) fail(where, key, "each gap must be a map");
-        ForcedGap gap;
-        for (const auto& gk : g) {
-          const auto k = gk.first.as<std::string>();
-          if (k == "object_id") {
-            gap.object_id = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "start_frame") {
-            gap.start_frame = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "length_frames") {
-            gap.length_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else if (k == "repeat_every_frames") {
-            gap.repeat_every_frames = scalarAs<int>(gk.second, where + ": forced_gaps", k);
-          } else {
-            fail(where + ": forced_gaps", k,
-                 "unknown key (object_id, start_frame, length_frames, repeat_every_frames)");
-          }
-        }
-        if (gap.length_frames < 0) fail(where + ": forced_gaps", "length_frames", "must be >= 0");
-        if (gap.repeat_every_frames < 0 ||
-            (gap.repeat_every_frames > 0 && gap.repeat_every_frames <= gap.length_frames)) {
-          fail(where + ": forced_gaps", "repeat_every_frames", "must be 0 or longer than length_frames");
-        }
-        cfg.forced_gaps.push_back(gap);
-      }
+      cfg.forced_gaps = forcedGapsOf(v, where);
     } else {
       fail(where, key, "unknown key");
     }
