@@ -1,6 +1,5 @@
 slammot_add_test(NAME test_joint
   SOURCES
-    factors_test.cpp
     marginalization_test.cpp
     ego_covariance_test.cpp
     ego_decoupling_test.cpp

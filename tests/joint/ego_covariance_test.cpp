@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_prior_factor.hpp"
+#include "slammot/factors/odometry_factor.hpp"
+#include "slammot/factors/pose_error.hpp"
 #include "slammot/joint/ego_covariance.hpp"
-#include "slammot/joint/ego_pose_prior_factor.hpp"
 #include "slammot/joint/joint_backend.hpp"
-#include "slammot/joint/odometry_factor.hpp"
-#include "slammot/joint/pose_error.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "synthetic_joint_sequence.hpp"
 
 namespace slammot {

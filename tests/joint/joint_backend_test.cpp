@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/joint/joint_backend.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "synthetic_joint_sequence.hpp"
 
 namespace slammot {

@@ -17,9 +17,9 @@
 #include <gtest/gtest.h>
 
 #include "slammot/core/se3.hpp"
-#include "slammot/joint/marginal_prior_factor.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 #include "slammot/joint/marginalization.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 
 namespace slammot {
 namespace {

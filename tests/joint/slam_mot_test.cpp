@@ -9,7 +9,7 @@
 
 #include "slammot/core/se3.hpp"
 #include "slammot/joint/dynamic_boxes.hpp"
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 #include "synthetic_joint_sequence.hpp"
 #include "synthetic_scene.hpp"
 

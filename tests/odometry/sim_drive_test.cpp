@@ -14,8 +14,8 @@
 #include "sim/scenario/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "slammot/core/se3.hpp"
-#include "slammot/joint/slam_mot.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 namespace slammot {
 namespace {

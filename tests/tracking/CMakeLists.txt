@@ -6,8 +6,6 @@ slammot_add_test(NAME test_tracking
     duplicate_tracks_test.cpp
     curved_motion_test.cpp
     hungarian_test.cpp
-    max_mixture_factor_test.cpp
-    motion_factors_test.cpp
     object_window_test.cpp
     prediction_gate_test.cpp
     reacquisition_test.cpp

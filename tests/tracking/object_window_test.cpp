@@ -5,7 +5,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
 #include "slammot/tracking/object_window.hpp"
 #include "synthetic_stream.hpp"

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
 #include "slammot/tracking/prediction_gate.hpp"
 #include "slammot/tracking/tracker.hpp"

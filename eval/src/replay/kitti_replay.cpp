@@ -14,7 +14,7 @@
 #include "eval/replay/replay_trajectories.hpp"
 #include "eval/run/progress_bar.hpp"
 #include "eval/run/stop_signal.hpp"
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::eval {
 

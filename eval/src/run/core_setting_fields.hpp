@@ -6,7 +6,7 @@
 #include <variant>
 #include <vector>
 
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::eval::core_fields {
 

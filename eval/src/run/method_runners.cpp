@@ -3,7 +3,7 @@
 #include "eval/run/flood_watch.hpp"
 #include "eval/run/method_names.hpp"
 #include "eval/run/method_runner.hpp"
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 namespace slammot::eval {
 namespace {

@@ -7,13 +7,13 @@
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
-#include "slammot/joint/ego_pose_prior_factor.hpp"
-#include "slammot/joint/odometry_factor.hpp"
+#include "slammot/factors/constant_velocity_factor.hpp"
+#include "slammot/factors/ctrv_motion_factor.hpp"
+#include "slammot/factors/ego_pose_prior_factor.hpp"
+#include "slammot/factors/max_mixture_perception_factor.hpp"
+#include "slammot/factors/odometry_factor.hpp"
 #include "slammot/joint/solve_guard.hpp"
-#include "slammot/tracking/constant_velocity_factor.hpp"
 #include "slammot/tracking/ctrv.hpp"
-#include "slammot/tracking/ctrv_motion_factor.hpp"
-#include "slammot/tracking/max_mixture_perception_factor.hpp"
 #include "slammot/tracking/object_window.hpp"
 
 namespace slammot {

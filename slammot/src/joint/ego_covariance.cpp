@@ -7,8 +7,8 @@
 #include <ceres/covariance.h>
 #include <Eigen/Cholesky>
 
-#include "slammot/joint/marginal_prior_factor.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 
 namespace slammot {
 namespace {

@@ -6,10 +6,10 @@
 #include <utility>
 
 #include "slammot/core/se3.hpp"
-#include "slammot/joint/ego_pose_prior_factor.hpp"
+#include "slammot/factors/ego_pose_prior_factor.hpp"
+#include "slammot/factors/odometry_factor.hpp"
+#include "slammot/factors/pose_error.hpp"
 #include "slammot/joint/marginalization.hpp"
-#include "slammot/joint/odometry_factor.hpp"
-#include "slammot/joint/pose_error.hpp"
 
 namespace slammot {
 

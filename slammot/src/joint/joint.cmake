@@ -1,4 +1,5 @@
-# Joint area of the core (issue 7): the tightly coupled ego-object factor graph and the pipeline.
+# Joint area of the core (issue 7): the tightly coupled ego-object factor graph. The pipeline is
+# in pipeline/, the cost functions in factors/.
 target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/batch_history.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dynamic_boxes.cpp
@@ -7,10 +8,6 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ego_prediction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_config.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/marginal_prior_factor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/marginalization.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/pose_error.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/slam_mot.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/slam_mot_config.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solve_guard.cpp
 )

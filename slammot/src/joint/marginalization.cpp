@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 
 namespace slammot {
 namespace {

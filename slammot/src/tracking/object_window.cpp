@@ -9,11 +9,11 @@
 #include <utility>
 
 #include "slammot/core/angles.hpp"
-#include "slammot/tracking/constant_velocity_factor.hpp"
+#include "slammot/factors/constant_velocity_factor.hpp"
+#include "slammot/factors/ctrv_motion_factor.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/ctrv.hpp"
-#include "slammot/tracking/ctrv_motion_factor.hpp"
 #include "slammot/tracking/detection_covariance.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/prediction_confidence.hpp"
 #include "slammot/tracking/prediction_gate.hpp"
 

@@ -9,8 +9,8 @@
 #include <Eigen/Geometry>
 
 #include "slammot/core/angles.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/detection_covariance.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 
 namespace slammot {
 namespace {

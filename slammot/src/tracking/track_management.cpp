@@ -5,9 +5,9 @@
 #include <tuple>
 
 #include "slammot/core/angles.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/ctrv.hpp"
 #include "slammot/tracking/duplicate_tracks.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/prediction_confidence.hpp"
 #include "slammot/tracking/prediction_gate.hpp"
 

@@ -4,10 +4,8 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ctrv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detection_covariance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/duplicate_tracks.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/ego_pose_block.cpp
   ${CMAKE_CURRENT_LIST_DIR}/factor_graph_tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hungarian.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/max_mixture_perception_factor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prediction_confidence.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prediction_gate.cpp

@@ -13,7 +13,7 @@
 #include "eval/metrics/trajectory_error.hpp"
 #include "eval/replay/kitti_sequence.hpp"
 #include "eval/run/core_settings.hpp"
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 namespace slammot::eval {
 

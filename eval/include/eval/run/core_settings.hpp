@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "eval/run/yaml_overrides.hpp"
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::eval {
 

@@ -18,10 +18,10 @@
 #include <ceres/problem.h>
 #include <Eigen/Geometry>
 
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 #include "slammot/joint/joint_config.hpp"
-#include "slammot/joint/marginal_prior_factor.hpp"
 #include "slammot/odometry/odometry_result.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/object_window.hpp"
 
 namespace slammot {

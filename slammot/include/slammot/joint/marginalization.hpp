@@ -10,7 +10,7 @@
 
 #include <ceres/cost_function.h>
 
-#include "slammot/joint/marginal_prior_factor.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 
 namespace slammot {
 

@@ -10,7 +10,7 @@
 
 #include "slammot/core/detection.hpp"
 #include "slammot/core/trajectory.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/object_window.hpp"
 #include "slammot/tracking/track_management.hpp"
 #include "slammot/tracking/tracker_config.hpp"

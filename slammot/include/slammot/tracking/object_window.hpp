@@ -13,7 +13,7 @@
 #include <ceres/problem.h>
 
 #include "slammot/core/detection.hpp"
-#include "slammot/tracking/max_mixture_perception_factor.hpp"
+#include "slammot/factors/max_mixture_perception_factor.hpp"
 #include "slammot/tracking/track.hpp"
 #include "slammot/tracking/tracker_config.hpp"
 

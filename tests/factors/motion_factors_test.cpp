@@ -5,8 +5,8 @@
 #include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
-#include "slammot/tracking/constant_velocity_factor.hpp"
-#include "slammot/tracking/ctrv_motion_factor.hpp"
+#include "slammot/factors/constant_velocity_factor.hpp"
+#include "slammot/factors/ctrv_motion_factor.hpp"
 
 namespace slammot {
 namespace {

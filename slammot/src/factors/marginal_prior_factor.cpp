@@ -1,4 +1,4 @@
-#include "slammot/joint/marginal_prior_factor.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 
 #include <cmath>
 #include <stdexcept>

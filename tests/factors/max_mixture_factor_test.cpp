@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "slammot/core/se3.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
-#include "slammot/tracking/max_mixture_perception_factor.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/max_mixture_perception_factor.hpp"
 
 namespace slammot {
 namespace {

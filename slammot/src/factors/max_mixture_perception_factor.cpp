@@ -1,4 +1,4 @@
-#include "slammot/tracking/max_mixture_perception_factor.hpp"
+#include "slammot/factors/max_mixture_perception_factor.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 #include <ceres/autodiff_cost_function.h>
 #include <Eigen/Geometry>
 
-#include "slammot/joint/pose_error.hpp"
+#include "slammot/factors/pose_error.hpp"
 
 namespace slammot {
 

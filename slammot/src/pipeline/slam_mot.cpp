@@ -1,4 +1,4 @@
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
 
 namespace slammot {
 

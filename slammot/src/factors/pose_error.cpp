@@ -1,4 +1,4 @@
-#include "slammot/joint/pose_error.hpp"
+#include "slammot/factors/pose_error.hpp"
 
 #include <Eigen/Cholesky>
 

@@ -12,8 +12,8 @@
 
 #include "slammot/core/frame.hpp"
 #include "slammot/core/trajectory.hpp"
-#include "slammot/joint/slam_mot_config.hpp"
 #include "slammot/odometry/odometry_result.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot {
 

@@ -1,4 +1,4 @@
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot {
 
