@@ -4,13 +4,14 @@
 #include <cmath>
 
 namespace slammot {
-namespace {
 
 Eigen::Matrix3d hat(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
   m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return m;
 }
+
+namespace {
 
 // Left Jacobian of SO(3): V in t = V rho.
 Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi) {

@@ -13,6 +13,7 @@
 #include "slammot/factors/max_mixture_perception_factor.hpp"
 #include "slammot/factors/odometry_factor.hpp"
 #include "slammot/joint/solve_guard.hpp"
+#include "slammot/tracking/association_rounds.hpp"
 #include "slammot/tracking/ctrv.hpp"
 #include "slammot/tracking/object_window.hpp"
 
@@ -90,11 +91,7 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
     }
   }
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = joint.batch_max_iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
+  const ceres::Solver::Options options = objectGraphSolverOptions(joint.batch_max_iterations);
   guardedSolve(options, problem, joint.max_cost_increase_ratio);  // rejected: online values stay
 
   Trajectory out;

@@ -13,6 +13,7 @@
 #include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/solve_guard.hpp"
+#include "slammot/tracking/association_rounds.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
 
 namespace slammot {
@@ -106,12 +107,6 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
     return {};
   };
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = config_.solver_max_iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
   // A rejected joint solve (failed, non-finite, cost up, ego moved implausibly) is undone; the
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
@@ -119,32 +114,31 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
                            [this](const double* block) { return ego_.heldCopy(block); }};
-  const int max_rounds = std::max(1, tracker_config_.max_association_rounds);
   const bool want_covariance = anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
-  for (int round = 0; round < max_rounds; ++round) {
-    ceres::Problem problem;
-    ego_.addToProblem(problem, hold_ego, decouple);
-    objects_.addToProblem(problem, decouple ? &decoupling : nullptr);  // Eq. 10-12 (after the ego blocks)
-    const auto t_solve = Clock::now();
-    const GuardedSolveResult g =
-        guardedSolve(options, problem, config_.max_cost_increase_ratio, hold_ego ? SolutionCheck{} : ego_moved_too_far);
-    out.solve_ms += msSince(t_solve);
-    ++out.solve_rounds;
-    if (!g.ok) {
-      out.solve_ok = false;
-      out.solve_message = g.reason;
-      if (!hold_ego) {
+  const AssociationRoundHooks hooks{
+      [&](ceres::Problem& problem) {
+        ego_.addToProblem(problem, hold_ego, decouple);
+        // Eq. 10-12, after the ego blocks.
+        objects_.addToProblem(problem, decouple ? &decoupling : nullptr);
+        return true;
+      },
+      [&](const ceres::Solver::Options& options, ceres::Problem& problem) {
+        const GuardedSolveResult g = guardedSolve(options, problem, config_.max_cost_increase_ratio,
+                                                  hold_ego ? SolutionCheck{} : ego_moved_too_far);
+        if (g.ok) return RoundVerdict::kAccepted;
+        out.solve_ok = false;
+        out.solve_message = g.reason;
+        if (hold_ego) return RoundVerdict::kFinal;
         hold_ego = true;
-        objects_.resolveAssociations();  // drops the factor pointers; the round is redone
-        --round;
-        continue;
-      }
-    }
-    const bool changed = objects_.resolveAssociations();  // before `problem` goes away
-    const bool last = !changed || !g.ok || round + 1 >= max_rounds;
-    if (last && want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
-    if (!changed || !g.ok) break;
-  }
+        return RoundVerdict::kRedo;
+      },
+      [&](ceres::Problem& problem) {
+        if (want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
+      }};
+  const AssociationRoundsResult rounds = runAssociationRounds(
+      objects_, config_.solver_max_iterations, tracker_config_.max_association_rounds, hooks);
+  out.solve_ms = rounds.solve_ms;
+  out.solve_rounds = rounds.solve_rounds;
   manager_.step(objects_);
   if (history_) history_->recordTracks(objects_.tracks());
 

@@ -151,105 +151,120 @@ Matrix6d LidarOdometry::stepCovariance(const Matrix6d& icp_covariance, bool regi
   return cov;
 }
 
-OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_s,
-                                           const std::vector<Box3>& dynamic_boxes_sensor) {
-  const auto t0 = std::chrono::steady_clock::now();
-  OdometryResult result;
-  result.stamp_s = stamp_s;
-  result.points_in = static_cast<int>(scan.size());
-
+LidarOdometry::ScanStep LidarOdometry::predict(double stamp_s) const {
   // Constant-velocity prediction over the time since the last scan.
-  double dt = scans_ > 0 ? stamp_s - prev_stamp_s_ : config_.sweep_period_s;
-  if (!(dt > 0.0 && dt <= 1.0)) dt = config_.sweep_period_s;
-  const Eigen::Isometry3d T_pred = scans_ > 0 ? T_world_prev_ * expSE3(twist_per_s_ * dt) : T_world_prev_;
+  ScanStep step;
+  step.dt_s = scans_ > 0 ? stamp_s - prev_stamp_s_ : config_.sweep_period_s;
+  if (!(step.dt_s > 0.0 && step.dt_s <= 1.0)) step.dt_s = config_.sweep_period_s;
+  step.T_world_pred = scans_ > 0 ? T_world_prev_ * expSE3(twist_per_s_ * step.dt_s) : T_world_prev_;
+  step.T_world_ego = step.T_world_pred;
+  return step;
+}
 
-  const bool consistent = scan.consistent();
-  if (consistent) selectStaticPoints(scan, dynamic_boxes_sensor, &result);
-  if (!consistent) {
+void LidarOdometry::selectAndDeskew(const PointCloud& scan, const std::vector<Box3>& boxes,
+                                    OdometryResult* result) {
+  if (scan.consistent()) {
+    selectStaticPoints(scan, boxes, result);
+  } else {
     valid_idx_.clear();
     frame_idx_.clear();
   }
-  result.points_used = static_cast<int>(frame_idx_.size());
+  result->points_used = static_cast<int>(frame_idx_.size());
+  if (!frame_idx_.empty()) prepareSource(scan, twist_per_s_);
+}
 
-  Eigen::Isometry3d T = T_pred;
-  Matrix6d icp_cov = Matrix6d::Zero();
-  bool registered = false;
-  bool update_map = false;
+void LidarOdometry::keepFirstScan(const PointCloud& scan, const Eigen::Isometry3d& T_world_pred) {
+  first_raw_.clear();
+  first_times_s_.clear();
+  for (const int i : valid_idx_) {
+    first_raw_.push_back(scan.xyz_m[static_cast<std::size_t>(i)]);
+    if (scan.time_offset_s.size() == scan.size())
+      first_times_s_.push_back(scan.time_offset_s[static_cast<std::size_t>(i)]);
+  }
+  T_world_first_ = T_world_pred;
+}
+
+IcpOptions LidarOdometry::icpOptions(double sigma, double max_correspondence_m) const {
+  IcpOptions options;
+  options.max_iterations = config_.max_iterations;
+  options.point_to_plane = config_.point_to_plane;
+  options.convergence_tolerance = config_.convergence_tolerance;
+  options.min_correspondences = config_.min_correspondences;
+  options.max_correspondence_m = max_correspondence_m;
+  options.kernel_m = std::max(config_.kernel_ratio * sigma, config_.min_kernel_m);
+  options.fine_kernel_m = config_.fine_kernel_m;
+  options.fine_max_correspondence_m = config_.fine_threshold_m;
+  // The prior needs a velocity measured between two registered scans.
+  options.motion_prior_weight = twist_measured_ ? config_.motion_prior_weight : 0.0;
+  options.motion_prior_lever_m = config_.motion_prior_lever_m;
+  return options;
+}
+
+void LidarOdometry::refineWithDeskew(const PointCloud& scan, const ScanStep& step, const IcpOptions& options,
+                                     IcpResult* icp, OdometryResult* result) {
+  const bool timed = config_.deskew && scan.time_offset_s.size() == scan.size();
+  // Refinement passes start at the estimate, so only the narrow stage runs.
+  IcpOptions fine = options;
+  if (config_.fine_kernel_m > 0.0) {
+    fine.kernel_m = std::min(options.kernel_m, config_.fine_kernel_m);
+    fine.max_correspondence_m = std::min(options.max_correspondence_m, config_.fine_threshold_m);
+  }
+  for (int pass = 0; pass < config_.deskew_refinements && timed && icp->registered(); ++pass) {
+    // Re-deskew with the velocity this registration implies, then refine from its estimate,
+    // unless the velocity barely changed (the sweep would move by under the set distance).
+    const Vector6d twist = logSE3(T_world_prev_.inverse() * icp->T_world_ego) / step.dt_s;
+    const Vector6d change = twist - deskew_twist_;
+    const double smear_m =
+        config_.sweep_period_s * (change.head<3>().norm() + kTypicalRange_m * change.tail<3>().norm());
+    const bool restart = scans_ == 1 && !first_times_s_.empty();
+    if (!restart && smear_m < config_.deskew_refine_min_change_m) break;
+    if (restart) restartMapFromFirstScan(twist);
+    prepareSource(scan, twist);
+    *icp = alignScanToMap(source_ego_, local_map_, icp->T_world_ego, fine, &step.T_world_pred);
+    result->iterations += icp->iterations;
+  }
+}
+
+void LidarOdometry::registerAndRefine(const PointCloud& scan, ScanStep& step, OdometryResult* result) {
   const double sigma = threshold_.sigma();
-  result.threshold_m = config_.threshold_ratio * sigma;
+  result->threshold_m = config_.threshold_ratio * sigma;
   if (frame_idx_.empty()) {
-    result.status = OdometryStatus::kEmptyScan;
+    result->status = OdometryStatus::kEmptyScan;
   } else if (local_map_.empty()) {
     // First scan (or the map was lost): it defines the map at the predicted pose.
-    prepareSource(scan, twist_per_s_);
-    result.status = OdometryStatus::kFirstScan;
-    update_map = true;
-    registered = true;
-    if (scans_ == 0) {
-      first_raw_.clear();
-      first_times_s_.clear();
-      for (const int i : valid_idx_) {
-        first_raw_.push_back(scan.xyz_m[static_cast<std::size_t>(i)]);
-        if (scan.time_offset_s.size() == scan.size())
-          first_times_s_.push_back(scan.time_offset_s[static_cast<std::size_t>(i)]);
-      }
-      T_world_first_ = T_pred;
-    }
+    result->status = OdometryStatus::kFirstScan;
+    step.update_map = true;
+    step.registered = true;
+    if (scans_ == 0) keepFirstScan(scan, step.T_world_pred);
   } else {
-    prepareSource(scan, twist_per_s_);
-    IcpOptions options;
-    options.max_iterations = config_.max_iterations;
-    options.point_to_plane = config_.point_to_plane;
-    options.convergence_tolerance = config_.convergence_tolerance;
-    options.min_correspondences = config_.min_correspondences;
-    options.max_correspondence_m = result.threshold_m;
-    options.kernel_m = std::max(config_.kernel_ratio * sigma, config_.min_kernel_m);
-    options.fine_kernel_m = config_.fine_kernel_m;
-    options.fine_max_correspondence_m = config_.fine_threshold_m;
-    // The prior needs a velocity measured between two registered scans.
-    options.motion_prior_weight = twist_measured_ ? config_.motion_prior_weight : 0.0;
-    options.motion_prior_lever_m = config_.motion_prior_lever_m;
-    IcpResult icp = alignScanToMap(source_ego_, local_map_, T_pred, options);
-    result.iterations = icp.iterations;
-    const bool timed = config_.deskew && scan.time_offset_s.size() == scan.size();
-    // Refinement passes start at the estimate, so only the narrow stage runs.
-    IcpOptions fine = options;
-    if (config_.fine_kernel_m > 0.0) {
-      fine.kernel_m = std::min(options.kernel_m, config_.fine_kernel_m);
-      fine.max_correspondence_m = std::min(options.max_correspondence_m, config_.fine_threshold_m);
-    }
-    for (int pass = 0; pass < config_.deskew_refinements && timed && icp.registered(); ++pass) {
-      // Re-deskew with the velocity this registration implies, then refine from its estimate,
-      // unless the velocity barely changed (the sweep would move by under the set distance).
-      const Vector6d twist = logSE3(T_world_prev_.inverse() * icp.T_world_ego) / dt;
-      const Vector6d change = twist - deskew_twist_;
-      const double smear_m =
-          config_.sweep_period_s * (change.head<3>().norm() + kTypicalRange_m * change.tail<3>().norm());
-      const bool restart = scans_ == 1 && !first_times_s_.empty();
-      if (!restart && smear_m < config_.deskew_refine_min_change_m) break;
-      if (restart) restartMapFromFirstScan(twist);
-      prepareSource(scan, twist);
-      icp = alignScanToMap(source_ego_, local_map_, icp.T_world_ego, fine, &T_pred);
-      result.iterations += icp.iterations;
-    }
-    result.inliers = icp.inliers;
-    result.status = statusOf(icp.status);
-    registered = icp.registered();
-    update_map = registered;
-    if (registered) {
-      T = icp.T_world_ego;
-      icp_cov = icp.covariance_ego;
-      threshold_.update(T_pred.inverse() * T, (T_world_prev_.inverse() * T).translation().norm());
+    const IcpOptions options = icpOptions(sigma, result->threshold_m);
+    IcpResult icp = alignScanToMap(source_ego_, local_map_, step.T_world_pred, options);
+    result->iterations = icp.iterations;
+    refineWithDeskew(scan, step, options, &icp, result);
+    result->inliers = icp.inliers;
+    result->status = statusOf(icp.status);
+    step.registered = icp.registered();
+    step.update_map = step.registered;
+    if (step.registered) {
+      step.T_world_ego = icp.T_world_ego;
+      step.icp_covariance = icp.covariance_ego;
+      threshold_.update(step.T_world_pred.inverse() * step.T_world_ego,
+                        (T_world_prev_.inverse() * step.T_world_ego).translation().norm());
     }
   }
-  result.converged = result.status == OdometryStatus::kOk || result.status == OdometryStatus::kFirstScan;
-  result.T_world_ego = T;
+  result->converged = result->status == OdometryStatus::kOk || result->status == OdometryStatus::kFirstScan;
+  result->T_world_ego = step.T_world_ego;
+}
 
-  keyframes_.addFrame(T, stepCovariance(icp_cov, registered), stamp_s, registered, &result);
-  if (update_map) insertIntoMaps(scan, T, result.is_keyframe);
-  if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / dt;
+void LidarOdometry::commit(const PointCloud& scan, double stamp_s, const ScanStep& step,
+                           OdometryResult* result) {
+  const Eigen::Isometry3d& T = step.T_world_ego;
+  const bool registered = step.registered;
+  keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered), stamp_s, registered, result);
+  if (step.update_map) insertIntoMaps(scan, T, result->is_keyframe);
+  if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / step.dt_s;
   twist_measured_ = scans_ > 0 && registered && prev_registered_ &&
-                    result.status != OdometryStatus::kFirstScan;
+                    result->status != OdometryStatus::kFirstScan;
   prev_registered_ = registered;
   if (!twist_per_s_.allFinite()) twist_per_s_.setZero();
   if (scans_ >= 1) {
@@ -259,6 +274,18 @@ OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_
   T_world_prev_ = T;
   prev_stamp_s_ = stamp_s;
   ++scans_;
+}
+
+OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_s,
+                                           const std::vector<Box3>& dynamic_boxes_sensor) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OdometryResult result;
+  result.stamp_s = stamp_s;
+  result.points_in = static_cast<int>(scan.size());
+  ScanStep step = predict(stamp_s);
+  selectAndDeskew(scan, dynamic_boxes_sensor, &result);
+  registerAndRefine(scan, step, &result);
+  commit(scan, stamp_s, step, &result);
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

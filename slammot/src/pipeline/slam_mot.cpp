@@ -36,6 +36,13 @@ SlamMotConfig prepared(SlamMotConfig c) {
   return c;
 }
 
+/// What the tracking step gets from the pose step: the given pose, or the odometry of the scan.
+struct EgoInput {
+  const Eigen::Isometry3d* given = nullptr;  ///< Set: tracking-only replay, no odometry.
+  OdometryResult odometry;                   ///< Without `given`: this frame's registration.
+  Eigen::Isometry3d T_pred = Eigen::Isometry3d::Identity();  ///< Without `given`: the prediction.
+};
+
 }  // namespace
 
 struct SlamMot::Impl {
@@ -56,6 +63,9 @@ struct SlamMot::Impl {
     return predictEgoConstantVelocity(poses.front(), poses.back(), stamp_s);
   }
 
+  EgoInput pose(const Frame& frame, const Eigen::Isometry3d* given, SlamMotFrameResult& out);
+  void track(const Frame& frame, const EgoInput& ego, SlamMotFrameResult& out);
+
   SlamMotConfig config;
   LidarOdometry odometry;
   std::unique_ptr<JointBackend> backend;  ///< Joint methods.
@@ -66,6 +76,57 @@ struct SlamMot::Impl {
   std::vector<TrackOutput> last_tracks;
   double last_tracks_stamp_s = 0.0;
 };
+
+/// The given pose, or the scan registered from the prediction with the dynamic boxes removed.
+EgoInput SlamMot::Impl::pose(const Frame& frame, const Eigen::Isometry3d* given, SlamMotFrameResult& out) {
+  EgoInput ego;
+  if (given != nullptr) {
+    ego.given = given;
+    out.odometry_converged = true;
+    out.is_keyframe = true;
+    return ego;
+  }
+  const auto t_odo = Clock::now();
+  ego.T_pred = backend ? backend->predictEgo(frame.stamp_s) : predictedPose(frame.stamp_s);
+  std::vector<Box3> boxes;
+  if (config.remove_dynamic_points) {
+    const DynamicBoxOptions opt{config.dynamic_boxes_from_tracks, config.dynamic_boxes_from_detections,
+                                config.dynamic_min_detection_confidence, config.dynamic_track_min_speed_mps};
+    boxes = dynamicBoxesSensor(last_tracks, last_tracks_stamp_s, frame.detections, frame.stamp_s, ego.T_pred, opt);
+  }
+  ego.odometry = odometry.registerScan(frame.points, frame.stamp_s, boxes);
+  last_odometry = ego.odometry;
+  out.timings.odometry_ms = msSince(t_odo);
+  out.odometry_converged = ego.odometry.converged;
+  out.is_keyframe = ego.odometry.is_keyframe;
+  return ego;
+}
+
+/// Tracking on that pose: the joint graph (which corrects it) or the tracker (which keeps it).
+void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameResult& out) {
+  if (backend) {
+    JointStepResult r =
+        ego.given != nullptr
+            ? backend->stepWithGivenPose(*ego.given, frame.detections, frame.index, frame.stamp_s)
+            : backend->step(ego.odometry, frame.detections, frame.index);
+    out.T_world_ego = r.T_world_ego;
+    if (ego.given == nullptr) out.ego_covariance = r.ego_covariance;
+    out.solve_ok = r.solve_ok;
+    out.tracks = std::move(r.tracks);
+    out.timings.association_ms = r.association_ms;
+    out.timings.solve_ms = r.solve_ms;
+    return;
+  }
+  if (ego.given != nullptr) {
+    out.T_world_ego = *ego.given;
+  } else {
+    out.T_world_ego = isValidPose(ego.odometry.T_world_ego) ? ego.odometry.T_world_ego : ego.T_pred;
+    if (chain_covariance) out.ego_covariance = chain_covariance->add(ego.odometry, frame.index, ego.T_pred);
+  }
+  out.tracks = tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
+  out.timings.association_ms = tracker->lastTimings().association_ms;
+  out.timings.solve_ms = tracker->lastTimings().solve_ms;
+}
 
 SlamMot::SlamMot(SlamMotConfig config) : impl_(std::make_unique<Impl>(config)) {}
 SlamMot::~SlamMot() = default;
@@ -86,54 +147,8 @@ SlamMotFrameResult SlamMot::process(const Frame& frame, const Eigen::Isometry3d*
   SlamMotFrameResult out;
   out.frame_index = frame.index;
   out.stamp_s = frame.stamp_s;
+  m.track(frame, m.pose(frame, T_world_ego_override, out), out);
 
-  if (T_world_ego_override != nullptr) {
-    out.odometry_converged = true;
-    out.is_keyframe = true;
-    if (m.backend) {
-      JointStepResult r = m.backend->stepWithGivenPose(*T_world_ego_override, frame.detections, frame.index,
-                                                       frame.stamp_s);
-      out.T_world_ego = r.T_world_ego;
-      out.solve_ok = r.solve_ok;
-      out.tracks = std::move(r.tracks);
-      out.timings.association_ms = r.association_ms;
-      out.timings.solve_ms = r.solve_ms;
-    } else {
-      out.T_world_ego = *T_world_ego_override;
-      out.tracks = m.tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
-      out.timings.association_ms = m.tracker->lastTimings().association_ms;
-      out.timings.solve_ms = m.tracker->lastTimings().solve_ms;
-    }
-  } else {
-    const auto t_odo = Clock::now();
-    const Eigen::Isometry3d T_pred = m.backend ? m.backend->predictEgo(frame.stamp_s) : m.predictedPose(frame.stamp_s);
-    std::vector<Box3> boxes;
-    if (m.config.remove_dynamic_points) {
-      const DynamicBoxOptions opt{m.config.dynamic_boxes_from_tracks, m.config.dynamic_boxes_from_detections,
-                                  m.config.dynamic_min_detection_confidence, m.config.dynamic_track_min_speed_mps};
-      boxes = dynamicBoxesSensor(m.last_tracks, m.last_tracks_stamp_s, frame.detections, frame.stamp_s, T_pred, opt);
-    }
-    const OdometryResult odo = m.odometry.registerScan(frame.points, frame.stamp_s, boxes);
-    m.last_odometry = odo;
-    out.timings.odometry_ms = msSince(t_odo);
-    out.odometry_converged = odo.converged;
-    out.is_keyframe = odo.is_keyframe;
-    if (m.backend) {
-      JointStepResult r = m.backend->step(odo, frame.detections, frame.index);
-      out.T_world_ego = r.T_world_ego;
-      out.ego_covariance = r.ego_covariance;
-      out.solve_ok = r.solve_ok;
-      out.tracks = std::move(r.tracks);
-      out.timings.association_ms = r.association_ms;
-      out.timings.solve_ms = r.solve_ms;
-    } else {
-      out.T_world_ego = isValidPose(odo.T_world_ego) ? odo.T_world_ego : T_pred;
-      if (m.chain_covariance) out.ego_covariance = m.chain_covariance->add(odo, frame.index, T_pred);
-      out.tracks = m.tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
-      out.timings.association_ms = m.tracker->lastTimings().association_ms;
-      out.timings.solve_ms = m.tracker->lastTimings().solve_ms;
-    }
-  }
   m.poses.push_back({frame.stamp_s, out.T_world_ego});
   if (m.poses.size() > 2) m.poses.erase(m.poses.begin());
   // Every confirmed track (coasting ones too) keeps its points out of the odometry; what is

@@ -1,8 +1,8 @@
 #include "slammot/tracking/factor_graph_tracker.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -10,6 +10,7 @@
 #include <ceres/solver.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/tracking/association_rounds.hpp"
 
 namespace slammot {
 namespace {
@@ -80,27 +81,25 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
                      ego_blocks_.back().data());
   while (ego_blocks_.size() > window_.frames().size()) ego_blocks_.pop_front();
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = config_.solver_max_iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  for (int round = 0; round < std::max(1, config_.max_association_rounds); ++round) {
-    ceres::Problem problem;
-    for (EgoPoseBlock& ego : ego_blocks_) {
-      problem.AddParameterBlock(ego.data(), kEgoPoseSize);
-      problem.SetParameterBlockConstant(ego.data());  // tracking-only: the pose stream is given
-    }
-    window_.addToProblem(problem);
-    if (problem.NumResidualBlocks() == 0) break;
-    const auto t_solve = Clock::now();
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
-    timings_.solve_ms += msSince(t_solve);
-    ++timings_.solve_rounds;
-    if (!window_.resolveAssociations()) break;
-  }
+  const AssociationRoundHooks hooks{
+      [this](ceres::Problem& problem) {
+        for (EgoPoseBlock& ego : ego_blocks_) {
+          problem.AddParameterBlock(ego.data(), kEgoPoseSize);
+          problem.SetParameterBlockConstant(ego.data());  // tracking-only: the pose stream is given
+        }
+        window_.addToProblem(problem);
+        return problem.NumResidualBlocks() > 0;
+      },
+      [](const ceres::Solver::Options& options, ceres::Problem& problem) {
+        ceres::Solver::Summary summary;
+        ceres::Solve(options, &problem, &summary);
+        return RoundVerdict::kAccepted;
+      },
+      {}};
+  const AssociationRoundsResult rounds =
+      runAssociationRounds(window_, config_.solver_max_iterations, config_.max_association_rounds, hooks);
+  timings_.solve_ms = rounds.solve_ms;
+  timings_.solve_rounds = rounds.solve_rounds;
   manager_.step(window_);
 
   std::vector<TrackOutput> out;

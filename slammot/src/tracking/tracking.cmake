@@ -1,6 +1,7 @@
 # Tracking area of the core (issue 6): CTRV, confidences, max-mixture factor graph, baselines.
 target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ab3dmot_tracker.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/association_rounds.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ctrv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detection_covariance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/duplicate_tracks.cpp

@@ -8,6 +8,8 @@ namespace slammot {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
+/// The skew-symmetric matrix of v: hat(v) w = v x w.
+Eigen::Matrix3d hat(const Eigen::Vector3d& v);
 /// Pose from translation and roll/pitch/yaw (rotation = Rz(yaw) Ry(pitch) Rx(roll)).
 Eigen::Isometry3d poseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
 /// Exponential map of [rho; phi] (translation part first) to SE(3).

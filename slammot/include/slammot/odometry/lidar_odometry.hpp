@@ -14,6 +14,7 @@
 #include "slammot/odometry/keyframe_tracker.hpp"
 #include "slammot/odometry/odometry_config.hpp"
 #include "slammot/odometry/odometry_result.hpp"
+#include "slammot/odometry/scan_to_map_icp.hpp"
 #include "slammot/odometry/static_map.hpp"
 #include "slammot/odometry/voxel_downsample.hpp"
 #include "slammot/odometry/voxel_hash_map.hpp"
@@ -47,6 +48,26 @@ class LidarOdometry {
   int numKeyframes() const { return keyframes_.numKeyframes(); }
 
  private:
+  /// One scan's registration state, from the prediction to the commit.
+  struct ScanStep {
+    double dt_s = 0.0;  ///< Since the last scan (the sweep period when implausible).
+    Eigen::Isometry3d T_world_pred = Eigen::Isometry3d::Identity();  ///< Constant-velocity guess.
+    Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();   ///< Result; pred if unregistered.
+    Matrix6d icp_covariance = Matrix6d::Zero();
+    bool registered = false;
+    bool update_map = false;
+  };
+
+  // registerScan's steps, in order.
+  ScanStep predict(double stamp_s) const;
+  void selectAndDeskew(const PointCloud& scan, const std::vector<Box3>& boxes, OdometryResult* result);
+  void registerAndRefine(const PointCloud& scan, ScanStep& step, OdometryResult* result);
+  void commit(const PointCloud& scan, double stamp_s, const ScanStep& step, OdometryResult* result);
+
+  void keepFirstScan(const PointCloud& scan, const Eigen::Isometry3d& T_world_pred);
+  IcpOptions icpOptions(double sigma, double max_correspondence_m) const;
+  void refineWithDeskew(const PointCloud& scan, const ScanStep& step, const IcpOptions& options, IcpResult* icp,
+                        OdometryResult* result);
   void selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes, OdometryResult* result);
   void prepareSource(const PointCloud& scan, const Vector6d& twist_per_s);
   void restartMapFromFirstScan(const Vector6d& twist_per_s);
