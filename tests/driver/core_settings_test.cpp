@@ -43,8 +43,8 @@ SlamMotConfig applied(const std::string& tracker, const std::string& odometry = 
 TEST(CoreSettings, EmptyBlocksKeepTheMethodDefaults) {
   const SlamMotConfig c = applied("", "", "", PipelineMethod::kConfPred);
   const SlamMotConfig d = slamMotConfigFor(PipelineMethod::kConfPred);
-  EXPECT_EQ(c.tracker.beta, d.tracker.beta);
-  EXPECT_FALSE(c.tracker.use_detection_covariance);  // conf-pred's default survives
+  EXPECT_EQ(c.tracker.confidence.beta, d.tracker.confidence.beta);
+  EXPECT_FALSE(c.tracker.confidence.use_detection_covariance);  // conf-pred's default survives
   EXPECT_EQ(c.odometry.voxel_size_m, d.odometry.voxel_size_m);
   EXPECT_EQ(c.joint.window_keyframes, d.joint.window_keyframes);
 }
@@ -56,9 +56,9 @@ TEST(CoreSettings, FieldsOfEveryTypeAndNestedBlocksLand) {
       "process_noise.sigma_omega_radps_per_sqrt_s: 0.7\n"
       "ab3dmot: {min_hits: 1, iou_threshold: 0.1}\n",
       "voxel_size_m: 0.8\ndeskew: false\n", "window_keyframes: 12\n");
-  EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
+  EXPECT_DOUBLE_EQ(c.tracker.confidence.beta, 20.0);
   EXPECT_EQ(c.tracker.classes.car.confirm_hits, 2);
-  EXPECT_FALSE(c.tracker.class_aware);
+  EXPECT_FALSE(c.tracker.lifecycle.class_aware);
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.45);
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_across_ray_m, 0.20);  // untouched neighbour
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.process_noise.sigma_omega_radps_per_sqrt_s, 0.7);
@@ -89,6 +89,11 @@ std::map<std::string, std::vector<std::string>> headerFields(const std::string& 
 TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
   const std::map<std::string, std::pair<std::string, std::string>> blocks = {
       {"TrackerConfig", {"tracker", ""}},
+      {"ConfidenceConfig", {"tracker", ""}},  // the groups' YAML names are flat
+      {"GateConfig", {"tracker", ""}},
+      {"LifecycleConfig", {"tracker", ""}},
+      {"WindowConfig", {"tracker", ""}},
+      {"UnknownEgoConfig", {"tracker", "unknown_ego_"}},
       {"DetectionNoiseConfig", {"tracker", "detection_noise."}},
       {"CtrvNoiseConfig", {"tracker", "process_noise."}},
       {"ClassModel", {"tracker", "classes.cyclist."}},
@@ -96,8 +101,8 @@ TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
       {"OdometryConfig", {"odometry", ""}},
       {"JointConfig", {"joint", ""}}};
   std::size_t checked = 0;
-  for (const char* header : {"tracking/tracker_config.hpp", "odometry/odometry_config.hpp",
-                             "joint/joint_config.hpp"}) {
+  for (const char* header : {"tracking/tracker_config.hpp", "tracking/class_model.hpp",
+                             "odometry/odometry_config.hpp", "joint/joint_config.hpp"}) {
     for (const auto& [name, fields] : headerFields(header)) {
       ASSERT_TRUE(blocks.count(name)) << header << ": struct " << name;
       const auto& [block, prefix] = blocks.at(name);
@@ -175,14 +180,14 @@ TEST(ValidateTrackerConfig, DefaultsPassAndEachRuleNamesItsField) {
                                 TrackerMethod::kFg3dmot, TrackerMethod::kAb3dmot})
     EXPECT_NO_THROW(validateTrackerConfig(trackerConfigFor(m)));
   TrackerConfig c = trackerConfigFor(TrackerMethod::kConf);
-  c.alpha = 2.0;
+  c.confidence.alpha = 2.0;
   EXPECT_EQ(errorOf([&] { validateTrackerConfig(c); }), "tracker.alpha must be in [0, 1] (got 2)");
   c = trackerConfigFor(TrackerMethod::kConf);
-  c.min_covariance_scale = 100.0;
+  c.confidence.min_covariance_scale = 100.0;
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("max_covariance_scale"),
             std::string::npos);
   c = trackerConfigFor(TrackerMethod::kConf);
-  c.window_frames = 1;
+  c.window.window_frames = 1;
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("tracker.window_frames"),
             std::string::npos);
   c = trackerConfigFor(TrackerMethod::kConf);
@@ -206,7 +211,7 @@ TEST(CoreSettings, SetOverridesReachTheBlocks) {
   coreBlockYaml(core, nested.block) = setYamlKey("beta: 10\n", nested.path, nested.value, "--set");
   SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
   applyCoreSettings(core, "--set", c);
-  EXPECT_DOUBLE_EQ(c.tracker.beta, 10.0);
+  EXPECT_DOUBLE_EQ(c.tracker.confidence.beta, 10.0);
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.5);
   EXPECT_FALSE(isCoreBlock("detector"));
   EXPECT_THROW(coreBlockYaml(core, "detector"), std::invalid_argument);
@@ -233,7 +238,7 @@ TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
   const sim::Scenario s = sim::loadScenario(dir / "scenario.yaml");
   const SlamMotConfig c = coreConfigFor(
       PipelineMethod::kConf, {s.tracker_yaml, s.odometry_yaml, s.joint_yaml}, s.file.string());
-  EXPECT_DOUBLE_EQ(c.tracker.beta, 20.0);
+  EXPECT_DOUBLE_EQ(c.tracker.confidence.beta, 20.0);
   EXPECT_EQ(c.tracker.ab3dmot.min_hits, 2);
   EXPECT_DOUBLE_EQ(c.odometry.voxel_size_m, 0.9);
   EXPECT_EQ(c.joint.window_keyframes, 9);

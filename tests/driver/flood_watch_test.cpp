@@ -36,9 +36,9 @@ TEST(FloodWatch, NamesTheStreamFrameAndCountOnce) {
 
 TEST(FloodWatch, DefaultLimitIsValidAndInvalidLimitsAreRejected) {
   TrackerConfig c;
-  EXPECT_GE(c.flood_warning_detections, 1);
+  EXPECT_GE(c.window.flood_warning_detections, 1);
   EXPECT_NO_THROW(validateTrackerConfig(c));
-  c.flood_warning_detections = 0;
+  c.window.flood_warning_detections = 0;
   EXPECT_THROW(validateTrackerConfig(c), std::invalid_argument);
 }
 

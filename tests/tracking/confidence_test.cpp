@@ -28,13 +28,13 @@ TEST(PredictionConfidence, SteadyMatchesTendToTheDetectionConfidence) {
 
 TEST(DetectionCovariance, ScaleIsOneMinusConfidenceTimesBetaClamped) {
   TrackerConfig c = trackerConfigFor(TrackerMethod::kConf);
-  EXPECT_NEAR(detectionCovarianceScale(c, 0.9), 8.0, 1e-12);
-  EXPECT_NEAR(detectionCovarianceScale(c, 0.5), 40.0, 1e-12);
-  EXPECT_NEAR(detectionCovarianceScale(c, 0.0), 80.0, 1e-12);
-  EXPECT_NEAR(detectionCovarianceScale(c, 0.9999), c.min_covariance_scale, 1e-12);
-  EXPECT_NEAR(detectionCovarianceScale(c, -3.0), 80.0, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.9), 8.0, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.5), 40.0, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.0), 80.0, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.9999), c.confidence.min_covariance_scale, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, -3.0), 80.0, 1e-12);
   const TrackerConfig pred = trackerConfigFor(TrackerMethod::kConfPred);
-  EXPECT_DOUBLE_EQ(detectionCovarianceScale(pred, 0.3), 1.0);  // Sigma_j = Gamma
+  EXPECT_DOUBLE_EQ(detectionCovarianceScale(pred.confidence, 0.3), 1.0);  // Sigma_j = Gamma
 }
 
 TEST(DetectionCovariance, BaseCovarianceIsAlignedWithTheRay) {
@@ -63,16 +63,16 @@ TEST(TrackerMethods, NamesRoundTripAndPresetsDiffer) {
   EXPECT_FALSE(parseTrackerMethod("Conf").has_value());
   EXPECT_FALSE(parseTrackerMethod("").has_value());
   const auto conf = trackerConfigFor(TrackerMethod::kConf);
-  EXPECT_TRUE(conf.use_prediction_confidence && conf.use_detection_covariance);
-  EXPECT_DOUBLE_EQ(conf.alpha, 0.03);
-  EXPECT_DOUBLE_EQ(conf.beta, 80.0);
-  EXPECT_DOUBLE_EQ(conf.gate_sigma, 6.5);
+  EXPECT_TRUE(conf.confidence.use_prediction_confidence && conf.confidence.use_detection_covariance);
+  EXPECT_DOUBLE_EQ(conf.confidence.alpha, 0.03);
+  EXPECT_DOUBLE_EQ(conf.confidence.beta, 80.0);
+  EXPECT_DOUBLE_EQ(conf.gate.gate_sigma, 6.5);
   EXPECT_EQ(conf.classes.car.max_missed_frames, 12);
   const auto pred = trackerConfigFor(TrackerMethod::kConfPred);
-  EXPECT_TRUE(pred.use_prediction_confidence && !pred.use_detection_covariance);
+  EXPECT_TRUE(pred.confidence.use_prediction_confidence && !pred.confidence.use_detection_covariance);
   const auto fg = trackerConfigFor(TrackerMethod::kFg3dmot);
-  EXPECT_FALSE(fg.use_prediction_confidence || fg.use_detection_covariance ||
-               fg.weight_by_detection_confidence);
+  EXPECT_FALSE(fg.confidence.use_prediction_confidence || fg.confidence.use_detection_covariance ||
+               fg.confidence.weight_by_detection_confidence);
   const auto ab = trackerConfigFor(TrackerMethod::kAb3dmot);
   EXPECT_EQ(ab.ab3dmot.min_hits, 3);
   EXPECT_EQ(ab.ab3dmot.max_age_frames, 2);

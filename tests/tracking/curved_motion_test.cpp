@@ -143,9 +143,9 @@ TEST(UnknownEgoMotion, WidensEveryClassModelToTheFloorsAndKeepsWiderValues) {
   cfg.classes.cyclist.prediction_gate_max_sigma_m = 3.0;
   const TrackerConfig w = withUnknownEgoMotion(cfg);
   for (const ClassModel* m : {&w.classes.car, &w.classes.pedestrian, &w.classes.cyclist}) {
-    EXPECT_GE(m->process_noise.sigma_xy_m_per_sqrt_s, cfg.unknown_ego_sigma_xy_m_per_sqrt_s);
-    EXPECT_GE(m->prediction_gate_max_sigma_m, cfg.unknown_ego_gate_max_sigma_m);
-    EXPECT_GE(m->prediction_gate_accel_across_mps2, cfg.unknown_ego_gate_accel_across_mps2);
+    EXPECT_GE(m->process_noise.sigma_xy_m_per_sqrt_s, cfg.unknown_ego.sigma_xy_m_per_sqrt_s);
+    EXPECT_GE(m->prediction_gate_max_sigma_m, cfg.unknown_ego.gate_max_sigma_m);
+    EXPECT_GE(m->prediction_gate_accel_across_mps2, cfg.unknown_ego.gate_accel_across_mps2);
   }
   EXPECT_DOUBLE_EQ(w.classes.cyclist.prediction_gate_max_sigma_m, 3.0);
   EXPECT_DOUBLE_EQ(w.classes.car.prediction_gate_accel_along_mps2,

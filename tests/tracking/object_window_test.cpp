@@ -40,10 +40,10 @@ TEST(ObjectWindow, GraphSizeIsFlatInSequenceLength) {
     sizes.push_back(tracker.window().lastResidualBlockCount());
   }
   // 4 tracks x (W-1) x (motion + velocity + perception) once the window is full.
-  const int expected = 4 * (cfg.window_frames - 1) * 3;
+  const int expected = 4 * (cfg.window.window_frames - 1) * 3;
   EXPECT_EQ(sizes[15], expected);
   EXPECT_EQ(sizes[39], expected);
-  EXPECT_EQ(tracker.window().frames().size(), static_cast<std::size_t>(cfg.window_frames));
+  EXPECT_EQ(tracker.window().frames().size(), static_cast<std::size_t>(cfg.window.window_frames));
 }
 
 TEST(ObjectWindow, EgoBlockCanBeAVariableOfTheSameProblem) {

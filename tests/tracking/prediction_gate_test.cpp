@@ -59,8 +59,8 @@ TEST(PredictionGate, GrowsWithTheFramesSinceTheLastUpdate) {
   const Detection d = detectionAt(20.0, 1.4, 0.95);  // 1.4 m across the predicted track
   const double fresh = predictionGateCost(cfg, trackAt(0.9), d, ego.data());
   const double coasted = predictionGateCost(cfg, trackAt(0.2), d, ego.data());
-  EXPECT_GT(fresh, cfg.prediction_gate_chi2);    // one frame after an update: a neighbour
-  EXPECT_LT(coasted, cfg.prediction_gate_chi2);  // after 8 missed frames: within reach
+  EXPECT_GT(fresh, cfg.gate.prediction_gate_chi2);    // one frame after an update: a neighbour
+  EXPECT_LT(coasted, cfg.gate.prediction_gate_chi2);  // after 8 missed frames: within reach
 }
 
 TEST(PredictionGate, DoubtedDetectionsDoNotWidenIt) {
@@ -70,12 +70,12 @@ TEST(PredictionGate, DoubtedDetectionsDoNotWidenIt) {
   const EgoPoseBlock ego = toEgoPoseBlock(Eigen::Isometry3d::Identity());
   const Track t = trackAt(0.9);
   const Detection clutter = detectionAt(23.0, 0.0, 0.2);
-  EXPECT_GT(predictionGateCost(cfg, t, clutter, ego.data()), cfg.prediction_gate_chi2);
+  EXPECT_GT(predictionGateCost(cfg, t, clutter, ego.data()), cfg.gate.prediction_gate_chi2);
   const Detection near_doubted = detectionAt(20.2, 0.1, 0.2);
   const Detection near_sure = detectionAt(20.2, 0.1, 0.9);
   EXPECT_GT(predictionGateCost(cfg, t, near_doubted, ego.data()),
             predictionGateCost(cfg, t, near_sure, ego.data()));
-  EXPECT_LT(predictionGateCost(cfg, t, near_doubted, ego.data()), cfg.prediction_gate_chi2);
+  EXPECT_LT(predictionGateCost(cfg, t, near_doubted, ego.data()), cfg.gate.prediction_gate_chi2);
 }
 
 TEST(PredictionGate, FusionKeepsATrackFedWithDoubtedDetectionsUncertain) {
@@ -109,7 +109,7 @@ int reportedFramesAfterTheTargetLeft(const TrackerConfig& cfg) {
 
 TEST(PredictionGate, LowConfidenceClutterDoesNotKeepALostTrackAlive) {
   TrackerConfig eq7 = trackerConfigFor(TrackerMethod::kConf);
-  eq7.gate_with_prediction_covariance = false;
+  eq7.gate.gate_with_prediction_covariance = false;
   EXPECT_GT(reportedFramesAfterTheTargetLeft(eq7), 10);  // the ghost the Eq. 7 gate feeds
   EXPECT_EQ(reportedFramesAfterTheTargetLeft(trackerConfigFor(TrackerMethod::kConf)), 0);
 }
@@ -144,7 +144,7 @@ TEST(PredictionGate, SpatialReachContainsEveryAdmittedDetection) {
     const Detection d = detectionAt(20.0 + 6.0 * u(rng), 6.0 * u(rng), 0.05 + 0.9 * std::abs(u(rng)));
     const double dist2 = (d.box_sensor.center_m - Eigen::Vector3d(20.0, 0.0, 0.8)).squaredNorm();
     const double reach2 = reach_scale * (trace_p + detectorNoiseTrace(cfg, d.cls));
-    if (predictionGateCost(cfg, t, d, ego.data()) < cfg.prediction_gate_chi2) {
+    if (predictionGateCost(cfg, t, d, ego.data()) < cfg.gate.prediction_gate_chi2) {
       ++admitted;
       EXPECT_LE(dist2, reach2) << "trial " << trial;
     } else if (dist2 > reach2) {

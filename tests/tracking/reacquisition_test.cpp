@@ -63,7 +63,7 @@ TEST(Reacquisition, WithoutReseatingTheBoxTrailsTheCar) {
   // The window's nodes are all predictions after the gap and its anchor is held: the solve
   // cannot bring the state back to the car, whose box then misses it.
   TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
-  cfg.reacquire_min_misses = 0;
+  cfg.lifecycle.reacquire_min_misses = 0;
   EXPECT_GT(runGap(cfg).max_error_m, 1.0);
 }
 
@@ -86,9 +86,9 @@ double speedAfterAHop(const TrackerConfig& cfg) {
 TEST(Reacquisition, TheReseatedSpeedChangeIsBounded) {
   TrackerConfig cfg = trackerConfigFor(TrackerMethod::kConf);
   // 2 m over the 0.6 s chord from a standstill: the constant-acceleration end speed is 6.7 m/s.
-  EXPECT_LE(speedAfterAHop(cfg), cfg.reacquire_max_accel_mps2 * 0.6 + 1e-9);
+  EXPECT_LE(speedAfterAHop(cfg), cfg.lifecycle.reacquire_max_accel_mps2 * 0.6 + 1e-9);
   EXPECT_GE(speedAfterAHop(cfg), 0.0);  // still tracked
-  cfg.reacquire_max_accel_mps2 = 100.0;
+  cfg.lifecycle.reacquire_max_accel_mps2 = 100.0;
   EXPECT_GT(speedAfterAHop(cfg), 5.0);
 }
 

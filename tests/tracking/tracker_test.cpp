@@ -134,7 +134,7 @@ TEST(Tracker, PredictionConfidenceDecaysAsOneMinusAlphaToTheN) {
   EXPECT_LT(c_last, 1.0);
   for (int n = 1; n <= 12; ++n) {
     ASSERT_EQ(r.outputs[19 + n].size(), 1u);
-    EXPECT_NEAR(r.outputs[19 + n][0].confidence, std::pow(1.0 - cfg.alpha, n) * c_last, 1e-12);
+    EXPECT_NEAR(r.outputs[19 + n][0].confidence, std::pow(1.0 - cfg.confidence.alpha, n) * c_last, 1e-12);
   }
 }
 

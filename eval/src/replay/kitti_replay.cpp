@@ -124,7 +124,7 @@ MethodReplayResult replayMethod(const KittiReplayConfig& config, const std::stri
     // Tracking-only without poses runs in the sensor frame: the ego motion is unknown.
     const bool ego_unknown = !full_mode && in.T_world_ego.empty();
     SlamMot pipeline(ego_unknown ? sensor_frame_config : method_config);
-    FloodWatch flood("sequence " + in.spec.name, method_config.tracker.flood_warning_detections);
+    FloodWatch flood("sequence " + in.spec.name, method_config.tracker.window.flood_warning_detections);
     std::vector<std::vector<TrackOutput>> tracks(static_cast<std::size_t>(in.spec.num_frames));
     std::vector<Eigen::Isometry3d> T_world_ego(tracks.size(), Eigen::Isometry3d::Identity());
     for (int f = 0; f < in.spec.num_frames; ++f) {

@@ -45,25 +45,50 @@ const Table<ClassModel>& classModelFields() {
   return t;
 }
 
-// Every field but `method` (the --method selection) and the nested blocks (handled by name).
-const Table<TrackerConfig>& trackerFields() {
-  using S = TrackerConfig;
+// TrackerConfig's own fields, one table per group; their YAML names stay flat (`tracker.beta`).
+const Table<ConfidenceConfig>& confidenceFields() {
+  using S = ConfidenceConfig;
   static const Table<S> t{
-      SLAMMOT_FIELD(S, alpha), SLAMMOT_FIELD(S, beta), SLAMMOT_FIELD(S, gate_sigma),
+      SLAMMOT_FIELD(S, alpha), SLAMMOT_FIELD(S, beta),
       SLAMMOT_FIELD(S, min_covariance_scale), SLAMMOT_FIELD(S, max_covariance_scale),
       SLAMMOT_FIELD(S, use_prediction_confidence), SLAMMOT_FIELD(S, use_detection_covariance),
-      SLAMMOT_FIELD(S, weight_by_detection_confidence),
-      SLAMMOT_FIELD(S, gate_with_prediction_covariance), SLAMMOT_FIELD(S, prediction_gate_chi2),
-      SLAMMOT_FIELD(S, prediction_gate_min_c_pre), SLAMMOT_FIELD(S, min_detection_confidence),
-      SLAMMOT_FIELD(S, reacquire_min_misses), SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
-      SLAMMOT_FIELD(S, revival_min_confidence),
-      SLAMMOT_FIELD(S, unknown_ego_sigma_xy_m_per_sqrt_s),
-      SLAMMOT_FIELD(S, unknown_ego_gate_max_sigma_m),
-      SLAMMOT_FIELD(S, unknown_ego_gate_accel_across_mps2),
-      SLAMMOT_FIELD(S, size_smoothing), SLAMMOT_FIELD(S, class_aware),
-      SLAMMOT_FIELD(S, correct_yaw_flips), SLAMMOT_FIELD(S, window_frames),
-      SLAMMOT_FIELD(S, solver_max_iterations), SLAMMOT_FIELD(S, max_association_rounds),
-      SLAMMOT_FIELD(S, flood_warning_detections)};
+      SLAMMOT_FIELD(S, weight_by_detection_confidence)};
+  return t;
+}
+
+const Table<GateConfig>& gateFields() {
+  using S = GateConfig;
+  static const Table<S> t{
+      SLAMMOT_FIELD(S, gate_sigma), SLAMMOT_FIELD(S, gate_with_prediction_covariance),
+      SLAMMOT_FIELD(S, prediction_gate_chi2), SLAMMOT_FIELD(S, prediction_gate_min_c_pre),
+      SLAMMOT_FIELD(S, revival_min_confidence)};
+  return t;
+}
+
+const Table<LifecycleConfig>& lifecycleFields() {
+  using S = LifecycleConfig;
+  static const Table<S> t{
+      SLAMMOT_FIELD(S, min_detection_confidence), SLAMMOT_FIELD(S, reacquire_min_misses),
+      SLAMMOT_FIELD(S, reacquire_max_accel_mps2), SLAMMOT_FIELD(S, size_smoothing),
+      SLAMMOT_FIELD(S, class_aware), SLAMMOT_FIELD(S, correct_yaw_flips)};
+  return t;
+}
+
+const Table<WindowConfig>& windowFields() {
+  using S = WindowConfig;
+  static const Table<S> t{
+      SLAMMOT_FIELD(S, window_frames), SLAMMOT_FIELD(S, solver_max_iterations),
+      SLAMMOT_FIELD(S, max_association_rounds), SLAMMOT_FIELD(S, flood_warning_detections)};
+  return t;
+}
+
+// Named with their `unknown_ego_` prefix, as in the YAML.
+const Table<UnknownEgoConfig>& unknownEgoFields() {
+  using S = UnknownEgoConfig;
+  static const Table<S> t{
+      Field<S>{"unknown_ego_sigma_xy_m_per_sqrt_s", &S::sigma_xy_m_per_sqrt_s},
+      Field<S>{"unknown_ego_gate_max_sigma_m", &S::gate_max_sigma_m},
+      Field<S>{"unknown_ego_gate_accel_across_mps2", &S::gate_accel_across_mps2}};
   return t;
 }
 

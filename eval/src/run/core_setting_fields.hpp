@@ -1,7 +1,9 @@
 #pragma once
-// The table behind core_settings.cpp: every settable field of TrackerConfig (with its nested
-// DetectionNoiseConfig, CtrvNoiseConfig, Ab3dmotConfig), OdometryConfig and JointConfig, by its
-// YAML name (= the member's name). Private to eval/src/run.
+// The table behind core_settings.cpp: every settable field of TrackerConfig (its groups
+// ConfidenceConfig, GateConfig, LifecycleConfig, WindowConfig, UnknownEgoConfig, whose YAML names
+// are flat, and its nested DetectionNoiseConfig, CtrvNoiseConfig, Ab3dmotConfig), OdometryConfig
+// and JointConfig, by its YAML name (= the member's name, but for unknown_ego_*). Private to
+// eval/src/run.
 
 #include <variant>
 #include <vector>
@@ -25,7 +27,11 @@ const Table<DetectionNoiseConfig>& detectionNoiseFields();
 const Table<CtrvNoiseConfig>& processNoiseFields();
 const Table<Ab3dmotConfig>& ab3dmotFields();
 const Table<ClassModel>& classModelFields();
-const Table<TrackerConfig>& trackerFields();
+const Table<ConfidenceConfig>& confidenceFields();
+const Table<GateConfig>& gateFields();
+const Table<LifecycleConfig>& lifecycleFields();
+const Table<WindowConfig>& windowFields();
+const Table<UnknownEgoConfig>& unknownEgoFields();
 const Table<OdometryConfig>& odometryFields();
 const Table<JointConfig>& jointFields();
 

@@ -109,10 +109,24 @@ bool setModelKey(const std::string& rel, const YAML::Node& v, const std::string&
   return false;
 }
 
+/// A field of one of TrackerConfig's groups (flat YAML names: `beta`, not `confidence.beta`).
+bool setTrackerField(const std::string& name, const YAML::Node& v, const std::string& where,
+                     const std::string& full, TrackerConfig& c) {
+  return trySet(confidenceFields(), name, v, where, full, c.confidence) ||
+         trySet(gateFields(), name, v, where, full, c.gate) ||
+         trySet(lifecycleFields(), name, v, where, full, c.lifecycle) ||
+         trySet(unknownEgoFields(), name, v, where, full, c.unknown_ego) ||
+         trySet(windowFields(), name, v, where, full, c.window);
+}
+
 const std::vector<std::string>& knownTrackerKeys() {
   static const std::vector<std::string> known = [] {
     std::vector<std::string> k;
-    addNames(trackerFields(), "", k);
+    addNames(confidenceFields(), "", k);
+    addNames(gateFields(), "", k);
+    addNames(lifecycleFields(), "", k);
+    addNames(unknownEgoFields(), "", k);
+    addNames(windowFields(), "", k);
     addNames(ab3dmotFields(), "ab3dmot.", k);
     for (const std::string p : {"", "classes.car.", "classes.pedestrian.", "classes.cyclist."}) {
       addNames(classModelFields(), p, k);
@@ -165,7 +179,7 @@ void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::str
   } else if (key.rfind("ab3dmot.", 0) == 0) {
     known = trySet(ab3dmotFields(), key.substr(8), v, where, full, c.ab3dmot);
   } else {
-    known = trySet(trackerFields(), key, v, where, full, c);
+    known = setTrackerField(key, v, where, full, c);
   }
   if (!known) unknownKey(where, "tracker", key, knownTrackerKeys());
   seen.insert(key);

@@ -13,7 +13,7 @@ class SlamMotRunner : public MethodRunner {
   SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given)
       : name_(std::move(name)),
         poses_given_(poses_given),
-        flood_("the simulated detection stream", config.tracker.flood_warning_detections),
+        flood_("the simulated detection stream", config.tracker.window.flood_warning_detections),
         pipeline_(std::move(config)) {}
 
   const std::string& name() const override { return name_; }

@@ -19,7 +19,7 @@ Eigen::Matrix4d detectorBaseCovariance(const DetectionNoiseConfig& noise,
   return gamma;
 }
 
-double detectionCovarianceScale(const TrackerConfig& config, double c_det) {
+double detectionCovarianceScale(const ConfidenceConfig& config, double c_det) {
   if (!config.use_detection_covariance) return 1.0;  // Sigma_j = Gamma
   const double scale = (1.0 - std::clamp(c_det, 0.0, 1.0)) * config.beta;
   return std::clamp(scale, config.min_covariance_scale, config.max_covariance_scale);
@@ -28,7 +28,7 @@ double detectionCovarianceScale(const TrackerConfig& config, double c_det) {
 Eigen::Matrix4d detectionCovariance(const TrackerConfig& config, ObjectClass cls,
                                     const Eigen::Vector3d& center_sensor_m, double c_det) {
   return detectorBaseCovariance(config.model(cls).detection_noise, center_sensor_m) *
-         detectionCovarianceScale(config, c_det);
+         detectionCovarianceScale(config.confidence, c_det);
 }
 
 }  // namespace slammot

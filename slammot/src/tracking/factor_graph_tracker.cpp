@@ -29,7 +29,7 @@ std::vector<Detection> filterDetections(const TrackerConfig& config,
   out.reserve(detections.size());
   for (const Detection& d : detections) {
     if (!d.box_sensor.allFinite() || !std::isfinite(d.confidence)) continue;
-    if (d.confidence < config.min_detection_confidence) continue;
+    if (d.confidence < config.lifecycle.min_detection_confidence) continue;
     out.push_back(d);
   }
   return out;
@@ -97,7 +97,8 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
       },
       {}};
   const AssociationRoundsResult rounds =
-      runAssociationRounds(window_, config_.solver_max_iterations, config_.max_association_rounds, hooks);
+      runAssociationRounds(window_, config_.window.solver_max_iterations, config_.window.max_association_rounds,
+                           hooks);
   timings_.solve_ms = rounds.solve_ms;
   timings_.solve_rounds = rounds.solve_rounds;
   manager_.step(window_);

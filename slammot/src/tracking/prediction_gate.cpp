@@ -92,14 +92,15 @@ double detectorNoiseTrace(const TrackerConfig& config, ObjectClass cls) {
 
 double predictionGateScale(const TrackerConfig& config, const Track& track) {
   const double c_gate =
-      config.use_prediction_confidence ? std::max(track.c_hat, config.prediction_gate_min_c_pre) : 1.0;
-  return 1.001 * config.prediction_gate_chi2 / c_gate;  // 1.001: rounding margin
+      config.confidence.use_prediction_confidence ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
+                                                  : 1.0;
+  return 1.001 * config.gate.prediction_gate_chi2 / c_gate;  // 1.001: rounding margin
 }
 
 double predictionGateCost(const TrackerConfig& config, const Track& track,
                           const Detection& detection_ego, const double* ego_block) {
   if (track.misses > config.model(track.cls).max_reported_misses &&
-      detection_ego.confidence < config.revival_min_confidence)
+      detection_ego.confidence < config.gate.revival_min_confidence)
     return std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(ego_block);
   const Eigen::Matrix3d R = T_world_ego.linear();
@@ -110,7 +111,9 @@ double predictionGateCost(const TrackerConfig& config, const Track& track,
   e.head<3>() = R.transpose() * (Eigen::Vector3d(n.pose[0], n.pose[1], n.pose[2]) - T_world_ego.translation()) -
                 detection_ego.box_sensor.center_m;
   double yaw_err = angleDiff(n.pose[3], detection_ego.box_sensor.yaw_rad + ego_yaw);
-  if (config.correct_yaw_flips && std::abs(yaw_err) > M_PI / 2.0) yaw_err = angleDiff(yaw_err, M_PI);
+  if (config.lifecycle.correct_yaw_flips && std::abs(yaw_err) > M_PI / 2.0) {
+    yaw_err = angleDiff(yaw_err, M_PI);
+  }
   e(3) = yaw_err;
   Eigen::Matrix4d R4 = Eigen::Matrix4d::Identity();
   R4.topLeftCorner<3, 3>() = R.transpose();
@@ -119,7 +122,8 @@ double predictionGateCost(const TrackerConfig& config, const Track& track,
                             R4 * trackPriorCovariance(config, track) * R4.transpose();
   const double d2 = e.dot(Eigen::LLT<Eigen::Matrix4d>(S).solve(e));
   const double c_gate =
-      config.use_prediction_confidence ? std::max(track.c_hat, config.prediction_gate_min_c_pre) : 1.0;
+      config.confidence.use_prediction_confidence ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
+                                                  : 1.0;
   return c_gate * d2 - 2.0 * std::log(std::clamp(detection_ego.confidence, 1e-6, 1.0));  // Eq. 7'
 }
 

@@ -23,11 +23,13 @@ ObjectPoseBlock detectionPoseWorld(const TrackerConfig& config, const WindowFram
                                    double heading_rad) {
   const Box3 b = detectionWorld(frame, j);
   double yaw = b.yaw_rad;
-  if (config.correct_yaw_flips && std::abs(angleDiff(yaw, heading_rad)) > M_PI / 2.0) yaw = wrapAngle(yaw + M_PI);
+  if (config.lifecycle.correct_yaw_flips && std::abs(angleDiff(yaw, heading_rad)) > M_PI / 2.0) {
+    yaw = wrapAngle(yaw + M_PI);
+  }
   return {b.center_m.x(), b.center_m.y(), b.center_m.z(), yaw};
 }
 
-/// Re-seats a track that takes detection j after a long coast (TrackerConfig::reacquire_min_misses):
+/// Re-seats a track that takes detection j after a long coast (LifecycleConfig::reacquire_min_misses):
 /// the state at the detection, speed and turn rate of the chord from the last update, and a window
 /// restarted from there (its coasted nodes and their fixed anchor are dropped).
 void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
@@ -46,7 +48,7 @@ void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int
     double speed_mps = 2.0 * mean_speed_mps - t.last_update_speed_mps;
     if (mean_speed_mps >= 0.0) speed_mps = std::max(speed_mps, 0.0);
     else speed_mps = std::min(speed_mps, 0.0);
-    const double max_change_mps = config.reacquire_max_accel_mps2 * tau_s;
+    const double max_change_mps = config.lifecycle.reacquire_max_accel_mps2 * tau_s;
     speed_mps = std::clamp(speed_mps, t.last_update_speed_mps - max_change_mps,
                            t.last_update_speed_mps + max_change_mps);
     n.velocity = {speed_mps, angleDiff(z[3], t.last_update_pose[3]) / tau_s};
@@ -62,7 +64,7 @@ void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& f
   t.last_update_speed_mps = t.current().velocity[0];
   t.P_post_world = fusedCovariance(trackPriorCovariance(config, t),
                                    detectionCovarianceWorld(config, d, frame.ego_block));
-  t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.alpha);  // Eq. 7
+  t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.confidence.alpha);  // Eq. 7
   t.last_det_confidence = d.confidence;
   t.last_det_raw_score = d.raw_score;
   t.raw_score_sum += d.raw_score;
@@ -71,7 +73,8 @@ void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& f
   t.confidence_sum += d.confidence;
   t.misses = 0;
   t.current().detection_index = j;
-  t.size_m = (1.0 - config.size_smoothing) * t.size_m + config.size_smoothing * d.box_sensor.size_m();
+  const double w = config.lifecycle.size_smoothing;
+  t.size_m = (1.0 - w) * t.size_m + w * d.box_sensor.size_m();
 }
 
 bool confirms(const ClassModel& m, const Track& t) { return t.hits >= m.confirm_hits; }
@@ -94,7 +97,8 @@ void TrackManager::step(ObjectWindow& window) {
     if (!t.velocity_initialised) continue;
     const int j = ti < assoc.size() ? assoc[ti] : -1;
     if (j >= 0 && !used[j]) {
-      const bool reacquired = config_.reacquire_min_misses > 0 && t.misses >= config_.reacquire_min_misses;
+      const int reacquire_min_misses = config_.lifecycle.reacquire_min_misses;
+      const bool reacquired = reacquire_min_misses > 0 && t.misses >= reacquire_min_misses;
       if (reacquired) reseat(config_, t, frame, j);  // reads the last update: before absorbing
       absorbDetection(config_, t, frame, j);
       used[j] = 1;
@@ -140,7 +144,7 @@ void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>&
     for (std::size_t j = 0; j < frame.detections.size(); ++j) {
       const Detection& d = frame.detections[j];
       if (used[j]) continue;
-      if (config_.class_aware && kittiEvalClass(d.cls) != kittiEvalClass(t.cls)) continue;
+      if (config_.lifecycle.class_aware && kittiEvalClass(d.cls) != kittiEvalClass(t.cls)) continue;
       const Box3 b = detectionWorld(frame, static_cast<int>(j));
       const double dist = std::hypot(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
       if (dist <= gate) pairs.emplace_back(dist, t.id, ti, static_cast<int>(j));

@@ -30,16 +30,16 @@ ClassModels defaultClassModels() {
   // Pedestrians and cyclists start from the car's model.
   m.pedestrian = m.car;
   m.cyclist = m.car;
-  // A pedestrian's box centre is far better defined than a car's (PointRCNN on the tuning split:
-  // 0.08 m along the ray, 0.06 across, yaw 0.17 rad, against 0.14 / 0.08 for cars, whose model
-  // is about twice its measured sigma to cover the heavy tails); the car's noise let every track in
+  // A pedestrian's box centre is far better defined than a car's (PointRCNN on the tuning split;
+  // the car's model is about twice its measured sigma, to cover the heavy tails; figures in
+  // eval/BENCHMARKS.md, "Figures moved from core comments"); the car's noise let every track in
   // a crowd reach its neighbours' detections. Pedestrians also sidestep as readily as they brake.
   // Chosen on the school-crossing scenario and the tuning split (eval/BENCHMARKS.md, session 5).
   m.pedestrian.detection_noise = {0.16, 0.12, 0.12, 0.35};
   m.pedestrian.prediction_gate_max_sigma_m = 0.3;
   m.pedestrian.prediction_gate_accel_along_mps2 = 1.0;
   m.pedestrian.prediction_gate_accel_across_mps2 = 1.0;
-  // Cyclists likewise (measured 0.05-0.17 m along, 0.04-0.08 across, yaw 0.09 rad).
+  // Cyclists likewise (their measured sigmas: eval/BENCHMARKS.md).
   m.cyclist.detection_noise = {0.15, 0.10, 0.15, 0.20};
   // Duplicate merging (duplicate_tracks.hpp) pays in a crowd (school-crossing) but not along
   // parked rows, where the identity it restores counts as a switch (eval/BENCHMARKS.md).
@@ -72,10 +72,10 @@ ClassModel& TrackerConfig::model(ObjectClass cls) {
 TrackerConfig withUnknownEgoMotion(TrackerConfig c) {
   for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist}) {
     double& q = m->process_noise.sigma_xy_m_per_sqrt_s;
-    q = std::max(q, c.unknown_ego_sigma_xy_m_per_sqrt_s);
-    m->prediction_gate_max_sigma_m = std::max(m->prediction_gate_max_sigma_m, c.unknown_ego_gate_max_sigma_m);
+    q = std::max(q, c.unknown_ego.sigma_xy_m_per_sqrt_s);
+    m->prediction_gate_max_sigma_m = std::max(m->prediction_gate_max_sigma_m, c.unknown_ego.gate_max_sigma_m);
     m->prediction_gate_accel_across_mps2 =
-        std::max(m->prediction_gate_accel_across_mps2, c.unknown_ego_gate_accel_across_mps2);
+        std::max(m->prediction_gate_accel_across_mps2, c.unknown_ego.gate_accel_across_mps2);
   }
   return c;
 }
@@ -87,23 +87,23 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
     case TrackerMethod::kConf:
       break;
     case TrackerMethod::kConfPred:
-      c.use_detection_covariance = false;
-      c.weight_by_detection_confidence = false;
+      c.confidence.use_detection_covariance = false;
+      c.confidence.weight_by_detection_confidence = false;
       reportWithoutDetectionConfidence(c);
       break;
     case TrackerMethod::kFg3dmot:
-      c.use_detection_covariance = false;
-      c.weight_by_detection_confidence = false;
-      c.use_prediction_confidence = false;
-      c.gate_with_prediction_covariance = false;  // as published: Eq. 7 gate on Gamma
+      c.confidence.use_detection_covariance = false;
+      c.confidence.weight_by_detection_confidence = false;
+      c.confidence.use_prediction_confidence = false;
+      c.gate.gate_with_prediction_covariance = false;  // as published: Eq. 7 gate on Gamma
       reportWithoutDetectionConfidence(c);
       for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist})
         m->duplicate_min_bev_iou = 0.0;
       break;
     case TrackerMethod::kAb3dmot:
-      c.use_detection_covariance = false;
-      c.weight_by_detection_confidence = false;
-      c.use_prediction_confidence = false;
+      c.confidence.use_detection_covariance = false;
+      c.confidence.weight_by_detection_confidence = false;
+      c.confidence.use_prediction_confidence = false;
       reportWithoutDetectionConfidence(c);
       for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist}) {
         m->max_reported_misses = c.ab3dmot.max_age_frames - 1;  // its own output rule

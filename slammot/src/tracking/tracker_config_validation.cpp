@@ -80,34 +80,35 @@ void validateAb3dmot(const Ab3dmotConfig& a) {
 
 void validateTrackerConfig(const TrackerConfig& c) {
   // Confidences (Eq. 1, 5, 7).
-  requireUnit(c.alpha, "alpha");
-  requireNonNegative(c.beta, "beta");
-  requirePositive(c.gate_sigma, "gate_sigma");
-  requirePositive(c.min_covariance_scale, "min_covariance_scale");
-  requirePositive(c.max_covariance_scale, "max_covariance_scale");
-  require(c.min_covariance_scale <= c.max_covariance_scale, "min_covariance_scale",
-          "<= max_covariance_scale", c.min_covariance_scale);
+  requireUnit(c.confidence.alpha, "alpha");
+  requireNonNegative(c.confidence.beta, "beta");
+  requirePositive(c.gate.gate_sigma, "gate_sigma");
+  requirePositive(c.confidence.min_covariance_scale, "min_covariance_scale");
+  requirePositive(c.confidence.max_covariance_scale, "max_covariance_scale");
+  require(c.confidence.min_covariance_scale <= c.confidence.max_covariance_scale, "min_covariance_scale",
+          "<= max_covariance_scale", c.confidence.min_covariance_scale);
   // Prediction gate (Eq. 7').
-  requirePositive(c.prediction_gate_chi2, "prediction_gate_chi2");
-  require(c.prediction_gate_min_c_pre > 0.0 && c.prediction_gate_min_c_pre <= 1.0,
-          "prediction_gate_min_c_pre", "in (0, 1]", c.prediction_gate_min_c_pre);
+  requirePositive(c.gate.prediction_gate_chi2, "prediction_gate_chi2");
+  require(c.gate.prediction_gate_min_c_pre > 0.0 && c.gate.prediction_gate_min_c_pre <= 1.0,
+          "prediction_gate_min_c_pre", "in (0, 1]", c.gate.prediction_gate_min_c_pre);
   // Track management.
-  requireUnit(c.min_detection_confidence, "min_detection_confidence");
-  requireUnit(c.revival_min_confidence, "revival_min_confidence");
-  require(c.reacquire_min_misses >= 0, "reacquire_min_misses", ">= 0 (0 = off)",
-          c.reacquire_min_misses);
-  requirePositive(c.reacquire_max_accel_mps2, "reacquire_max_accel_mps2");
-  requireUnit(c.size_smoothing, "size_smoothing");
+  requireUnit(c.lifecycle.min_detection_confidence, "min_detection_confidence");
+  requireUnit(c.gate.revival_min_confidence, "revival_min_confidence");
+  require(c.lifecycle.reacquire_min_misses >= 0, "reacquire_min_misses", ">= 0 (0 = off)",
+          c.lifecycle.reacquire_min_misses);
+  requirePositive(c.lifecycle.reacquire_max_accel_mps2, "reacquire_max_accel_mps2");
+  requireUnit(c.lifecycle.size_smoothing, "size_smoothing");
   // Fixed-lag window (Eq. 11-13).
-  require(c.window_frames >= 2, "window_frames", ">= 2", c.window_frames);
-  require(c.solver_max_iterations >= 1, "solver_max_iterations", ">= 1", c.solver_max_iterations);
-  require(c.max_association_rounds >= 1, "max_association_rounds", ">= 1",
-          c.max_association_rounds);
-  require(c.flood_warning_detections >= 1, "flood_warning_detections", ">= 1",
-          c.flood_warning_detections);
-  requirePositive(c.unknown_ego_sigma_xy_m_per_sqrt_s, "unknown_ego_sigma_xy_m_per_sqrt_s");
-  requirePositive(c.unknown_ego_gate_max_sigma_m, "unknown_ego_gate_max_sigma_m");
-  requireNonNegative(c.unknown_ego_gate_accel_across_mps2, "unknown_ego_gate_accel_across_mps2");
+  require(c.window.window_frames >= 2, "window_frames", ">= 2", c.window.window_frames);
+  require(c.window.solver_max_iterations >= 1, "solver_max_iterations", ">= 1",
+          c.window.solver_max_iterations);
+  require(c.window.max_association_rounds >= 1, "max_association_rounds", ">= 1",
+          c.window.max_association_rounds);
+  require(c.window.flood_warning_detections >= 1, "flood_warning_detections", ">= 1",
+          c.window.flood_warning_detections);
+  requirePositive(c.unknown_ego.sigma_xy_m_per_sqrt_s, "unknown_ego_sigma_xy_m_per_sqrt_s");
+  requirePositive(c.unknown_ego.gate_max_sigma_m, "unknown_ego_gate_max_sigma_m");
+  requireNonNegative(c.unknown_ego.gate_accel_across_mps2, "unknown_ego_gate_accel_across_mps2");
   validateAb3dmot(c.ab3dmot);
   validateClassModel(c.classes.car, "classes.car.");
   validateClassModel(c.classes.pedestrian, "classes.pedestrian.");

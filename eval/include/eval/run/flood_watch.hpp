@@ -1,6 +1,6 @@
 #pragma once
 // One warning per stream when a frame brings more detections than the tracker is configured to
-// expect (TrackerConfig::flood_warning_detections): the run goes on, slower, and the user knows why.
+// expect (WindowConfig::flood_warning_detections): the run goes on, slower, and the user knows why.
 
 #include <cstddef>
 #include <string>

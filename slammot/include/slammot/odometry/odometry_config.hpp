@@ -67,10 +67,8 @@ struct OdometryConfig {
   double keyframe_angle_rad = 0.1745;    ///< ... or this rotation (10 deg) ...
   double keyframe_max_interval_s = 2.0;  ///< ... or this time (0 = off), so standing still is anchored.
   /// Per-frame covariance = ICP Hessian inverse * residual variance + diag(floor^2). The floors
-  /// are the odometry's measured error per scan (drift 0.02-0.15 % of ~1 m per scan on the raw
-  /// simulated sweeps). 3 mm / 0.2 mrad let the joint graph's object factors push the ego around
-  /// within a covariance 3-4x too loose (dense-grid ego ATE: joint 0.153 m vs odometry alone
-  /// 0.031; with 1 mm / 0.05 mrad 0.011 vs 0.031).
+  /// are the odometry's measured error per scan; looser ones let the joint graph's object factors
+  /// push the ego around (figures: eval/BENCHMARKS.md, "Figures moved from core comments").
   double covariance_floor_translation_m = 0.001;
   double covariance_floor_rotation_rad = 0.00005;
   /// Per-frame sigmas used when a frame fell back to the prediction.

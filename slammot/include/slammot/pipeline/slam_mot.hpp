@@ -31,7 +31,7 @@ struct SlamMotFrameResult {
   bool odometry_converged = false;  ///< True as well when the pose was given.
   bool solve_ok = true;             ///< False: the joint solve was rejected this frame.
   bool is_keyframe = false;
-  std::vector<TrackOutput> tracks;  ///< Reported tracks (TrackerConfig::max_reported_misses).
+  std::vector<TrackOutput> tracks;  ///< Reported tracks (ClassModel::max_reported_misses).
   StageTimings timings;
   /// Solver covariance of T_world_ego on due keyframes (joint.covariance_every_n_keyframes;
   /// odometry alone for separate/ab3dmot), in the ego block's tangent (ego_covariance.hpp).

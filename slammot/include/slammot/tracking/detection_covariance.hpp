@@ -15,7 +15,7 @@ Eigen::Matrix4d detectorBaseCovariance(const DetectionNoiseConfig& noise,
 
 /// Scale (1 - c_det) beta clamped to [min_covariance_scale, max_covariance_scale]; 1 when the
 /// method does not use detection confidence (Sigma_j = Gamma).
-double detectionCovarianceScale(const TrackerConfig& config, double c_det);
+double detectionCovarianceScale(const ConfidenceConfig& config, double c_det);
 
 /// Sigma_j in the sensor frame, Gamma from the class model of `cls`.
 Eigen::Matrix4d detectionCovariance(const TrackerConfig& config, ObjectClass cls,
