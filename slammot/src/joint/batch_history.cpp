@@ -39,15 +39,10 @@ void BatchHistory::recordTracks(const std::vector<Track>& tracks) {
   }
 }
 
-Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig& joint,
-                                const std::deque<EgoKeyframe>& live) const {
-  // Working copies of every keyframe, by serial (contiguous: the window only drops its oldest).
-  std::map<int, EgoKeyframe> kfs;
-  for (const EgoKeyframe& kf : keyframes_) kfs[kf.serial] = kf;
-  for (const EgoKeyframe& kf : live) kfs[kf.serial] = kf;
-  std::map<int, TrackRecord> tracks = tracks_;
+namespace {
 
-  ceres::Problem problem;
+/// The ego half of the batch problem: every keyframe, its prior (if any) and odometry factor.
+void addEgoFactors(ceres::Problem& problem, std::map<int, EgoKeyframe>& kfs, const JointConfig& joint) {
   for (auto& [serial, kf] : kfs) {
     problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
     if (kf.given) problem.SetParameterBlockConstant(kf.pose.data());
@@ -62,6 +57,20 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
                                prev->second.pose.data(), kf.pose.data());  // Eq. 9
     }
   }
+}
+
+}  // namespace
+
+Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig& joint,
+                                const std::deque<EgoKeyframe>& live) const {
+  // Working copies of every keyframe, by serial (contiguous: the window only drops its oldest).
+  std::map<int, EgoKeyframe> kfs;
+  for (const EgoKeyframe& kf : keyframes_) kfs[kf.serial] = kf;
+  for (const EgoKeyframe& kf : live) kfs[kf.serial] = kf;
+  std::map<int, TrackRecord> tracks = tracks_;
+
+  ceres::Problem problem;
+  addEgoFactors(problem, kfs, joint);
   const double held_gate = std::numeric_limits<double>::infinity();  // associations are held
   for (auto& [id, rec] : tracks) {
     ObjectNode* prev = nullptr;

@@ -39,27 +39,29 @@ EgoAnchor EgoKeyframeWindow::pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3
   return a;
 }
 
+EgoAnchor EgoKeyframeWindow::addPredicted(EgoKeyframe kf, const Eigen::Isometry3d& T_world_ego_predicted) {
+  // Unusable odometry: the frame is placed by the prediction, relative to the latest keyframe.
+  EgoAnchor a;
+  a.odometry_valid = false;
+  if (keyframes_.empty()) {
+    kf.given = true;
+    kf.T_odom_kf = T_world_ego_predicted;
+    a = pushKeyframe(std::move(kf), T_world_ego_predicted);
+    a.odometry_valid = false;
+    return a;
+  }
+  a.block = keyframes_.back().pose.data();
+  a.keyframe_serial = keyframes_.back().serial;
+  a.T_kf_ego = fromEgoPoseBlock(a.block).inverse() * T_world_ego_predicted;
+  return a;
+}
+
 EgoAnchor EgoKeyframeWindow::addOdometry(const OdometryResult& odo, int frame_index,
                                          const Eigen::Isometry3d& T_world_ego_predicted) {
   EgoKeyframe kf;
   kf.frame_index = frame_index;
   kf.stamp_s = odo.stamp_s;
-  if (!isValidPose(odo.T_world_ego)) {
-    // Unusable odometry: the frame is placed by the prediction, relative to the latest keyframe.
-    EgoAnchor a;
-    a.odometry_valid = false;
-    if (keyframes_.empty()) {
-      kf.given = true;
-      kf.T_odom_kf = T_world_ego_predicted;
-      a = pushKeyframe(std::move(kf), T_world_ego_predicted);
-      a.odometry_valid = false;
-      return a;
-    }
-    a.block = keyframes_.back().pose.data();
-    a.keyframe_serial = keyframes_.back().serial;
-    a.T_kf_ego = fromEgoPoseBlock(a.block).inverse() * T_world_ego_predicted;
-    return a;
-  }
+  if (!isValidPose(odo.T_world_ego)) return addPredicted(std::move(kf), T_world_ego_predicted);
   if (odo.keyframe_index < 0) {
     // Before the odometry's first keyframe (no registered scan yet): a constant stand-in block at
     // the odometry's pose, which is still this graph's world (the prior is not placed yet).

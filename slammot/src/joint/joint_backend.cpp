@@ -37,7 +37,7 @@ const TrackerConfig& checkedTracker(const TrackerConfig& c) {
 JointBackend::JointBackend(const TrackerConfig& tracker, const JointConfig& joint)
     : tracker_config_(checkedTracker(tracker)),
       config_((validateJointConfig(joint), joint)),
-      ego_(joint, std::max(tracker.window_frames, 2) + 1),
+      ego_(joint, std::max(tracker.window.window_frames, 2) + 1),
       objects_(tracker),
       manager_(tracker) {
   if (config_.keep_history_for_batch) history_ = std::make_unique<BatchHistory>();
@@ -73,14 +73,8 @@ JointStepResult JointBackend::stepWithGivenPose(const Eigen::Isometry3d& T_world
   return run(anchor, detections_sensor, frame_index, stamp_s);
 }
 
-JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
-                                  int frame_index, double stamp_s) {
-  const auto t_start = Clock::now();
-  JointStepResult out;
-  out.odometry_valid = anchor.odometry_valid;
-  out.is_keyframe = anchor.new_keyframe;
-  out.keyframe_serial = anchor.keyframe_serial;
-
+void JointBackend::beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                              int frame_index, double stamp_s) {
   // Asynchronous estimation: detections of this frame become virtual measurements in the
   // keyframe it is tied to, Z' = T_kf_ego Z (identity for a keyframe itself).
   std::vector<Detection> detections_kf = filterDetections(tracker_config_, detections_sensor);
@@ -90,7 +84,9 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   std::vector<EgoKeyframe> dropped;
   ego_.prune(objects_.frames(), history_ ? &dropped : nullptr);
   if (history_) history_->recordKeyframes(dropped);
+}
 
+void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // Where the odometry put the keyframes before this frame's solves: the reference of the
   // divergence check.
   std::vector<Eigen::Isometry3d> before;
@@ -136,9 +132,21 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
         if (want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
       }};
   const AssociationRoundsResult rounds = runAssociationRounds(
-      objects_, config_.solver_max_iterations, tracker_config_.max_association_rounds, hooks);
+      objects_, config_.solver_max_iterations, tracker_config_.window.max_association_rounds, hooks);
   out.solve_ms = rounds.solve_ms;
   out.solve_rounds = rounds.solve_rounds;
+}
+
+JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                                  int frame_index, double stamp_s) {
+  const auto t_start = Clock::now();
+  JointStepResult out;
+  out.odometry_valid = anchor.odometry_valid;
+  out.is_keyframe = anchor.new_keyframe;
+  out.keyframe_serial = anchor.keyframe_serial;
+
+  beginFrame(anchor, detections_sensor, frame_index, stamp_s);
+  solve(anchor, out);
   manager_.step(objects_);
   if (history_) history_->recordTracks(objects_.tracks());
 

@@ -152,6 +152,29 @@ Matrix6d adjointSE3(const Eigen::Isometry3d& T) {
   return ad;
 }
 
+namespace {
+
+/// Covariance of the solution T in the ego tangent, from the last linearisation (about centre c);
+/// zero when H is singular or the result is not finite.
+Matrix6d egoCovariance(const NormalEquations& ne, const Eigen::Vector3d& c, const Eigen::Isometry3d& T) {
+  Matrix6d covariance_ego = Matrix6d::Zero();
+  // Weighted residual variance per residual dimension (6 parameters).
+  const double dof = std::max(1.0, ne.dof - 6.0);
+  const double s2 = ne.weighted_sq_sum / dof;
+  const Eigen::FullPivLU<Matrix6d> lu(ne.H);
+  if (lu.isInvertible()) {
+    // The last step's tangent is the left one of Tr(-c) T; the ego covariance is its right one.
+    const Matrix6d ad_inv = adjointSE3((Eigen::Translation3d(-c) * T).inverse());
+    const Matrix6d cov_left = s2 * lu.inverse();
+    Matrix6d cov = ad_inv * cov_left * ad_inv.transpose();
+    covariance_ego = 0.5 * (cov + cov.transpose());
+  }
+  if (!covariance_ego.allFinite()) covariance_ego.setZero();
+  return covariance_ego;
+}
+
+}  // namespace
+
 IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const VoxelHashMap& map,
                          const Eigen::Isometry3d& T_world_ego_init, const IcpOptions& options,
                          const Eigen::Isometry3d* T_world_ego_prior) {
@@ -208,18 +231,7 @@ IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const V
     return result;
   }
   result.T_world_ego = T;
-  // Weighted residual variance per residual dimension (6 parameters).
-  const double dof = std::max(1.0, ne.dof - 6.0);
-  const double s2 = ne.weighted_sq_sum / dof;
-  const Eigen::FullPivLU<Matrix6d> lu(ne.H);
-  if (lu.isInvertible()) {
-    // The last step's tangent is the left one of Tr(-c) T; the ego covariance is its right one.
-    const Matrix6d ad_inv = adjointSE3((Eigen::Translation3d(-c) * T).inverse());
-    const Matrix6d cov_left = s2 * lu.inverse();
-    Matrix6d cov = ad_inv * cov_left * ad_inv.transpose();
-    result.covariance_ego = 0.5 * (cov + cov.transpose());
-  }
-  if (!result.covariance_ego.allFinite()) result.covariance_ego.setZero();
+  result.covariance_ego = egoCovariance(ne, c, T);
   return result;
 }
 

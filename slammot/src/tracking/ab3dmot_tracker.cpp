@@ -69,6 +69,24 @@ void Ab3dmotTracker::correct(KalmanTrack& t, const Box3& box_world) const {
   ++t.hits;
 }
 
+TrackOutput Ab3dmotTracker::outputOf(const KalmanTrack& t, double dt) {
+  TrackOutput o;
+  o.id = t.id;
+  o.cls = t.cls;
+  o.box_world = boxOf(t.x);
+  o.speed_mps = dt > 0.0 ? t.x.segment<2>(7).norm() / dt : 0.0;
+  o.confidence = t.score;
+  o.score = t.raw_score;
+  o.updated = t.time_since_update == 0;
+  o.age_frames = t.age;
+  o.misses = t.time_since_update;
+  // Filled like the factor-graph tracks' so a report_min_mean_confidence set for every method
+  // (`--set tracker.report_min_mean_confidence=...`) filters ab3dmot too instead of hiding all.
+  o.hits = t.hits;
+  o.mean_confidence = t.confidence_sum / std::max(t.hits, 1);
+  return o;
+}
+
 std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& detections_sensor,
                                                 const Eigen::Isometry3d& T_world_ego, double stamp_s) {
   const auto t0 = Clock::now();
@@ -85,7 +103,8 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
   Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(static_cast<int>(dets.size()), static_cast<int>(tracks_.size()));
   for (std::size_t i = 0; i < dets.size(); ++i) {
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      const bool same = !config_.class_aware || kittiEvalClass(dets[i].cls) == kittiEvalClass(tracks_[k].cls);
+      const bool same =
+          !config_.lifecycle.class_aware || kittiEvalClass(dets[i].cls) == kittiEvalClass(tracks_[k].cls);
       cost(i, k) = same ? -iou3d(boxes[i], boxOf(tracks_[k].x)) : 0.0;
     }
   }
@@ -117,21 +136,7 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
   for (const KalmanTrack& t : tracks_) {
     if (t.time_since_update >= max_age) continue;
     if (t.hits < min_hits && frame_count_ > min_hits) continue;
-    TrackOutput o;
-    o.id = t.id;
-    o.cls = t.cls;
-    o.box_world = boxOf(t.x);
-    o.speed_mps = dt > 0.0 ? t.x.segment<2>(7).norm() / dt : 0.0;
-    o.confidence = t.score;
-    o.score = t.raw_score;
-    o.updated = t.time_since_update == 0;
-    o.age_frames = t.age;
-    o.misses = t.time_since_update;
-    // Filled like the factor-graph tracks' so a report_min_mean_confidence set for every method
-    // (`--set tracker.report_min_mean_confidence=...`) filters ab3dmot too instead of hiding all.
-    o.hits = t.hits;
-    o.mean_confidence = t.confidence_sum / std::max(t.hits, 1);
-    out.push_back(o);
+    out.push_back(outputOf(t, dt));
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const KalmanTrack& t) { return t.time_since_update >= max_age; }),

@@ -26,7 +26,7 @@ double egoYaw(const double* ego_block) {
 }
 
 bool sameClass(const TrackerConfig& config, ObjectClass a, ObjectClass b) {
-  return !config.class_aware || kittiEvalClass(a) == kittiEvalClass(b);
+  return !config.lifecycle.class_aware || kittiEvalClass(a) == kittiEvalClass(b);
 }
 
 }  // namespace
@@ -35,18 +35,18 @@ PerceptionComponent perceptionComponentFor(const TrackerConfig& config, const Tr
                                            const Detection& detection_ego, int detection_index,
                                            const double* ego_block) {
   Box3 box = detection_ego.box_sensor;
-  if (config.correct_yaw_flips &&
+  if (config.lifecycle.correct_yaw_flips &&
       std::abs(angleDiff(box.yaw_rad + egoYaw(ego_block), track.current().pose[3])) > M_PI / 2.0) {
     box.yaw_rad = wrapAngle(box.yaw_rad + M_PI);
   }
   const double weight =
-      config.weight_by_detection_confidence ? std::max(detection_ego.confidence, 1e-3) : 1.0;
+      config.confidence.weight_by_detection_confidence ? std::max(detection_ego.confidence, 1e-3) : 1.0;
   return makePerceptionComponent(
       detection_index, box, detectionCovariance(config, detection_ego.cls, box.center_m, detection_ego.confidence), weight);
 }
 
 ObjectWindow::ObjectWindow(const TrackerConfig& config) : config_(config) {
-  config_.window_frames = std::max(config_.window_frames, 2);
+  config_.window.window_frames = std::max(config_.window.window_frames, 2);
 }
 
 void ObjectWindow::beginFrame(int frame_index, double stamp_s, std::vector<Detection> detections_ego,
@@ -56,19 +56,19 @@ void ObjectWindow::beginFrame(int frame_index, double stamp_s, std::vector<Detec
     throw std::invalid_argument("ObjectWindow::beginFrame: stamps must increase");
   }
   frames_.push_back({frame_index, stamp_s, ego_block, std::move(detections_ego)});
-  while (static_cast<int>(frames_.size()) > config_.window_frames) frames_.pop_front();
+  while (static_cast<int>(frames_.size()) > config_.window.window_frames) frames_.pop_front();
   for (Track& t : tracks_) {
     const ObjectNode& last = t.current();
     const CtrvState predicted = predictCtrv(t.state(), stamp_s - last.stamp_s);
     t.nodes.push_back({frame_index, stamp_s, predicted.pose, predicted.velocity, -1});
-    while (static_cast<int>(t.nodes.size()) > config_.window_frames) t.nodes.pop_front();
-    t.c_hat = predictConfidence(t.c_pre, config_.alpha);  // Eq. 1
+    while (static_cast<int>(t.nodes.size()) > config_.window.window_frames) t.nodes.pop_front();
+    t.c_hat = predictConfidence(t.c_pre, config_.confidence.alpha);  // Eq. 1
     ++t.age_frames;
   }
   const std::size_t n_det = frames_.back().detections.size();
   excluded_.assign(tracks_.size(), std::vector<char>(n_det, 0));
   prediction_gate_costs_.assign(tracks_.size(), {});
-  if (config_.gate_with_prediction_covariance) computePredictionGateCosts();
+  if (config_.gate.gate_with_prediction_covariance) computePredictionGateCosts();
   associations_.assign(tracks_.size(), -1);
   gated_costs_.assign(tracks_.size(), 0.0);
   current_factors_.assign(tracks_.size(), nullptr);
@@ -118,7 +118,7 @@ std::vector<PerceptionComponent> ObjectWindow::componentsFor(const Track& track,
   out.reserve(frame.detections.size());
   for (std::size_t j = 0; j < frame.detections.size(); ++j) {
     if (excluded != nullptr && (*excluded)[j]) continue;
-    if (gate_costs != nullptr && !((*gate_costs)[j] < config_.prediction_gate_chi2)) continue;
+    if (gate_costs != nullptr && !((*gate_costs)[j] < config_.gate.prediction_gate_chi2)) continue;
     const Detection& d = frame.detections[j];
     if (!sameClass(config_, d.cls, track.cls)) continue;
     out.push_back(perceptionComponentFor(config_, track, d, static_cast<int>(j), frame.ego_block));
@@ -128,8 +128,6 @@ std::vector<PerceptionComponent> ObjectWindow::componentsFor(const Track& track,
 
 void ObjectWindow::addToProblem(ceres::Problem& problem, const EgoDecoupling* decoupling) {
   if (frames_.empty()) return;
-  const WindowFrame& current = frames_.back();
-  const double held_gate = std::numeric_limits<double>::infinity();  // past associations are held
   current_factors_.assign(tracks_.size(), nullptr);
   int blocks = 0;
   for (const WindowFrame& f : frames_) {
@@ -138,58 +136,64 @@ void ObjectWindow::addToProblem(ceres::Problem& problem, const EgoDecoupling* de
                              std::to_string(f.frame_index) + " is not in the problem");
     }
   }
-  for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
-    Track& t = tracks_[ti];
-    if (!t.velocity_initialised || t.nodes.size() < 2) continue;
-    const bool held_ego = decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
-    auto egoFor = [&](double* block) {
-      double* held = held_ego ? decoupling->held_block(block) : nullptr;
-      return held != nullptr ? held : block;
-    };
-    for (std::size_t i = 0; i < t.nodes.size(); ++i) {
-      ObjectNode& n = t.nodes[i];
-      problem.AddParameterBlock(n.pose.data(), kObjectPoseSize);
-      problem.AddParameterBlock(n.velocity.data(), kObjectVelocitySize);
-      if (i == 0) {  // fixed-lag anchor
-        problem.SetParameterBlockConstant(n.pose.data());
-        problem.SetParameterBlockConstant(n.velocity.data());
-        continue;
-      }
-      ObjectNode& p = t.nodes[i - 1];
-      const double dt = n.stamp_s - p.stamp_s;
-      const CtrvNoiseConfig& q = config_.model(t.cls).process_noise;
-      problem.AddResidualBlock(
-          CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)), nullptr,
-          p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
-      problem.AddResidualBlock(
-          ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)), nullptr,
-          p.velocity.data(), n.velocity.data());  // Eq. 12
-      blocks += 2;
-      const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;
-      if (is_current) {
-        const bool pre_gated = config_.gate_with_prediction_covariance;
-        auto components =
-            componentsFor(t, current, &excluded_[ti], pre_gated ? &prediction_gate_costs_[ti] : nullptr);
-        if (components.empty()) continue;
-        const double c_gate = config_.use_prediction_confidence ? t.c_hat : 1.0;
-        // Pre-gated components are all admissible: no null component in the mixture.
-        const double sigma = pre_gated ? std::numeric_limits<double>::infinity() : config_.gate_sigma;
-        auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, sigma);
-        problem.AddResidualBlock(factor, nullptr, n.pose.data(), egoFor(current.ego_block));  // Eq. 10
-        current_factors_[ti] = factor;
-        ++blocks;
-      } else if (n.detection_index >= 0) {
-        const WindowFrame* f = frameByIndex(n.frame_index);
-        if (f == nullptr) continue;
-        std::vector<PerceptionComponent> held{perceptionComponentFor(
-            config_, t, f->detections[n.detection_index], n.detection_index, f->ego_block)};
-        problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(std::move(held), 1.0, held_gate),
-                                 nullptr, n.pose.data(), egoFor(f->ego_block));
-        ++blocks;
-      }
+  for (std::size_t ti = 0; ti < tracks_.size(); ++ti) blocks += addTrackToProblem(problem, ti, decoupling);
+  last_residual_blocks_ = blocks;
+}
+
+int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti, const EgoDecoupling* decoupling) {
+  const WindowFrame& current = frames_.back();
+  const double held_gate = std::numeric_limits<double>::infinity();  // past associations are held
+  int blocks = 0;
+  Track& t = tracks_[ti];
+  if (!t.velocity_initialised || t.nodes.size() < 2) return blocks;
+  const bool held_ego = decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
+  auto egoFor = [&](double* block) {
+    double* held = held_ego ? decoupling->held_block(block) : nullptr;
+    return held != nullptr ? held : block;
+  };
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    ObjectNode& n = t.nodes[i];
+    problem.AddParameterBlock(n.pose.data(), kObjectPoseSize);
+    problem.AddParameterBlock(n.velocity.data(), kObjectVelocitySize);
+    if (i == 0) {  // fixed-lag anchor
+      problem.SetParameterBlockConstant(n.pose.data());
+      problem.SetParameterBlockConstant(n.velocity.data());
+      continue;
+    }
+    ObjectNode& p = t.nodes[i - 1];
+    const double dt = n.stamp_s - p.stamp_s;
+    const CtrvNoiseConfig& q = config_.model(t.cls).process_noise;
+    problem.AddResidualBlock(
+        CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)), nullptr,
+        p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
+    problem.AddResidualBlock(
+        ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)), nullptr,
+        p.velocity.data(), n.velocity.data());  // Eq. 12
+    blocks += 2;
+    const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;
+    if (is_current) {
+      const bool pre_gated = config_.gate.gate_with_prediction_covariance;
+      auto components =
+          componentsFor(t, current, &excluded_[ti], pre_gated ? &prediction_gate_costs_[ti] : nullptr);
+      if (components.empty()) continue;
+      const double c_gate = config_.confidence.use_prediction_confidence ? t.c_hat : 1.0;
+      // Pre-gated components are all admissible: no null component in the mixture.
+      const double sigma = pre_gated ? std::numeric_limits<double>::infinity() : config_.gate.gate_sigma;
+      auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, sigma);
+      problem.AddResidualBlock(factor, nullptr, n.pose.data(), egoFor(current.ego_block));  // Eq. 10
+      current_factors_[ti] = factor;
+      ++blocks;
+    } else if (n.detection_index >= 0) {
+      const WindowFrame* f = frameByIndex(n.frame_index);
+      if (f == nullptr) continue;
+      std::vector<PerceptionComponent> held{perceptionComponentFor(
+          config_, t, f->detections[n.detection_index], n.detection_index, f->ego_block)};
+      problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(std::move(held), 1.0, held_gate),
+                               nullptr, n.pose.data(), egoFor(f->ego_block));
+      ++blocks;
     }
   }
-  last_residual_blocks_ = blocks;
+  return blocks;
 }
 
 bool ObjectWindow::resolveAssociations() {
@@ -206,7 +210,7 @@ bool ObjectWindow::resolveAssociations() {
     if (s.component < 0) continue;
     const int det = f->components()[s.component].detection_index;
     const double cost =
-        config_.gate_with_prediction_covariance ? prediction_gate_costs_[ti][det] : s.gated_cost;
+        config_.gate.gate_with_prediction_covariance ? prediction_gate_costs_[ti][det] : s.gated_cost;
     claims.emplace_back(det, cost, tracks_[ti].id, ti);
   }
   std::sort(claims.begin(), claims.end());

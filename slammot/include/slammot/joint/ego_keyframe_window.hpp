@@ -82,6 +82,8 @@ class EgoKeyframeWindow {
 
  private:
   EgoAnchor pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3d& T_world_kf);
+  /// addOdometry for an unusable odometry pose: the frame is placed by the prediction.
+  EgoAnchor addPredicted(EgoKeyframe kf, const Eigen::Isometry3d& T_world_ego_predicted);
   Matrix6d sqrtInformation(const Matrix6d& covariance) const;
   Matrix6d fallbackSqrtInformation() const;
   /// Folds the oldest keyframe's prior and its odometry factor into marginal_prior_ on the next.

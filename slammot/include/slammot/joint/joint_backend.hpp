@@ -72,6 +72,11 @@ class JointBackend {
  private:
   JointStepResult run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
                       int frame_index, double stamp_s);
+  /// Ties the frame's detections to its keyframe and opens the window frame (run's first step).
+  void beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor, int frame_index,
+                  double stamp_s);
+  /// The joint solve with its association rounds and fallbacks (run's second step).
+  void solve(const EgoAnchor& anchor, JointStepResult& out);
   void checkStamp(double stamp_s) const;
 
   TrackerConfig tracker_config_;

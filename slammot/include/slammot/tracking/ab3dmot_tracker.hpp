@@ -43,6 +43,7 @@ class Ab3dmotTracker {
 
   void predict(KalmanTrack& t) const;
   void correct(KalmanTrack& t, const Box3& box_world) const;
+  static TrackOutput outputOf(const KalmanTrack& t, double dt);
   static Box3 boxOf(const State& x);
 
   TrackerConfig config_;

@@ -80,6 +80,8 @@ class ObjectWindow {
   const WindowFrame* frameByIndex(int frame_index) const;
   /// Eq. 7' costs of the current frame; pairs beyond predictionGateScale's reach stay infinite.
   void computePredictionGateCosts();
+  /// One track's factors (addToProblem); returns the residual blocks added.
+  int addTrackToProblem(ceres::Problem& problem, std::size_t ti, const EgoDecoupling* decoupling);
   std::vector<PerceptionComponent> componentsFor(const Track& track, const WindowFrame& frame,
                                                  const std::vector<char>* excluded,
                                                  const std::vector<double>* gate_costs) const;
