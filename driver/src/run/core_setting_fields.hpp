@@ -1,12 +1,14 @@
 #pragma once
-// The table behind core_settings.cpp: every settable field of TrackerConfig (with its nested
-// DetectionNoiseConfig, CtrvNoiseConfig, Ab3dmotConfig), OdometryConfig and JointConfig, by its
-// YAML name (= the member's name). Private to driver/src/run.
+// The table behind core_settings.cpp: every settable field of TrackerConfig (its groups
+// ConfidenceConfig, GateConfig, LifecycleConfig, WindowConfig, UnknownEgoConfig, whose YAML names
+// are flat, and its nested DetectionNoiseConfig, CtrvNoiseConfig, Ab3dmotConfig), OdometryConfig
+// and JointConfig, by its YAML name (= the member's name, but for unknown_ego_*). Private to
+// driver/src/run.
 
 #include <variant>
 #include <vector>
 
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::driver::core_fields {
 
@@ -25,7 +27,11 @@ const Table<DetectionNoiseConfig>& detectionNoiseFields();
 const Table<CtrvNoiseConfig>& processNoiseFields();
 const Table<Ab3dmotConfig>& ab3dmotFields();
 const Table<ClassModel>& classModelFields();
-const Table<TrackerConfig>& trackerFields();
+const Table<ConfidenceConfig>& confidenceFields();
+const Table<GateConfig>& gateFields();
+const Table<LifecycleConfig>& lifecycleFields();
+const Table<WindowConfig>& windowFields();
+const Table<UnknownEgoConfig>& unknownEgoFields();
 const Table<OdometryConfig>& odometryFields();
 const Table<JointConfig>& jointFields();
 

@@ -3,7 +3,7 @@
 
 #include "driver/run/flood_watch.hpp"
 #include "driver/run/method_runner.hpp"
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 namespace slammot::driver {
 namespace {
@@ -13,7 +13,7 @@ class SlamMotRunner : public MethodRunner {
   SlamMotRunner(std::string name, SlamMotConfig config, bool poses_given, std::string stream)
       : name_(std::move(name)),
         poses_given_(poses_given),
-        flood_(std::move(stream), config.tracker.flood_warning_detections),
+        flood_(std::move(stream), config.tracker.window.flood_warning_detections),
         pipeline_(std::move(config)) {}
 
   const std::string& name() const override { return name_; }

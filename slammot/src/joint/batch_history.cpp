@@ -7,13 +7,14 @@
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
-#include "slammot/joint/ego_pose_prior_factor.hpp"
-#include "slammot/joint/odometry_factor.hpp"
+#include "slammot/factors/constant_velocity_factor.hpp"
+#include "slammot/factors/ctrv_motion_factor.hpp"
+#include "slammot/factors/ego_pose_prior_factor.hpp"
+#include "slammot/factors/max_mixture_perception_factor.hpp"
+#include "slammot/factors/odometry_factor.hpp"
 #include "slammot/joint/solve_guard.hpp"
-#include "slammot/tracking/constant_velocity_factor.hpp"
+#include "slammot/tracking/association_rounds.hpp"
 #include "slammot/tracking/ctrv.hpp"
-#include "slammot/tracking/ctrv_motion_factor.hpp"
-#include "slammot/tracking/max_mixture_perception_factor.hpp"
 #include "slammot/tracking/object_window.hpp"
 
 namespace slammot {
@@ -38,15 +39,10 @@ void BatchHistory::recordTracks(const std::vector<Track>& tracks) {
   }
 }
 
-Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig& joint,
-                                const std::deque<EgoKeyframe>& live) const {
-  // Working copies of every keyframe, by serial (contiguous: the window only drops its oldest).
-  std::map<int, EgoKeyframe> kfs;
-  for (const EgoKeyframe& kf : keyframes_) kfs[kf.serial] = kf;
-  for (const EgoKeyframe& kf : live) kfs[kf.serial] = kf;
-  std::map<int, TrackRecord> tracks = tracks_;
+namespace {
 
-  ceres::Problem problem;
+/// The ego half of the batch problem: every keyframe, its prior (if any) and odometry factor.
+void addEgoFactors(ceres::Problem& problem, std::map<int, EgoKeyframe>& kfs, const JointConfig& joint) {
   for (auto& [serial, kf] : kfs) {
     problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
     if (kf.given) problem.SetParameterBlockConstant(kf.pose.data());
@@ -61,6 +57,20 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
                                prev->second.pose.data(), kf.pose.data());  // Eq. 9
     }
   }
+}
+
+}  // namespace
+
+Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig& joint,
+                                const std::deque<EgoKeyframe>& live) const {
+  // Working copies of every keyframe, by serial (contiguous: the window only drops its oldest).
+  std::map<int, EgoKeyframe> kfs;
+  for (const EgoKeyframe& kf : keyframes_) kfs[kf.serial] = kf;
+  for (const EgoKeyframe& kf : live) kfs[kf.serial] = kf;
+  std::map<int, TrackRecord> tracks = tracks_;
+
+  ceres::Problem problem;
+  addEgoFactors(problem, kfs, joint);
   const double held_gate = std::numeric_limits<double>::infinity();  // associations are held
   for (auto& [id, rec] : tracks) {
     ObjectNode* prev = nullptr;
@@ -90,11 +100,7 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
     }
   }
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = joint.batch_max_iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
+  const ceres::Solver::Options options = objectGraphSolverOptions(joint.batch_max_iterations);
   guardedSolve(options, problem, joint.max_cost_increase_ratio);  // rejected: online values stay
 
   Trajectory out;

@@ -10,8 +10,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SparseCholesky>
 
-#include "slammot/joint/marginal_prior_factor.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 
 namespace slammot {
 namespace {

@@ -13,6 +13,7 @@
 #include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/solve_guard.hpp"
+#include "slammot/tracking/association_rounds.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
 
 namespace slammot {
@@ -36,7 +37,7 @@ const TrackerConfig& checkedTracker(const TrackerConfig& c) {
 JointBackend::JointBackend(const TrackerConfig& tracker, const JointConfig& joint)
     : tracker_config_(checkedTracker(tracker)),
       config_((validateJointConfig(joint), joint)),
-      ego_(joint, std::max(tracker.window_frames, 2) + 1),
+      ego_(joint, std::max(tracker.window.window_frames, 2) + 1),
       objects_(tracker),
       manager_(tracker) {
   if (config_.keep_history_for_batch) history_ = std::make_unique<BatchHistory>();
@@ -72,14 +73,8 @@ JointStepResult JointBackend::stepWithGivenPose(const Eigen::Isometry3d& T_world
   return run(anchor, detections_sensor, frame_index, stamp_s);
 }
 
-JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
-                                  int frame_index, double stamp_s) {
-  const auto t_start = Clock::now();
-  JointStepResult out;
-  out.odometry_valid = anchor.odometry_valid;
-  out.is_keyframe = anchor.new_keyframe;
-  out.keyframe_serial = anchor.keyframe_serial;
-
+void JointBackend::beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                              int frame_index, double stamp_s) {
   // Asynchronous estimation: detections of this frame become virtual measurements in the
   // keyframe it is tied to, Z' = T_kf_ego Z (identity for a keyframe itself).
   std::vector<Detection> detections_kf = filterDetections(tracker_config_, detections_sensor);
@@ -89,7 +84,9 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   std::vector<EgoKeyframe> dropped;
   ego_.prune(objects_.frames(), history_ ? &dropped : nullptr);
   if (history_) history_->recordKeyframes(dropped);
+}
 
+void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // Where the odometry put the keyframes before this frame's solves: the reference of the
   // divergence check.
   std::vector<Eigen::Isometry3d> before;
@@ -106,12 +103,6 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
     return {};
   };
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = config_.solver_max_iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
   // A rejected joint solve (failed, non-finite, cost up, ego moved implausibly) is undone; the
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
@@ -119,32 +110,43 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Det
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
                            [this](const double* block) { return ego_.heldCopy(block); }};
-  const int max_rounds = std::max(1, tracker_config_.max_association_rounds);
   const bool want_covariance = anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
-  for (int round = 0; round < max_rounds; ++round) {
-    ceres::Problem problem;
-    ego_.addToProblem(problem, hold_ego, decouple);
-    objects_.addToProblem(problem, decouple ? &decoupling : nullptr);  // Eq. 10-12 (after the ego blocks)
-    const auto t_solve = Clock::now();
-    const GuardedSolveResult g =
-        guardedSolve(options, problem, config_.max_cost_increase_ratio, hold_ego ? SolutionCheck{} : ego_moved_too_far);
-    out.solve_ms += msSince(t_solve);
-    ++out.solve_rounds;
-    if (!g.ok) {
-      out.solve_ok = false;
-      out.solve_message = g.reason;
-      if (!hold_ego) {
+  const AssociationRoundHooks hooks{
+      [&](ceres::Problem& problem) {
+        ego_.addToProblem(problem, hold_ego, decouple);
+        // Eq. 10-12, after the ego blocks.
+        objects_.addToProblem(problem, decouple ? &decoupling : nullptr);
+        return true;
+      },
+      [&](const ceres::Solver::Options& options, ceres::Problem& problem) {
+        const GuardedSolveResult g = guardedSolve(options, problem, config_.max_cost_increase_ratio,
+                                                  hold_ego ? SolutionCheck{} : ego_moved_too_far);
+        if (g.ok) return RoundVerdict::kAccepted;
+        out.solve_ok = false;
+        out.solve_message = g.reason;
+        if (hold_ego) return RoundVerdict::kFinal;
         hold_ego = true;
-        objects_.resolveAssociations();  // drops the factor pointers; the round is redone
-        --round;
-        continue;
-      }
-    }
-    const bool changed = objects_.resolveAssociations();  // before `problem` goes away
-    const bool last = !changed || !g.ok || round + 1 >= max_rounds;
-    if (last && want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
-    if (!changed || !g.ok) break;
-  }
+        return RoundVerdict::kRedo;
+      },
+      [&](ceres::Problem& problem) {
+        if (want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
+      }};
+  const AssociationRoundsResult rounds = runAssociationRounds(
+      objects_, config_.solver_max_iterations, tracker_config_.window.max_association_rounds, hooks);
+  out.solve_ms = rounds.solve_ms;
+  out.solve_rounds = rounds.solve_rounds;
+}
+
+JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                                  int frame_index, double stamp_s) {
+  const auto t_start = Clock::now();
+  JointStepResult out;
+  out.odometry_valid = anchor.odometry_valid;
+  out.is_keyframe = anchor.new_keyframe;
+  out.keyframe_serial = anchor.keyframe_serial;
+
+  beginFrame(anchor, detections_sensor, frame_index, stamp_s);
+  solve(anchor, out);
   manager_.step(objects_);
   if (history_) history_->recordTracks(objects_.tracks());
 

@@ -13,7 +13,7 @@
 #include "driver/replay/kitti_sequence.hpp"
 #include "driver/run/core_settings.hpp"
 #include "eval/metrics/trajectory_error.hpp"
-#include "slammot/joint/slam_mot.hpp"
+#include "slammot/pipeline/slam_mot.hpp"
 
 namespace slammot::driver {
 

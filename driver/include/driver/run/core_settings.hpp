@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "driver/run/yaml_overrides.hpp"
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::driver {
 

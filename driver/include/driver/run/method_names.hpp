@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "slammot/joint/slam_mot_config.hpp"
+#include "slammot/pipeline/slam_mot_config.hpp"
 
 namespace slammot::driver {
 

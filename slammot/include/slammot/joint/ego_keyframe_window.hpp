@@ -18,10 +18,10 @@
 #include <ceres/problem.h>
 #include <Eigen/Geometry>
 
+#include "slammot/factors/ego_pose_block.hpp"
+#include "slammot/factors/marginal_prior_factor.hpp"
 #include "slammot/joint/joint_config.hpp"
-#include "slammot/joint/marginal_prior_factor.hpp"
 #include "slammot/odometry/odometry_result.hpp"
-#include "slammot/tracking/ego_pose_block.hpp"
 #include "slammot/tracking/object_window.hpp"
 
 namespace slammot {
@@ -82,6 +82,8 @@ class EgoKeyframeWindow {
 
  private:
   EgoAnchor pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3d& T_world_kf);
+  /// addOdometry for an unusable odometry pose: the frame is placed by the prediction.
+  EgoAnchor addPredicted(EgoKeyframe kf, const Eigen::Isometry3d& T_world_ego_predicted);
   Matrix6d sqrtInformation(const Matrix6d& covariance) const;
   Matrix6d fallbackSqrtInformation() const;
   /// Folds the oldest keyframe's prior and its odometry factor into marginal_prior_ on the next.
