@@ -123,7 +123,7 @@ TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
       for (const std::string& f : fields) {
         if (block == "odometry" && f == "remove_dynamic") continue;  // --keep-dynamic-points
         CoreBlocks core;
-        coreBlock(core, block) = slammot::eval::block(prefix + f + ": 1\n");  // a value error is fine, not unknown
+        coreBlock(core, block) = slammot::driver::block(prefix + f + ": 1\n");  // a value error is fine, not unknown
         SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
         const std::string e = errorOf([&] { applyCoreSettings(core, "t", c); });
         EXPECT_EQ(e.find("unknown key"), std::string::npos) << e;
@@ -236,7 +236,7 @@ TEST(CoreSettings, CheckRunsOnTheSelectedMethods) {
       resolveMethods({PipelineMethod::kConf, PipelineMethod::kAb3dmot}, blocks("beta: 20\n"), "w");
   ASSERT_EQ(two.size(), 2u);
   EXPECT_EQ(two[1].name(), "ab3dmot");
-  EXPECT_DOUBLE_EQ(two[0].config.tracker.beta, 20.0);
+  EXPECT_DOUBLE_EQ(two[0].config.tracker.confidence.beta, 20.0);
   EXPECT_NE(errorOf([] {
               resolveMethods(allMethods(), blocks("betta: 20\n"), "w");
             }).find("tracker.betta"),

@@ -82,10 +82,10 @@ INSTANTIATE_TEST_SUITE_P(Odometry, SimDrive,
                                            DriveParam{"intersection-occlusion", 150, false}));
 
 TEST(SimDrivePipeline, SeparateDriftUnderHalfPercent) {
-  eval::RunOptions smoke;
+  driver::RunOptions smoke;
   smoke.scenario = "smoke";
-  const eval::ResolvedRun run = eval::resolveRun(smoke);
-  auto source = eval::makeSimFrameSource(run.scenario, run.detector);
+  const driver::ResolvedRun run = driver::resolveRun(smoke);
+  auto source = driver::makeSimFrameSource(run.scenario, run.detector);
   SlamMot pipeline(slamMotConfigFor(PipelineMethod::kSeparate));
   driver::StreamFrame sf;
   Eigen::Isometry3d T_align = Eigen::Isometry3d::Identity();

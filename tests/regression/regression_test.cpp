@@ -31,11 +31,11 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   const ExpectedFigures expected = parseExpectedFigures(file.yaml["expected"], where);
   // The scenario's own detector/evaluation/tracker/odometry/joint blocks, as `slammot run`
   // resolves them.
-  eval::RunOptions options;
+  driver::RunOptions options;
   options.scenario = GetParam();
   options.frames = expected.frames;
-  const eval::ResolvedRun run = eval::resolveRun(file, options);
-  const eval::EvalSettings& settings = run.evaluation;
+  const driver::ResolvedRun run = driver::resolveRun(file, options);
+  const driver::EvalSettings& settings = run.evaluation;
 
   // Every method must have figures: a method without them could regress unnoticed.
   for (const auto& m : driver::allMethodNames())
@@ -43,10 +43,10 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
   ASSERT_LE(expected.frames, driver::scenarioFrameCount(scenario))
       << where << ": expected.frames is longer than the scenario";
 
-  std::vector<std::unique_ptr<eval::MethodRunner>> runners;
-  for (const eval::MethodSetup& m : run.methods) runners.push_back(eval::makeMethodRunner(m, false));
-  auto source = eval::makeSimFrameSource(run.scenario, run.detector);
-  eval::RunRecord record = eval::runLockstep(*source, nullptr, runners, expected.frames);
+  std::vector<std::unique_ptr<driver::MethodRunner>> runners;
+  for (const driver::MethodSetup& m : run.methods) runners.push_back(driver::makeMethodRunner(m, false));
+  auto source = driver::makeSimFrameSource(run.scenario, run.detector);
+  driver::RunRecord record = driver::runLockstep(*source, nullptr, runners, expected.frames);
   ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
       << scenario.name << ": the stream ended before expected.frames";
   record.stream.scenario = scenario.name;

@@ -43,7 +43,61 @@ struct Accumulator {
     wr_sum += o.wr_sum;
     wpxr_sum += o.wpxr_sum;
   }
+
+  // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
+  void addPlane(const Eigen::Vector3d& p, const Eigen::Vector3f& pf, const VoxelPlane& plane,
+                double kappa_sq) {
+    const Eigen::Vector3d n = plane.normal.cast<double>();
+    const double r = n.dot(pf.cast<double>() - plane.centroid.cast<double>());
+    const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
+    Vector6d J;
+    J << n, p.cross(n);
+    ne.H.noalias() += (w * J) * J.transpose();
+    ne.b.noalias() += (w * r) * J;
+    ne.weighted_sq_sum += w * r * r;
+    ne.dof += 1.0;
+  }
+
+  void addPoint(const Eigen::Vector3d& p, const Eigen::Vector3f& pf, const MapNeighbor& nb,
+                double kappa_sq) {
+    const double w = std::pow(kappa_sq / (kappa_sq + nb.squared_distance), 2);
+    const Eigen::Vector3d r = (pf - nb.point).cast<double>();
+    w_sum += w;
+    wp_sum += w * p;
+    wPP.noalias() += w * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    wr_sum += w * r;
+    wpxr_sum += w * p.cross(r);
+    ne.weighted_sq_sum += w * static_cast<double>(nb.squared_distance);
+    ne.dof += 3.0;
+  }
+
+  // The point terms' sums into H and b.
+  NormalEquations finish() const {
+    NormalEquations out = ne;
+    const Eigen::Matrix3d P = hat(wp_sum);  // sum w P (P is linear in p)
+    out.H.topLeftCorner<3, 3>() += w_sum * Eigen::Matrix3d::Identity();
+    out.H.topRightCorner<3, 3>() -= P;
+    out.H.bottomLeftCorner<3, 3>() += P;
+    out.H.bottomRightCorner<3, 3>() += wPP;
+    out.b.head<3>() += wr_sum;
+    out.b.tail<3>() += wpxr_sum;
+    return out;
+  }
 };
+
+// The map's answer for a transformed point: a planar voxel under the point itself answers with
+// one probe; otherwise the nearest stored point in the neighbourhood (false: none usable).
+bool correspondence(const VoxelHashMap& map, const Eigen::Vector3f& pf, float tau, bool use_planes,
+                    MapNeighbor& nb) {
+  const VoxelPlane* own = use_planes ? map.planeAt(pf) : nullptr;
+  if (own != nullptr && own->planar() && std::abs(own->normal.dot(pf - own->centroid)) < tau) {
+    nb.plane = own;
+    return true;
+  }
+  if (!map.nearest(pf, tau, &nb)) return false;
+  return !(use_planes &&
+           (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown));
+}
 
 // One linearisation at T: correspondences, weights, and the normal equations, with rotations
 // about the sensor position c (lever arms p - c), so that the rotation and translation blocks stay
@@ -55,46 +109,16 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Voxe
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   auto body = [&](const tbb::blocked_range<std::size_t>& range, Accumulator acc) {
-    NormalEquations& ne = acc.ne;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       const Eigen::Vector3f pf = R * source[i] + t;
-      // A planar voxel under the point itself answers with one probe; otherwise search the
-      // neighbourhood for the nearest stored point.
-      const VoxelPlane* own = use_planes ? map.planeAt(pf) : nullptr;
-      const bool own_plane =
-          own != nullptr && own->planar() && std::abs(own->normal.dot(pf - own->centroid)) < tau;
       MapNeighbor nb;
-      if (own_plane) {
-        nb.plane = own;
-      } else {
-        if (!map.nearest(pf, tau, &nb)) continue;
-        if (use_planes && (nb.plane->shape == VoxelShape::kLinear || nb.plane->shape == VoxelShape::kUnknown))
-          continue;
-      }
+      if (!correspondence(map, pf, tau, use_planes, nb)) continue;
       const Eigen::Vector3d p = pf.cast<double>() - c;
-      ++ne.count;
-      if (use_planes && nb.plane->planar()) {
-        // Point-to-plane: r = n^T (p - c), J = [n^T, (p x n)^T].
-        const Eigen::Vector3d n = nb.plane->normal.cast<double>();
-        const double r = n.dot(pf.cast<double>() - nb.plane->centroid.cast<double>());
-        const double w = std::pow(kappa_sq / (kappa_sq + r * r), 2);
-        Vector6d J;
-        J << n, p.cross(n);
-        ne.H.noalias() += (w * J) * J.transpose();
-        ne.b.noalias() += (w * r) * J;
-        ne.weighted_sq_sum += w * r * r;
-        ne.dof += 1.0;
-        continue;
-      }
-      const double w = std::pow(kappa_sq / (kappa_sq + nb.squared_distance), 2);
-      const Eigen::Vector3d r = (pf - nb.point).cast<double>();
-      acc.w_sum += w;
-      acc.wp_sum += w * p;
-      acc.wPP.noalias() += w * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
-      acc.wr_sum += w * r;
-      acc.wpxr_sum += w * p.cross(r);
-      ne.weighted_sq_sum += w * static_cast<double>(nb.squared_distance);
-      ne.dof += 3.0;
+      ++acc.ne.count;
+      if (use_planes && nb.plane->planar())
+        acc.addPlane(p, pf, *nb.plane, kappa_sq);
+      else
+        acc.addPoint(p, pf, nb, kappa_sq);
     }
     return acc;
   };
@@ -105,15 +129,7 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Voxe
         a.join(b);
         return a;
       });
-  NormalEquations ne = acc.ne;
-  const Eigen::Matrix3d P = hat(acc.wp_sum);  // sum w P (P is linear in p)
-  ne.H.topLeftCorner<3, 3>() += acc.w_sum * Eigen::Matrix3d::Identity();
-  ne.H.topRightCorner<3, 3>() -= P;
-  ne.H.bottomLeftCorner<3, 3>() += P;
-  ne.H.bottomRightCorner<3, 3>() += acc.wPP;
-  ne.b.head<3>() += acc.wr_sum;
-  ne.b.tail<3>() += acc.wpxr_sum;
-  return ne;
+  return acc.finish();
 }
 
 // Left update about c: T <- Tr(c) exp(delta) Tr(-c) T.
