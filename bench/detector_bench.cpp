@@ -42,7 +42,8 @@ Scene makeScene(int n_objects, int n_points) {
   const std::int32_t codes[] = {kHitGround, kHitBuilding, kHitObstacle, kHitNothing};
   for (int i = 0; i < n_points; ++i) {
     const double r = 3.0 + 70.0 * u01(rng), az = 6.283 * u01(rng);
-    s.frame.points.xyz_m.emplace_back(static_cast<float>(r * std::cos(az)), static_cast<float>(r * std::sin(az)), -1.7f);
+    s.frame.points.xyz_m.emplace_back(static_cast<float>(r * std::cos(az)),
+                                      static_cast<float>(r * std::sin(az)), -1.7f);
     const int k = static_cast<int>(u01(rng) * 5.0);
     s.gt.point_hit_id.push_back(k < 4 ? codes[k] : static_cast<std::int32_t>(i % n_objects));
   }

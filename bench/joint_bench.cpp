@@ -56,9 +56,11 @@ slammot::test::JointScenario scenario(int frames) {
 
 void BM_JointBackend30Tracks(benchmark::State& state) {
   const auto seq = slammot::test::makeJointSequence(scenario(400));
-  slammot::JointBackend backend(slammot::trackerConfigFor(slammot::TrackerMethod::kConf), slammot::JointConfig{});
+  slammot::JointBackend backend(slammot::trackerConfigFor(slammot::TrackerMethod::kConf),
+                                slammot::JointConfig{});
   std::size_t k = 0;
-  for (; k < 50; ++k) backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));  // warm up
+  for (; k < 50; ++k)
+    backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));  // warm up
   double solve_ms = 0.0;
   std::size_t tracks = 0;
   for (auto _ : state) {
@@ -71,7 +73,8 @@ void BM_JointBackend30Tracks(benchmark::State& state) {
     tracks += r.tracks.size();
     ++k;
   }
-  state.counters["tracks"] = benchmark::Counter(static_cast<double>(tracks), benchmark::Counter::kAvgIterations);
+  state.counters["tracks"] =
+      benchmark::Counter(static_cast<double>(tracks), benchmark::Counter::kAvgIterations);
   state.counters["solve_ms"] = benchmark::Counter(solve_ms, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_JointBackend30Tracks)->Unit(benchmark::kMillisecond)->Iterations(300);
@@ -94,7 +97,8 @@ void BM_JointBackendLongRun(benchmark::State& state) {
   constexpr int kBucket = 500;
   const auto seq = slammot::test::makeJointSequence(scenario(kFrames));
   for (auto _ : state) {
-    slammot::JointBackend backend(slammot::trackerConfigFor(slammot::TrackerMethod::kConf), slammot::JointConfig{});
+    slammot::JointBackend backend(slammot::trackerConfigFor(slammot::TrackerMethod::kConf),
+                                  slammot::JointConfig{});
     std::vector<double> bucket_ms(kFrames / kBucket, 0.0);
     std::vector<double> bucket_cpu_ms(kFrames / kBucket, 0.0);
     long rss_at_first_bucket = 0;
@@ -104,12 +108,14 @@ void BM_JointBackendLongRun(benchmark::State& state) {
       const double c0 = threadCpuMs();
       const auto r = backend.step(seq[k].odometry, seq[k].detections, k);
       bucket_cpu_ms[k / kBucket] += threadCpuMs() - c0;
-      bucket_ms[k / kBucket] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      bucket_ms[k / kBucket] +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (k == kBucket - 1) rss_at_first_bucket = maxRssKb();
       tracks_last = static_cast<double>(r.tracks.size());
     }
     for (std::size_t b = 0; b < bucket_ms.size(); ++b) {
-      const std::string range = std::to_string(b * kBucket) + "_" + std::to_string((b + 1) * kBucket);
+      const std::string range =
+          std::to_string(b * kBucket) + "_" + std::to_string((b + 1) * kBucket);
       state.counters["wall_ms_" + range] = bucket_ms[b] / kBucket;
       state.counters["cpu_ms_" + range] = bucket_cpu_ms[b] / kBucket;
     }
@@ -133,7 +139,9 @@ const SweepSequence& sweeps() {
     const auto cars = thirtyCars();
     std::mt19937 rng(5);
     std::normal_distribution<double> n01(0.0, 1.0);
-    auto pose = [](double t) { return slammot::poseFromXyzRpy(kEgoSpeedMps * t, 0.0, 1.73, 0.0, 0.0, 0.0); };
+    auto pose = [](double t) {
+      return slammot::poseFromXyzRpy(kEgoSpeedMps * t, 0.0, 1.73, 0.0, 0.0, 0.0);
+    };
     for (int k = 0; k < 120; ++k) {
       const double t = 0.1 * k;
       std::vector<slammot::Box3> boxes;
@@ -174,8 +182,10 @@ void BM_SlamMotCore30Tracks(benchmark::State& state) {
     sum.solve_ms += r.timings.solve_ms;
   }
   state.SetLabel(std::string(slammot::toString(method)));
-  state.counters["odometry_ms"] = benchmark::Counter(sum.odometry_ms, benchmark::Counter::kAvgIterations);
-  state.counters["association_ms"] = benchmark::Counter(sum.association_ms, benchmark::Counter::kAvgIterations);
+  state.counters["odometry_ms"] =
+      benchmark::Counter(sum.odometry_ms, benchmark::Counter::kAvgIterations);
+  state.counters["association_ms"] =
+      benchmark::Counter(sum.association_ms, benchmark::Counter::kAvgIterations);
   state.counters["solve_ms"] = benchmark::Counter(sum.solve_ms, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SlamMotCore30Tracks)

@@ -35,7 +35,8 @@ const Sequence& syntheticSequence() {
     slammot::test::ScanPattern pattern;  // defaults: 64 x 2048, 120 m
     std::mt19937 rng(3);
     auto pose = [](double t) {
-      return slammot::poseFromXyzRpy(12.0 * t, 0.8 * std::sin(t), 1.73, 0.0, 0.0, 0.1 * std::cos(t));
+      return slammot::poseFromXyzRpy(12.0 * t, 0.8 * std::sin(t), 1.73, 0.0, 0.0,
+                                     0.1 * std::cos(t));
     };
     for (int k = 0; k < 20; ++k) {
       s.scans.push_back(slammot::test::castSweep(scene, pose, 0.1 * k, pattern, rng));

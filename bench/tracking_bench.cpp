@@ -24,7 +24,9 @@ struct Scene {
   int clutter = 0;  ///< Extra false detections per frame, uniform over 200 m x 200 m.
   double clutter_max_confidence = 0.9;  ///< Clutter c_det is uniform in [0.1, this].
 
-  Eigen::Isometry3d ego() const { return slammot::poseFromXyzRpy(10.0 * 0.1 * frame, 0.0, 1.7, 0, 0, 0); }
+  Eigen::Isometry3d ego() const {
+    return slammot::poseFromXyzRpy(10.0 * 0.1 * frame, 0.0, 1.7, 0, 0, 0);
+  }
 
   std::vector<Detection> detections() {
     std::normal_distribution<double> n01(0.0, 1.0);
@@ -52,7 +54,8 @@ struct Scene {
     }
     for (int k = 0; k < clutter; ++k) {
       Box3 w;
-      w.center_m = ego().translation() + Eigen::Vector3d(200.0 * u(rng) - 100.0, 200.0 * u(rng) - 100.0, 0.8);
+      w.center_m = ego().translation() +
+                   Eigen::Vector3d(200.0 * u(rng) - 100.0, 200.0 * u(rng) - 100.0, 0.8);
       w.length_m = 4.5;
       w.width_m = 1.8;
       w.height_m = 1.6;
@@ -75,7 +78,8 @@ void runMethod(benchmark::State& state, slammot::TrackerMethod method, int targe
   scene.clutter = clutter;
   scene.clutter_max_confidence = clutter_max_confidence;
   std::size_t live = 0;
-  for (int k = 0; k < 30; ++k) live = tracker.update(scene.detections(), scene.ego(), 0.1 * k).size();
+  for (int k = 0; k < 30; ++k)
+    live = tracker.update(scene.detections(), scene.ego(), 0.1 * k).size();
   double solve_ms = 0.0;
   double assoc_ms = 0.0;
   double rounds = 0.0;

@@ -13,7 +13,8 @@ void setupCheck(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "check", "Run scenarios against their expected: figures; exit 1 on a regression");
   auto opts = std::make_shared<driver::CheckOptions>();
-  auto* names = cmd->add_option("scenario", opts->scenarios, "Scenario names or scenario.yaml paths");
+  auto* names =
+      cmd->add_option("scenario", opts->scenarios, "Scenario names or scenario.yaml paths");
   cmd->add_flag("--all", opts->all, "Every scenario of scenarios/")->excludes(names);
   cmd->add_option("--junit", opts->junit, "Write JUnit XML (one testsuite per scenario) here");
   cmd->add_option("--out", opts->out_dir, "Run folders go here (default runs/check-<time>/)");

@@ -16,7 +16,8 @@ void setupEval(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "eval", "Score KITTI-format tracking results (KITTI 3D devkit CLEAR MOT, sAMOTA, HOTA)");
   auto o = std::make_shared<driver::EvalCommandOptions>();
-  cmd->add_option("--gt", o->gt, "KITTI root holding label_02/, or the label_02 folder")->required();
+  cmd->add_option("--gt", o->gt, "KITTI root holding label_02/, or the label_02 folder")
+      ->required();
   cmd->add_option("--results", o->results, "Folder with <seq>.txt (or data/<seq>.txt)")->required();
   cmd->add_option("--seqmap", o->seqmap, "Seqmap file (default: every label file)");
   cmd->add_option("--seqmap-layout", o->seqmap_layout,

@@ -21,11 +21,12 @@ void setupExport(CLI::App& app, int& exit_code) {
   cmd->add_option("--sequence", opts->sequence, "Sequence name")->capture_default_str();
   cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
       ->check(nonNegative());
-  cmd->add_option("--profile", opts->profile, "Detector profile (pvrcnn|pointrcnn|second; default: "
-                                              "the scenario's)");
+  cmd->add_option("--profile", opts->profile,
+                  "Detector profile (pvrcnn|pointrcnn|second; default: "
+                  "the scenario's)");
   cmd->add_option("--set", opts->detector_sets, "detector.KEY=VALUE override (repeatable)");
-  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed (default: the scenario's)")
-                       ->check(unsignedInteger());
+  auto* seed_opt =
+      cmd->add_option("--seed", *seed, "Seed (default: the scenario's)")->check(unsignedInteger());
   cmd->callback([opts, seed, seed_opt, &exit_code]() {
     driver::ExportOptions o = *opts;
     if (seed_opt->count() > 0) o.seed = *seed;

@@ -13,8 +13,9 @@ namespace {
 
 void setupKitti(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
-      "kitti", "Replay a KITTI tracking root (full SLAMMOT with scans, else tracking-only), write "
-               "KITTI result files and score them");
+      "kitti",
+      "Replay a KITTI tracking root (full SLAMMOT with scans, else tracking-only), write "
+      "KITTI result files and score them");
   auto o = std::make_shared<driver::KittiCommandOptions>();
   cmd->add_option("--root", o->root, "KITTI tracking root: calib/, label_02/, [velodyne/, oxts/]")
       ->required();

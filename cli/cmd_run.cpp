@@ -19,17 +19,19 @@ void setupRun(CLI::App& app, int& exit_code) {
   cmd->add_option("--method", opts->methods,
                   "conf|conf-pred|fg3dmot|ab3dmot|separate|all, or a comma list")
       ->capture_default_str();
-  auto* seed_opt = cmd->add_option("--seed", *seed, "Seed of SUMO and the detector (default: the "
-                                                    "scenario's)")
+  auto* seed_opt = cmd->add_option("--seed", *seed,
+                                   "Seed of SUMO and the detector (default: the "
+                                   "scenario's)")
                        ->check(unsignedInteger());
   cmd->add_option("--out", opts->out_dir, "Run folder (default runs/<scenario>-<time>/)");
   cmd->add_option("--frames", opts->frames, "Stop after N frames (0: the whole scenario)")
       ->check(nonNegative());
   cmd->add_option("--detector-override", opts->detector_overrides,
                   "YAML mapping merged into the scenario's detector: block (repeatable)");
-  cmd->add_option("--set", opts->sets,
-                  "BLOCK.KEY=VALUE, BLOCK one of detector, evaluation, tracker, odometry, joint "
-                  "(dotted keys such as tracker.beta=20 or tracker.ab3dmot.min_hits=2; repeatable)");
+  cmd->add_option(
+      "--set", opts->sets,
+      "BLOCK.KEY=VALUE, BLOCK one of detector, evaluation, tracker, odometry, joint "
+      "(dotted keys such as tracker.beta=20 or tracker.ab3dmot.min_hits=2; repeatable)");
   cmd->add_option("--gap-length", opts->gap_length,
                   "Force gaps of K missed frames for every object (0: none)")
       ->check(nonNegative());

@@ -14,7 +14,8 @@ void setupSweep(CLI::App& app, int& exit_code) {
       "sweep", "Run a study (one `slammot run` process per job) and merge the per-run results");
   auto opts = std::make_shared<driver::SweepOptions>();
   auto no_report = std::make_shared<bool>(false);
-  auto* study = cmd->add_option("study", opts->study, "Study YAML (e.g. scenarios/studies/gaps.yaml)");
+  auto* study =
+      cmd->add_option("study", opts->study, "Study YAML (e.g. scenarios/studies/gaps.yaml)");
   cmd->add_option("--jobs,-j", opts->jobs, "Processes at once")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -24,8 +25,9 @@ void setupSweep(CLI::App& app, int& exit_code) {
   auto* merge = cmd->add_option("--merge", opts->merge_dir,
                                 "Only merge DIR/job-*/results.json into tables and curves");
   merge->excludes(study);
-  cmd->add_flag("--allow-partial", opts->allow_partial,
-                "Exit 0 (with a warning) when jobs are missing or failed; without it that is exit 1");
+  cmd->add_flag(
+      "--allow-partial", opts->allow_partial,
+      "Exit 0 (with a warning) when jobs are missing or failed; without it that is exit 1");
   cmd->add_flag("--quiet", opts->quiet, "No progress bar");
   cmd->add_flag("--no-report", *no_report, "Skip sweep_report.html");
   cmd->callback([opts, no_report, &exit_code]() {

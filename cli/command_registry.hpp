@@ -15,7 +15,7 @@ namespace slammot::cli {
 using CommandSetup = std::function<void(CLI::App& app, int& exit_code)>;
 
 struct CommandEntry {
-  int order;          ///< Position in --help.
+  int order;  ///< Position in --help.
   std::string name;
   CommandSetup setup;
 };

@@ -25,11 +25,13 @@ int main(int argc, char** argv) {
   using namespace slammot::cli;
   namespace driver = slammot::driver;
   driver::installStopHandlers();  // SIGINT/SIGTERM: exit 128 + signal, folders marked
-  CLI::App app{"Conf SLAMMOT bench: LiDAR SLAM + multi-object tracking on simulated and KITTI data"};
+  CLI::App app{
+      "Conf SLAMMOT bench: LiDAR SLAM + multi-object tracking on simulated and KITTI data"};
   app.set_version_flag("--version", driver::version());
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 done, 1 input or runtime error, 2 usage or configuration error, "
-             "130/143 stopped by SIGINT/SIGTERM (the output folder is marked incomplete).");
+  app.footer(
+      "Exit codes: 0 done, 1 input or runtime error, 2 usage or configuration error, "
+      "130/143 stopped by SIGINT/SIGTERM (the output folder is marked incomplete).");
   int exit_code = kExitDone;
   // The registry is plumbing, not logic: sorted for --help, each entry adds its subcommand.
   auto& registry = commandRegistry();

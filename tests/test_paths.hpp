@@ -18,9 +18,9 @@ inline std::filesystem::path kittiDir() {
 }  // namespace slammot::test
 
 /// Skips the current test with a clear message when the shared KITTI folder is absent.
-#define SLAMMOT_REQUIRE_KITTI()                                                              \
-  do {                                                                                       \
-    if (!std::filesystem::exists(slammot::test::kittiDir() / "label_02"))                    \
-      GTEST_SKIP() << "KITTI data not found at " << slammot::test::kittiDir()                \
-                   << " (set SLAMMOT_KITTI_DIR)";                                            \
+#define SLAMMOT_REQUIRE_KITTI()                                               \
+  do {                                                                        \
+    if (!std::filesystem::exists(slammot::test::kittiDir() / "label_02"))     \
+      GTEST_SKIP() << "KITTI data not found at " << slammot::test::kittiDir() \
+                   << " (set SLAMMOT_KITTI_DIR)";                             \
   } while (0)

@@ -86,8 +86,9 @@ TEST(KittiConversion, AxisPermutationOfTheRig) {
 TEST(KittiConversion, RealLabelRowRoundTrip) {
   // Row 3 of label_02/0000.txt: "0 0 Van 0 0 -1.793451 ... 2.000000 1.823255 4.433886 -4.552284
   // 1.858523 13.410495 -2.115488". Read from the shared folder when present, else the literal.
-  std::string row = "0 0 Van 0 0 -1.793451 296.744956 161.752147 455.226042 292.372804 "
-                    "2.000000 1.823255 4.433886 -4.552284 1.858523 13.410495 -2.115488";
+  std::string row =
+      "0 0 Van 0 0 -1.793451 296.744956 161.752147 455.226042 292.372804 "
+      "2.000000 1.823255 4.433886 -4.552284 1.858523 13.410495 -2.115488";
   const auto path = slammot::test::kittiDir() / "label_02" / "0000.txt";
   if (std::ifstream in(path); in) {
     std::string line;

@@ -43,7 +43,8 @@ TEST(ClassProfiles, PedestriansFollowTheirOwnRecallCurve) {
   const double expected = detectionProbability(*cfg.pedestrian_profile, 30, 1.0, 20.0);
   const double car = detectionProbability(cfg.profile, 30, 1.0, 20.0);
   ASSERT_GT(car - expected, 0.2);  // the test tells the two curves apart
-  EXPECT_NEAR(static_cast<double>(hits) / n, expected, 4.0 * std::sqrt(expected * (1 - expected) / n));
+  EXPECT_NEAR(static_cast<double>(hits) / n, expected,
+              4.0 * std::sqrt(expected * (1 - expected) / n));
 }
 
 TEST(ClassProfiles, ClassFalsePositivesComeOnTopOfTheUnchangedCarStream) {
@@ -55,7 +56,8 @@ TEST(ClassProfiles, ClassFalsePositivesComeOnTopOfTheUnchangedCarStream) {
   int pedestrian_fps = 0, cyclist_fps = 0, frames = 300;
   for (int f = 0; f < frames; ++f) {
     std::vector<GroundTruthObject> objs;
-    for (int i = 0; i < 5; ++i) objs.push_back(carAt(i, 10.0 + 5.0 * i, 0.4 * i, 200, 0.8, test::testEgoPose()));
+    for (int i = 0; i < 5; ++i)
+      objs.push_back(carAt(i, 10.0 + 5.0 * i, 0.4 * i, 200, 0.8, test::testEgoPose()));
     const auto da = a.detect(emptyFrame(f), gtFrame(f, objs));
     const auto db = b.detect(emptyFrame(f), gtFrame(f, objs));
     ASSERT_GE(db.size(), da.size());

@@ -44,7 +44,8 @@ forced_gaps:
   EXPECT_EQ(c.profile.raw_score_kind, RawScoreKind::kLinear);
   EXPECT_DOUBLE_EQ(c.profile.recall_max, 0.8);  // override applies on the named profile
   EXPECT_DOUBLE_EQ(c.profile.center_sigma_along_m, 0.2);
-  EXPECT_DOUBLE_EQ(c.profile.points_at_half_recall, detectorProfileByName("pointrcnn").points_at_half_recall);
+  EXPECT_DOUBLE_EQ(c.profile.points_at_half_recall,
+                   detectorProfileByName("pointrcnn").points_at_half_recall);
   EXPECT_EQ(c.seed, 42u);
   EXPECT_DOUBLE_EQ(c.random_miss_rate, 0.05);
   EXPECT_DOUBLE_EQ(c.random_miss_mean_run_frames, 2.0);
@@ -72,7 +73,8 @@ TEST(DetectorConfig, ForcedGapMembership) {
   EXPECT_TRUE(inForcedGap(every, 7, 75));
   EXPECT_TRUE(inForcedGap(every, 8, 124));
   EXPECT_FALSE(inForcedGap(every, 8, 29));
-  EXPECT_NE(errorOf("forced_gaps: [{length_frames: 5, repeat_every_frames: 5}]").find("repeat_every_frames"),
+  EXPECT_NE(errorOf("forced_gaps: [{length_frames: 5, repeat_every_frames: 5}]")
+                .find("repeat_every_frames"),
             std::string::npos);
 }
 
@@ -124,7 +126,8 @@ TEST(DetectorConfig, ProfileFilesEqualBuiltInProfiles) {
   std::vector<std::string> names = detectorProfileNames();
   for (const auto& n : detectorClassProfileNames()) names.push_back(n);
   for (const auto& name : names) {
-    const std::string path = std::string(SLAMMOT_SOURCE_DIR) + "/scenarios/detectors/" + name + ".yaml";
+    const std::string path =
+        std::string(SLAMMOT_SOURCE_DIR) + "/scenarios/detectors/" + name + ".yaml";
     std::ifstream in(path);
     ASSERT_TRUE(in) << path;
     std::stringstream ss;
@@ -147,7 +150,8 @@ TEST(DetectorConfig, PerClassProfilesApplyToTheirKittiClassOnly) {
   EXPECT_EQ(none.profileFor(ObjectClass::kPedestrian).name, "pointrcnn");
   const DetectorConfig cfg = detectorConfigFromYaml(
       "{profile: pointrcnn, pedestrian_profile: pointrcnn-pedestrian,"
-      " cyclist_profile: {base: pointrcnn-cyclist, recall_max: 0.5}}", "mem");
+      " cyclist_profile: {base: pointrcnn-cyclist, recall_max: 0.5}}",
+      "mem");
   EXPECT_EQ(cfg.profileFor(ObjectClass::kCar).name, "pointrcnn");
   EXPECT_EQ(cfg.profileFor(ObjectClass::kBus).name, "pointrcnn");
   EXPECT_EQ(cfg.profileFor(ObjectClass::kPedestrian).name, "pointrcnn-pedestrian");

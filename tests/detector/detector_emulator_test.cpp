@@ -43,7 +43,8 @@ TEST(DetectorEmulator, ObjectsWithoutPointsAreNeverDetected) {
 // Many independent objects (fresh ids) per points bin: the measured recall must follow the
 // profile's curve bin by bin (within 4 standard errors) and rise with points.
 TEST(DetectorEmulator, RecallRisesWithPointsAndMatchesTheCurvePerBin) {
-  const std::vector<std::pair<int, int>> bins = {{1, 2}, {3, 5}, {6, 10}, {11, 20}, {21, 50}, {51, 200}, {201, 2000}};
+  const std::vector<std::pair<int, int>> bins = {{1, 2},   {3, 5},    {6, 10},    {11, 20},
+                                                 {21, 50}, {51, 200}, {201, 2000}};
   for (const auto& name : detectorProfileNames()) {
     DetectorConfig cfg = configFor(name, 11);
     cfg.profile.fp_rate_per_frame = 0.0;
@@ -90,8 +91,10 @@ TEST(DetectorEmulator, RecallFallsWithOcclusionAtEqualPoints) {
   int id = 0, seen_open = 0, seen_hidden = 0;
   for (int f = 0; f < 100; ++f) {
     std::vector<GroundTruthObject> objs;
-    for (int j = 0; j < 20; ++j) objs.push_back(carAt(id++, 20.0, 0.3 * j, 40, 1.0, test::testEgoPose()));
-    for (int j = 0; j < 20; ++j) objs.push_back(carAt(id++, 20.0, 0.3 * j + 0.1, 40, 0.1, test::testEgoPose()));
+    for (int j = 0; j < 20; ++j)
+      objs.push_back(carAt(id++, 20.0, 0.3 * j, 40, 1.0, test::testEgoPose()));
+    for (int j = 0; j < 20; ++j)
+      objs.push_back(carAt(id++, 20.0, 0.3 * j + 0.1, 40, 0.1, test::testEgoPose()));
     emu.detect(emptyFrame(0), gtFrame(0, objs));
     for (int s : emu.lastSourceIds()) (s % 40 < 20 ? seen_open : seen_hidden)++;
   }
@@ -110,7 +113,8 @@ TEST(DetectorEmulator, RandomMissesComeInRunsAtTheConfiguredRate) {
   int misses = 0, runs = 0;
   for (int f = 0; f < n_frames; ++f) {
     std::vector<GroundTruthObject> objs;
-    for (int i = 0; i < n_obj; ++i) objs.push_back(carAt(i, 15.0, 0.3 * i, 100000, 1.0, test::testEgoPose()));
+    for (int i = 0; i < n_obj; ++i)
+      objs.push_back(carAt(i, 15.0, 0.3 * i, 100000, 1.0, test::testEgoPose()));
     emu.detect(emptyFrame(f), gtFrame(f, objs));
     for (int i = 0; i < n_obj; ++i) {
       const bool missed = countFrom(emu, i) == 0;
@@ -132,7 +136,8 @@ TEST(DetectorEmulator, ForcedGapOfKFramesGivesExactlyKMisses) {
       DetectorEmulator a(base), b(gapped);
       for (int f = 0; f < 60; ++f) {
         std::vector<GroundTruthObject> objs;
-        for (int i = 0; i < 8; ++i) objs.push_back(carAt(i, 10.0 + 4.0 * i, 0.4 * i, 30 + 20 * i, 0.7, test::testEgoPose()));
+        for (int i = 0; i < 8; ++i)
+          objs.push_back(carAt(i, 10.0 + 4.0 * i, 0.4 * i, 30 + 20 * i, 0.7, test::testEgoPose()));
         const auto da = a.detect(emptyFrame(f), gtFrame(f, objs));
         const auto db = b.detect(emptyFrame(f), gtFrame(f, objs));
         const bool in_gap = f >= 20 && f < 20 + k;
@@ -161,7 +166,8 @@ TEST(DetectorEmulator, ForcedGapOfKFramesGivesExactlyKMisses) {
     DetectorEmulator emu(cfg);
     int misses = 0;
     for (int f = 0; f < 80; ++f) {
-      emu.detect(emptyFrame(f), gtFrame(f, {carAt(2, 15.0, 0.1, 100000, 1.0, test::testEgoPose())}));
+      emu.detect(emptyFrame(f),
+                 gtFrame(f, {carAt(2, 15.0, 0.1, 100000, 1.0, test::testEgoPose())}));
       misses += countFrom(emu, 2) == 0;
     }
     EXPECT_EQ(misses, k);
@@ -184,8 +190,10 @@ bool sameDetections(const std::vector<Detection>& a, const std::vector<Detection
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Box3 &x = a[i].box_sensor, &y = b[i].box_sensor;
-    const double vx[] = {x.center_m.x(), x.center_m.y(), x.center_m.z(), x.length_m, x.width_m, x.height_m, x.yaw_rad, a[i].confidence, a[i].raw_score};
-    const double vy[] = {y.center_m.x(), y.center_m.y(), y.center_m.z(), y.length_m, y.width_m, y.height_m, y.yaw_rad, b[i].confidence, b[i].raw_score};
+    const double vx[] = {x.center_m.x(), x.center_m.y(), x.center_m.z(),  x.length_m,    x.width_m,
+                         x.height_m,     x.yaw_rad,      a[i].confidence, a[i].raw_score};
+    const double vy[] = {y.center_m.x(), y.center_m.y(), y.center_m.z(),  y.length_m,    y.width_m,
+                         y.height_m,     y.yaw_rad,      b[i].confidence, b[i].raw_score};
     if (std::memcmp(vx, vy, sizeof(vx)) != 0 || a[i].cls != b[i].cls) return false;
   }
   return true;
@@ -200,20 +208,25 @@ TEST(DetectorEmulator, SameSeedSameDetectionsBitForBit) {
     for (int f = 0; f < 40; ++f) {
       ClutterScene s = scene;
       s.gt.index = f;
-      for (int i = 0; i < 10; ++i) s.gt.objects.push_back(carAt(i, 8.0 + 3.0 * i + 0.1 * f, 0.5 * i, 15 + 30 * i, 0.4 + 0.05 * i, s.gt.T_world_ego));
+      for (int i = 0; i < 10; ++i)
+        s.gt.objects.push_back(carAt(i, 8.0 + 3.0 * i + 0.1 * f, 0.5 * i, 15 + 30 * i,
+                                     0.4 + 0.05 * i, s.gt.T_world_ego));
       if (reversed) std::reverse(s.gt.objects.begin(), s.gt.objects.end());
       all.push_back(emu.detect(s.frame, s.gt));
       for (std::size_t j = 0; j < all.back().size(); ++j) {
-        if (emu.lastSourceIds()[j] >= 0) per_object[emu.lastSourceIds()[j]].push_back(all.back()[j]);
+        if (emu.lastSourceIds()[j] >= 0)
+          per_object[emu.lastSourceIds()[j]].push_back(all.back()[j]);
       }
     }
     return std::make_pair(all, per_object);
   };
   const auto a = run(9, false), b = run(9, false), c = run(10, false), r = run(9, true);
   ASSERT_EQ(a.first.size(), b.first.size());
-  for (std::size_t f = 0; f < a.first.size(); ++f) EXPECT_TRUE(sameDetections(a.first[f], b.first[f])) << f;
+  for (std::size_t f = 0; f < a.first.size(); ++f)
+    EXPECT_TRUE(sameDetections(a.first[f], b.first[f])) << f;
   bool any_diff = false;
-  for (std::size_t f = 0; f < a.first.size(); ++f) any_diff |= !sameDetections(a.first[f], c.first[f]);
+  for (std::size_t f = 0; f < a.first.size(); ++f)
+    any_diff |= !sameDetections(a.first[f], c.first[f]);
   EXPECT_TRUE(any_diff);
   // Object order does not matter: each object's detections are the same when the list is reversed.
   ASSERT_EQ(a.second.size(), r.second.size());

@@ -87,7 +87,8 @@ ScoredStream scoredStream(const std::string& profile, std::uint64_t seed) {
   std::vector<GroundTruthObject> objs;
   for (int i = 0; i < 30; ++i) {
     const double r = range(rng);
-    objs.push_back(carAt(i, r, 0.2 * i, static_cast<int>(20000.0 / (r * r) * vis(rng)) + 1, vis(rng), test::testEgoPose()));
+    objs.push_back(carAt(i, r, 0.2 * i, static_cast<int>(20000.0 / (r * r) * vis(rng)) + 1,
+                         vis(rng), test::testEgoPose()));
   }
   for (int f = 0; f < 150; ++f) {
     const GroundTruthFrame gt = gtFrame(f, objs);
@@ -100,7 +101,8 @@ ScoredStream scoredStream(const std::string& profile, std::uint64_t seed) {
       } else {
         out.tp_conf.push_back(dets[i].confidence);
         out.tp_raw.push_back(dets[i].raw_score);
-        out.tp_iou.push_back(iou3d(dets[i].box_sensor, test::sensorBox(gt, objs[static_cast<std::size_t>(src)])));
+        out.tp_iou.push_back(
+            iou3d(dets[i].box_sensor, test::sensorBox(gt, objs[static_cast<std::size_t>(src)])));
       }
     }
   }
@@ -123,12 +125,14 @@ TEST(DetectorEmulator, FalsePositiveScoresMostlyBelowTheMedianTruePositive) {
     const ScoredStream s = scoredStream(name, 32);
     ASSERT_GT(s.fp_conf.size(), 150u) << name;
     const double med = median(s.tp_conf);
-    const auto below = std::count_if(s.fp_conf.begin(), s.fp_conf.end(), [&](double c) { return c < med; });
+    const auto below =
+        std::count_if(s.fp_conf.begin(), s.fp_conf.end(), [&](double c) { return c < med; });
     // "More often than not", with a margin a score blind to TP/FP (about 0.5) fails.
     EXPECT_GT(static_cast<double>(below) / s.fp_conf.size(), 0.75) << name;
     // The raw scores keep the same order (the mapping is monotone).
     const double med_raw = median(s.tp_raw);
-    const auto below_raw = std::count_if(s.fp_raw.begin(), s.fp_raw.end(), [&](double r) { return r < med_raw; });
+    const auto below_raw =
+        std::count_if(s.fp_raw.begin(), s.fp_raw.end(), [&](double r) { return r < med_raw; });
     EXPECT_EQ(below, below_raw) << name;
   }
 }

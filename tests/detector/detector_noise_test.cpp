@@ -27,7 +27,9 @@ double stdDev(const std::vector<double>& v) {
   for (double x : v) s += (x - m) * (x - m);
   return std::sqrt(s / (v.size() - 1));
 }
-double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
 
 /// Errors of `draws` independent objects (fresh ids) at `range_m`, spread in azimuth.
 Errors errorsAt(const DetectorConfig& cfg, double range_m, double visible_fraction, int draws) {
@@ -38,11 +40,14 @@ Errors errorsAt(const DetectorConfig& cfg, double range_m, double visible_fracti
   int id = 0;
   for (int k = 0; k < draws; k += 40) {
     std::vector<GroundTruthObject> objs;
-    for (int j = 0; j < 40; ++j) objs.push_back(carAt(id++, range_m, 0.157 * j, 5000, visible_fraction, test::testEgoPose(), 0.1 * j));
+    for (int j = 0; j < 40; ++j)
+      objs.push_back(
+          carAt(id++, range_m, 0.157 * j, 5000, visible_fraction, test::testEgoPose(), 0.1 * j));
     const GroundTruthFrame gt = gtFrame(0, objs);
     const auto dets = emu.detect(emptyFrame(0), gt);
     for (std::size_t i = 0; i < dets.size(); ++i) {
-      const Box3 g = test::sensorBox(gt, objs[static_cast<std::size_t>(emu.lastSourceIds()[i] - (id - 40))]);
+      const Box3 g =
+          test::sensorBox(gt, objs[static_cast<std::size_t>(emu.lastSourceIds()[i] - (id - 40))]);
       const Box3& d = dets[i].box_sensor;
       const Eigen::Vector2d u = g.center_m.head<2>().normalized();
       const Eigen::Vector2d err = (d.center_m - g.center_m).head<2>();
@@ -67,7 +72,8 @@ TEST(DetectorNoise, AlongRayExceedsAcrossRayAndMatchesTheModel) {
     EXPECT_NEAR(stdDev(e.along), s.along_m, 0.1 * s.along_m) << name;
     EXPECT_NEAR(stdDev(e.across), s.across_m, 0.1 * s.across_m) << name;
     EXPECT_NEAR(stdDev(e.z), s.z_m, 0.1 * s.z_m) << name;
-    EXPECT_NEAR(mean(e.along), 0.0, 4.0 * s.along_m / std::sqrt(e.along.size()));  // unbiased when visible
+    EXPECT_NEAR(mean(e.along), 0.0,
+                4.0 * s.along_m / std::sqrt(e.along.size()));  // unbiased when visible
   }
 }
 
@@ -105,7 +111,8 @@ TEST(DetectorNoise, SmallYawNoisePlusOccasionalPiFlips) {
   }
   const double n = static_cast<double>(e.yaw.size());
   EXPECT_NEAR(flips / n, 0.05, 4.0 * std::sqrt(0.05 * 0.95 / n));
-  EXPECT_NEAR(stdDev(small), yawSigma(cfg.profile, 20.0, 1.0), 0.15 * yawSigma(cfg.profile, 20.0, 1.0));
+  EXPECT_NEAR(stdDev(small), yawSigma(cfg.profile, 20.0, 1.0),
+              0.15 * yawSigma(cfg.profile, 20.0, 1.0));
   EXPECT_LT(stdDev(small), 0.1);
 }
 
@@ -119,21 +126,28 @@ TEST(DetectorNoise, CentreErrorIsCorrelatedFrameToFrame) {
     std::vector<std::vector<double>> err(n_obj, std::vector<double>(300, NAN));
     for (int f = 0; f < 300; ++f) {
       std::vector<GroundTruthObject> objs;
-      for (int i = 0; i < n_obj; ++i) objs.push_back(carAt(i, 12.0 + 2.0 * i, 0.3 * i, 3000, 1.0, test::testEgoPose()));
+      for (int i = 0; i < n_obj; ++i)
+        objs.push_back(carAt(i, 12.0 + 2.0 * i, 0.3 * i, 3000, 1.0, test::testEgoPose()));
       const GroundTruthFrame gt = gtFrame(f, objs);
       const auto dets = emu.detect(emptyFrame(f), gt);
       for (std::size_t j = 0; j < dets.size(); ++j) {
         const int i = emu.lastSourceIds()[j];
         const Box3 g = test::sensorBox(gt, objs[static_cast<std::size_t>(i)]);
         err[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)] =
-            (dets[j].box_sensor.center_m - g.center_m).head<2>().dot(g.center_m.head<2>().normalized());
+            (dets[j].box_sensor.center_m - g.center_m)
+                .head<2>()
+                .dot(g.center_m.head<2>().normalized());
       }
     }
     double sxy = 0.0, sxx = 0.0, syy = 0.0;
     for (const auto& e : err) {
       double m = 0.0;
       int c = 0;
-      for (double x : e) if (!std::isnan(x)) { m += x; ++c; }
+      for (double x : e)
+        if (!std::isnan(x)) {
+          m += x;
+          ++c;
+        }
       m /= c;
       for (std::size_t f = 0; f + 1 < e.size(); ++f) {
         if (std::isnan(e[f]) || std::isnan(e[f + 1])) continue;
@@ -154,7 +168,8 @@ TEST(DetectorNoise, HeavyOcclusionBiasesTowardTheVisibleFaces) {
   cfg.profile.fp_rate_per_frame = 0.0;
   DetectorEmulator emu(cfg);
   const Eigen::Isometry3d T = test::testEgoPose();
-  Eigen::Vector2d mean_err_hits = Eigen::Vector2d::Zero(), mean_err_nohits = Eigen::Vector2d::Zero();
+  Eigen::Vector2d mean_err_hits = Eigen::Vector2d::Zero(),
+                  mean_err_nohits = Eigen::Vector2d::Zero();
   int n_hits = 0, n_nohits = 0;
   for (int f = 0; f < 600; ++f) {
     const GroundTruthObject o = carAt(1000 + f, 15.0, 0.0, 400, 0.1, T, 0.0);

@@ -9,7 +9,8 @@ namespace {
 TEST(DetectorStats, SpearmanOfKnownSequences) {
   EXPECT_NEAR(spearmanCorrelation({1, 2, 3, 4, 5}, {10, 20, 30, 40, 50}), 1.0, 1e-12);
   EXPECT_NEAR(spearmanCorrelation({1, 2, 3, 4, 5}, {5, 4, 3, 2, 1}), -1.0, 1e-12);
-  EXPECT_NEAR(spearmanCorrelation({1, 2, 3, 4, 5}, {1, 4, 9, 16, 100}), 1.0, 1e-12);  // monotone, not linear
+  EXPECT_NEAR(spearmanCorrelation({1, 2, 3, 4, 5}, {1, 4, 9, 16, 100}), 1.0,
+              1e-12);  // monotone, not linear
   // Hand-computed with average ranks for the tie: ranks x = 1,2,3,4; y = 1.5,1.5,3,4 -> 0.9487.
   EXPECT_NEAR(spearmanCorrelation({1, 2, 3, 4}, {7, 7, 8, 9}), 0.9486833, 1e-6);
   EXPECT_EQ(spearmanCorrelation({1}, {2}), 0.0);
@@ -37,11 +38,11 @@ TEST(DetectorStats, CountsTruePositivesFalsePositivesAndDontCare) {
     return d;
   };
   std::vector<Detection> dets = {
-      det(a, 0.0, 0.9),     // TP, IoU 1
-      det(a, 0.3, 0.95),    // matched first (higher score): TP; the exact box is then a duplicate FP
-      det(b, 0.2, 0.6),     // TP
+      det(a, 0.0, 0.9),   // TP, IoU 1
+      det(a, 0.3, 0.95),  // matched first (higher score): TP; the exact box is then a duplicate FP
+      det(b, 0.2, 0.6),   // TP
       det(hidden, 0.0, 0.5),  // on a don't-care object: neither
-      det(a, 30.0, 0.2),    // nothing there: FP
+      det(a, 30.0, 0.2),      // nothing there: FP
   };
   DetectorStatsAccumulator acc;
   acc.add(dets, gt);

@@ -17,11 +17,13 @@ namespace {
 
 /// Runs the script and returns its --json output (JSON parses as YAML).
 YAML::Node runStats(const std::string& seqmap) {
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("kitti-detector-stats-" + std::to_string(std::hash<std::string>{}(seqmap)) + ".json");
-  const std::string cmd = "/usr/bin/python3 '" + (test::sourceDir() / "scripts" / "kitti-detector-stats").string() +
-                          "' --kitti '" + test::kittiDir().string() + "' --seqmap '" + seqmap + "' --json '" +
-                          out.string() + "' > /dev/null";
+  const auto out =
+      std::filesystem::temp_directory_path() /
+      ("kitti-detector-stats-" + std::to_string(std::hash<std::string>{}(seqmap)) + ".json");
+  const std::string cmd = "/usr/bin/python3 '" +
+                          (test::sourceDir() / "scripts" / "kitti-detector-stats").string() +
+                          "' --kitti '" + test::kittiDir().string() + "' --seqmap '" + seqmap +
+                          "' --json '" + out.string() + "' > /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return YAML::LoadFile(out.string());
 }
@@ -36,8 +38,8 @@ YAML::Node classOf(const YAML::Node& doc, const std::string& cls) {
 
 TEST(KittiDetectorStats, ReproducesTheValCarFiguresOfIssue20) {
   SLAMMOT_REQUIRE_KITTI();
-  const YAML::Node car =
-      classOf(runStats((test::kittiDir() / "seqmaps" / "evaluate_tracking.seqmap.val").string()), "Car");
+  const YAML::Node car = classOf(
+      runStats((test::kittiDir() / "seqmaps" / "evaluate_tracking.seqmap.val").string()), "Car");
   EXPECT_NEAR(car["fp_per_frame"].as<double>(), 2.72, 0.005);
   EXPECT_NEAR(car["next_frame_recurrence"].as<double>(), 0.31, 0.005);
   EXPECT_NEAR(car["fp_share_in_chains_ge3"].as<double>(), 0.28, 0.005);
@@ -48,12 +50,16 @@ TEST(KittiDetectorStats, ReproducesTheValCarFiguresOfIssue20) {
 TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheTuningSplitFigures) {
   SLAMMOT_REQUIRE_KITTI();
   const DetectorProfile p = detectorProfileByName("pointrcnn");
-  const YAML::Node doc = runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
+  const YAML::Node doc =
+      runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
   const std::pair<const char*, const PersistentFpClass*> classes[] = {
-      {"Car", &p.persistent_fp.car}, {"Pedestrian", &p.persistent_fp.pedestrian}, {"Cyclist", &p.persistent_fp.cyclist}};
+      {"Car", &p.persistent_fp.car},
+      {"Pedestrian", &p.persistent_fp.pedestrian},
+      {"Cyclist", &p.persistent_fp.cyclist}};
   for (const auto& [name, c] : classes) {
     const YAML::Node s = classOf(doc, name);
-    EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3) << name;
+    EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3)
+        << name;
     const YAML::Node fit = s["lifetime_fit"];
     EXPECT_EQ(c->min_lifetime_frames, fit["min"].as<double>()) << name;
     EXPECT_NEAR(c->short_mean_lifetime_frames, fit["short_mean"].as<double>(), 1e-3) << name;
@@ -61,8 +67,11 @@ TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheTuningSplitFigures) {
     EXPECT_NEAR(c->long_mean_lifetime_frames, fit["long_mean"].as<double>(), 1e-3) << name;
     EXPECT_NEAR(c->jitter_sigma_m, s["jitter_sigma_from_steps_m"].as<double>(), 1e-3) << name;
     // Raw-score units over the profile's linear raw-score scale give logit units.
-    EXPECT_NEAR(c->score_mean_excess, s["chained_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3) << name;
-    EXPECT_NEAR(c->score_sigma, s["chained_score_sd_within"].as<double>() / p.raw_score_scale, 1e-3) << name;
+    EXPECT_NEAR(c->score_mean_excess,
+                s["chained_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3)
+        << name;
+    EXPECT_NEAR(c->score_sigma, s["chained_score_sd_within"].as<double>() / p.raw_score_scale, 1e-3)
+        << name;
   }
 }
 

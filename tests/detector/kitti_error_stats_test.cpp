@@ -20,10 +20,10 @@ YAML::Node errorStats(const std::string& cls) {
   if (!ran) {
     ran = true;
     const auto out = std::filesystem::temp_directory_path() / "kitti-detector-error-stats-val.json";
-    const std::string cmd = "/usr/bin/python3 '" +
-                            (test::sourceDir() / "scripts" / "kitti-detector-error-stats").string() +
-                            "' --kitti '" + test::kittiDir().string() + "' --json '" + out.string() +
-                            "' > /dev/null";
+    const std::string cmd =
+        "/usr/bin/python3 '" +
+        (test::sourceDir() / "scripts" / "kitti-detector-error-stats").string() + "' --kitti '" +
+        test::kittiDir().string() + "' --json '" + out.string() + "' > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     doc = YAML::LoadFile(out.string());
   }
@@ -35,15 +35,17 @@ YAML::Node errorStats(const std::string& cls) {
 
 TEST(KittiDetectorErrorStats, ClassProfilesHoldTheValFigures) {
   SLAMMOT_REQUIRE_KITTI();
-  for (const auto& [cls, name] : {std::pair<std::string, std::string>{"Pedestrian", "pointrcnn-pedestrian"},
-                                  {"Cyclist", "pointrcnn-cyclist"}}) {
+  for (const auto& [cls, name] :
+       {std::pair<std::string, std::string>{"Pedestrian", "pointrcnn-pedestrian"},
+        {"Cyclist", "pointrcnn-cyclist"}}) {
     const YAML::Node s = errorStats(cls);
     const DetectorProfile p = detectorProfileByName(name);
     EXPECT_NEAR(p.yaw_flip_rate, s["yaw_flip_rate"].as<double>(), 0.001) << name;
     EXPECT_NEAR(p.fp_rate_per_frame, s["fp_per_frame"].as<double>(), 0.01) << name;
     // Raw scores are raw_score_scale * s + raw_score_offset: the floor and the FP excess.
     EXPECT_NEAR(rawScoreFromLatent(p, p.score_floor), s["fp_score_min"].as<double>(), 0.01) << name;
-    EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, s["fp_score_mean_excess"].as<double>(), 0.01)
+    EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, s["fp_score_mean_excess"].as<double>(),
+                0.01)
         << name;
     // Saturated recall near the unoccluded recall.
     EXPECT_NEAR(p.recall_max, s["recall_by_occlusion"]["0"].as<double>(), 0.03) << name;

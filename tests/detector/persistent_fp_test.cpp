@@ -57,8 +57,10 @@ TEST(PersistentFalsePositives, EnablingThemLeavesEveryOtherDetectionAlone) {
     const auto a = off.detect(s.frame, s.gt);
     const auto b = on.detect(s.frame, s.gt);
     ASSERT_GE(b.size(), a.size());
-    const std::vector<Detection> b_head(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(a.size()));
-    EXPECT_EQ(test::hashDetections(a, off.lastSourceIds()), test::hashDetections(b_head, on.lastSourceIds()));
+    const std::vector<Detection> b_head(b.begin(),
+                                        b.begin() + static_cast<std::ptrdiff_t>(a.size()));
+    EXPECT_EQ(test::hashDetections(a, off.lastSourceIds()),
+              test::hashDetections(b_head, on.lastSourceIds()));
     for (std::size_t i = a.size(); i < b.size(); ++i) {
       EXPECT_GE(on.lastPhantomIds()[i], 0);
       EXPECT_EQ(on.lastSourceIds()[i], -1);  // a phantom is a false positive
@@ -69,9 +71,10 @@ TEST(PersistentFalsePositives, EnablingThemLeavesEveryOtherDetectionAlone) {
 }
 
 /// Reported frames per phantom id, in order.
-std::map<int, std::vector<int>> phantomFrames(DetectorEmulator& emu, int frames, double ego_step_m,
-                                              std::map<int, std::vector<Eigen::Vector3d>>* world = nullptr,
-                                              int gap_from = -1, int gap_to = -1) {
+std::map<int, std::vector<int>> phantomFrames(
+    DetectorEmulator& emu, int frames, double ego_step_m,
+    std::map<int, std::vector<Eigen::Vector3d>>* world = nullptr, int gap_from = -1,
+    int gap_to = -1) {
   std::map<int, std::vector<int>> out;
   for (int f = 0; f < frames; ++f) {
     const test::GhostScene s = ghostScene(f, f < gap_from || f >= gap_to, 0, ego_step_m);
@@ -108,7 +111,7 @@ TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
     shortest = std::min(shortest, len);
   }
   const double n = static_cast<double>(chains.size());
-  EXPECT_NEAR(n / frames, 0.2, 0.02);            // births: Poisson(0.2) per frame
+  EXPECT_NEAR(n / frames, 0.2, 0.02);  // births: Poisson(0.2) per frame
   // Mixture: mean 0.75 * 3 + 0.25 * 10; P(L = 2) = 0.75 / 2 + 0.25 / 9; P(L >= k) =
   // 0.75 (1/2)^(k-2) + 0.25 (8/9)^(k-2). A single geometric of the same mean gives 0.27 at L = 2.
   EXPECT_NEAR(sum / n, 4.75, 0.4);  // sd of the mean ~0.13
@@ -175,7 +178,9 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
   EXPECT_FALSE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
   const DetectorConfig c = detectorConfigFromYaml(
       "profile: pointrcnn\npersistent_false_positives: {enabled: true, anchor_radius_m: 2,\n"
-      "  car: {short_mean_lifetime_frames: 5, long_lifetime_fraction: 0.5, birth_rate_per_frame: 0.1}}", "x");
+      "  car: {short_mean_lifetime_frames: 5, long_lifetime_fraction: 0.5, birth_rate_per_frame: "
+      "0.1}}",
+      "x");
   EXPECT_TRUE(c.persistent_fp_enabled);
   EXPECT_EQ(c.profile.persistent_fp.car.short_mean_lifetime_frames, 5.0);
   EXPECT_EQ(c.profile.persistent_fp.car.long_lifetime_fraction, 0.5);
@@ -184,11 +189,15 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
   EXPECT_EQ(c.profile.persistent_fp.pedestrian.long_mean_lifetime_frames,
             detectorProfileByName("pointrcnn").persistent_fp.pedestrian.long_mean_lifetime_frames);
   const std::pair<const char*, const char*> cases[] = {
-      {"car: {short_mean_lifetime_frames: 1.5}", "'persistent_false_positives.car.short_mean_lifetime_frames'"},
-      {"car: {long_mean_lifetime_frames: 1}", "'persistent_false_positives.car.long_mean_lifetime_frames'"},
-      {"cyclist: {long_lifetime_fraction: 1.2}", "'persistent_false_positives.cyclist.long_lifetime_fraction'"},
+      {"car: {short_mean_lifetime_frames: 1.5}",
+       "'persistent_false_positives.car.short_mean_lifetime_frames'"},
+      {"car: {long_mean_lifetime_frames: 1}",
+       "'persistent_false_positives.car.long_mean_lifetime_frames'"},
+      {"cyclist: {long_lifetime_fraction: 1.2}",
+       "'persistent_false_positives.cyclist.long_lifetime_fraction'"},
       {"pedestrian: {lifetime: 3}", "'persistent_false_positives.pedestrian.lifetime'"},
-      {"cyclist: {birth_rate_per_frame: -1}", "'persistent_false_positives.cyclist.birth_rate_per_frame'"},
+      {"cyclist: {birth_rate_per_frame: -1}",
+       "'persistent_false_positives.cyclist.birth_rate_per_frame'"},
       {"car: {min_lifetime_frames: 2.5}", "'persistent_false_positives.car.min_lifetime_frames'"},
       {"car: {jitter_sigma_m: abc}", "'persistent_false_positives.car.jitter_sigma_m'"},
       {"enabled: maybe", "'persistent_false_positives.enabled'"},
@@ -201,7 +210,8 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
     EXPECT_NE(err.find(key), std::string::npos) << body << " -> " << err;
     EXPECT_NE(err.find("scenarios/x.yaml"), std::string::npos) << err;
   }
-  EXPECT_NE(yamlError("persistent_false_positives: true").find("'persistent_false_positives'"), std::string::npos);
+  EXPECT_NE(yamlError("persistent_false_positives: true").find("'persistent_false_positives'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@ namespace slammot::test {
 
 inline Eigen::Isometry3d testEgoPose() { return poseFromXyzRpy(120.0, -45.0, 3.0, 0.0, 0.0, 0.7); }
 
-/// A KITTI-mean car whose centre lies at (range, azimuth) in the sensor frame, on flat ground 1.73 m
-/// below the sensor.
+/// A KITTI-mean car whose centre lies at (range, azimuth) in the sensor frame, on flat ground 1.73
+/// m below the sensor.
 inline GroundTruthObject carAt(int id, double range_m, double azimuth_rad, int points,
                                double visible_fraction, const Eigen::Isometry3d& T_world_ego,
                                double yaw_sensor_rad = 0.3) {

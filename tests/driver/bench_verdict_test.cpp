@@ -35,7 +35,8 @@ TEST(BenchVerdicts, EveryTargetIsMarkedAsItsMeanSays) {
   }
   EXPECT_EQ(targets, 2) << "ray cast and whole frame have targets: " << output;
   if (missed > 0)
-    EXPECT_NE(output.find(std::to_string(missed) + " target(s) MISSED"), std::string::npos) << output;
+    EXPECT_NE(output.find(std::to_string(missed) + " target(s) MISSED"), std::string::npos)
+        << output;
   else
     EXPECT_NE(output.find("every target met"), std::string::npos) << output;
 }

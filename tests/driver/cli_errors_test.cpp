@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 #include "driver_test_stream.hpp"
 
@@ -62,7 +62,8 @@ TEST(Cli, UnknownCoreKeyExitsTwoBeforeRunning) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("tracker.betta"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir));  // nothing was written
-  const auto k = runCli("kitti --root /nonexistent --detections /nonexistent --quiet --set tracker.betta=1");
+  const auto k =
+      runCli("kitti --root /nonexistent --detections /nonexistent --quiet --set tracker.betta=1");
   EXPECT_NE(k.exit_code, 0) << k.output;
   EXPECT_NE(k.output.find("tracker.betta"), std::string::npos) << k.output;
 }
@@ -108,8 +109,8 @@ TEST(Cli, CheckUsageErrorsExitTwo) {
     }
   }
   std::ofstream(dir / "scenario.yaml") << yaml;
-  const auto bare = runCli("check " + (dir / "scenario.yaml").string() + " --out " +
-                           (dir / "runs").string());
+  const auto bare =
+      runCli("check " + (dir / "scenario.yaml").string() + " --out " + (dir / "runs").string());
   EXPECT_EQ(bare.exit_code, 2) << bare.output;
   EXPECT_NE(bare.output.find("no expected: block"), std::string::npos) << bare.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "runs")) << "nothing ran";

@@ -74,7 +74,8 @@ TEST(CoreSettings, FieldsOfEveryTypeAndNestedBlocksLand) {
   EXPECT_EQ(c.tracker.classes.car.confirm_hits, 2);
   EXPECT_FALSE(c.tracker.lifecycle.class_aware);
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_along_ray_m, 0.45);
-  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_across_ray_m, 0.20);  // untouched neighbour
+  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_across_ray_m,
+                   0.20);  // untouched neighbour
   EXPECT_DOUBLE_EQ(c.tracker.classes.car.process_noise.sigma_omega_radps_per_sqrt_s, 0.7);
   EXPECT_EQ(c.tracker.ab3dmot.min_hits, 1);
   EXPECT_DOUBLE_EQ(c.tracker.ab3dmot.iou_threshold, 0.1);
@@ -88,13 +89,16 @@ std::map<std::string, std::vector<std::string>> headerFields(const std::string& 
   std::ifstream in(slammot::test::sourceDir() / "slammot" / "include" / "slammot" / header);
   std::stringstream text;
   text << in.rdbuf();
-  static const std::regex kStruct(R"(^struct (\w+) \{)"), kField(R"(^\s+(double|int|bool) (\w+) =)");
+  static const std::regex kStruct(R"(^struct (\w+) \{)"),
+      kField(R"(^\s+(double|int|bool) (\w+) =)");
   std::map<std::string, std::vector<std::string>> out;
   std::string current;
   std::smatch m;
   for (std::string line; std::getline(text, line);) {
-    if (std::regex_search(line, m, kStruct)) current = m[1];
-    else if (std::regex_search(line, m, kField)) out[current].push_back(m[2]);
+    if (std::regex_search(line, m, kStruct))
+      current = m[1];
+    else if (std::regex_search(line, m, kField))
+      out[current].push_back(m[2]);
   }
   return out;
 }
@@ -123,7 +127,8 @@ TEST(CoreSettings, TheTableKnowsEveryFieldOfTheCoreHeaders) {
       for (const std::string& f : fields) {
         if (block == "odometry" && f == "remove_dynamic") continue;  // --keep-dynamic-points
         CoreBlocks core;
-        coreBlock(core, block) = slammot::driver::block(prefix + f + ": 1\n");  // a value error is fine, not unknown
+        coreBlock(core, block) =
+            slammot::driver::block(prefix + f + ": 1\n");  // a value error is fine, not unknown
         SlamMotConfig c = slamMotConfigFor(PipelineMethod::kConf);
         const std::string e = errorOf([&] { applyCoreSettings(core, "t", c); });
         EXPECT_EQ(e.find("unknown key"), std::string::npos) << e;
@@ -304,8 +309,9 @@ TEST(CoreSettings, ClassModelsTakeTopLevelKeysForEveryClassAndClassKeysForOne) {
   EXPECT_EQ(c.tracker.classes.pedestrian.confirm_hits, 2);
   EXPECT_DOUBLE_EQ(c.tracker.classes.pedestrian.process_noise.sigma_xy_m_per_sqrt_s, 0.9);
   EXPECT_DOUBLE_EQ(c.tracker.classes.cyclist.detection_noise.sigma_z_m, 0.3);
-  EXPECT_DOUBLE_EQ(c.tracker.classes.car.detection_noise.sigma_z_m,
-                   slamMotConfigFor(PipelineMethod::kConf).tracker.classes.car.detection_noise.sigma_z_m);
+  EXPECT_DOUBLE_EQ(
+      c.tracker.classes.car.detection_noise.sigma_z_m,
+      slamMotConfigFor(PipelineMethod::kConf).tracker.classes.car.detection_noise.sigma_z_m);
   EXPECT_EQ(&c.tracker.model(ObjectClass::kVan), &c.tracker.classes.car);
   EXPECT_EQ(&c.tracker.model(ObjectClass::kBicycle), &c.tracker.classes.cyclist);
   const std::string typo = errorOf([] { applied("classes.pedestrain.confirm_hits: 2\n"); });

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "kitti/replay_test_util.hpp"
 #include "test_paths.hpp"
@@ -52,10 +52,16 @@ std::vector<Case> readCases() {
   std::vector<Case> cases;
   bool in_table = false;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("|---", 0) == 0) { in_table = true; continue; }
+    if (line.rfind("|---", 0) == 0) {
+      in_table = true;
+      continue;
+    }
     if (!in_table || line.empty() || line[0] != '|') continue;
     const auto cells = splitOn(line.substr(1, line.size() - 2), "|");  // no cell holds a "|"
-    if (cells.size() != 6) { ADD_FAILURE() << "bad row: " << line; continue; }
+    if (cells.size() != 6) {
+      ADD_FAILURE() << "bad row: " << line;
+      continue;
+    }
     cases.push_back({trim(cells[0]), trim(cells[1]), trim(cells[2]), trim(cells[4]),
                      std::stoi(trim(cells[3])), trim(cells[5])});
   }
@@ -95,9 +101,8 @@ void applySetup(const fs::path& dir, const std::string& setup) {
     const auto parts = splitOn(change, append ? " += " : " :=");
     ASSERT_EQ(parts.size(), 2u) << change;
     const fs::path file = dir / trim(parts[0]);
-    const std::string text = replaceAll(parts[1].empty() || parts[1][0] != ' ' ? parts[1]
-                                                                              : parts[1].substr(1),
-                                        "\\n", "\n");
+    const std::string text = replaceAll(
+        parts[1].empty() || parts[1][0] != ' ' ? parts[1] : parts[1].substr(1), "\\n", "\n");
     const std::string bytes = decodeBytes(text);
     const std::string before = append ? test::readText(file) : "";
     test::writeText(file, before + bytes + (bytes.empty() ? "" : "\n"));
@@ -125,10 +130,12 @@ TEST(HostileInput, EveryCaseOfTheTable) {
     writeFixture(dir);
     applySetup(dir, replaceAll(replaceAll(c.setup, "{dir}", dir.string()), "{src}",
                                test::sourceDir().string()));
-    std::string args = replaceAll(c.command, "{kitti}",
-                                  "--root {dir}/kitti --detections {dir}/dets --seqmap {dir}/seqmap "
-                                  "--method ab3dmot --quiet --no-sweep --out {dir}/out");
-    args = replaceAll(args, "{eval}", "--gt {dir}/kitti --results {dir}/res --seqmap {dir}/seqmap --no-hota");
+    std::string args =
+        replaceAll(c.command, "{kitti}",
+                   "--root {dir}/kitti --detections {dir}/dets --seqmap {dir}/seqmap "
+                   "--method ab3dmot --quiet --no-sweep --out {dir}/out");
+    args = replaceAll(args, "{eval}",
+                      "--gt {dir}/kitti --results {dir}/res --seqmap {dir}/seqmap --no-hota");
     args = replaceAll(args, "{dir}", dir.string());
     const auto [code, output] = runCli(args);
     EXPECT_EQ(code, c.exit_code) << args << "\n" << output;
@@ -140,12 +147,14 @@ TEST(HostileInput, EveryCaseOfTheTable) {
       }
     }
     const std::string message = replaceAll(c.message, "{dir}", dir.string());
-    EXPECT_NE(output.find(message), std::string::npos)
-        << args << "\nexpected: " << message << "\n" << output;
-    for (std::string path : c.after.empty() ? std::vector<std::string>{} : splitOn(c.after, " ;; ")) {
+    EXPECT_NE(output.find(message), std::string::npos) << args << "\nexpected: " << message << "\n"
+                                                       << output;
+    for (std::string path :
+         c.after.empty() ? std::vector<std::string>{} : splitOn(c.after, " ;; ")) {
       const bool absent = !path.empty() && path[0] == '!';
       if (absent) path.erase(0, 1);
-      EXPECT_EQ(fs::exists(dir / path), !absent) << (absent ? "left behind: " : "missing: ") << path;
+      EXPECT_EQ(fs::exists(dir / path), !absent)
+          << (absent ? "left behind: " : "missing: ") << path;
     }
   }
   // Nothing was written beside the case folders (the seqmap-escape case aims outside --out).

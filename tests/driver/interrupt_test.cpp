@@ -39,7 +39,8 @@ pid_t startCli(const std::vector<std::string>& args, const fs::path& log) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
@@ -111,8 +112,9 @@ struct Killed {
 /// A one-method smoke run into `dir`, sent `signal` once `moment` holds.
 Killed killRun(const fs::path& dir, int frames, int signal, const std::function<bool()>& moment) {
   const fs::path log = dir.string() + ".log";
-  const pid_t pid = startCli({"run", "smoke", "--method", "conf", "--frames", std::to_string(frames),
-                              "--out", dir.string(), "--quiet"}, log);
+  const pid_t pid = startCli({"run", "smoke", "--method", "conf", "--frames",
+                              std::to_string(frames), "--out", dir.string(), "--quiet"},
+                             log);
   // Never kill(-1) or a group: a failed start gives no pid to signal.
   if (pid <= 0) return {-1, {}, "could not start slammot"};
   EXPECT_TRUE(waitFor(moment, 120s)) << "the moment to stop " << dir << " never came";
@@ -121,13 +123,15 @@ Killed killRun(const fs::path& dir, int frames, int signal, const std::function<
   return {code, driver::runFolderStatus(dir), slurp(log)};
 }
 
-
 /// What every stopped run must satisfy, and the refusals of `eval` and `sweep --merge`.
 void expectRefused(const fs::path& dir, const fs::path& scratch) {
   std::string out;
-  EXPECT_EQ(runCli({"eval", "--gt", dir.string(), "--results", dir.string()}, scratch / "e.log", out), 1);
+  EXPECT_EQ(
+      runCli({"eval", "--gt", dir.string(), "--results", dir.string()}, scratch / "e.log", out), 1);
   EXPECT_NE(out.find("is in an incomplete run folder"), std::string::npos) << out;
-  EXPECT_EQ(runCli({"sweep", "--merge", dir.parent_path().string(), "--no-report"}, scratch / "s.log", out), 1);
+  EXPECT_EQ(runCli({"sweep", "--merge", dir.parent_path().string(), "--no-report"},
+                   scratch / "s.log", out),
+            1);
   EXPECT_NE(out.find("incomplete: the slammot run"), std::string::npos) << out;
 }
 
@@ -163,7 +167,8 @@ TEST(Interrupt, SigtermDuringTheReportEndsThePythonChild) {
 TEST(Interrupt, SigkillAtAnyMomentLeavesRunningOrNothing) {
   test::TempDir tmp("interrupt");
   const fs::path early = tmp.path() / "early" / "job-0001";
-  const Killed a = killRun(early, 300, SIGKILL, [] { return std::this_thread::sleep_for(50ms), true; });
+  const Killed a =
+      killRun(early, 300, SIGKILL, [] { return std::this_thread::sleep_for(50ms), true; });
   EXPECT_EQ(a.exit_code, 128 + SIGKILL);
   EXPECT_TRUE(!fs::exists(early) || a.status.status == "running") << a.status.status;
 
@@ -185,7 +190,8 @@ TEST(Interrupt, SigkillAtAnyMomentLeavesRunningOrNothing) {
 TEST(Interrupt, SigtermEarlyAndAnUninterruptedRun) {
   test::TempDir tmp("interrupt");
   const fs::path early = tmp.path() / "early";
-  const Killed a = killRun(early, 300, SIGTERM, [] { return std::this_thread::sleep_for(100ms), true; });
+  const Killed a =
+      killRun(early, 300, SIGTERM, [] { return std::this_thread::sleep_for(100ms), true; });
   EXPECT_EQ(a.exit_code, 143) << a.log;
   EXPECT_TRUE(!fs::exists(early) || a.status.status == "interrupted") << a.status.status;
   EXPECT_TRUE(tmpFiles(early).empty());
@@ -193,7 +199,10 @@ TEST(Interrupt, SigtermEarlyAndAnUninterruptedRun) {
   const fs::path done = tmp.path() / "done";
   std::string out;
   ASSERT_EQ(runCli({"run", "smoke", "--method", "conf", "--frames", "10", "--out", done.string(),
-                    "--quiet", "--no-report"}, tmp.path() / "d.log", out), 0) << out;
+                    "--quiet", "--no-report"},
+                   tmp.path() / "d.log", out),
+            0)
+      << out;
   EXPECT_EQ(driver::runFolderStatus(done).status, "complete");
   EXPECT_TRUE(tmpFiles(done).empty());
 }

@@ -12,8 +12,8 @@ TEST(ProcessPool, ExitStatusesInOrderAndLogsCaptured) {
   const auto dir = test::freshTempDir("pool");
   std::vector<ProcessSpec> specs;
   for (int i = 0; i < 5; ++i)
-    specs.push_back({{"/bin/sh", "-c", "echo job " + std::to_string(i) + "; exit " +
-                                           std::to_string(i % 2 ? 3 : 0)},
+    specs.push_back({{"/bin/sh", "-c",
+                      "echo job " + std::to_string(i) + "; exit " + std::to_string(i % 2 ? 3 : 0)},
                      dir / ("job" + std::to_string(i)) / "log.txt"});
   specs.push_back({{"/nonexistent/binary"}, dir / "bad.log"});
   int last_done = 0, last_failed = 0;
@@ -31,9 +31,7 @@ TEST(ProcessPool, ExitStatusesInOrderAndLogsCaptured) {
   EXPECT_EQ(line, "job 2");
 }
 
-TEST(ProcessPool, RejectsZeroJobs) {
-  EXPECT_THROW(runProcessPool({}, 0), std::invalid_argument);
-}
+TEST(ProcessPool, RejectsZeroJobs) { EXPECT_THROW(runProcessPool({}, 0), std::invalid_argument); }
 
 }  // namespace
 }  // namespace slammot::driver

@@ -29,9 +29,9 @@ TEST(Report, RendersPlotsFromTheRunCsvFiles) {
   const ReportOutcome r = writeRunReport(dir, runResults(run.record, run.evaluation));
   ASSERT_TRUE(r.with_plots) << r.warning << "\n" << readFile(dir / "report.log");
   const std::string html = readFile(dir / "report.html");
-  for (const char* png : {"bev.png", "timeline_conf.png", "timeline_ab3dmot.png", "ego_error.png",
-                          "id_recovery.png", "timing.png", "object_errors_conf.png",
-                          "object_errors_ab3dmot.png"}) {
+  for (const char* png :
+       {"bev.png", "timeline_conf.png", "timeline_ab3dmot.png", "ego_error.png", "id_recovery.png",
+        "timing.png", "object_errors_conf.png", "object_errors_ab3dmot.png"}) {
     EXPECT_TRUE(std::filesystem::file_size(dir / png) > 1000) << png;
     EXPECT_NE(html.find(png), std::string::npos) << png;
   }

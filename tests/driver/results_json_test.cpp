@@ -43,15 +43,13 @@ TEST(ResultsJson, KeysAreExactlyThoseOfResultsJsonDoc) {
   EXPECT_EQ(j.at("schema_version").get<int>(), kJsonSchemaVersion);
   ASSERT_EQ(j.at("methods").size(), 1u);
   const auto& m = j.at("methods")[0];
-  EXPECT_EQ(keysOf(m), (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa",
-                                               "idsw", "frag", "recall", "precision",
-                                               "id_recovery", "ate_rmse", "ate_mean",
-                                               "ego_nees_mean", "ego_nees_samples",
-                                               "ego_nees_band_low", "ego_nees_band_high",
-                                               "timing_ms"}));
-  EXPECT_EQ(keysOf(m.at("timing_ms")),
-            (std::set<std::string>{"odometry_ms", "association_ms", "solve_ms", "core_ms",
-                                   "sim_ms"}));
+  EXPECT_EQ(keysOf(m),
+            (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa", "idsw", "frag",
+                                   "recall", "precision", "id_recovery", "ate_rmse", "ate_mean",
+                                   "ego_nees_mean", "ego_nees_samples", "ego_nees_band_low",
+                                   "ego_nees_band_high", "timing_ms"}));
+  EXPECT_EQ(keysOf(m.at("timing_ms")), (std::set<std::string>{"odometry_ms", "association_ms",
+                                                              "solve_ms", "core_ms", "sim_ms"}));
   EXPECT_EQ(keysOf(m.at("id_recovery")), (std::set<std::string>{"1", "4"}));
   EXPECT_EQ(m.at("idsw").get<int>(), 3);
   EXPECT_DOUBLE_EQ(m.at("id_recovery").at("4").get<double>(), 0.5);
@@ -85,7 +83,8 @@ TEST(ResultsJson, EgoNeesRoundTripsAndOlderFilesWithoutItStillRead) {
   EXPECT_DOUBLE_EQ(back.methods[0].ego_nees_mean, 6.5);
   EXPECT_EQ(back.methods[0].ego_nees_samples, 12);
   EXPECT_DOUBLE_EQ(back.methods[0].ego_nees_band_high, 8.3);
-  for (const char* k : {"ego_nees_mean", "ego_nees_samples", "ego_nees_band_low", "ego_nees_band_high"}) {
+  for (const char* k :
+       {"ego_nees_mean", "ego_nees_samples", "ego_nees_band_low", "ego_nees_band_high"}) {
     j["methods"][0].erase(k);
   }
   const RunResults old = runResultsFromJson(j, "old/results.json");

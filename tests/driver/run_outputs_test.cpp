@@ -89,7 +89,8 @@ TEST(RunEvaluation, ScoresTheSyntheticStream) {
   // Car 1 is marked undetected in exactly the gap frames.
   int missed = 0;
   for (std::size_t f = 0; f < run.evaluation.detected.size(); ++f)
-    missed += std::count(run.evaluation.detected[f].begin(), run.evaluation.detected[f].end(), 1) == 0;
+    missed +=
+        std::count(run.evaluation.detected[f].begin(), run.evaluation.detected[f].end(), 1) == 0;
   EXPECT_EQ(missed, 4);
 }
 

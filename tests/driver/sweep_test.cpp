@@ -41,15 +41,18 @@ TEST(Study, ParsesAxesSeedsAndFixedOverrides) {
 }
 
 TEST(Study, FixedSwitchesPassOnlyWhenTrue) {
-  const Study s = parseStudy("scenario: x\nfixed: {--gt-ego: true, --keep-dynamic-points: false}\n", "m");
+  const Study s =
+      parseStudy("scenario: x\nfixed: {--gt-ego: true, --keep-dynamic-points: false}\n", "m");
   EXPECT_EQ(s.fixed_flags, (std::vector<std::string>{"--gt-ego"}));
   EXPECT_THROW(parseStudy("scenario: x\nfixed: {--gt-ego: 3}\n", "m"), std::invalid_argument);
   try {
     parseStudy("scenario: x\nframes: 10\nframes: 20\n", "m.yaml");
     ADD_FAILURE() << "duplicate key accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("m.yaml:3:1: frames: duplicate key 'frames' (first on line 2)"),
-              std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("m.yaml:3:1: frames: duplicate key 'frames' (first on line 2)"),
+        std::string::npos)
+        << e.what();
   }
 }
 
@@ -92,8 +95,9 @@ TEST(SweepJobs, CrossProductWithOverrides) {
   EXPECT_EQ(jobs[1].seed, 2u) << "seeds innermost";
   EXPECT_EQ(jobs[2].params[1].second, "pointrcnn") << "last axis next";
   const std::string line = jobCommandLine("/opt/slammot", jobs[5]);
-  EXPECT_EQ(line.rfind("/opt/slammot run smoke --method conf,ab3dmot --seed 2 --out /tmp/sw/job-0006", 0),
-            0u)
+  EXPECT_EQ(
+      line.rfind("/opt/slammot run smoke --method conf,ab3dmot --seed 2 --out /tmp/sw/job-0006", 0),
+      0u)
       << line;
   EXPECT_NE(line.find("--gap-length 3"), std::string::npos) << line;
   EXPECT_NE(line.find("--gap-period 50"), std::string::npos) << line;
@@ -126,7 +130,8 @@ TEST(SweepCommand, EmitJobsWritesOneCommandPerLineAndRunsNothing) {
   ASSERT_EQ(sweepCommand(o, out, err), 0) << err.str();
   std::ifstream in(dir / "jobs.list");
   int lines = 0;
-  for (std::string l; std::getline(in, l); ++lines) EXPECT_EQ(l.rfind("/opt/slammot run smoke", 0), 0u);
+  for (std::string l; std::getline(in, l); ++lines)
+    EXPECT_EQ(l.rfind("/opt/slammot run smoke", 0), 0u);
   EXPECT_EQ(lines, 12);
   EXPECT_TRUE(std::filesystem::exists(dir / "sweep" / "study.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "sweep" / "job-0012" / "job.json"));

@@ -65,9 +65,10 @@ double ateRmse(const std::vector<TumPose>& gt, const std::vector<TumPose>& est) 
 
 TEST(TrajectoryFiles, TumFilesReproduceTheRunsAte) {
   const auto dir = slammot::test::freshTempDir("slammot_tum_ate");
-  const std::string cmd = std::string(SLAMMOT_CLI_PATH) +
-                          " run smoke --method conf,separate --frames 40 --quiet --no-report --out " +
-                          dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
+  const std::string cmd =
+      std::string(SLAMMOT_CLI_PATH) +
+      " run smoke --method conf,separate --frames 40 --quiet --no-report --out " + dir.string() +
+      " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream results_file(dir / "results.json");
   const auto results = nlohmann::json::parse(results_file);
@@ -80,7 +81,8 @@ TEST(TrajectoryFiles, TumFilesReproduceTheRunsAte) {
     EXPECT_NEAR(ours, stated, 1e-3) << method;
     // LiDAR odometry is never exact: a zero would mean the estimate file is the ground truth.
     EXPECT_GT(ours, 1e-4) << method;
-    std::printf("%s: ATE RMSE from TUM %.6f m, results.json %.6f m\n", method.c_str(), ours, stated);
+    std::printf("%s: ATE RMSE from TUM %.6f m, results.json %.6f m\n", method.c_str(), ours,
+                stated);
   }
 }
 

@@ -54,20 +54,21 @@ TEST(RunTrajectoryFiles, EstimateMovedByTheKnownStartIntoTheWorldFrame) {
   const Eigen::Isometry3d T_first_inv = est.front().T_world_ego.inverse();
   for (std::size_t f = 0; f < est.size(); ++f) {
     est[f].T_world_ego = T_first_inv * est[f].T_world_ego;
-    est[f].T_world_ego.translation().y() += static_cast<double>(f) / static_cast<double>(est.size() - 1);
+    est[f].T_world_ego.translation().y() +=
+        static_cast<double>(f) / static_cast<double>(est.size() - 1);
   }
   const auto files = runTrajectoryFiles(run.record);
   std::map<std::string, std::string> byName(files.begin(), files.end());
-  for (const char* name : {"trajectories/gt_ego.tum", "trajectories/conf_ego.tum",
-                           "trajectories/gt_ego_lidar.txt", "trajectories/conf_ego_lidar.txt",
-                           "trajectories/FRAMES.txt"})
+  for (const char* name :
+       {"trajectories/gt_ego.tum", "trajectories/conf_ego.tum", "trajectories/gt_ego_lidar.txt",
+        "trajectories/conf_ego_lidar.txt", "trajectories/FRAMES.txt"})
     ASSERT_TRUE(byName.count(name)) << name;
   const std::string& gt = byName["trajectories/gt_ego.tum"];
   const std::string& conf = byName["trajectories/conf_ego.tum"];
-  EXPECT_EQ(std::count(conf.begin(), conf.end(), '\n'),
-            static_cast<long>(run.record.frameCount()));
+  EXPECT_EQ(std::count(conf.begin(), conf.end(), '\n'), static_cast<long>(run.record.frameCount()));
   EXPECT_EQ(firstLine(conf), firstLine(gt)) << "known start: the first poses coincide";
-  EXPECT_NE(conf.substr(conf.rfind('\n', conf.size() - 2)), gt.substr(gt.rfind('\n', gt.size() - 2)));
+  EXPECT_NE(conf.substr(conf.rfind('\n', conf.size() - 2)),
+            gt.substr(gt.rfind('\n', gt.size() - 2)));
   const std::vector<double> k = firstLine(byName["trajectories/conf_ego_lidar.txt"]);
   const std::vector<double> tum = firstLine(conf);
   ASSERT_EQ(k.size(), 12u);

@@ -72,9 +72,8 @@ TEST(ForcedGaps, YamlListTheDetectorAccepts) {
 }
 
 TEST(EvalSettings, ParsesKnownKeysAndRejectsOthers) {
-  const EvalSettings s =
-      evalSettingsFromYaml("iou_threshold: 0.25\nsimilarity: iou_bev\nmin_points_on_object: 10\n",
-                           "scen.yaml");
+  const EvalSettings s = evalSettingsFromYaml(
+      "iou_threshold: 0.25\nsimilarity: iou_bev\nmin_points_on_object: 10\n", "scen.yaml");
   EXPECT_DOUBLE_EQ(s.iou_threshold, 0.25);
   EXPECT_EQ(s.similarity.kind, eval::SimilarityKind::kIouBev);
   EXPECT_EQ(s.min_points_on_object, 10);

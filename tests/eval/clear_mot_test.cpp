@@ -107,7 +107,8 @@ TEST_P(ClearMotBoth, UnmatchedIgnorableTrackIsDropped) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, ClearMotBoth,
-                         ::testing::Values(ClearMotProtocol::kKittiDevkit, ClearMotProtocol::kTrackEval));
+                         ::testing::Values(ClearMotProtocol::kKittiDevkit,
+                                           ClearMotProtocol::kTrackEval));
 
 // Two tracks on one object: TrackEval keeps the previous match even when the other track overlaps
 // more; the devkit re-matches on overlap alone and so switches.
@@ -121,7 +122,8 @@ TEST(ClearMot, KeepsPreviousMatchOnlyInTrackEval) {
 }
 
 TEST(ClearMot, CombineSumsCounts) {
-  const auto a = evaluateClearMot(makeSequence(perfectSpec(3)), config(ClearMotProtocol::kTrackEval));
+  const auto a =
+      evaluateClearMot(makeSequence(perfectSpec(3)), config(ClearMotProtocol::kTrackEval));
   Spec s = perfectSpec(3);
   s.tr.assign(3, {});
   const auto b = evaluateClearMot(makeSequence(s), config(ClearMotProtocol::kTrackEval));

@@ -26,7 +26,9 @@ std::vector<SeqmapEntry> parse(const std::string& text) {
 /// Collects warnings for the lifetime of the object.
 struct Warnings {
   std::vector<std::string> seen;
-  Warnings() { setInputWarningSink([this](const std::string& m) { seen.push_back(m); }); }
+  Warnings() {
+    setInputWarningSink([this](const std::string& m) { seen.push_back(m); });
+  }
   ~Warnings() { setInputWarningSink({}); }
 };
 
@@ -36,7 +38,8 @@ TEST(SeqmapCheck, DuplicatesAndUnsafeNamesAreErrors) {
   expectParseError([] { parse("../../../esc empty 0 10\n"); }, "s", 1, 1, "contains '..'");
   expectParseError([] { parse("a/b empty 0 10\n"); }, "s", 1, 1, "contains a path separator");
   expectParseError([] { parse("..\n"); }, "s", 1, 1, "expected 4 columns");
-  expectParseError([] { parse("0001 empty 0 99999999999999999999\n"); }, "s", 1, 14, "frame number");
+  expectParseError([] { parse("0001 empty 0 99999999999999999999\n"); }, "s", 1, 14,
+                   "frame number");
   expectParseError([] { parse("0001 empty 0 5000000\n"); }, "s", 1, 14, "field 4 (frame)");
   EXPECT_EQ(unsafeSequenceName("0001"), std::nullopt);
   EXPECT_NE(unsafeSequenceName("."), std::nullopt);
@@ -47,9 +50,13 @@ TEST(SeqmapCheck, RangesMustEndAtTheLastLabelledFrame) {
   const auto m = seqmapLabelMismatches(e, {446, 269, -1});  // 0007: no labels, not checked
   ASSERT_EQ(m.size(), 1u);
   EXPECT_NE(m[0].find("sequence 0006: seqmap frames 0..300 but the labels end at frame 269"),
-            std::string::npos) << m[0];
-  expectParseError([&] { checkSeqmapAgainstLabels(e, {446, 269, -1}, "s", false); }, "s", 0, 0,
-                   "--allow-seqmap-mismatch");
+            std::string::npos)
+      << m[0];
+  expectParseError(
+      [&] {
+        checkSeqmapAgainstLabels(e, {446, 269, -1}, "s", false);
+      },
+      "s", 0, 0, "--allow-seqmap-mismatch");
   Warnings w;
   checkSeqmapAgainstLabels(e, {446, 269, -1}, "s", true);
   ASSERT_EQ(w.seen.size(), 1u);
@@ -60,7 +67,8 @@ TEST(SeqmapCheck, RangesMustEndAtTheLastLabelledFrame) {
 TEST(SeqmapCheck, EvalRejectsAMismatchUnlessAllowedAndWarnsOnEmptyGroundTruth) {
   test::TempDir dir("seqmap_eval");
   const auto gt = dir.path() / "label_02";
-  const std::string car = " 2 Car 0 0 -1.79 296.7 161.8 455.2 292.4 2.0 1.82 4.43 -4.55 1.86 13.41 -2.12\n";
+  const std::string car =
+      " 2 Car 0 0 -1.79 296.7 161.8 455.2 292.4 2.0 1.82 4.43 -4.55 1.86 13.41 -2.12\n";
   test::writeText(gt / "0000.txt", "0" + car + "4" + car);
   test::writeText(gt / "0001.txt", "");
   test::writeText(dir.path() / "res/0000.txt", "0" + car);
@@ -72,10 +80,12 @@ TEST(SeqmapCheck, EvalRejectsAMismatchUnlessAllowedAndWarnsOnEmptyGroundTruth) {
   EXPECT_EQ(d.num_frames[0], 5);
   ASSERT_EQ(w.seen.size(), 1u);
   EXPECT_NE(w.seen[0].find((gt / "0001.txt").string() + ": empty ground-truth file"),
-            std::string::npos) << w.seen[0];
+            std::string::npos)
+      << w.seen[0];
   EXPECT_THROW(loadKittiDataset(gt, dir.path() / "res", dir.path() / "long"), KittiParseError);
   EXPECT_EQ(loadKittiDataset(gt, dir.path() / "res", dir.path() / "long", std::nullopt, true)
-                .num_frames[0], 10);
+                .num_frames[0],
+            10);
   // A result frame beyond the sequence is an error with its line.
   test::writeText(dir.path() / "res/0000.txt", "0" + car + "100000" + car);
   expectParseError([&] { loadKittiDataset(gt, dir.path() / "res", dir.path() / "ok"); },
@@ -85,7 +95,10 @@ TEST(SeqmapCheck, EvalRejectsAMismatchUnlessAllowedAndWarnsOnEmptyGroundTruth) {
 TEST(SeqmapCheck, RealSeqmapsAgreeWithTheLabels) {
   SLAMMOT_REQUIRE_KITTI();
   const auto root = test::kittiDir();
-  const struct { std::filesystem::path file; SeqmapLayout layout; } maps[] = {
+  const struct {
+    std::filesystem::path file;
+    SeqmapLayout layout;
+  } maps[] = {
       {root / "seqmaps/evaluate_tracking.seqmap.training", SeqmapLayout::kLastFrameIndex},
       {root / "seqmaps/evaluate_tracking.seqmap.val", SeqmapLayout::kFrameCount},
       {test::sourceDir() / "eval/kitti/seqmap.train-minus-val", SeqmapLayout::kLastFrameIndex}};
@@ -100,7 +113,8 @@ TEST(SeqmapCheck, RealSeqmapsAgreeWithTheLabels) {
       max_gt.push_back(last);
     }
     EXPECT_EQ(guessSeqmapLayout(readSeqmap(m.file, SeqmapLayout::kLastFrameIndex), max_gt),
-              m.layout) << m.file;
+              m.layout)
+        << m.file;
     EXPECT_TRUE(seqmapLabelMismatches(entries, max_gt).empty()) << m.file;
   }
 }

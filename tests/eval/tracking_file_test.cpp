@@ -110,7 +110,8 @@ TEST(Seqmap, BothLayouts) {
 TEST(Seqmap, SharedFilesHaveTheDocumentedLayouts) {
   SLAMMOT_REQUIRE_KITTI();
   const auto dir = test::kittiDir() / "seqmaps";
-  const auto training = readSeqmap(dir / "evaluate_tracking.seqmap.training", SeqmapLayout::kLastFrameIndex);
+  const auto training =
+      readSeqmap(dir / "evaluate_tracking.seqmap.training", SeqmapLayout::kLastFrameIndex);
   const auto val = readSeqmap(dir / "evaluate_tracking.seqmap.val", SeqmapLayout::kFrameCount);
   EXPECT_EQ(training.size(), 21u);
   EXPECT_EQ(val.size(), 11u);

@@ -58,7 +58,8 @@ TEST(MaxMixtureFactor, ComponentsAreTakenThroughTheEgoPose) {
   // Detection 10 m ahead of an ego at (100, 50) facing +y: in the world it is at (100, 60).
   const Eigen::Isometry3d T_world_ego = poseFromXyzRpy(100.0, 50.0, 0.0, 0.0, 0.0, M_PI / 2.0);
   const EgoPoseBlock ego = toEgoPoseBlock(T_world_ego);
-  std::vector<PerceptionComponent> c{makePerceptionComponent(7, boxAt(10.0, 0.0, 0.0), sigmaDiag(0.5, 0.2), 1.0)};
+  std::vector<PerceptionComponent> c{
+      makePerceptionComponent(7, boxAt(10.0, 0.0, 0.0), sigmaDiag(0.5, 0.2), 1.0)};
   MaxMixturePerceptionFactor f(std::move(c), 1.0, 6.5);
   double pose[4] = {100.0, 60.0, 0.5, M_PI / 2.0};
   const auto s = f.select(pose, ego.data());
@@ -90,13 +91,14 @@ TEST(MaxMixtureFactor, NormalisationRowFavoursConfidentNarrowComponents) {
 
 TEST(MaxMixtureFactor, GateIsTheNullComponentAndLowPredictionConfidenceWidensIt) {
   const EgoPoseBlock ego = toEgoPoseBlock(Eigen::Isometry3d::Identity());
-  std::vector<PerceptionComponent> c{makePerceptionComponent(0, boxAt(0, 0, 0), sigmaDiag(1.0, 0.5), 1.0)};
+  std::vector<PerceptionComponent> c{
+      makePerceptionComponent(0, boxAt(0, 0, 0), sigmaDiag(1.0, 0.5), 1.0)};
   double pose[4] = {2.8, 0.0, 0.5, 0.0};  // ||.||^2 = 7.84
   MaxMixturePerceptionFactor sure(c, 1.0, 6.5);
   EXPECT_EQ(sure.select(pose, ego.data()).component, -1);  // 7.84 > 6.5
   MaxMixturePerceptionFactor unsure(c, 0.7, 6.5);
   const auto s = unsure.select(pose, ego.data());
-  EXPECT_EQ(s.component, 0);                                 // 0.7 * 7.84 = 5.49 < 6.5
+  EXPECT_EQ(s.component, 0);  // 0.7 * 7.84 = 5.49 < 6.5
   EXPECT_NEAR(s.gated_cost, 0.7 * 7.84, 1e-9);
   // Outside the gate: constant residual, zero Jacobian.
   const double* params[] = {pose, ego.data()};
@@ -113,9 +115,10 @@ TEST(MaxMixtureFactor, GateIsTheNullComponentAndLowPredictionConfidenceWidensIt)
 TEST(MaxMixtureFactor, GradientMatchesNumericOnTheEgoManifold) {
   Eigen::Matrix4d S = sigmaDiag(0.7, 0.3);
   S(0, 1) = S(1, 0) = 0.2;
-  std::vector<PerceptionComponent> c{makePerceptionComponent(0, boxAt(12.0, -3.0, 0.4), S, 0.8),
-                                     makePerceptionComponent(1, boxAt(20.0, 4.0, -1.0), S * 2.0, 0.6),
-                                     makePerceptionComponent(2, boxAt(-6.0, 8.0, 2.5), S, 0.9)};
+  std::vector<PerceptionComponent> c{
+      makePerceptionComponent(0, boxAt(12.0, -3.0, 0.4), S, 0.8),
+      makePerceptionComponent(1, boxAt(20.0, 4.0, -1.0), S * 2.0, 0.6),
+      makePerceptionComponent(2, boxAt(-6.0, 8.0, 2.5), S, 0.9)};
   MaxMixturePerceptionFactor f(std::move(c), 0.8, 6.5);
   const Eigen::Isometry3d T = poseFromXyzRpy(30.0, -12.0, 1.2, 0.03, -0.02, 0.9);
   EgoPoseBlock ego = toEgoPoseBlock(T);
@@ -148,8 +151,9 @@ TEST(MaxMixtureFactor, SolveConvergesToTheComponentTheStateStartsNear) {
     ceres::Problem problem;
     problem.AddParameterBlock(ego.data(), kEgoPoseSize);
     problem.SetParameterBlockConstant(ego.data());
-    problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(threeComponents(sigmaDiag(0.5, 0.3)), 1.0, 1e9),
-                             nullptr, pose, ego.data());
+    problem.AddResidualBlock(
+        MaxMixturePerceptionFactor::Create(threeComponents(sigmaDiag(0.5, 0.3)), 1.0, 1e9), nullptr,
+        pose, ego.data());
     ceres::Solver::Options o;
     o.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;

@@ -71,8 +71,8 @@ TEST(EgoPosePriorFactor, ResidualAndGradient) {
   delta << 0.01, 0.0, 0.0, 0.0, 0.0, 0.001;
   x = toEgoPoseBlock(T0 * expSE3(delta));
   const Vector6d r = residual(*f, x.data());
-  EXPECT_NEAR(r(0), 0.1, 1e-6);   // 0.01 m / 0.1 m
-  EXPECT_NEAR(r(5), 0.1, 1e-6);   // 0.001 rad / 0.01 rad
+  EXPECT_NEAR(r(0), 0.1, 1e-6);  // 0.01 m / 0.1 m
+  EXPECT_NEAR(r(5), 0.1, 1e-6);  // 0.001 rad / 0.01 rad
   const auto m = makeEgoPoseManifold();
   const std::vector<const ceres::Manifold*> manifolds{m.get()};
   ceres::NumericDiffOptions opts;

@@ -81,7 +81,7 @@ TEST(Fidelity, TableAndJsonHaveEveryClassRowAndAComputedVerdict) {
   const auto& car = doc["classes"][0];
   EXPECT_EQ(car["class"], "Car");
   EXPECT_EQ(car["status"], "ok");
-  EXPECT_GE(car["rows_judged"].get<int>(), 20);     // recall, scores, errors are all measured
+  EXPECT_GE(car["rows_judged"].get<int>(), 20);  // recall, scores, errors are all measured
   EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "slammot-fidelity-test-a" / "report.html"));
   EXPECT_NE(table.find("Overall: "), std::string::npos);
 }
@@ -146,7 +146,9 @@ nlohmann::json simMethod(const std::string& name, double hota, double mota) {
 }
 
 nlohmann::json kittiMethod(const std::string& name, double hota, double mota) {
-  nlohmann::json e = {{"class", "car"}, {"iou_threshold", 0.25}, {"has_ground_truth", true},
+  nlohmann::json e = {{"class", "car"},
+                      {"iou_threshold", 0.25},
+                      {"has_ground_truth", true},
                       {"combined", {{"hota", hota}, {"mota", mota}}}};
   return {{"method", name}, {"evaluations", nlohmann::json::array({e})}};
 }
@@ -154,13 +156,16 @@ nlohmann::json kittiMethod(const std::string& name, double hota, double mota) {
 TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
   const fs::path d = tempDir("transfer");
   // Suite means: HOTA conf .70 > conf-pred .65 > fg3dmot .60 > ab3dmot .50 (two runs averaged).
-  writeResults(d / "s1" / "results.json", {simMethod("conf", .75, .9), simMethod("conf-pred", .6, .8),
-                                           simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
-  writeResults(d / "s2" / "results.json", {simMethod("conf", .65, .9), simMethod("conf-pred", .7, .8),
-                                           simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
+  writeResults(d / "s1" / "results.json",
+               {simMethod("conf", .75, .9), simMethod("conf-pred", .6, .8),
+                simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
+  writeResults(d / "s2" / "results.json",
+               {simMethod("conf", .65, .9), simMethod("conf-pred", .7, .8),
+                simMethod("fg3dmot", .6, .7), simMethod("ab3dmot", .5, .6)});
   // KITTI: HOTA swaps conf-pred and fg3dmot (tau 2/3); MOTA is the suite's order reversed (-1).
-  writeResults(d / "k" / "results.json", {kittiMethod("conf", .68, .1), kittiMethod("conf-pred", .64, .2),
-                                          kittiMethod("fg3dmot", .66, .3), kittiMethod("ab3dmot", .60, .4)});
+  writeResults(d / "k" / "results.json",
+               {kittiMethod("conf", .68, .1), kittiMethod("conf-pred", .64, .2),
+                kittiMethod("fg3dmot", .66, .3), kittiMethod("ab3dmot", .60, .4)});
   FidelityOptions o;
   o.transfer = true;
   o.suite_results = {d / "s1", d / "s2" / "results.json"};

@@ -35,16 +35,19 @@ std::vector<Seed> loadCorpus() {
     if (!reader) continue;
     for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
       std::ifstream in(e.path(), std::ios::binary);
-      seeds.push_back({*reader, e.path().lexically_relative(dir.path().parent_path()).string(),
-                       std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())});
+      seeds.push_back(
+          {*reader, e.path().lexically_relative(dir.path().parent_path()).string(),
+           std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())});
     }
   }
-  std::sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) { return a.name < b.name; });
+  std::sort(seeds.begin(), seeds.end(),
+            [](const Seed& a, const Seed& b) { return a.name < b.name; });
   return seeds;
 }
 
 bool fuzzOne(FuzzReader reader, const std::string& input) {
-  return reader == FuzzReader::kScenarioYaml ? fuzzScenarioYaml(input) : fuzzKittiReader(reader, input);
+  return reader == FuzzReader::kScenarioYaml ? fuzzScenarioYaml(input)
+                                             : fuzzKittiReader(reader, input);
 }
 
 int iterations() {
@@ -54,18 +57,21 @@ int iterations() {
 
 std::string mutate(std::string s, std::mt19937& rng) {
   static const std::vector<std::string> kTokens = {
-      "nan", "inf", "-", "1e309", "+", ",", ",,", " ", "\n", "\r\n", ":", "P2:", "R_rect",
-      "2147483647", "-2147483648", "99999999999", "0x1p3", std::string(1, '\0'), "Car", "DontCare",
-      "{", "}", "[", "]", ": ", "- ", "&a", "*a", "!!binary", "~", "'", "\"", "\t", "..", "/"};
+      "nan",    "inf",        "-",           "1e309",       "+",        ",",
+      ",,",     " ",          "\n",          "\r\n",        ":",        "P2:",
+      "R_rect", "2147483647", "-2147483648", "99999999999", "0x1p3",    std::string(1, '\0'),
+      "Car",    "DontCare",   "{",           "}",           "[",        "]",
+      ": ",     "- ",         "&a",          "*a",          "!!binary", "~",
+      "'",      "\"",         "\t",          "..",          "/"};
   const int edits = 1 + static_cast<int>(rng() % 4);
   for (int k = 0; k < edits && !s.empty(); ++k) {
     const std::size_t pos = rng() % s.size();
     switch (rng() % 5) {
       case 0: s[pos] = static_cast<char>(rng() % 256); break;
-      case 1: s.resize(pos); break;                                   // cut file
+      case 1: s.resize(pos); break;  // cut file
       case 2: s.erase(pos, 1 + rng() % 8); break;
       case 3: s.insert(pos, kTokens[rng() % kTokens.size()]); break;
-      case 4: s.insert(pos, s.substr(pos, rng() % 40)); break;        // duplicate a stretch
+      case 4: s.insert(pos, s.substr(pos, rng() % 40)); break;  // duplicate a stretch
     }
   }
   return s;
@@ -74,7 +80,8 @@ std::string mutate(std::string s, std::mt19937& rng) {
 TEST(FuzzReplay, EveryReaderHasACorpus) {
   const auto seeds = loadCorpus();
   for (const auto& [reader, folder] : fuzzReaders())
-    EXPECT_TRUE(std::any_of(seeds.begin(), seeds.end(), [r = reader](const Seed& s) { return s.reader == r; }))
+    EXPECT_TRUE(std::any_of(seeds.begin(), seeds.end(),
+                            [r = reader](const Seed& s) { return s.reader == r; }))
         << "no corpus for " << folder;
 }
 

@@ -24,19 +24,33 @@
 namespace slammot::test {
 
 enum class FuzzReader {
-  kVelodyne, kCalib, kPoses, kOxts, kDetectionsAb3dmot, kDetectionsKitti, kLabels, kResults,
-  kSeqmap, kScoreSpec, kScenarioYaml
+  kVelodyne,
+  kCalib,
+  kPoses,
+  kOxts,
+  kDetectionsAb3dmot,
+  kDetectionsKitti,
+  kLabels,
+  kResults,
+  kSeqmap,
+  kScoreSpec,
+  kScenarioYaml
 };
 
 /// Every reader with its corpus folder name.
 inline const std::vector<std::pair<FuzzReader, std::string>>& fuzzReaders() {
   static const std::vector<std::pair<FuzzReader, std::string>> readers = {
-      {FuzzReader::kVelodyne, "velodyne"}, {FuzzReader::kCalib, "calib"},
-      {FuzzReader::kPoses, "poses"}, {FuzzReader::kOxts, "oxts"},
+      {FuzzReader::kVelodyne, "velodyne"},
+      {FuzzReader::kCalib, "calib"},
+      {FuzzReader::kPoses, "poses"},
+      {FuzzReader::kOxts, "oxts"},
       {FuzzReader::kDetectionsAb3dmot, "detections_ab3dmot"},
-      {FuzzReader::kDetectionsKitti, "detections_kitti"}, {FuzzReader::kLabels, "labels"},
-      {FuzzReader::kResults, "results"}, {FuzzReader::kSeqmap, "seqmap"},
-      {FuzzReader::kScoreSpec, "score_spec"}, {FuzzReader::kScenarioYaml, "scenario_yaml"}};
+      {FuzzReader::kDetectionsKitti, "detections_kitti"},
+      {FuzzReader::kLabels, "labels"},
+      {FuzzReader::kResults, "results"},
+      {FuzzReader::kSeqmap, "seqmap"},
+      {FuzzReader::kScoreSpec, "score_spec"},
+      {FuzzReader::kScenarioYaml, "scenario_yaml"}};
   return readers;
 }
 
@@ -62,7 +76,8 @@ inline bool fuzzKittiReader(FuzzReader which, std::string_view text) {
       case FuzzReader::kPoses: eval::parseKittiPoses(text, "fuzz_poses"); break;
       case FuzzReader::kOxts: eval::oxtsToImuPoses(eval::parseOxts(text, "fuzz_oxts")); break;
       case FuzzReader::kDetectionsAb3dmot:
-        eval::parseAb3dmotDetections(text, "fuzz_det", ObjectClass::kCar, T_rect_velo, options, dets);
+        eval::parseAb3dmotDetections(text, "fuzz_det", ObjectClass::kCar, T_rect_velo, options,
+                                     dets);
         break;
       case FuzzReader::kDetectionsKitti:
         eval::parseKittiObjectDetections(text, "fuzz_obj", 0, T_rect_velo, options, dets);
@@ -76,15 +91,14 @@ inline bool fuzzKittiReader(FuzzReader which, std::string_view text) {
       case FuzzReader::kSeqmap:
         eval::parseSeqmap(in, "fuzz_seqmap", eval::SeqmapLayout::kLastFrameIndex);
         break;
-      case FuzzReader::kScoreSpec:
-        try {
-          eval::parseScoreCalibration(std::string(text));
+      case FuzzReader::kScoreSpec: try { eval::parseScoreCalibration(std::string(text));
         } catch (const std::invalid_argument&) {
           return false;
         }
         break;
       case FuzzReader::kScenarioYaml:
-        throw std::logic_error("fuzzKittiReader: the scenario reader is in scenario_fuzz_input.hpp");
+        throw std::logic_error(
+            "fuzzKittiReader: the scenario reader is in scenario_fuzz_input.hpp");
     }
   } catch (const eval::KittiParseError&) {
     return false;

@@ -19,7 +19,8 @@ namespace slammot::test {
 inline const std::filesystem::path& scenarioFuzzDir() {
   static const std::filesystem::path dir = [] {
     namespace fs = std::filesystem;
-    const fs::path d = fs::temp_directory_path() / ("slammot-fuzz-scenario-" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("slammot-fuzz-scenario-" + std::to_string(::getpid()));
     fs::create_directories(d);
     for (const char* f : {"smoke.net.xml", "smoke.rou.xml"})
       fs::copy_file(fs::path(SLAMMOT_SOURCE_DIR) / "scenarios" / "smoke" / f, d / f,

@@ -58,16 +58,17 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
     if (!f.odometry.is_keyframe) continue;
     problem.AddParameterBlock(poses[k]->data(), kEgoPoseSize, makeEgoPoseManifold().release());
     if (k == 0) {
-      problem.AddResidualBlock(EgoPosePriorFactor::Create(f.odometry.T_world_ego, jc.prior_sigma_translation_m,
-                                                          jc.prior_sigma_rotation_rad),
-                               nullptr, poses[0]->data());
+      problem.AddResidualBlock(
+          EgoPosePriorFactor::Create(f.odometry.T_world_ego, jc.prior_sigma_translation_m,
+                                     jc.prior_sigma_rotation_rad),
+          nullptr, poses[0]->data());
     } else {
-      const Matrix6d S = poseSqrtInformation(f.odometry.covariance_prevkf_kf, jc.min_odometry_sigma_translation_m,
-                                             jc.min_odometry_sigma_rotation_rad,
-                                             jc.fallback_odometry_sigma_translation_m,
-                                             jc.fallback_odometry_sigma_rotation_rad);
-      problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr, poses[k - 1]->data(),
-                               poses[k]->data());
+      const Matrix6d S = poseSqrtInformation(
+          f.odometry.covariance_prevkf_kf, jc.min_odometry_sigma_translation_m,
+          jc.min_odometry_sigma_rotation_rad, jc.fallback_odometry_sigma_translation_m,
+          jc.fallback_odometry_sigma_rotation_rad);
+      problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr,
+                               poses[k - 1]->data(), poses[k]->data());
     }
     ++k;
   }
@@ -83,7 +84,8 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
   return *egoBlockCovariance(problem, poses.back()->data());
 }
 
-Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq, const JointConfig& jc) {
+Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq,
+                              const JointConfig& jc) {
   TrackerConfig tc;
   JointBackend backend(tc, jc);
   std::optional<Matrix6d> last;
@@ -107,7 +109,8 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
   OdometryChainCovariance chain(jc);
   std::optional<Matrix6d> chain_last;
   for (std::size_t k = 0; k < seq.size(); ++k) {
-    if (auto c = chain.add(seq[k].odometry, static_cast<int>(k), Eigen::Isometry3d::Identity())) chain_last = c;
+    if (auto c = chain.add(seq[k].odometry, static_cast<int>(k), Eigen::Isometry3d::Identity()))
+      chain_last = c;
   }
   ASSERT_TRUE(chain_last.has_value());
   EXPECT_LT((*chain_last - batch).norm(), 1e-6 * batch.norm());
@@ -124,8 +127,8 @@ TEST(EgoCovariance, SameBitsWhereverTheBlocksLiveAndAgreesWithCeres) {
   JointConfig jc;
   const Matrix6d forward = batchCovariance(seq, jc);
   const Matrix6d shuffled = batchCovariance(seq, jc, true);
-  EXPECT_EQ(0, std::memcmp(forward.data(), shuffled.data(), sizeof(Matrix6d)))
-      << forward << "\n\n" << shuffled;
+  EXPECT_EQ(0, std::memcmp(forward.data(), shuffled.data(), sizeof(Matrix6d))) << forward << "\n\n"
+                                                                               << shuffled;
   const Matrix6d ceres = batchCovariance(seq, jc, false, true);
   EXPECT_LT((forward - ceres).norm(), 1e-9 * ceres.norm()) << forward << "\n\n" << ceres;
 }

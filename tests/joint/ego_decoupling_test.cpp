@@ -13,12 +13,14 @@ namespace slammot {
 namespace {
 
 /// Largest distance between the joint ego output and the odometry's pose over the sequence.
-double maxDeviationFromOdometry(const JointConfig& jc, const std::vector<test::JointSequenceFrame>& seq) {
+double maxDeviationFromOdometry(const JointConfig& jc,
+                                const std::vector<test::JointSequenceFrame>& seq) {
   JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
   double worst = 0.0;
   for (std::size_t k = 0; k < seq.size(); ++k) {
     const JointStepResult r = backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));
-    worst = std::max(worst, (r.T_world_ego.translation() - seq[k].odometry.T_world_ego.translation()).norm());
+    worst = std::max(
+        worst, (r.T_world_ego.translation() - seq[k].odometry.T_world_ego.translation()).norm());
   }
   return worst;
 }
@@ -48,7 +50,8 @@ TEST(EgoDecoupling, ParkedCarsDoNotMoveTheEgoWhenDecoupled) {
 }
 
 TEST(EgoDecoupling, MovingCarsStillInformTheEgo) {
-  const auto seq = test::makeJointSequence(scenarioWith({{{15.0, 4.0}, 0.0, 12.0}, {{25.0, -4.0}, 0.0, 9.0}}));
+  const auto seq =
+      test::makeJointSequence(scenarioWith({{{15.0, 4.0}, 0.0, 12.0}, {{25.0, -4.0}, 0.0, 9.0}}));
   JointConfig jc;
   jc.decouple_ego_below_speed_mps = 1.0;
   EXPECT_GT(maxDeviationFromOdometry(jc, seq), 1e-3);

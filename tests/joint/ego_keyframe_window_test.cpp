@@ -10,7 +10,8 @@
 namespace slammot {
 namespace {
 
-OdometryResult keyframe(int index, const Eigen::Isometry3d& T_world, const Eigen::Isometry3d& T_rel) {
+OdometryResult keyframe(int index, const Eigen::Isometry3d& T_world,
+                        const Eigen::Isometry3d& T_rel) {
   OdometryResult o;
   o.T_world_ego = T_world;
   o.converged = true;
@@ -44,7 +45,8 @@ TEST(EgoKeyframeWindow, NewKeyframesStartFromTheCorrectedEstimate) {
   const EgoPoseBlock corrected = toEgoPoseBlock(xy(0.0, 0.3));
   std::copy(corrected.begin(), corrected.end(), a0.block);
   const EgoAnchor a1 = w.addOdometry(keyframe(1, xy(1.0, 0.0), xy(1.0, 0.0)), 1, xy(0, 0));
-  EXPECT_LT((fromEgoPoseBlock(a1.block).translation() - Eigen::Vector3d(1.0, 0.3, 0.0)).norm(), 1e-12);
+  EXPECT_LT((fromEgoPoseBlock(a1.block).translation() - Eigen::Vector3d(1.0, 0.3, 0.0)).norm(),
+            1e-12);
   EXPECT_TRUE(w.keyframes().front().has_prior);
   EXPECT_TRUE(w.keyframes().back().has_odometry);
 }

@@ -24,10 +24,11 @@ using test::makeJointSequence;
 JointScenario headingDriftScenario() {
   JointScenario s;
   s.frames = 150;
-  s.step_bias << 0.0, 0.0, 0.0, 0.0, 0.0, 0.001;   // 1 mrad per frame
+  s.step_bias << 0.0, 0.0, 0.0, 0.0, 0.0, 0.001;  // 1 mrad per frame
   s.step_sigma << 0.01, 0.01, 0.0, 0.0, 0.0, 0.0005;
   s.reported_sigma << 0.03, 0.03, 0.01, 0.001, 0.001, 0.003;
-  s.objects = {ConstantVelocityObject{{15.0, 4.0}, 0.0, 12.0}, ConstantVelocityObject{{25.0, -4.0}, 0.0, 9.0}};
+  s.objects = {ConstantVelocityObject{{15.0, 4.0}, 0.0, 12.0},
+               ConstantVelocityObject{{25.0, -4.0}, 0.0, 9.0}};
   s.detection_confidence = 0.99;
   return s;
 }
@@ -36,7 +37,8 @@ double translationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) 
   return (a.translation() - b.translation()).norm();
 }
 
-std::vector<JointStepResult> run(JointBackend& backend, const std::vector<JointSequenceFrame>& seq) {
+std::vector<JointStepResult> run(JointBackend& backend,
+                                 const std::vector<JointSequenceFrame>& seq) {
   std::vector<JointStepResult> out;
   for (std::size_t k = 0; k < seq.size(); ++k) {
     out.push_back(backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k)));
@@ -66,11 +68,13 @@ TEST(JointBackend, MovingObjectsReduceHeadingDriftAndVelocitiesConverge) {
   const auto out = run(backend, seq);
   double odom_mean = 0.0, joint_mean = 0.0;
   for (std::size_t k = 0; k < seq.size(); ++k) {
-    odom_mean += translationError(seq[k].odometry.T_world_ego, seq[k].T_world_ego_true) / seq.size();
+    odom_mean +=
+        translationError(seq[k].odometry.T_world_ego, seq[k].T_world_ego_true) / seq.size();
     joint_mean += translationError(out[k].T_world_ego, seq[k].T_world_ego_true) / seq.size();
     EXPECT_TRUE(out[k].solve_ok) << k << ": " << out[k].solve_message;
   }
-  const double odom_final = translationError(seq.back().odometry.T_world_ego, seq.back().T_world_ego_true);
+  const double odom_final =
+      translationError(seq.back().odometry.T_world_ego, seq.back().T_world_ego_true);
   const double joint_final = translationError(out.back().T_world_ego, seq.back().T_world_ego_true);
   // Measured: odometry 11.2 m final / 3.8 m mean; joint 8.95 m / 3.0 m (about 20 % lower).
   EXPECT_GT(odom_final, 8.0);
@@ -136,13 +140,13 @@ TEST(JointBackend, BadInputDoesNotCorruptLaterFrames) {
   bad[60].odometry.T_world_ego.translation().x() = std::nan("");  // unusable odometry
   bad[60].odometry.T_prevkf_kf.translation().y() = std::nan("");
   Detection wild = bad[61].detections.front();
-  wild.box_sensor.center_m = {1e30, -1e30, 0.0};                   // absurd but finite
+  wild.box_sensor.center_m = {1e30, -1e30, 0.0};  // absurd but finite
   bad[61].detections.push_back(wild);
   Detection nan_det = bad[62].detections.front();
   nan_det.box_sensor.yaw_rad = std::nan("");
   bad[62].detections.push_back(nan_det);
   bad[64].odometry.covariance_prevkf_kf(0, 0) = std::numeric_limits<double>::infinity();
-  bad[66].detections.front().box_sensor.center_m.y() += 6.0;       // a gross outlier of object 0
+  bad[66].detections.front().box_sensor.center_m.y() += 6.0;  // a gross outlier of object 0
 
   JointBackend a(trackerConfigFor(TrackerMethod::kConf), JointConfig{});
   JointBackend b(trackerConfigFor(TrackerMethod::kConf), JointConfig{});
@@ -157,8 +161,10 @@ TEST(JointBackend, BadInputDoesNotCorruptLaterFrames) {
     EXPECT_LT(translationError(ra[k].T_world_ego, rb[k].T_world_ego), 0.5) << k;
     std::map<int, Eigen::Vector3d> ta, tb;
     // Tracks as seen from each run's own ego pose (the world frames differ by the ego estimate).
-    for (const TrackOutput& t : ra[k].tracks) ta[t.id] = ra[k].T_world_ego.inverse() * t.box_world.center_m;
-    for (const TrackOutput& t : rb[k].tracks) tb[t.id] = rb[k].T_world_ego.inverse() * t.box_world.center_m;
+    for (const TrackOutput& t : ra[k].tracks)
+      ta[t.id] = ra[k].T_world_ego.inverse() * t.box_world.center_m;
+    for (const TrackOutput& t : rb[k].tracks)
+      tb[t.id] = rb[k].T_world_ego.inverse() * t.box_world.center_m;
     ASSERT_EQ(ta.size(), tb.size()) << k;
     for (const auto& [id, c] : ta) {
       ASSERT_TRUE(tb.count(id)) << "frame " << k << " lost track " << id;
@@ -210,11 +216,13 @@ TEST(JointBackend, GivenPosesAreHeldExactly) {
   JointBackend backend(trackerConfigFor(TrackerMethod::kFg3dmot), JointConfig{});
   JointStepResult last;
   for (std::size_t k = 0; k < seq.size(); ++k) {
-    last = backend.stepWithGivenPose(seq[k].T_world_ego_true, seq[k].detections, static_cast<int>(k), k * s.dt_s);
+    last = backend.stepWithGivenPose(seq[k].T_world_ego_true, seq[k].detections,
+                                     static_cast<int>(k), k * s.dt_s);
     EXPECT_LT(translationError(last.T_world_ego, seq[k].T_world_ego_true), 1e-12);
   }
   EXPECT_EQ(last.tracks.size(), 2u);
-  EXPECT_THROW(backend.stepWithGivenPose(seq[0].T_world_ego_true, {}, 99, 0.0), std::invalid_argument);
+  EXPECT_THROW(backend.stepWithGivenPose(seq[0].T_world_ego_true, {}, 99, 0.0),
+               std::invalid_argument);
 }
 
 TEST(JointBackend, FullBatchSmoothingGivesOnePosePerFrame) {

@@ -125,7 +125,8 @@ TEST(Marginalization, LinearChainWindowEqualsFullBatch) {
   full.AddResidualBlock(c.prior.get(), nullptr, batch[0].data());
   for (int i = 0; i < kN; ++i) {
     full.AddResidualBlock(c.meas[i].get(), nullptr, batch[i].data());
-    if (i + 1 < kN) full.AddResidualBlock(c.motion[i].get(), nullptr, batch[i].data(), batch[i + 1].data());
+    if (i + 1 < kN)
+      full.AddResidualBlock(c.motion[i].get(), nullptr, batch[i].data(), batch[i + 1].data());
   }
   solveTight(full);
 
@@ -140,7 +141,8 @@ TEST(Marginalization, LinearChainWindowEqualsFullBatch) {
     const int first = std::max(0, k - kW + 1);
     ceres::Problem p(borrowing());
     if (first == 0) p.AddResidualBlock(c.prior.get(), nullptr, win[0].data());
-    if (prior_factor) p.AddResidualBlock(prior_factor.get(), nullptr, prior_factor->parameterBlocks());
+    if (prior_factor)
+      p.AddResidualBlock(prior_factor.get(), nullptr, prior_factor->parameterBlocks());
     for (int i = first; i <= k; ++i) {
       p.AddResidualBlock(c.meas[i].get(), nullptr, win[i].data());
       if (i < k) p.AddResidualBlock(c.motion[i].get(), nullptr, win[i].data(), win[i + 1].data());
@@ -148,8 +150,9 @@ TEST(Marginalization, LinearChainWindowEqualsFullBatch) {
     solveTight(p);
     if (k == kN - 1) break;
     if (k - first + 1 == kW) {  // the oldest leaves: fold its factors into a prior on the next
-      std::vector<MarginalFactor> f{{c.meas[first].get(), {win[first].data()}},
-                                    {c.motion[first].get(), {win[first].data(), win[first + 1].data()}}};
+      std::vector<MarginalFactor> f{
+          {c.meas[first].get(), {win[first].data()}},
+          {c.motion[first].get(), {win[first].data(), win[first + 1].data()}}};
       if (first == 0) f.push_back({c.prior.get(), {win[0].data()}});
       if (prior_factor) f.push_back({prior_factor.get(), prior_factor->parameterBlocks()});
       prior = marginalize(f, {blockOf(first, true), blockOf(first + 1, false)});
@@ -164,7 +167,8 @@ TEST(Marginalization, LinearChainWindowEqualsFullBatch) {
   last.AddResidualBlock(prior_factor.get(), nullptr, prior_factor->parameterBlocks());
   for (int i = first; i < kN; ++i) {
     last.AddResidualBlock(c.meas[i].get(), nullptr, win[i].data());
-    if (i + 1 < kN) last.AddResidualBlock(c.motion[i].get(), nullptr, win[i].data(), win[i + 1].data());
+    if (i + 1 < kN)
+      last.AddResidualBlock(c.motion[i].get(), nullptr, win[i].data(), win[i + 1].data());
   }
   for (int i = first; i < kN; ++i) {
     for (int d = 0; d < 2; ++d) EXPECT_NEAR(win[i][d], batch[i][d], 1e-9) << "state " << i;
@@ -199,7 +203,8 @@ TEST(MarginalPriorFactor, GradientMatchesNumericOnTheManifold) {
   prior.blocks = {{a.data(), MarginalBlockKind::kEgoPose, 7},
                   {e.data(), MarginalBlockKind::kEuclidean, 3},
                   {b.data(), MarginalBlockKind::kEgoPose, 7}};
-  for (const MarginalBlock& mb : prior.blocks) prior.x0.emplace_back(mb.values, mb.values + mb.size);
+  for (const MarginalBlock& mb : prior.blocks)
+    prior.x0.emplace_back(mb.values, mb.values + mb.size);
   std::mt19937 rng(3);
   std::normal_distribution<double> g(0.0, 1.0);
   prior.sqrt_information = Eigen::MatrixXd::NullaryExpr(10, 15, [&]() { return g(rng); });

@@ -29,7 +29,8 @@ Drive makeDrive(int n) {
   test::ScanPattern pattern;
   pattern.rings = 32;
   pattern.azimuth_steps = 720;
-  const std::vector<ConstantVelocityObject> cars = {{{12.0, 2.0}, 0.0, 13.0}, {{-6.0, -2.5}, 0.0, 14.0}};
+  const std::vector<ConstantVelocityObject> cars = {{{12.0, 2.0}, 0.0, 13.0},
+                                                    {{-6.0, -2.5}, 0.0, 14.0}};
   std::mt19937 rng(3);
   Drive d;
   auto pose = [](double t) { return poseFromXyzRpy(10.0 * t, 0.0, 1.73, 0.0, 0.0, 0.0); };
@@ -93,7 +94,8 @@ TEST(SlamMot, EmptyScansAndFramesWithoutDetectionsStillGiveOutput) {
       EXPECT_EQ(r.tracks.size(), 2u);  // predicted through the gap
     }
     if (f.index == 23) {
-      EXPECT_LT((r.T_world_ego.translation() - drive().T_start_ego.back().translation()).norm(), 0.5);
+      EXPECT_LT((r.T_world_ego.translation() - drive().T_start_ego.back().translation()).norm(),
+                0.5);
       EXPECT_EQ(r.tracks.size(), 2u);
     }
   }
@@ -153,9 +155,11 @@ TEST(DynamicBoxes, TracksArePredictedIntoTheNewScan) {
   Detection strong = weak;
   strong.confidence = 0.8;
   const Eigen::Isometry3d T_world_ego = poseFromXyzRpy(1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  const auto boxes = dynamicBoxesSensor({t}, 0.0, {weak, strong}, 0.1, T_world_ego, DynamicBoxOptions{});
+  const auto boxes =
+      dynamicBoxesSensor({t}, 0.0, {weak, strong}, 0.1, T_world_ego, DynamicBoxOptions{});
   ASSERT_EQ(boxes.size(), 2u);  // the track and the confident detection
-  EXPECT_LT((boxes[0].center_m - Eigen::Vector3d(20.0, 3.0, 0.8)).norm(), 1e-9);  // +1 m, seen from +1 m
+  EXPECT_LT((boxes[0].center_m - Eigen::Vector3d(20.0, 3.0, 0.8)).norm(),
+            1e-9);  // +1 m, seen from +1 m
   DynamicBoxOptions none;
   none.from_tracks = false;
   none.from_detections = false;

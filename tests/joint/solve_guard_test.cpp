@@ -76,8 +76,8 @@ TEST(GuardedSolve, VetoRestoresTheStart) {
   double x = 0.0;
   ceres::Problem p;
   p.AddResidualBlock(new ceres::AutoDiffCostFunction<PullTo, 1, 1>(new PullTo{100.0}), nullptr, &x);
-  const GuardedSolveResult r =
-      guardedSolve(quiet(), p, 1.0, [&]() -> std::string { return x > 10.0 ? "moved too far" : ""; });
+  const GuardedSolveResult r = guardedSolve(
+      quiet(), p, 1.0, [&]() -> std::string { return x > 10.0 ? "moved too far" : ""; });
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.reason, "moved too far");
   EXPECT_DOUBLE_EQ(x, 0.0);

@@ -37,8 +37,8 @@ struct ConstantVelocityObject {
 struct JointScenario {
   int frames = 100;
   double dt_s = 0.1;
-  double ego_speed_mps = 10.0;   ///< Straight along +x.
-  int keyframe_every = 2;        ///< Frames 0, n, 2n, ... are keyframes.
+  double ego_speed_mps = 10.0;  ///< Straight along +x.
+  int keyframe_every = 2;       ///< Frames 0, n, 2n, ... are keyframes.
   /// Per-frame odometry error as a right perturbation: mean (bias) and sigma (noise).
   Vector6d step_bias = Vector6d::Zero();
   Vector6d step_sigma = Vector6d::Zero();
@@ -54,9 +54,9 @@ struct JointScenario {
 
 struct JointSequenceFrame {
   OdometryResult odometry;
-  std::vector<Detection> detections;     ///< Sensor frame of the true pose.
+  std::vector<Detection> detections;  ///< Sensor frame of the true pose.
   Eigen::Isometry3d T_world_ego_true = Eigen::Isometry3d::Identity();
-  std::vector<Box3> objects_true;        ///< World frame.
+  std::vector<Box3> objects_true;  ///< World frame.
 };
 
 inline std::vector<JointSequenceFrame> makeJointSequence(const JointScenario& s) {
@@ -101,7 +101,8 @@ inline std::vector<JointSequenceFrame> makeJointSequence(const JointScenario& s)
     for (const ConstantVelocityObject& obj : s.objects) {
       const Box3 truth = obj.boxAt(t);
       f.objects_true.push_back(truth);
-      if ((truth.center_m - f.T_world_ego_true.translation()).norm() > s.detection_max_range_m) continue;
+      if ((truth.center_m - f.T_world_ego_true.translation()).norm() > s.detection_max_range_m)
+        continue;
       Box3 seen = truth;
       seen.center_m += Eigen::Vector3d(n01(rng), n01(rng), 0.3 * n01(rng)) * s.detection_sigma_m;
       seen.yaw_rad += s.detection_sigma_yaw_rad * n01(rng);

@@ -83,7 +83,8 @@ TEST(KittiCalib, CorruptFilesAreNamedErrors) {
                    2, 28, "expected 10 columns");
   expectParseError([&] { parseKittiCalib("", "empty"); }, "empty", 1, 1, "empty calibration");
   expectParseError([&] { parseKittiCalib(" \n\n", "blank"); }, "blank", 1, 1, "empty calibration");
-  expectParseError([&] { parseKittiCalib(p2 + tr, "c"); }, "c", 0, 0, "missing calibration key R_rect");
+  expectParseError([&] { parseKittiCalib(p2 + tr, "c"); }, "c", 0, 0,
+                   "missing calibration key R_rect");
   expectParseError([&] { parseKittiCalib(p2 + rr + tr + "Q9: 1\n", "c"); }, "c", 4, 1,
                    "unknown calibration key 'Q9:'");
   expectParseError([&] { parseKittiCalib(p2 + rr + tr + "R_rect 1 0 0 0 1 0 0 0 1\n", "c"); }, "c",

@@ -83,8 +83,12 @@ TEST(KittiDetections, IdentityCalibrationRefusesLogits) {
   const KittiCalib calib = readKittiCalib(test::kittiDir() / "calib/0000.txt");
   DetectionReadOptions o;  // identity
   const auto path = test::kittiDir() / "detections/pointrcnn_val/Car/0000.txt";
-  expectParseError([&] { readAb3dmotDetections(path.parent_path().parent_path(), "0000", calib, o, {ObjectClass::kCar}); },
-                   path.string(), 1, 41, "outside [0, 1]");
+  expectParseError(
+      [&] {
+        readAb3dmotDetections(path.parent_path().parent_path(), "0000", calib, o,
+                              {ObjectClass::kCar});
+      },
+      path.string(), 1, 41, "outside [0, 1]");
 }
 
 TEST(KittiDetections, WriterRoundTripsAllClasses) {
@@ -113,10 +117,11 @@ TEST(KittiDetections, KittiObjectLayout) {
   SLAMMOT_REQUIRE_KITTI();
   const KittiCalib calib = readKittiCalib(test::kittiDir() / "calib/0000.txt");
   test::TempDir dir("det_obj");
-  test::writeText(dir.path() / "0000/000002.txt",
-                  "Car 0.00 0 -1.79 296.7 161.8 455.2 292.4 2.00 1.82 4.43 -4.55 1.86 13.41 -2.12 0.93\n"
-                  "DontCare -1 -1 -10 219.3 188.5 245.5 218.6 -1 -1 -1 -1000 -1000 -1000 -10 0\n"
-                  "Pedestrian 0.00 0 0.2 700 140 800 300 1.8 0.5 0.9 1.8 1.5 8.4 0.01 0.51\n");
+  test::writeText(
+      dir.path() / "0000/000002.txt",
+      "Car 0.00 0 -1.79 296.7 161.8 455.2 292.4 2.00 1.82 4.43 -4.55 1.86 13.41 -2.12 0.93\n"
+      "DontCare -1 -1 -10 219.3 188.5 245.5 218.6 -1 -1 -1 -1000 -1000 -1000 -10 0\n"
+      "Pedestrian 0.00 0 0.2 700 140 800 300 1.8 0.5 0.9 1.8 1.5 8.4 0.01 0.51\n");
   test::writeText(dir.path() / "0000/000004.txt", "");
   ASSERT_EQ(detectDetectionLayout(dir.path(), "0000"), DetectionLayout::kKittiObject);
   DetectionReadOptions o;  // identity: these scores are probabilities
@@ -136,7 +141,8 @@ TEST(KittiDetections, KittiObjectLayout) {
 TEST(KittiDetections, CorruptFilesAreNamedErrors) {
   const Eigen::Affine3d T = Eigen::Affine3d::Identity();
   const DetectionReadOptions o = sigmoidOptions(10);
-  const std::string good = "0,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n";
+  const std::string good =
+      "0,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n";
   DetectionsPerFrame out;
   const auto parse = [&](const std::string& text) {
     out.clear();
@@ -146,22 +152,39 @@ TEST(KittiDetections, CorruptFilesAreNamedErrors) {
   EXPECT_TRUE(out.empty());  // an empty class file is a sequence without detections
   parse(good);
   ASSERT_EQ(out.size(), 1u);
-  expectParseError([&] { parse(good + "1,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81"); }, "d.txt", 2, 1,
-                   "expected 15 columns, found 9");
-  expectParseError([&] { parse(good + "1,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78,7\n"); },
-                   "d.txt", 2, 78, "found 16");
-  expectParseError([&] { parse("0,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,1e3x,-2.11,-1.78\n"); },
-                   "d.txt", 1, 60, "'1e3x'");
-  expectParseError([&] { parse("0,1,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
-                   "d.txt", 1, 3, "type 1 in a Car file");
-  expectParseError([&] { parse("12,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
-                   "d.txt", 1, 1, "beyond the sequence's 10 frames");
-  expectParseError([&] { parse("0,2,,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
-                   "d.txt", 1, 5, "empty field");
-  expectParseError([&] { parse("0,2,298.3,165.1,458.2,293.4,8.29,0,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
-                   "d.txt", 1, 34, "box size h: 0 is not in (0, 50] m");
+  expectParseError([&] { parse(good + "1,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81"); }, "d.txt", 2,
+                   1, "expected 15 columns, found 9");
   expectParseError(
-      [&] { parseKittiObjectDetections("Tank 0 0 0 1 1 2 2 1 1 1 0 0 5 0 0.5\n", "o.txt", 0, T, o, out); },
+      [&] {
+        parse(good +
+              "1,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78,7\n");
+      },
+      "d.txt", 2, 78, "found 16");
+  expectParseError(
+      [&] {
+        parse("0,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,1e3x,-2.11,-1.78\n");
+      },
+      "d.txt", 1, 60, "'1e3x'");
+  expectParseError(
+      [&] {
+        parse("0,1,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n");
+      },
+      "d.txt", 1, 3, "type 1 in a Car file");
+  expectParseError(
+      [&] {
+        parse("12,2,298.3,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n");
+      },
+      "d.txt", 1, 1, "beyond the sequence's 10 frames");
+  expectParseError(
+      [&] { parse("0,2,,165.1,458.2,293.4,8.29,1.96,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
+      "d.txt", 1, 5, "empty field");
+  expectParseError(
+      [&] { parse("0,2,298.3,165.1,458.2,293.4,8.29,0,1.81,4.75,-4.57,1.84,13.53,-2.11,-1.78\n"); },
+      "d.txt", 1, 34, "box size h: 0 is not in (0, 50] m");
+  expectParseError(
+      [&] {
+        parseKittiObjectDetections("Tank 0 0 0 1 1 2 2 1 1 1 0 0 5 0 0.5\n", "o.txt", 0, T, o, out);
+      },
       "o.txt", 1, 1, "unknown object type 'Tank'");
 }
 

@@ -30,8 +30,8 @@ TEST(KittiOxts, DevkitConversionOnASyntheticDrive) {
   const double lat0 = 49.011;  // Karlsruhe
   const double lon0 = 8.4236;
   std::string text = oxtsLine(lat0, lon0, 112.0, 0, 0, 0);
-  text += oxtsLine(lat0, lon0 + 1e-4, 112.5, 0, 0, 0);            // east, up 0.5 m
-  text += oxtsLine(lat0 + 1e-4, lon0, 112.0, 0, 0, M_PI / 2.0);   // north, facing north
+  text += oxtsLine(lat0, lon0 + 1e-4, 112.5, 0, 0, 0);           // east, up 0.5 m
+  text += oxtsLine(lat0 + 1e-4, lon0, 112.0, 0, 0, M_PI / 2.0);  // north, facing north
   text += oxtsLine(lat0, lon0, 112.0, 0.05, -0.02, 0.3);
   test::TempDir dir("oxts");
   test::writeText(dir.path() / "0000.txt", text);
@@ -50,7 +50,8 @@ TEST(KittiOxts, DevkitConversionOnASyntheticDrive) {
   EXPECT_NEAR(poses[2].translation().y(), 11.12, 0.02);
   EXPECT_NEAR(yawOf(poses[2]), M_PI / 2.0, 1e-9);
   // R = Rz(yaw) Ry(pitch) Rx(roll).
-  EXPECT_TRUE(poses[3].linear().isApprox(poseFromXyzRpy(0, 0, 0, 0.05, -0.02, 0.3).linear(), 1e-12));
+  EXPECT_TRUE(
+      poses[3].linear().isApprox(poseFromXyzRpy(0, 0, 0, 0.05, -0.02, 0.3).linear(), 1e-12));
 
   if (std::filesystem::exists(test::kittiDir() / "calib/0000.txt")) {
     const KittiCalib calib = readKittiCalib(test::kittiDir() / "calib/0000.txt");
@@ -78,8 +79,8 @@ TEST(KittiOxts, CorruptFilesAreNamedErrors) {
   text.replace(0, 2, "4x");
   expectParseError([&] { parseOxts(text, "o"); }, "o", 1, 1, "'4x.000000000000'");
   expectParseError([&] { parseOxts("\n", "o"); }, "o", 1, 1, "empty oxts file");
-  expectParseError([&] { parseOxts(good + good + "\n" + good.substr(0, 9) + "\n", "o"); }, "o", 4, 1,
-                   "found 1");
+  expectParseError([&] { parseOxts(good + good + "\n" + good.substr(0, 9) + "\n", "o"); }, "o", 4,
+                   1, "found 1");
 }
 
 /// Largest rotation-matrix entry difference: ~ the angle between, without the 1.5e-8 rad floor
@@ -95,8 +96,9 @@ std::vector<Eigen::Isometry3d> curvedDrive(std::vector<double>& stamps_s) {
   for (int i = 0; i < 120; ++i) {
     const double t = 0.1 * i, yaw = 0.4 + 0.02 * i;
     stamps_s.push_back(100.0 + t);
-    poses.push_back(poseFromXyzRpy(-300.0 + 10.0 * i * std::cos(yaw), 250.0 + 10.0 * i * std::sin(yaw),
-                                   3.0 + 0.05 * i, 0.02 * std::sin(t), -0.03 * std::cos(t), yaw));
+    poses.push_back(poseFromXyzRpy(-300.0 + 10.0 * i * std::cos(yaw),
+                                   250.0 + 10.0 * i * std::sin(yaw), 3.0 + 0.05 * i,
+                                   0.02 * std::sin(t), -0.03 * std::cos(t), yaw));
   }
   return poses;
 }
@@ -127,10 +129,10 @@ TEST(KittiOxts, WrittenRecordsReadBackAsThePoses) {
   // The motion columns: 100 m/s along the heading at the middle, gravity on the up axes.
   const OxtsRecord& mid = records[60];
   EXPECT_NEAR(std::hypot(mid.values[6], mid.values[7]), std::hypot(100.0, 10.0 * 60 * 0.2), 1.0);
-  EXPECT_GT(mid.values[8], 99.0);               // vf
-  EXPECT_NEAR(mid.values[10], 0.5, 1e-6);       // vu: 0.05 m per 0.1 s
-  EXPECT_NEAR(mid.values[16], 9.81, 1e-6);      // au
-  EXPECT_NEAR(mid.values[22], 0.2, 2e-3);       // wu: yaw rate 0.02 rad per 0.1 s (+ roll x pitch)
+  EXPECT_GT(mid.values[8], 99.0);           // vf
+  EXPECT_NEAR(mid.values[10], 0.5, 1e-6);   // vu: 0.05 m per 0.1 s
+  EXPECT_NEAR(mid.values[16], 9.81, 1e-6);  // au
+  EXPECT_NEAR(mid.values[22], 0.2, 2e-3);   // wu: yaw rate 0.02 rad per 0.1 s (+ roll x pitch)
 }
 
 // The export's path: LiDAR poses through Tr_imu_velo and back through oxtsToLidarPoses.

@@ -57,7 +57,11 @@ int columnOf(const std::string& line, std::size_t col) {
 TEST(Plausibility, DetectionReaderNamesFieldAndRule) {
   DetectionReadOptions o;
   o.score_calibration = parseScoreCalibration("sigmoid");
-  const struct { std::size_t col; const char* value; const char* fragment; } cases[] = {
+  const struct {
+    std::size_t col;
+    const char* value;
+    const char* fragment;
+  } cases[] = {
       {9, "1e300", "box size l: 1e+300 is not in (0, 50] m"},
       {7, "-1.5", "box size h: -1.5 is not in (0, 50]"},
       {10, "1e300", "x: 1e+300 is not in [-1000, 1000] m (within 1 km of the sensor)"},
@@ -69,16 +73,19 @@ TEST(Plausibility, DetectionReaderNamesFieldAndRule) {
   for (const auto& c : cases) {
     const std::string line = detLine(c.col, c.value);
     DetectionsPerFrame out;
-    expectParseError([&] {
-      parseAb3dmotDetections(line, "d.txt", ObjectClass::kCar, Eigen::Affine3d::Identity(), o, out);
-    }, "d.txt", 1, columnOf(line, c.col), c.fragment);
+    expectParseError(
+        [&] {
+          parseAb3dmotDetections(line, "d.txt", ObjectClass::kCar, Eigen::Affine3d::Identity(), o,
+                                 out);
+        },
+        "d.txt", 1, columnOf(line, c.col), c.fragment);
   }
 }
 
 std::string trackLine(int col, const std::string& value, const std::string& type = "Car") {
-  std::vector<std::string> f = {"0",     "1",    type,   "0",    "0",    "-1.79", "296.7", "161.8",
-                                "455.2", "292.4", "2.00", "1.82", "4.43", "-4.55", "1.86",  "13.41",
-                                "-2.12", "0.93"};
+  std::vector<std::string> f = {"0",     "1",     type,    "0",     "0",     "-1.79",
+                                "296.7", "161.8", "455.2", "292.4", "2.00",  "1.82",
+                                "4.43",  "-4.55", "1.86",  "13.41", "-2.12", "0.93"};
   f[static_cast<std::size_t>(col)] = value;
   std::string out;
   for (std::size_t i = 0; i < f.size(); ++i) out += (i ? " " : "") + f[i];
@@ -102,10 +109,10 @@ TEST(Plausibility, ResultReaderRejectsWhatTheDetectionReaderRejects) {
                    "field 1 (frame): 5e+06 is not in");
   expectParseError([] { parseResults(trackLine(13, "1e300")); }, "r.txt", 1, 0,
                    "field 14 (x): 1e+300 is not in [-1000, 1000] m");
-  expectParseError([] { parseResults(trackLine(17, "1e300")); }, "r.txt", 1, 0,
-                   "field 18 (score)");
+  expectParseError([] { parseResults(trackLine(17, "1e300")); }, "r.txt", 1, 0, "field 18 (score)");
   // DontCare keeps its 3D sentinels (-1 sizes, -1000 m), as in every KITTI label file.
-  std::istringstream dc("0 -1 DontCare -1 -1 -10 219.3 188.5 245.5 218.6 -1 -1 -1 -1000 -1000 -1000 -10\n");
+  std::istringstream dc(
+      "0 -1 DontCare -1 -1 -10 219.3 188.5 245.5 218.6 -1 -1 -1 -1000 -1000 -1000 -10\n");
   EXPECT_EQ(parseKittiTracking(dc, "l.txt", KittiTrackingKind::kLabels).size(), 1u);
 }
 
@@ -119,20 +126,30 @@ const char* kTrGood =
 
 TEST(Plausibility, CalibrationMustBeRigid) {
   EXPECT_NO_THROW(parseKittiCalib(std::string(kCalib) + kTrGood, "c.txt"));
-  expectParseError([] {
-    parseKittiCalib(std::string(kCalib) + "Tr_velo_to_cam: 0 0 0 0 0 0 0 0 0 0 0 0\n", "c.txt");
-  }, "c.txt", 3, 17, "Tr_velo_cam: rotation is not orthonormal");
-  expectParseError([] {
-    parseKittiCalib(std::string(kTrGood) + "P2: 0 0 609 44 0 721 172 0.2 0 0 1 0\nR_rect 1 0 0 0 1 0 0 0 1\n",
-                    "c.txt");
-  }, "c.txt", 2, 5, "P2 fx: 0 is not in (0, 100000] px");
-  expectParseError([] {
-    parseKittiCalib(std::string(kTrGood) + "P2: 700 0 609 44 0 721 172 0.2 0 0 1 0\nR_rect 2 0 0 0 1 0 0 0 1\n",
-                    "c.txt");
-  }, "c.txt", 3, 8, "R_rect: rotation is not orthonormal");
-  expectParseError([] {
-    parseKittiCalib(std::string(kCalib) + "Tr_velo_cam 1 0 0 1e300 0 1 0 0 0 0 1 0\n", "c.txt");
-  }, "c.txt", 3, 0, "Tr_velo_cam translation: 1e+300 is not in [-10, 10] m");
+  expectParseError(
+      [] {
+        parseKittiCalib(std::string(kCalib) + "Tr_velo_to_cam: 0 0 0 0 0 0 0 0 0 0 0 0\n", "c.txt");
+      },
+      "c.txt", 3, 17, "Tr_velo_cam: rotation is not orthonormal");
+  expectParseError(
+      [] {
+        parseKittiCalib(std::string(kTrGood) +
+                            "P2: 0 0 609 44 0 721 172 0.2 0 0 1 0\nR_rect 1 0 0 0 1 0 0 0 1\n",
+                        "c.txt");
+      },
+      "c.txt", 2, 5, "P2 fx: 0 is not in (0, 100000] px");
+  expectParseError(
+      [] {
+        parseKittiCalib(std::string(kTrGood) +
+                            "P2: 700 0 609 44 0 721 172 0.2 0 0 1 0\nR_rect 2 0 0 0 1 0 0 0 1\n",
+                        "c.txt");
+      },
+      "c.txt", 3, 8, "R_rect: rotation is not orthonormal");
+  expectParseError(
+      [] {
+        parseKittiCalib(std::string(kCalib) + "Tr_velo_cam 1 0 0 1e300 0 1 0 0 0 0 1 0\n", "c.txt");
+      },
+      "c.txt", 3, 0, "Tr_velo_cam translation: 1e+300 is not in [-10, 10] m");
 }
 
 TEST(Plausibility, PosesAndOxtsAreBounded) {
@@ -143,7 +160,8 @@ TEST(Plausibility, PosesAndOxtsAreBounded) {
                    "step from the previous pose: 900 is not in [0, 50] m");
   std::string rec = "90 8.4 112 0 0 0";
   for (int i = 6; i < 30; ++i) rec += " 0";
-  expectParseError([&] { parseOxts(rec + "\n", "o"); }, "o", 1, 1, "lat: 90 is not in (-90, 90) deg");
+  expectParseError([&] { parseOxts(rec + "\n", "o"); }, "o", 1, 1,
+                   "lat: 90 is not in (-90, 90) deg");
   expectParseError([&] { parseOxts("49 8.4 1e300" + rec.substr(10) + "\n", "o"); }, "o", 1, 8,
                    "alt: 1e+300 is not in");
 }
@@ -159,7 +177,8 @@ TEST(Plausibility, RealKittiDataPasses) {
     EXPECT_NO_THROW(readKittiCalib(root / "calib" / name)) << name;
     EXPECT_NO_THROW(readKittiPoses(root / "poses_orbslam3_estimated" / name)) << name;
   }
-  for (const auto& e : std::filesystem::directory_iterator(root / "reference/ab3dmot_pointrcnn_val/data"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(root / "reference/ab3dmot_pointrcnn_val/data"))
     EXPECT_NO_THROW(readKittiTrackingFile(e.path(), KittiTrackingKind::kResults)) << e.path();
   EXPECT_NO_THROW(readKittiCalib(root / "calib_original_format/0000.txt"));
   EXPECT_NO_THROW(readKittiPoses(root / "odometry/poses/00.txt"));

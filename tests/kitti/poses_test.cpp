@@ -17,7 +17,7 @@ using slammot::test::expectParseError;
 TEST(KittiPoses, ReadsEveryOrbSlamFileWithOnePosePerFrame) {
   SLAMMOT_REQUIRE_KITTI();
   // seqmap.training's last column is the last frame index.
-  const int last_frame[21] = {153, 446, 232, 143, 313, 296, 269, 799, 389, 802, 293,
+  const int last_frame[21] = {153, 446, 232, 143, 313, 296, 269, 799, 389,  802, 293,
                               372, 77,  339, 105, 375, 208, 144, 338, 1058, 836};
   for (int seq = 0; seq <= 20; ++seq) {
     char name[16];
@@ -38,7 +38,8 @@ TEST(KittiPoses, ReadsOdometryGroundTruth) {
 
 TEST(KittiPoses, RoundTrip) {
   std::vector<Eigen::Isometry3d> poses;
-  for (int i = 0; i < 10; ++i) poses.push_back(poseFromXyzRpy(i, -0.5 * i, 0.1, 0.01 * i, -0.02, 0.3 * i));
+  for (int i = 0; i < 10; ++i)
+    poses.push_back(poseFromXyzRpy(i, -0.5 * i, 0.1, 0.01 * i, -0.02, 0.3 * i));
   test::TempDir dir("poses_rt");
   writeKittiPoses(dir.path() / "p.txt", poses);
   const auto back = readKittiPoses(dir.path() / "p.txt");

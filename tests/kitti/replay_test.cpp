@@ -6,10 +6,8 @@
 
 #include "driver/replay/kitti_command.hpp"
 #include "driver/replay/kitti_replay_report.hpp"
-#include "eval/kitti/poses.hpp"
-#include "driver/replay/kitti_command.hpp"
-#include "driver/replay/kitti_replay_report.hpp"
 #include "driver/run/method_names.hpp"
+#include "eval/kitti/poses.hpp"
 #include "replay_test_util.hpp"
 
 namespace slammot::driver {

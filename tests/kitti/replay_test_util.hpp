@@ -46,8 +46,9 @@ inline std::vector<std::vector<TrackOutput>> syntheticCars(int frames) {
 
 /// Writes root/{calib,label_02,oxts}/<seq>.txt and det_dir/{Car,Pedestrian,Cyclist}/<seq>.txt for a
 /// sequence of `frames` frames (no objects when `with_cars` is false); oxts only when `with_oxts`.
-inline void writeSyntheticSequence(const std::filesystem::path& root, const std::filesystem::path& det_dir,
-                                   const std::string& seq, int frames, bool with_cars, bool with_oxts) {
+inline void writeSyntheticSequence(const std::filesystem::path& root,
+                                   const std::filesystem::path& det_dir, const std::string& seq,
+                                   int frames, bool with_cars, bool with_oxts) {
   const eval::KittiCalib calib = syntheticCalib();
   eval::writeKittiCalib(root / "calib" / (seq + ".txt"), calib);
   std::vector<std::vector<TrackOutput>> cars =
@@ -68,7 +69,9 @@ inline void writeSyntheticSequence(const std::filesystem::path& root, const std:
   if (with_oxts) {
     std::string oxts;
     for (int f = 0; f < frames; ++f)
-      oxts += "49.011 8.4236 112.9 0 0 0.5 0 0 0 0 0 0 0 9.8 0 0 9.8 0 0 0 0 0 0 0.05 0.02 4 10 4 4 0\n";
+      oxts +=
+          "49.011 8.4236 112.9 0 0 0.5 0 0 0 0 0 0 0 9.8 0 0 9.8 0 0 0 0 0 0 0.05 0.02 4 10 4 4 "
+          "0\n";
     writeText(root / "oxts" / (seq + ".txt"), oxts);
   }
 }

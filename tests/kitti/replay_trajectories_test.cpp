@@ -48,8 +48,8 @@ TEST(KittiReplayTrajectories, TumBesideKittiPosesAndTheFrameNamed) {
     ASSERT_EQ(tum[i].size(), 8u);
     EXPECT_NEAR(tum[i][0], 0.1 * static_cast<double>(i), 1e-9);
     const Eigen::Quaterniond q(tum[i][7], tum[i][4], tum[i][5], tum[i][6]);
-    EXPECT_NEAR((Eigen::Vector3d(tum[i][1], tum[i][2], tum[i][3]) - kitti[i].translation()).norm(), 0,
-                1e-6);
+    EXPECT_NEAR((Eigen::Vector3d(tum[i][1], tum[i][2], tum[i][3]) - kitti[i].translation()).norm(),
+                0, 1e-6);
     EXPECT_LT((q.toRotationMatrix() - kitti[i].rotation()).cwiseAbs().maxCoeff(), 1e-6) << i;
   }
   std::ifstream note_file(poses / "FRAME.txt");
@@ -67,7 +67,8 @@ TEST(KittiReplayTrajectories, TumBesideKittiPosesAndTheFrameNamed) {
     EXPECT_NE(line.find("no ground truth (FP 0)"), std::string::npos) << line;
     EXPECT_EQ(line.find("1.0000"), std::string::npos) << line;
   }
-  EXPECT_NE(table.find("conf        car        0.25  "), std::string::npos) << "cars scored: " << table;
+  EXPECT_NE(table.find("conf        car        0.25  "), std::string::npos)
+      << "cars scored: " << table;
 }
 
 }  // namespace

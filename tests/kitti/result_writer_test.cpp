@@ -51,7 +51,8 @@ LabelTracks labelsAsTracks(const KittiTrackingSequence& labels, const KittiCalib
   for (const KittiTrackingRow& r : labels) {
     const auto cls = parseObjectClass(r.type);
     if (r.track_id < 0 || !cls) continue;
-    if (static_cast<std::size_t>(r.frame) >= out.per_frame.size()) out.per_frame.resize(r.frame + 1);
+    if (static_cast<std::size_t>(r.frame) >= out.per_frame.size())
+      out.per_frame.resize(r.frame + 1);
     TrackOutput t;
     t.id = r.track_id;
     t.cls = *cls;
@@ -79,12 +80,13 @@ TEST(KittiResultWriter, LabelsThroughTheTrackerOutputPathComeBackAsLabels) {
     EXPECT_NEAR(angleDiff(rows[i].rotation_y, label.rotation_y), 0.0, 1e-9);
     EXPECT_TRUE(rows[i].has_score);
     alpha_err.push_back(std::abs(angleDiff(rows[i].alpha, label.alpha)));
-    if (label.truncated == 0 && label.occluded == 0) iou_clear.push_back(iou2d(rows[i].bbox_2d, label.bbox_2d));
+    if (label.truncated == 0 && label.occluded == 0)
+      iou_clear.push_back(iou2d(rows[i].bbox_2d, label.bbox_2d));
   }
   std::sort(alpha_err.begin(), alpha_err.end());
   std::sort(iou_clear.begin(), iou_clear.end());
-  EXPECT_LT(alpha_err[alpha_err.size() / 2], 0.0055);    // median: annotation noise
-  EXPECT_GT(iou_clear[iou_clear.size() / 10], 0.7);      // 90% of unoccluded boxes
+  EXPECT_LT(alpha_err[alpha_err.size() / 2], 0.0055);  // median: annotation noise
+  EXPECT_GT(iou_clear[iou_clear.size() / 10], 0.7);    // 90% of unoccluded boxes
 }
 
 TEST(KittiResultWriter, WorldFrameTracksGiveTheSameRows) {
@@ -96,7 +98,8 @@ TEST(KittiResultWriter, WorldFrameTracksGiveTheSameRows) {
   std::vector<Eigen::Isometry3d> T_world_ego;
   for (std::size_t f = 0; f < tracks.per_frame.size(); ++f) {
     T_world_ego.push_back(poseFromXyzRpy(3.0 * f, -0.2 * f, 0.01 * f, 0, 0, 0.02 * f));
-    for (TrackOutput& t : tracks.per_frame[f]) t.box_world = transformBox(T_world_ego.back(), t.box_world);
+    for (TrackOutput& t : tracks.per_frame[f])
+      t.box_world = transformBox(T_world_ego.back(), t.box_world);
   }
   const auto world_rows = tracksToKittiRows(tracks.per_frame, T_world_ego, calib);
   ASSERT_EQ(world_rows.size(), sensor_rows.size());

@@ -42,7 +42,8 @@ TEST(KittiVelodyne, ReadsOdometryAndObjectScans) {
     EXPECT_EQ(readVelodyneBin(path).size() * 16, std::filesystem::file_size(path));
   }
   for (const char* name : {"000000.bin", "000001.bin", "000002.bin"})
-    EXPECT_GT(readVelodyneBin(test::kittiDir() / "object/training/velodyne" / name).size(), 100000u);
+    EXPECT_GT(readVelodyneBin(test::kittiDir() / "object/training/velodyne" / name).size(),
+              100000u);
 }
 
 TEST(KittiVelodyne, RoundTripIsBitExact) {

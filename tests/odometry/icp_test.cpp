@@ -39,15 +39,16 @@ VoxelHashMap mapFrom(const PointCloud& scan, const Eigen::Isometry3d& T_world_se
   VoxelDownsampler ds;
   VoxelHashMap map(1.0, 20, 0.1);
   std::vector<Eigen::Vector3f> world;
-  for (const auto& p : scan.xyz_m) world.push_back((T_world_sensor * p.cast<double>()).cast<float>());
+  for (const auto& p : scan.xyz_m)
+    world.push_back((T_world_sensor * p.cast<double>()).cast<float>());
   // As the odometry fills it: downsampled samples, planes from every point.
   map.addPoints(ds.downsample(world, 0.5), false);
   map.addPlaneSamples(world);
   return map;
 }
 
-void expectRecovers(const VoxelHashMap& map, const PointCloud& source_scan, const Eigen::Isometry3d& T_true,
-                    unsigned seed) {
+void expectRecovers(const VoxelHashMap& map, const PointCloud& source_scan,
+                    const Eigen::Isometry3d& T_true, unsigned seed) {
   VoxelDownsampler ds;
   const auto source = ds.downsample(ds.downsample(source_scan.xyz_m, 0.5), 1.5);
   ASSERT_GT(source.size(), 300u);

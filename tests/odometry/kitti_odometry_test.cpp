@@ -47,7 +47,8 @@ std::vector<PointCloud> readScans(const std::filesystem::path& seq) {
 }
 
 // Poses of the scans registered in the given order (frame indices).
-std::vector<Eigen::Isometry3d> run(const std::vector<PointCloud>& scans, const std::vector<int>& order) {
+std::vector<Eigen::Isometry3d> run(const std::vector<PointCloud>& scans,
+                                   const std::vector<int>& order) {
   LidarOdometry odom;
   std::vector<Eigen::Isometry3d> poses(scans.size());
   for (std::size_t n = 0; n < order.size(); ++n) {

@@ -130,9 +130,11 @@ TEST(LidarOdometry, DynamicBoxesKeepTheirPointsOutOfTheMaps) {
     LidarOdometry odom(config, T);
     const OdometryResult r = odom.registerScan(scan, 0.0, {car_sensor});
     int in_local = 0;
-    for (const auto& p : odom.localMapPoints()) in_local += car_world.contains(p.cast<double>(), 0.1) ? 1 : 0;
+    for (const auto& p : odom.localMapPoints())
+      in_local += car_world.contains(p.cast<double>(), 0.1) ? 1 : 0;
     int in_output = 0;
-    for (const auto& p : odom.mapPoints()) in_output += car_world.contains(p.cast<double>(), 0.1) ? 1 : 0;
+    for (const auto& p : odom.mapPoints())
+      in_output += car_world.contains(p.cast<double>(), 0.1) ? 1 : 0;
     if (remove) {
       EXPECT_GT(r.points_dynamic, 10);
       EXPECT_EQ(in_local, 0);

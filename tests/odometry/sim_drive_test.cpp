@@ -40,8 +40,9 @@ struct DriveFigures {
   double rmse_m() const { return std::sqrt(sum_sq_m2 / std::max(1, frames)); }
   std::string summary() const {
     return std::to_string(frames) + " frames, " + std::to_string(distance_m) + " m, final error " +
-           std::to_string(final_error_m) + " m (" + std::to_string(100.0 * final_error_m / distance_m) +
-           " %), ATE RMSE " + std::to_string(rmse_m()) + " m";
+           std::to_string(final_error_m) + " m (" +
+           std::to_string(100.0 * final_error_m / distance_m) + " %), ATE RMSE " +
+           std::to_string(rmse_m()) + " m";
   }
 };
 
@@ -66,7 +67,8 @@ TEST_P(SimDrive, DriftUnderHalfPercentOnRawSweeps) {
   Eigen::Isometry3d T_align = Eigen::Isometry3d::Identity();
   sim::SimFrame sf;
   for (int n = 0; n < frames && run.next(sf); ++n) {
-    const OdometryResult r = odom.registerScan(sf.frame.points, sf.frame.stamp_s, movingBoxesSensor(sf.gt));
+    const OdometryResult r =
+        odom.registerScan(sf.frame.points, sf.frame.stamp_s, movingBoxesSensor(sf.gt));
     ASSERT_TRUE(isValidPose(r.T_world_ego)) << "frame " << n;
     if (n == 0) T_align = sf.gt.T_world_ego * r.T_world_ego.inverse();
     f.add(sf.gt.T_world_ego, T_align * r.T_world_ego);
@@ -77,7 +79,8 @@ TEST_P(SimDrive, DriftUnderHalfPercentOnRawSweeps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Odometry, SimDrive,
-                         ::testing::Values(DriveParam{"smoke", 100, true}, DriveParam{"smoke", 100, false},
+                         ::testing::Values(DriveParam{"smoke", 100, true},
+                                           DriveParam{"smoke", 100, false},
                                            DriveParam{"intersection-occlusion", 360, true},
                                            DriveParam{"intersection-occlusion", 150, false}));
 

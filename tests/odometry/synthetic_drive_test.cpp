@@ -20,8 +20,8 @@ Eigen::Isometry3d egoPose(double t) {
   const double w = 2.0 * M_PI / 8.0;
   const double y = 1.5 * std::sin(w * t);
   const double yaw = std::atan2(1.5 * w * std::cos(w * t), kSpeed_mps);
-  return poseFromXyzRpy(kSpeed_mps * t, y, 1.73 + 0.03 * std::sin(3.0 * t), 0.005 * std::sin(2.0 * t),
-                        0.005 * std::cos(2.5 * t), yaw);
+  return poseFromXyzRpy(kSpeed_mps * t, y, 1.73 + 0.03 * std::sin(3.0 * t),
+                        0.005 * std::sin(2.0 * t), 0.005 * std::cos(2.5 * t), yaw);
 }
 
 // Oncoming and same-direction traffic as boxes in the world at time t.
@@ -30,8 +30,8 @@ std::vector<Box3> traffic(double t) {
   for (int i = 0; i < 6; ++i) {
     Box3 b;
     const bool oncoming = i % 2 == 0;
-    b.center_m = {oncoming ? 160.0 - 14.0 * t - 25.0 * i : 8.0 + 12.0 * t + 6.0 * i, oncoming ? -2.0 : 2.0,
-                  0.8};
+    b.center_m = {oncoming ? 160.0 - 14.0 * t - 25.0 * i : 8.0 + 12.0 * t + 6.0 * i,
+                  oncoming ? -2.0 : 2.0, 0.8};
     b.length_m = 4.5;
     b.width_m = 1.9;
     b.height_m = 1.6;
@@ -62,8 +62,8 @@ void runDrive(bool remove_dynamic) {
     std::vector<Box3> boxes_sensor;
     for (const Box3& c : cars) boxes_sensor.push_back(transformBox(egoPose(stamp).inverse(), c));
     const OdometryResult r = odom.registerScan(scan, stamp, boxes_sensor);
-    ASSERT_TRUE(r.converged) << "frame " << k << " status " << static_cast<int>(r.status) << " iterations "
-                             << r.iterations << " inliers " << r.inliers;
+    ASSERT_TRUE(r.converged) << "frame " << k << " status " << static_cast<int>(r.status)
+                             << " iterations " << r.iterations << " inliers " << r.inliers;
     const double e = (egoPose(stamp).translation() - r.T_world_ego.translation()).norm();
     sum_sq += e * e;
     worst_ms = std::max(worst_ms, r.time_ms);
@@ -75,10 +75,10 @@ void runDrive(bool remove_dynamic) {
   const Eigen::Isometry3d err = egoPose(t_end).inverse() * last_est;
   const double drift = err.translation().norm() / distance;
   const double rmse = std::sqrt(sum_sq / frames);
-  std::cout << "[synthetic drive, remove_dynamic=" << remove_dynamic << "] " << distance << " m, final drift "
-            << 100.0 * drift << " %, ATE RMSE " << rmse << " m, final yaw error "
-            << rotationAngle(err) * 180.0 / M_PI << " deg, keyframes " << keyframes << ", worst " << worst_ms
-            << " ms\n";
+  std::cout << "[synthetic drive, remove_dynamic=" << remove_dynamic << "] " << distance
+            << " m, final drift " << 100.0 * drift << " %, ATE RMSE " << rmse
+            << " m, final yaw error " << rotationAngle(err) * 180.0 / M_PI << " deg, keyframes "
+            << keyframes << ", worst " << worst_ms << " ms\n";
   EXPECT_LT(drift, 0.005);
   EXPECT_LT(rmse, 0.3);
   EXPECT_EQ(keyframes, odom.numKeyframes());

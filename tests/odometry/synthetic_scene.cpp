@@ -60,10 +60,12 @@ SyntheticScene makeStreetScene(unsigned seed, double length_m) {
       x += l + 2.0 + 8.0 * u(rng);  // gap between buildings
     }
     for (double px = -50.0; px < length_m + 50.0; px += 12.0 + 6.0 * u(rng)) {
-      scene.boxes_world.push_back(makeBox(px, side * (6.5 + 0.5 * u(rng)), 0.0, 0.3, 0.3, 5.0, 0.0));
+      scene.boxes_world.push_back(
+          makeBox(px, side * (6.5 + 0.5 * u(rng)), 0.0, 0.3, 0.3, 5.0, 0.0));
     }
     for (double cx = -40.0; cx < length_m + 40.0; cx += 9.0 + 15.0 * u(rng)) {
-      scene.boxes_world.push_back(makeBox(cx, side * 4.8, 0.0, 4.5, 1.8, 1.5, 0.05 * (u(rng) - 0.5)));
+      scene.boxes_world.push_back(
+          makeBox(cx, side * 4.8, 0.0, 4.5, 1.8, 1.5, 0.05 * (u(rng) - 0.5)));
     }
   }
   for (double kx = -30.0; kx < length_m + 30.0; kx += 25.0 + 10.0 * u(rng)) {
@@ -73,7 +75,8 @@ SyntheticScene makeStreetScene(unsigned seed, double length_m) {
 }
 
 double castRay(const SyntheticScene& scene, const std::vector<Box3>& extra_boxes_world,
-               const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m) {
+               const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+               double max_range_m) {
   double best = std::numeric_limits<double>::infinity();
   if (direction.z() < -1e-9) best = -origin.z() / direction.z();
   for (const auto* boxes : {&scene.boxes_world, &extra_boxes_world}) {
@@ -108,12 +111,14 @@ PointCloud castSweep(const SyntheticScene& scene,
     // Counter-clockwise from behind (-x), like a Velodyne seen from above.
     const double az = -M_PI + 2.0 * M_PI * a / pattern.azimuth_steps;
     for (int r = 0; r < pattern.rings; ++r) {
-      const double el = (pattern.elevation_max_deg + (pattern.elevation_min_deg - pattern.elevation_max_deg) *
-                                                         r / std::max(1, pattern.rings - 1)) *
-                        deg;
-      const Eigen::Vector3d dir_s(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      const double range =
-          castRay(scene, extra_boxes_world, T.translation(), T.linear() * dir_s, pattern.max_range_m);
+      const double el =
+          (pattern.elevation_max_deg + (pattern.elevation_min_deg - pattern.elevation_max_deg) * r /
+                                           std::max(1, pattern.rings - 1)) *
+          deg;
+      const Eigen::Vector3d dir_s(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                  std::sin(el));
+      const double range = castRay(scene, extra_boxes_world, T.translation(), T.linear() * dir_s,
+                                   pattern.max_range_m);
       if (!std::isfinite(range)) continue;
       cloud.xyz_m.push_back(((range + noise(rng)) * dir_s).cast<float>());
       cloud.time_offset_s.push_back(static_cast<float>(offset_s));

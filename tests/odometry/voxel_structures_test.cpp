@@ -107,7 +107,8 @@ TEST(VoxelHashMap, FitsPlanesToPlanarVoxelsOnly) {
   std::vector<Eigen::Vector3f> pts;
   const Eigen::Vector3f n = Eigen::Vector3f(0.1f, -0.2f, 1.0f).normalized();
   for (int i = 0; i < 200; ++i) {
-    // A tilted plane through (10.5, 0.5, 0.5) inside voxel (10, 0, 0), and a blob in voxel (0, 0, 0).
+    // A tilted plane through (10.5, 0.5, 0.5) inside voxel (10, 0, 0), and a blob in voxel (0, 0,
+    // 0).
     Eigen::Vector3f p(10.1f + 0.8f * u(rng), 0.1f + 0.8f * u(rng), 0.0f);
     p.z() = 0.5f - (n.x() * (p.x() - 10.5f) + n.y() * (p.y() - 0.5f)) / n.z() + noise(rng);
     pts.push_back(p);
@@ -135,12 +136,14 @@ TEST(VoxelDownsampler, KeepsFirstPointOfEveryOccupiedVoxel) {
   const auto kept = ds.downsample(pts, 0.5);
   std::unordered_map<std::uint64_t, Eigen::Vector3f> first;
   for (const auto& p : pts) {
-    const auto key = packVoxelKey(voxelCoord(p.x(), 2.0f), voxelCoord(p.y(), 2.0f), voxelCoord(p.z(), 2.0f));
+    const auto key =
+        packVoxelKey(voxelCoord(p.x(), 2.0f), voxelCoord(p.y(), 2.0f), voxelCoord(p.z(), 2.0f));
     first.emplace(key, p);
   }
   ASSERT_EQ(kept.size(), first.size());
   for (const auto& p : kept) {
-    const auto key = packVoxelKey(voxelCoord(p.x(), 2.0f), voxelCoord(p.y(), 2.0f), voxelCoord(p.z(), 2.0f));
+    const auto key =
+        packVoxelKey(voxelCoord(p.x(), 2.0f), voxelCoord(p.y(), 2.0f), voxelCoord(p.z(), 2.0f));
     EXPECT_TRUE(first.at(key).isApprox(p));
   }
 }

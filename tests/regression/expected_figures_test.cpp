@@ -82,7 +82,8 @@ TEST(ExpectedFigures, CheckNamesEveryBrokenBound) {
 }
 
 TEST(ExpectedFigures, CheckBoundsGivesEveryVerdictWithMeasuredAndThreshold) {
-  const auto checks = checkBounds("smoke", scores(0.9, 0.4, 3, 0.2), MethodBounds{0.8, 0.5, {}, 0.5});
+  const auto checks =
+      checkBounds("smoke", scores(0.9, 0.4, 3, 0.2), MethodBounds{0.8, 0.5, {}, 0.5});
   ASSERT_EQ(checks.size(), 3u) << "idsw_max is not set, so not checked";
   EXPECT_EQ(checks[0].bound, "mota_min");
   EXPECT_TRUE(checks[0].passed);
@@ -98,7 +99,8 @@ TEST(ExpectedFigures, CheckBoundsGivesEveryVerdictWithMeasuredAndThreshold) {
 
 TEST(ExpectedFigures, NaNFigureBreaksItsBound) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto broken = checkFigures("smoke", scores(nan, 0.9, 0, nan), MethodBounds{0.5, {}, {}, 1.0});
+  const auto broken =
+      checkFigures("smoke", scores(nan, 0.9, 0, nan), MethodBounds{0.5, {}, {}, 1.0});
   EXPECT_EQ(broken.size(), 2u);
 }
 
@@ -119,13 +121,14 @@ TEST(ExpectedFigures, ParsesAndChecksClassBounds) {
   driver::MethodScores s = scores(0.9, 0.8, 1, 0.1);
   s.classes.push_back({"pedestrian", scores(0.55, 0.5, 2, 0.1)});
   const auto checks = checkClassBounds("school", s, f);
-  ASSERT_EQ(checks.size(), 3u);  // two pedestrian bounds, one cyclist bound (class missing)
+  ASSERT_EQ(checks.size(), 3u);    // two pedestrian bounds, one cyclist bound (class missing)
   EXPECT_FALSE(checks[0].passed);  // cyclist first (map order): not scored
   EXPECT_NE(checks[0].message.find("school / conf / cyclist: HOTA"), std::string::npos)
       << checks[0].message;
   EXPECT_FALSE(checks[1].passed);
   EXPECT_NE(checks[1].message.find("conf / pedestrian: MOTA 0.5500 < mota_min 0.6000"),
-            std::string::npos) << checks[1].message;
+            std::string::npos)
+      << checks[1].message;
   EXPECT_TRUE(checks[2].passed);
   s.method = "ab3dmot";  // no class bounds for this method
   EXPECT_TRUE(checkClassBounds("school", s, f).empty());
@@ -133,8 +136,10 @@ TEST(ExpectedFigures, ParsesAndChecksClassBounds) {
 
 TEST(ExpectedFigures, RejectsBadClassBlocks) {
   expectError("frames: 10\nconf: {}\nclasses: {truck: {conf: {mota_min: 1}}}\n", "classes.truck");
-  expectError("frames: 10\nconf: {}\nclasses: {car: {confx: {mota_min: 1}}}\n", "classes.car.confx");
-  expectError("frames: 10\nconf: {}\nclasses: {car: {conf: {motamin: 1}}}\n", "classes.car.conf.motamin");
+  expectError("frames: 10\nconf: {}\nclasses: {car: {confx: {mota_min: 1}}}\n",
+              "classes.car.confx");
+  expectError("frames: 10\nconf: {}\nclasses: {car: {conf: {motamin: 1}}}\n",
+              "classes.car.conf.motamin");
   expectError("frames: 10\nconf: {}\nclasses: [car]\n", "classes");
 }
 

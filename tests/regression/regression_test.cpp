@@ -44,7 +44,8 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
       << where << ": expected.frames is longer than the scenario";
 
   std::vector<std::unique_ptr<driver::MethodRunner>> runners;
-  for (const driver::MethodSetup& m : run.methods) runners.push_back(driver::makeMethodRunner(m, false));
+  for (const driver::MethodSetup& m : run.methods)
+    runners.push_back(driver::makeMethodRunner(m, false));
   auto source = driver::makeSimFrameSource(run.scenario, run.detector);
   driver::RunRecord record = driver::runLockstep(*source, nullptr, runners, expected.frames);
   ASSERT_EQ(record.frameCount(), static_cast<std::size_t>(expected.frames))
@@ -68,12 +69,13 @@ TEST_P(ScenarioRegression, MeetsItsExpectedFigures) {
                     c.scores.hota, c.scores.idsw);
     for (const auto& check : checkClassBounds(scenario.name, s, expected))
       if (!check.passed)
-        ADD_FAILURE() << check.message << " (first " << expected.frames << " frames, " << where << ")";
+        ADD_FAILURE() << check.message << " (first " << expected.frames << " frames, " << where
+                      << ")";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioRegression,
-                         ::testing::ValuesIn(committedScenarios()), scenarioParamName);
+INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioRegression, ::testing::ValuesIn(committedScenarios()),
+                         scenarioParamName);
 
 }  // namespace
 }  // namespace slammot::test

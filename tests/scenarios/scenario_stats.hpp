@@ -15,14 +15,14 @@ namespace slammot::test {
 
 struct ScenarioStats {
   int frames = 0;
-  double first_stamp_s = -1.0;           ///< Sweep start of frame 0 (the ego's departure).
-  long gt_in_range_total = 0;            ///< Sum over frames of GT objects within the sensor range.
+  double first_stamp_s = -1.0;  ///< Sweep start of frame 0 (the ego's departure).
+  long gt_in_range_total = 0;   ///< Sum over frames of GT objects within the sensor range.
   int gt_in_range_max = 0;
   int distinct_objects = 0;
-  int hidden_events = 0;                 ///< Zero-point runs of any length, ended by a return.
-  int occlusion_events_5_20 = 0;         ///< ... of 5 to 20 frames, object within near_m meanwhile.
-  int longest_occlusion_frames = 0;      ///< Longest such run within near_m.
-  double max_excess_step_m = 0.0;        ///< max |centre step| - speed dt - L/2 |yaw step|.
+  int hidden_events = 0;             ///< Zero-point runs of any length, ended by a return.
+  int occlusion_events_5_20 = 0;     ///< ... of 5 to 20 frames, object within near_m meanwhile.
+  int longest_occlusion_frames = 0;  ///< Longest such run within near_m.
+  double max_excess_step_m = 0.0;    ///< max |centre step| - speed dt - L/2 |yaw step|.
   std::string max_excess_object;
   double max_ego_step_m = 0.0;
   double meanGtInRange() const { return frames ? double(gt_in_range_total) / frames : 0.0; }
@@ -38,10 +38,12 @@ class ScenarioStatsCollector {
   void add(const sim::SimFrame& f) {
     if (stats_.frames == 0) stats_.first_stamp_s = f.gt.stamp_s;
     const Eigen::Vector3d ego = f.gt.T_world_ego.translation();
-    if (stats_.frames > 0) stats_.max_ego_step_m = std::max(stats_.max_ego_step_m, (ego - last_ego_).norm());
+    if (stats_.frames > 0)
+      stats_.max_ego_step_m = std::max(stats_.max_ego_step_m, (ego - last_ego_).norm());
     last_ego_ = ego;
     stats_.gt_in_range_total += static_cast<long>(f.gt.objects.size());
-    stats_.gt_in_range_max = std::max(stats_.gt_in_range_max, static_cast<int>(f.gt.objects.size()));
+    stats_.gt_in_range_max =
+        std::max(stats_.gt_in_range_max, static_cast<int>(f.gt.objects.size()));
     for (const GroundTruthObject& o : f.gt.objects) {
       Track& t = tracks_[o.id];
       const bool near = (o.box_world.center_m - ego).norm() <= near_m_;
@@ -49,7 +51,8 @@ class ScenarioStatsCollector {
         const double step = (o.box_world.center_m - t.centre).norm();
         // SUMO moves the front bumper at the speed; the centre, L/2 behind it, also swings with
         // the heading change.
-        const double swing = 0.5 * o.box_world.length_m * std::abs(angleDiff(o.box_world.yaw_rad, t.yaw_rad));
+        const double swing =
+            0.5 * o.box_world.length_m * std::abs(angleDiff(o.box_world.yaw_rad, t.yaw_rad));
         const double excess = step - std::max(t.speed_mps, o.speed_mps) * kDt_s - swing;
         if (excess > stats_.max_excess_step_m) {
           stats_.max_excess_step_m = excess;
@@ -95,9 +98,9 @@ class ScenarioStatsCollector {
     double yaw_rad = 0.0;
     double speed_mps = 0.0;
     int last_frame = -2;
-    bool seen = false;       ///< Had returns since it (re)entered the range.
-    int hidden = 0;          ///< Current run of zero-point frames.
-    bool hidden_near = true; ///< The run stayed within near_m.
+    bool seen = false;        ///< Had returns since it (re)entered the range.
+    int hidden = 0;           ///< Current run of zero-point frames.
+    bool hidden_near = true;  ///< The run stayed within near_m.
   };
   double near_m_;
   ScenarioStats stats_;

@@ -16,8 +16,8 @@ namespace {
 /// What a scenario must show beyond the common checks (the occlusion suite's purpose).
 struct Requirement {
   int min_occlusions_5_20 = 1;
-  double min_mean_gt = 3.0;       ///< GT objects in range per frame, on average.
-  int min_sumo_vehicles = 0;      ///< Peak number of vehicles in the whole simulation.
+  double min_mean_gt = 3.0;   ///< GT objects in range per frame, on average.
+  int min_sumo_vehicles = 0;  ///< Peak number of vehicles in the whole simulation.
   /// Largest centre step beyond what speed and turning explain. Lane changes over
   /// lanechange.duration move ~0.11 m/step sideways on top of the speed; SUMO's striping
   /// pedestrian model moves persons by up to ~1 m in one step on junction walking areas (path
@@ -49,12 +49,13 @@ TEST_P(EveryScenarioFull, RunsItsDurationSmoothlyWithOcclusions) {
     peak_vehicles = std::max(peak_vehicles, libsumo::Vehicle::getIDCount());
   }
   const slammot::test::ScenarioStats s = collect.finish();
-  std::printf("[scenario] %s: frames %d, GT in range mean %.1f max %d, objects %d, hidden events %d, "
-              "occlusions 5-20 frames (<= 80 m) %d, longest %d, peak SUMO vehicles %d, "
-              "max excess step %.3f m (%s)\n",
-              GetParam().c_str(), s.frames, s.meanGtInRange(), s.gt_in_range_max, s.distinct_objects,
-              s.hidden_events, s.occlusion_events_5_20, s.longest_occlusion_frames, peak_vehicles,
-              s.max_excess_step_m, s.max_excess_object.c_str());
+  std::printf(
+      "[scenario] %s: frames %d, GT in range mean %.1f max %d, objects %d, hidden events %d, "
+      "occlusions 5-20 frames (<= 80 m) %d, longest %d, peak SUMO vehicles %d, "
+      "max excess step %.3f m (%s)\n",
+      GetParam().c_str(), s.frames, s.meanGtInRange(), s.gt_in_range_max, s.distinct_objects,
+      s.hidden_events, s.occlusion_events_5_20, s.longest_occlusion_frames, peak_vehicles,
+      s.max_excess_step_m, s.max_excess_object.c_str());
 
   EXPECT_EQ(s.frames, run.frameCount()) << "the ego left the net before the end of the run";
   EXPECT_LE(s.first_stamp_s, 1.0);

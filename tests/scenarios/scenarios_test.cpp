@@ -30,7 +30,8 @@ TEST_P(EveryScenario, LoadsWithItsSections) {
   EXPECT_EQ(s.sensor.rings(), 64) << "the suite uses the HDL-64E";
   EXPECT_TRUE(f.yaml["detector"]["profile"]);
   EXPECT_TRUE(f.yaml["evaluation"]);
-  EXPECT_FALSE(s.world.buildings.empty()) << "every scenario has buildings (odometry needs structure)";
+  EXPECT_FALSE(s.world.buildings.empty())
+      << "every scenario has buildings (odometry needs structure)";
 }
 
 TEST_P(EveryScenario, EgoDepartsAndFirstFramesHavePointsAndObjects) {

@@ -49,16 +49,18 @@ TEST_P(VruScenario, BodiesInGroundTruthWithPointsOnThem) {
   EXPECT_GT(with_points, seen / 4) << "the LiDAR should see a good share of them";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Committed, VruScenario,
-    ::testing::Values(VruCase{"ped-bus-crossing", "behind_bus", ObjectClass::kPedestrian, 0.5, 0.6, 1.75},
-                      VruCase{"cyclist-truck-turn", "bike", ObjectClass::kCyclist, 1.8, 0.6, 1.7},
-                      VruCase{"school-crossing", "pupils", ObjectClass::kPedestrian, 0.35, 0.45, 1.3}),
-    [](const ::testing::TestParamInfo<VruCase>& p) {
-      std::string n = p.param.scenario;
-      std::replace(n.begin(), n.end(), '-', '_');
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Committed, VruScenario,
+                         ::testing::Values(VruCase{"ped-bus-crossing", "behind_bus",
+                                                   ObjectClass::kPedestrian, 0.5, 0.6, 1.75},
+                                           VruCase{"cyclist-truck-turn", "bike",
+                                                   ObjectClass::kCyclist, 1.8, 0.6, 1.7},
+                                           VruCase{"school-crossing", "pupils",
+                                                   ObjectClass::kPedestrian, 0.35, 0.45, 1.3}),
+                         [](const ::testing::TestParamInfo<VruCase>& p) {
+                           std::string n = p.param.scenario;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace slammot::sim

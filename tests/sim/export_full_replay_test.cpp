@@ -21,13 +21,13 @@
 //    are born there), so MOTA within the share of GT boxes in each new object's first frames.
 
 #include <cmath>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "driver/export/kitti_export.hpp"
 #include "driver/replay/kitti_command.hpp"
@@ -67,7 +67,8 @@ std::vector<std::string> coreSets(const json& run_config) {
     const std::string text = run_config.at(std::string(block) + "_yaml").get<std::string>();
     if (text.empty()) continue;
     for (const auto& kv : YAML::Load(text))
-      sets.push_back(std::string(block) + "." + kv.first.as<std::string>() + "=" + kv.second.as<std::string>());
+      sets.push_back(std::string(block) + "." + kv.first.as<std::string>() + "=" +
+                     kv.second.as<std::string>());
   }
   return sets;
 }
@@ -102,7 +103,8 @@ void writeRunTracksAsKitti(const fs::path& run, const std::string& name,
 /// Car at IoU 0.25, the replay's headline evaluation, of the result files in `dir`.
 json scoreCar(const fs::path& root, const fs::path& dir) {
   eval::writeFileAtomic(dir / "seqmap", "0000 empty 000000 " + std::to_string(kFrames - 1) + "\n");
-  const auto data = eval::loadKittiDataset(root, dir, dir / "seqmap", eval::SeqmapLayout::kLastFrameIndex);
+  const auto data =
+      eval::loadKittiDataset(root, dir, dir / "seqmap", eval::SeqmapLayout::kLastFrameIndex);
   eval::KittiEvalConfig ec;
   ec.threshold = ec.trackeval_threshold = 0.25;
   return eval::toJson(eval::evaluateKittiClass(data, ec)).at("combined");
@@ -114,8 +116,8 @@ json replayCar(const json& m) {
   throw std::runtime_error("no car evaluation");
 }
 
-json replay(const fs::path& root, const std::string& detections, const std::vector<std::string>& sets,
-            const fs::path& out) {
+json replay(const fs::path& root, const std::string& detections,
+            const std::vector<std::string>& sets, const fs::path& out) {
   driver::KittiCommandOptions o;
   o.root = root.string();  // calib, label_02, velodyne(+ point times), oxts, seqmap: the export's
   if (!detections.empty()) o.detections = (root / detections).string();
@@ -166,7 +168,8 @@ TEST(KittiExportRoundTrip, FullModeReplayMatchesTheDirectRun) {
   for (const std::string name : kMethods) {
     SCOPED_TRACE(name);
     const double ate_run = method(run_results, name).at("ate_rmse").get<double>();
-    const double masking = std::abs(ate_run - method(keep_results, name).at("ate_rmse").get<double>());
+    const double masking =
+        std::abs(ate_run - method(keep_results, name).at("ate_rmse").get<double>());
     const json& m_all = method(all, name);
     const json& m_cam = method(cam, name);
     EXPECT_EQ(m_all.at("ate_reference"), "oxts x1");
@@ -189,11 +192,12 @@ TEST(KittiExportRoundTrip, FullModeReplayMatchesTheDirectRun) {
                            run_car.at("ml").get<double>();
     const double entry_share = 3.0 * objects / gt_boxes;
     EXPECT_NEAR(cam_car.at("mota").get<double>(), run_car.at("mota").get<double>(), entry_share);
-    std::printf("%s: ATE run %.9f (keep-dynamic masking effect %.6f), replay all %.9f, camera %.9f;"
-                " car MOTA run %.4f, all %.4f, camera %.4f (tolerance %.3f)\n",
-                name.c_str(), ate_run, masking, m_all.at("ate_rmse").get<double>(),
-                m_cam.at("ate_rmse").get<double>(), run_car.at("mota").get<double>(),
-                all_car.at("mota").get<double>(), cam_car.at("mota").get<double>(), entry_share);
+    std::printf(
+        "%s: ATE run %.9f (keep-dynamic masking effect %.6f), replay all %.9f, camera %.9f;"
+        " car MOTA run %.4f, all %.4f, camera %.4f (tolerance %.3f)\n",
+        name.c_str(), ate_run, masking, m_all.at("ate_rmse").get<double>(),
+        m_cam.at("ate_rmse").get<double>(), run_car.at("mota").get<double>(),
+        all_car.at("mota").get<double>(), cam_car.at("mota").get<double>(), entry_share);
   }
 }
 

@@ -2,8 +2,8 @@
 // project's KITTI readers gives the simulator's boxes, scans and poses within print precision.
 
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -39,10 +39,10 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
 
   const eval::KittiCalib calib = eval::readKittiCalib(out / "calib" / "0003.txt");
   const Eigen::Affine3d T_rect_velo = eval::rectFromVelo(calib);
-  const auto labels = eval::readKittiTrackingFile(out / "label_02" / "0003.txt",
-                                                  eval::KittiTrackingKind::kLabels);
-  const auto velo_poses = eval::posesOfMountedSensor(
-      eval::readKittiPoses(out / "poses" / "0003.txt"), T_rect_velo);
+  const auto labels =
+      eval::readKittiTrackingFile(out / "label_02" / "0003.txt", eval::KittiTrackingKind::kLabels);
+  const auto velo_poses =
+      eval::posesOfMountedSensor(eval::readKittiPoses(out / "poses" / "0003.txt"), T_rect_velo);
   ASSERT_EQ(velo_poses.size(), 12u);
   std::map<std::pair<int, int>, eval::KittiTrackingRow> by_key;
   for (const auto& row : labels) by_key[{row.frame, row.track_id}] = row;

@@ -77,7 +77,8 @@ TEST(LidarScanner, SameSeedSameScanOtherSeedOtherNoise) {
   LidarConfig noisy = hdl64eConfig();
   StaticWorld w;
   Scene scene(w);
-  scene.setObjects({{0, makeBox(15, 3, 1, 4.5, 1.8, 1.5, 0.3), makeBox(15.5, 3, 1, 4.5, 1.8, 1.5, 0.3)}});
+  scene.setObjects(
+      {{0, makeBox(15, 3, 1, 4.5, 1.8, 1.5, 0.3), makeBox(15.5, 3, 1, 4.5, 1.8, 1.5, 0.3)}});
   const LidarScanner scanner(noisy);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation().z() = 1.73;
@@ -140,7 +141,8 @@ TEST(LidarScanner, EgoMotionDistortsExactlyAsTheSweepTimeImplies) {
 TEST(LidarScanner, MovingObjectIsHitWhereItIsAtTheFiringTime) {
   Scene scene(emptyWorld());
   // A car crossing left to right at 15 m/s, 12 m ahead, during the sweep.
-  const Box3 b0 = makeBox(12, 1.0, 0, 4.5, 1.8, 1.5, -1.5707963), b1 = makeBox(12, -0.5, 0, 4.5, 1.8, 1.5, -1.5707963);
+  const Box3 b0 = makeBox(12, 1.0, 0, 4.5, 1.8, 1.5, -1.5707963),
+             b1 = makeBox(12, -0.5, 0, 4.5, 1.8, 1.5, -1.5707963);
   scene.setObjects({{3, b0, b1}});
   const LidarScanner scanner(exactSensor());
   ScanResult scan;
@@ -175,7 +177,7 @@ TEST(LidarConfig, PresetsLoadAndTheHdl64ePresetIsTheBuiltInTable) {
   EXPECT_NEAR(e[0], 1.96, 0.01);
   EXPECT_NEAR(e[31], -8.56, 0.01);
   EXPECT_NEAR(e[63], -24.56, 0.01);
-  EXPECT_LT((e[0] - e[31]) / 31, 0.36);  // upper block ~1/3 deg
+  EXPECT_LT((e[0] - e[31]) / 31, 0.36);   // upper block ~1/3 deg
   EXPECT_GT((e[32] - e[63]) / 31, 0.48);  // lower block ~1/2 deg
 }
 

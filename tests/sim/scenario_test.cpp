@@ -27,8 +27,8 @@ std::string smokeFile(const std::string& f) {
 }
 
 std::string base(const std::string& extra = "", const std::string& routes = "") {
-  return "sumo:\n  net: " + smokeFile("smoke.net.xml") + "\n  routes: " +
-         (routes.empty() ? smokeFile("smoke.rou.xml") : routes) +
+  return "sumo:\n  net: " + smokeFile("smoke.net.xml") +
+         "\n  routes: " + (routes.empty() ? smokeFile("smoke.rou.xml") : routes) +
          "\nego: ego\nduration_s: 5\nseed: 3\n" + extra;
 }
 
@@ -68,7 +68,8 @@ TEST(Scenario, StreetPolesStandBesideTheRoadNeverOnIt) {
   for (const Box3& b : s.world.obstacles) {
     if (b.height_m != s.street_furniture.pole_height_m) continue;
     ++poles;
-    EXPECT_GE(std::abs(b.center_m.y()), 6.4 + s.street_furniture.curb_offset_m - 0.1) << b.center_m.transpose();
+    EXPECT_GE(std::abs(b.center_m.y()), 6.4 + s.street_furniture.curb_offset_m - 0.1)
+        << b.center_m.transpose();
     EXPECT_DOUBLE_EQ(b.center_m.z(), 0.5 * s.street_furniture.pole_height_m);
   }
   EXPECT_GT(poles, 30);
@@ -94,15 +95,16 @@ TEST(Scenario, UnknownKeysAreNamed) {
 }
 
 TEST(Scenario, MissingFilesAndKeysAreNamed) {
-  expectError(writeScenario("missing_net", "sumo:\n  net: nope.net.xml\n  routes: r.xml\nego: e\n"
-                                           "duration_s: 1\n"),
+  expectError(writeScenario("missing_net",
+                            "sumo:\n  net: nope.net.xml\n  routes: r.xml\nego: e\n"
+                            "duration_s: 1\n"),
               "sumo.net");
   expectError(writeScenario("missing_ego", "sumo:\n  net: " + smokeFile("smoke.net.xml") +
                                                "\n  routes: " + smokeFile("smoke.rou.xml") +
                                                "\nduration_s: 1\n"),
               "ego");
-  expectError(writeScenario("bad_duration", base("").replace(base("").find("duration_s: 5"), 13,
-                                                             "duration_s: -1")),
+  expectError(writeScenario("bad_duration",
+                            base("").replace(base("").find("duration_s: 5"), 13, "duration_s: -1")),
               "duration_s");
   EXPECT_THROW(loadScenario("no-such-scenario"), ScenarioError);
 }
@@ -110,7 +112,8 @@ TEST(Scenario, MissingFilesAndKeysAreNamed) {
 TEST(Scenario, RouteEdgesMissingFromTheNetAreNamed) {
   const fs::path dir = fs::temp_directory_path() / "slammot_scenario_test_routes";
   fs::create_directories(dir);
-  std::ofstream(dir / "bad.rou.xml") << "<routes>\n  <route id=\"r\" edges=\"WE nowhere\"/>\n</routes>\n";
+  std::ofstream(dir / "bad.rou.xml")
+      << "<routes>\n  <route id=\"r\" edges=\"WE nowhere\"/>\n</routes>\n";
   const fs::path file = writeScenario("bad_edge", base("", (dir / "bad.rou.xml").string()));
   try {
     loadScenario(file);
@@ -127,7 +130,8 @@ TEST(Scenario, SensorPresetAndInlineTable) {
   const Scenario a = loadScenario(writeScenario("vlp", base("sensor: vlp16\n")));
   EXPECT_EQ(a.sensor.rings(), 16);
   const Scenario b = loadScenario(writeScenario(
-      "inline", base("sensor:\n  elevation_deg: [2, 0, -2, -4]\n  azimuth_steps: 360\n  max_range_m: 50\n")));
+      "inline",
+      base("sensor:\n  elevation_deg: [2, 0, -2, -4]\n  azimuth_steps: 360\n  max_range_m: 50\n")));
   EXPECT_EQ(b.sensor.rings(), 4);
   EXPECT_EQ(b.sensor.azimuth_steps, 360);
   EXPECT_DOUBLE_EQ(b.sensor.max_range_m, 50.0);

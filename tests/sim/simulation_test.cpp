@@ -37,7 +37,8 @@ TEST(SimulatedRun, SmokeRunHasEgoBoxesBehindTheBumperAndNoJumps) {
       EXPECT_NE(o.name, "ego");
       auto fr = fronts.find(o.name);
       if (fr != fronts.end()) {  // centre = front - (L/2) heading, z = ground + H/2
-        const Eigen::Vector3d expect = fr->second - 0.5 * o.box_world.length_m * o.box_world.heading() +
+        const Eigen::Vector3d expect = fr->second -
+                                       0.5 * o.box_world.length_m * o.box_world.heading() +
                                        Eigen::Vector3d(0, 0, 0.5 * o.box_world.height_m);
         EXPECT_LT((o.box_world.center_m - expect).norm(), 1e-6) << o.name;
         ++checked_fronts;

@@ -11,13 +11,15 @@
 namespace slammot {
 namespace {
 
-std::vector<std::vector<TrackOutput>> runAb(const std::vector<test::SyntheticTarget>& targets, int frames) {
+std::vector<std::vector<TrackOutput>> runAb(const std::vector<test::SyntheticTarget>& targets,
+                                            int frames) {
   Tracker tracker(trackerConfigFor(TrackerMethod::kAb3dmot));
   std::mt19937 rng(5);
   std::vector<std::vector<TrackOutput>> out;
   for (int k = 0; k < frames; ++k) {
-    out.push_back(tracker.update(test::detectTargets(targets, k, 0.1, Eigen::Isometry3d::Identity(), rng),
-                                 Eigen::Isometry3d::Identity(), 0.1 * k));
+    out.push_back(
+        tracker.update(test::detectTargets(targets, k, 0.1, Eigen::Isometry3d::Identity(), rng),
+                       Eigen::Isometry3d::Identity(), 0.1 * k));
   }
   return out;
 }
@@ -54,7 +56,8 @@ TEST(Ab3dmot, OneMissSurvivesTwoMissesEndTheTrack) {
 
 TEST(Ab3dmot, DetectionsWithoutOverlapDoNotAssociate) {
   // The target jumps 6 m sideways: no 3D overlap with the prediction, a new track starts.
-  test::SyntheticTarget a{[](double t) { return test::carBox(2.0 * t, t < 1.0 ? 10.0 : 16.0, 0.0); }};
+  test::SyntheticTarget a{
+      [](double t) { return test::carBox(2.0 * t, t < 1.0 ? 10.0 : 16.0, 0.0); }};
   const auto out = runAb({a}, 20);
   ASSERT_FALSE(out[9].empty());
   ASSERT_FALSE(out[19].empty());

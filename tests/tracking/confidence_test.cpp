@@ -31,7 +31,8 @@ TEST(DetectionCovariance, ScaleIsOneMinusConfidenceTimesBetaClamped) {
   EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.9), 8.0, 1e-12);
   EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.5), 40.0, 1e-12);
   EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.0), 80.0, 1e-12);
-  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.9999), c.confidence.min_covariance_scale, 1e-12);
+  EXPECT_NEAR(detectionCovarianceScale(c.confidence, 0.9999), c.confidence.min_covariance_scale,
+              1e-12);
   EXPECT_NEAR(detectionCovarianceScale(c.confidence, -3.0), 80.0, 1e-12);
   const TrackerConfig pred = trackerConfigFor(TrackerMethod::kConfPred);
   EXPECT_DOUBLE_EQ(detectionCovarianceScale(pred.confidence, 0.3), 1.0);  // Sigma_j = Gamma
@@ -51,8 +52,9 @@ TEST(DetectionCovariance, BaseCovarianceIsAlignedWithTheRay) {
   const Eigen::Matrix4d diag = detectorBaseCovariance(n, {10.0, 10.0, 0.0});
   EXPECT_NEAR(diag(0, 1), 0.5 * (0.16 - 0.01), 1e-12);
   const TrackerConfig c = trackerConfigFor(TrackerMethod::kConf);
-  EXPECT_TRUE(detectionCovariance(c, ObjectClass::kCar, {10, 0, 0}, 0.9).isApprox(
-      detectorBaseCovariance(c.classes.car.detection_noise, {10, 0, 0}) * 8.0));
+  EXPECT_TRUE(
+      detectionCovariance(c, ObjectClass::kCar, {10, 0, 0}, 0.9)
+          .isApprox(detectorBaseCovariance(c.classes.car.detection_noise, {10, 0, 0}) * 8.0));
 }
 
 TEST(TrackerMethods, NamesRoundTripAndPresetsDiffer) {
@@ -63,13 +65,15 @@ TEST(TrackerMethods, NamesRoundTripAndPresetsDiffer) {
   EXPECT_FALSE(parseTrackerMethod("Conf").has_value());
   EXPECT_FALSE(parseTrackerMethod("").has_value());
   const auto conf = trackerConfigFor(TrackerMethod::kConf);
-  EXPECT_TRUE(conf.confidence.use_prediction_confidence && conf.confidence.use_detection_covariance);
+  EXPECT_TRUE(conf.confidence.use_prediction_confidence &&
+              conf.confidence.use_detection_covariance);
   EXPECT_DOUBLE_EQ(conf.confidence.alpha, 0.03);
   EXPECT_DOUBLE_EQ(conf.confidence.beta, 80.0);
   EXPECT_DOUBLE_EQ(conf.gate.gate_sigma, 6.5);
   EXPECT_EQ(conf.classes.car.max_missed_frames, 12);
   const auto pred = trackerConfigFor(TrackerMethod::kConfPred);
-  EXPECT_TRUE(pred.confidence.use_prediction_confidence && !pred.confidence.use_detection_covariance);
+  EXPECT_TRUE(pred.confidence.use_prediction_confidence &&
+              !pred.confidence.use_detection_covariance);
   const auto fg = trackerConfigFor(TrackerMethod::kFg3dmot);
   EXPECT_FALSE(fg.confidence.use_prediction_confidence || fg.confidence.use_detection_covariance ||
                fg.confidence.weight_by_detection_confidence);

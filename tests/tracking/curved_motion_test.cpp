@@ -39,15 +39,17 @@ TEST_P(CurvedMotion, TurningIntoARoundaboutKeepsTrackAndIdentity) {
   const int frames = 50;  // 2 s straight, 3 s turning (2.4 rad of heading change)
   for (int k = 0; k < frames; ++k) {
     const double t = 0.1 * k;
-    const auto out = tracker.update(test::detectTargets({a}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
-                                    Eigen::Isometry3d::Identity(), t);
+    const auto out =
+        tracker.update(test::detectTargets({a}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
+                       Eigen::Isometry3d::Identity(), t);
     if (k < 3) continue;  // confirmation
     ASSERT_EQ(out.size(), 1u) << "frame " << k;
     EXPECT_TRUE(out[0].updated) << "frame " << k << ": the detection left the gate";
     ids.insert(out[0].id);
     const Box3 truth = roundaboutEntry(t);
     // conf weighs a c = 0.93 detection at Sigma_j = 5.6 Gamma (beta = 80): its box lags ~0.5 m
-    // at the step of the turn rate (0.50 m at frame 29 with the speed random walk of 4 m/s/sqrt(s)).
+    // at the step of the turn rate (0.50 m at frame 29 with the speed random walk of 4
+    // m/s/sqrt(s)).
     EXPECT_LT((out[0].box_world.center_m - truth.center_m).head<2>().norm(), 0.6) << "frame " << k;
     // The yaw rate steps from 0 to 0.8 rad/s within a frame; the estimate may lag a little.
     EXPECT_LT(std::abs(angleDiff(out[0].box_world.yaw_rad, truth.yaw_rad)), 0.25) << "frame " << k;
@@ -74,8 +76,9 @@ TEST(TrackReporting, CoastingTrackIsReportedOnlyForItsFirstMissesAndKeepsItsIden
     int id_before = -1;
     for (int k = 0; k < 30; ++k) {
       const double t = 0.1 * k;
-      const auto out = tracker.update(test::detectTargets({a}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
-                                      Eigen::Isometry3d::Identity(), t);
+      const auto out =
+          tracker.update(test::detectTargets({a}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
+                         Eigen::Isometry3d::Identity(), t);
       if (k == 19) {
         ASSERT_EQ(out.size(), 1u);
         id_before = out[0].id;
@@ -124,7 +127,8 @@ TEST(TrackReporting, ConfReportsOnlyTracksWhoseMeanConfidenceReachesTheClassThre
   o.cls = ObjectClass::kCar;
   o.mean_confidence = 0.5;
   EXPECT_EQ(isReported(cfg, o), 0.5 >= cfg.classes.car.report_min_mean_confidence);
-  for (TrackerMethod m : {TrackerMethod::kConfPred, TrackerMethod::kFg3dmot, TrackerMethod::kAb3dmot})
+  for (TrackerMethod m :
+       {TrackerMethod::kConfPred, TrackerMethod::kFg3dmot, TrackerMethod::kAb3dmot})
     EXPECT_TRUE(isReported(trackerConfigFor(m), o));
 }
 

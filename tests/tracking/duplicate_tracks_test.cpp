@@ -13,7 +13,8 @@ Track trackAt(int id, double x_m, double y_m, ObjectClass cls = ObjectClass::kPe
   Track t;
   t.id = id;
   t.cls = cls;
-  t.size_m = cls == ObjectClass::kCar ? Eigen::Vector3d(4.5, 1.8, 1.6) : Eigen::Vector3d(0.8, 0.6, 1.7);
+  t.size_m =
+      cls == ObjectClass::kCar ? Eigen::Vector3d(4.5, 1.8, 1.6) : Eigen::Vector3d(0.8, 0.6, 1.7);
   t.confirmed = true;
   t.velocity_initialised = true;
   t.hits = 10;
@@ -58,7 +59,8 @@ TEST(DuplicateTracks, NeighboursOtherClassesTentativeAndOffAreKept) {
   EXPECT_TRUE(mergeDuplicateTracks(c, side_by_side).empty());
   std::vector<Track> classes{trackAt(1, 10.0, 0.0), trackAt(2, 10.0, 0.0, ObjectClass::kCar)};
   EXPECT_TRUE(mergeDuplicateTracks(c, classes).empty());
-  std::vector<Track> cars{trackAt(1, 10.0, 0.0, ObjectClass::kCar), trackAt(2, 10.1, 0.0, ObjectClass::kCar)};
+  std::vector<Track> cars{trackAt(1, 10.0, 0.0, ObjectClass::kCar),
+                          trackAt(2, 10.1, 0.0, ObjectClass::kCar)};
   EXPECT_TRUE(mergeDuplicateTracks(c, cars).empty()) << "off for cars by default";
   std::vector<Track> tentative{trackAt(1, 10.0, 0.0), trackAt(2, 10.05, 0.0)};
   tentative[1].confirmed = false;

@@ -67,7 +67,8 @@ TEST(ObjectWindow, EgoBlockCanBeAVariableOfTheSameProblem) {
   d.box_sensor = test::carBox(9.5, 0.0, 0.0);
   w.beginFrame(1, 0.1, {d}, egos[1].data());
   ceres::Problem problem;
-  for (auto& e : egos) problem.AddParameterBlock(e.data(), kEgoPoseSize, makeEgoPoseManifold().release());
+  for (auto& e : egos)
+    problem.AddParameterBlock(e.data(), kEgoPoseSize, makeEgoPoseManifold().release());
   problem.SetParameterBlockConstant(egos[0].data());
   w.addToProblem(problem);
   ceres::Solver::Options o;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
@@ -141,7 +141,8 @@ TEST(PredictionGate, SpatialReachContainsEveryAdmittedDetection) {
     const Track t = trackAt(1.0 - 0.1 * (trial % 12), 0.5 + 0.5 * std::abs(u(rng)));
     const double reach_scale = predictionGateScale(cfg, t);
     const double trace_p = trackPriorCovariance(cfg, t).trace();
-    const Detection d = detectionAt(20.0 + 6.0 * u(rng), 6.0 * u(rng), 0.05 + 0.9 * std::abs(u(rng)));
+    const Detection d =
+        detectionAt(20.0 + 6.0 * u(rng), 6.0 * u(rng), 0.05 + 0.9 * std::abs(u(rng)));
     const double dist2 = (d.box_sensor.center_m - Eigen::Vector3d(20.0, 0.0, 0.8)).squaredNorm();
     const double reach2 = reach_scale * (trace_p + detectorNoiseTrace(cfg, d.cls));
     if (predictionGateCost(cfg, t, d, ego.data()) < cfg.gate.prediction_gate_chi2) {
@@ -151,7 +152,7 @@ TEST(PredictionGate, SpatialReachContainsEveryAdmittedDetection) {
       ++rejected_far;
     }
   }
-  EXPECT_GT(admitted, 100);      // the test reaches the gate's edge from both sides
+  EXPECT_GT(admitted, 100);  // the test reaches the gate's edge from both sides
   EXPECT_GT(rejected_far, 100);
 }
 

@@ -24,8 +24,8 @@ Box3 brakingCar(double t) {
 }
 
 struct GapOutcome {
-  std::set<int> ids;        ///< Ids reported on the car (confirmed frames only).
-  double max_error_m = 0.0; ///< Worst box centre error once re-acquired.
+  std::set<int> ids;         ///< Ids reported on the car (confirmed frames only).
+  double max_error_m = 0.0;  ///< Worst box centre error once re-acquired.
 };
 
 /// Seen for 2 s, unseen for 12 frames (1.2 s) from the start of braking, then seen again.
@@ -38,13 +38,15 @@ GapOutcome runGap(const TrackerConfig& cfg) {
   GapOutcome o;
   for (int k = 0; k < 45; ++k) {
     const double t = 0.1 * k;
-    const auto out = tracker.update(test::detectTargets({car}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
-                                    Eigen::Isometry3d::Identity(), t);
+    const auto out =
+        tracker.update(test::detectTargets({car}, k, 0.1, Eigen::Isometry3d::Identity(), rng),
+                       Eigen::Isometry3d::Identity(), t);
     const int id = test::nearestTrackId(out, brakingCar(t), 3.0);
     if (k >= 3 && (k < 20 || k >= 32)) o.ids.insert(id);
     if (k >= 32) {
       double err = 1e9;
-      for (const TrackOutput& tr : out) err = std::min(err, (tr.box_world.center_m - brakingCar(t).center_m).norm());
+      for (const TrackOutput& tr : out)
+        err = std::min(err, (tr.box_world.center_m - brakingCar(t).center_m).norm());
       o.max_error_m = std::max(o.max_error_m, err);
     }
   }
@@ -74,11 +76,13 @@ double speedAfterAHop(const TrackerConfig& cfg) {
   std::mt19937 rng(4);
   std::vector<TrackOutput> out;
   for (int k = 0; k < 16; ++k) {
-    test::SyntheticTarget parked{[k](double) { return test::carBox(k < 15 ? 10.0 : 12.0, 6.0, 0.0); }};
+    test::SyntheticTarget parked{
+        [k](double) { return test::carBox(k < 15 ? 10.0 : 12.0, 6.0, 0.0); }};
     parked.confidence = 0.9;
     parked.visible = [](int f) { return f < 10 || f == 15; };
-    out = tracker.update(test::detectTargets({parked}, k, 0.1, Eigen::Isometry3d::Identity(), rng, 0.02),
-                         Eigen::Isometry3d::Identity(), 0.1 * k);
+    out = tracker.update(
+        test::detectTargets({parked}, k, 0.1, Eigen::Isometry3d::Identity(), rng, 0.02),
+        Eigen::Isometry3d::Identity(), 0.1 * k);
   }
   return out.size() == 1 ? std::abs(out[0].speed_mps) : -1.0;
 }
@@ -98,7 +102,10 @@ TEST(Reacquisition, TheGateCapGrowsWithTheCoast) {
   const GateSigmaCaps coasted = gateSigmaCaps(cfg.classes.car, 1.3);
   EXPECT_NEAR(fresh.along_m, cfg.classes.car.prediction_gate_max_sigma_m, 0.01);
   // 1.3 s: a_sigma tau^2 / 2 on top of the base cap.
-  EXPECT_NEAR(coasted.along_m, cfg.classes.car.prediction_gate_max_sigma_m + cfg.classes.car.prediction_gate_accel_along_mps2 * 0.845, 1e-12);
+  EXPECT_NEAR(coasted.along_m,
+              cfg.classes.car.prediction_gate_max_sigma_m +
+                  cfg.classes.car.prediction_gate_accel_along_mps2 * 0.845,
+              1e-12);
   EXPECT_GT(coasted.along_m, coasted.across_m);
 }
 

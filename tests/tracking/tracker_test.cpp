@@ -18,7 +18,8 @@ namespace {
 using test::SyntheticTarget;
 
 struct RunResult {
-  std::vector<std::vector<int>> ids;  ///< Per target, per frame: matched output id (-1 none/occluded).
+  std::vector<std::vector<int>>
+      ids;  ///< Per target, per frame: matched output id (-1 none/occluded).
   std::vector<std::vector<TrackOutput>> outputs;
 };
 
@@ -134,7 +135,8 @@ TEST(Tracker, PredictionConfidenceDecaysAsOneMinusAlphaToTheN) {
   EXPECT_LT(c_last, 1.0);
   for (int n = 1; n <= 12; ++n) {
     ASSERT_EQ(r.outputs[19 + n].size(), 1u);
-    EXPECT_NEAR(r.outputs[19 + n][0].confidence, std::pow(1.0 - cfg.confidence.alpha, n) * c_last, 1e-12);
+    EXPECT_NEAR(r.outputs[19 + n][0].confidence, std::pow(1.0 - cfg.confidence.alpha, n) * c_last,
+                1e-12);
   }
 }
 
@@ -157,7 +159,9 @@ TEST(Tracker, OneDetectionFeedsOneTrack) {
 
 TEST(Tracker, MovingEgoGivesStableWorldTracks) {
   SyntheticTarget a{[](double t) { return test::carBox(100.0 + 12.0 * t, 53.5, 0.05); }};
-  auto ego = [](double t) { return poseFromXyzRpy(90.0 + 10.0 * t, 50.0, 1.7, 0.0, 0.01, 0.02 * t); };
+  auto ego = [](double t) {
+    return poseFromXyzRpy(90.0 + 10.0 * t, 50.0, 1.7, 0.0, 0.01, 0.02 * t);
+  };
   const RunResult r = run(trackerConfigFor(TrackerMethod::kConf), {a}, 40, ego);
   EXPECT_EQ(idsFrom(r.ids[0], 3, 40).size(), 1u);
   ASSERT_EQ(r.outputs[39].size(), 1u);
@@ -187,7 +191,8 @@ TEST(Tracker, BirthNeedsConfidentConsecutiveDetections) {
   low.confidence = 0.3;  // above the discard score, below the birth score
   const RunResult r = run(cfg, {a, low}, 10);
   for (int k = 0; k < cfg.classes.car.confirm_hits - 1; ++k) EXPECT_TRUE(r.outputs[k].empty()) << k;
-  for (int k = cfg.classes.car.confirm_hits - 1; k < 10; ++k) EXPECT_EQ(r.outputs[k].size(), 1u) << k;
+  for (int k = cfg.classes.car.confirm_hits - 1; k < 10; ++k)
+    EXPECT_EQ(r.outputs[k].size(), 1u) << k;
   EXPECT_EQ(r.ids[1][9], -1);
 }
 

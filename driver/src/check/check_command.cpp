@@ -19,8 +19,8 @@
 #include "driver/run/results_json.hpp"
 #include "driver/run/run_folder.hpp"
 #include "driver/run/stop_signal.hpp"
-#include "eval/run_paths.hpp"
 #include "driver/sweep/process_pool.hpp"
+#include "eval/run_paths.hpp"
 #include "sim/scenario/scenario_file.hpp"
 
 namespace fs = std::filesystem;
@@ -29,9 +29,9 @@ namespace slammot::driver {
 namespace {
 
 struct Target {
-  std::string arg;       ///< As given (name or path): passed on to `slammot run`.
+  std::string arg;  ///< As given (name or path): passed on to `slammot run`.
   std::string name;
-  std::string where;     ///< The scenario file, for messages.
+  std::string where;  ///< The scenario file, for messages.
   ExpectedFigures expected;
   fs::path run_dir;
 };
@@ -92,9 +92,10 @@ std::vector<Target> resolveTargets(const CheckOptions& o, const fs::path& out_di
 }
 
 ProcessSpec runSpec(const Target& t, const std::string& binary) {
-  return {{binary, "run", t.arg, "--method", methodList(t.expected), "--frames", std::to_string(t.expected.frames),
-           "--out", t.run_dir.string(), "--quiet", "--no-report"},
-          t.run_dir.string() + ".log"};
+  return {
+      {binary, "run", t.arg, "--method", methodList(t.expected), "--frames",
+       std::to_string(t.expected.frames), "--out", t.run_dir.string(), "--quiet", "--no-report"},
+      t.run_dir.string() + ".log"};
 }
 
 JunitCase errorCase(const Target& t, const std::string& name, const std::string& message,
@@ -170,7 +171,8 @@ JunitSuite checkOne(const Target& t, const std::string& binary, bool quiet, std:
 std::vector<std::string> committedScenarioNames() {
   std::vector<std::string> names;
   const fs::path root = sim::scenariosDir();
-  if (!fs::is_directory(root)) throw std::runtime_error("scenario folder " + root.string() + " not found");
+  if (!fs::is_directory(root))
+    throw std::runtime_error("scenario folder " + root.string() + " not found");
   for (const auto& entry : fs::directory_iterator(root))
     if (entry.is_directory() && fs::is_regular_file(entry.path() / "scenario.yaml"))
       names.push_back(entry.path().filename().string());

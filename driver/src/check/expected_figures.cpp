@@ -37,11 +37,16 @@ MethodBounds parseBounds(const YAML::Node& node, const std::string& where,
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     const std::string path = method + "." + key;
-    if (key == "mota_min") b.mota_min = finiteNumber(kv.second, where, path);
-    else if (key == "hota_min") b.hota_min = finiteNumber(kv.second, where, path);
-    else if (key == "idsw_max") b.idsw_max = nonNegativeInt(kv.second, where, path);
-    else if (key == "ate_rmse_max_m") b.ate_rmse_max_m = finiteNumber(kv.second, where, path);
-    else fail(where, path, "unknown key (known: mota_min, hota_min, idsw_max, ate_rmse_max_m)");
+    if (key == "mota_min")
+      b.mota_min = finiteNumber(kv.second, where, path);
+    else if (key == "hota_min")
+      b.hota_min = finiteNumber(kv.second, where, path);
+    else if (key == "idsw_max")
+      b.idsw_max = nonNegativeInt(kv.second, where, path);
+    else if (key == "ate_rmse_max_m")
+      b.ate_rmse_max_m = finiteNumber(kv.second, where, path);
+    else
+      fail(where, path, "unknown key (known: mota_min, hota_min, idsw_max, ate_rmse_max_m)");
   }
   return b;
 }
@@ -84,7 +89,8 @@ ExpectedFigures parseExpectedFigures(const std::string& yaml_text, const std::st
 }
 
 ExpectedFigures parseExpectedFigures(const YAML::Node& root, const std::string& where) {
-  if (!root || !root.IsMap()) throw std::invalid_argument(where + ": expected: missing or not a map");
+  if (!root || !root.IsMap())
+    throw std::invalid_argument(where + ": expected: missing or not a map");
   ExpectedFigures fig;
   bool have_frames = false;
   for (const auto& kv : root) {
@@ -120,8 +126,7 @@ std::vector<BoundCheck> checkBounds(const std::string& scenario, const MethodSco
   };
   if (b.mota_min) add("mota_min", "MOTA", s.mota, *b.mota_min, s.mota >= *b.mota_min, true, 4, "");
   if (b.hota_min) add("hota_min", "HOTA", s.hota, *b.hota_min, s.hota >= *b.hota_min, true, 4, "");
-  if (b.idsw_max)
-    add("idsw_max", "IDSW", s.idsw, *b.idsw_max, s.idsw <= *b.idsw_max, false, 0, "");
+  if (b.idsw_max) add("idsw_max", "IDSW", s.idsw, *b.idsw_max, s.idsw <= *b.idsw_max, false, 0, "");
   if (b.ate_rmse_max_m)
     add("ate_rmse_max_m", "ATE RMSE", s.ate_rmse, *b.ate_rmse_max_m,
         s.ate_rmse <= *b.ate_rmse_max_m, false, 3, " m");

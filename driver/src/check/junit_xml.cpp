@@ -15,8 +15,10 @@ Counts count(const JunitSuite& s) {
   c.tests = s.cases.size();
   c.time_s = s.time_s;
   for (const auto& k : s.cases) {
-    if (!k.error.empty()) ++c.errors;
-    else if (!k.failure.empty()) ++c.failures;
+    if (!k.error.empty())
+      ++c.errors;
+    else if (!k.failure.empty())
+      ++c.failures;
   }
   return c;
 }

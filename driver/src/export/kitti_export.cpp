@@ -67,7 +67,8 @@ sim::DetectorConfig exportDetector(const ExportOptions& options, const sim::Scen
   for (const std::string& text : options.detector_sets) {
     const SetOverride s = parseSetOverride(text);
     if (s.block != "detector")
-      throw std::invalid_argument("export: --set " + text + ": only detector.KEY=VALUE applies here");
+      throw std::invalid_argument("export: --set " + text +
+                                  ": only detector.KEY=VALUE applies here");
     setYamlKey(block, s.path, s.value, "--set " + text);
   }
   return sim::detectorConfigFromNode(block.node, file.scenario.file.string());
@@ -121,7 +122,8 @@ eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& o,
     row.bbox_2d.setZero();
   } else {
     row.bbox_2d = *bbox;
-    row.truncated = unclipped && unclipped->isApprox(*bbox, 1e-9) && cam.bottom_center_rect_m.z() > 0.1 ? 0 : 1;
+    row.truncated =
+        unclipped && unclipped->isApprox(*bbox, 1e-9) && cam.bottom_center_rect_m.z() > 0.1 ? 0 : 1;
   }
   return row;
 }
@@ -145,12 +147,12 @@ void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::Kitt
   b.stamps_s.push_back(f.frame.stamp_s);
   for (const GroundTruthObject& o : f.gt.objects) {
     char line[256];
-    std::snprintf(line, sizeof line, "%d,%d,%s,%s,%d,%.6f,%.4f,%.5f,%d,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f\n",
-                  k, o.id, o.name.c_str(), std::string(toString(o.cls)).c_str(),
-                  o.points_on_object, o.visible_fraction, o.speed_mps, o.yaw_rate_radps,
-                  o.parked ? 1 : 0, o.box_world.center_m.x(), o.box_world.center_m.y(),
-                  o.box_world.center_m.z(), o.box_world.length_m, o.box_world.width_m,
-                  o.box_world.height_m, o.box_world.yaw_rad);
+    std::snprintf(
+        line, sizeof line, "%d,%d,%s,%s,%d,%.6f,%.4f,%.5f,%d,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f\n",
+        k, o.id, o.name.c_str(), std::string(toString(o.cls)).c_str(), o.points_on_object,
+        o.visible_fraction, o.speed_mps, o.yaw_rate_radps, o.parked ? 1 : 0,
+        o.box_world.center_m.x(), o.box_world.center_m.y(), o.box_world.center_m.z(),
+        o.box_world.length_m, o.box_world.width_m, o.box_world.height_m, o.box_world.yaw_rad);
     b.sim_gt += line;
     if (o.points_on_object > 0) b.labels.push_back(kittiLabelRow(o, f.gt.T_world_ego, calib, k));
   }
@@ -238,7 +240,8 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
     ++summary.frames;
     if (summary.frames % 50 == 0) log << "export: " << summary.frames << " frames\n";
   }
-  if (summary.frames == 0) throw std::runtime_error("export: " + scenario.name + " produced no frames");
+  if (summary.frames == 0)
+    throw std::runtime_error("export: " + scenario.name + " produced no frames");
   writeSequence(root, options.sequence, buffers, calib);
   summary.label_rows = static_cast<int>(buffers.labels.size());
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence

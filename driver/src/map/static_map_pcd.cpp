@@ -11,7 +11,8 @@
 
 namespace slammot::driver {
 
-void writeStaticMapPcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points_world) {
+void writeStaticMapPcd(const std::filesystem::path& path,
+                       const std::vector<Eigen::Vector3f>& points_world) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   cloud.reserve(points_world.size());
   for (const Eigen::Vector3f& p : points_world) cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
@@ -43,7 +44,8 @@ void writeStaticMapPcd(const std::filesystem::path& path, const std::vector<Eige
 }
 
 std::vector<Eigen::Vector3f> readPcdPoints(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path.string() + ": no such PCD file");
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error(path.string() + ": no such PCD file");
   // PCL's reader can crash on text that is no PCD at all: check the header's keys first.
   {
     std::ifstream in(path);
@@ -63,7 +65,8 @@ std::vector<Eigen::Vector3f> readPcdPoints(const std::filesystem::path& path) {
   } catch (const std::exception&) {
     status = -1;
   }
-  if (status != 0) throw std::runtime_error(path.string() + ": not a readable PCD file with x y z fields");
+  if (status != 0)
+    throw std::runtime_error(path.string() + ": not a readable PCD file with x y z fields");
   std::vector<Eigen::Vector3f> out;
   out.reserve(cloud.size());
   for (const auto& p : cloud) out.emplace_back(p.x, p.y, p.z);

@@ -38,8 +38,10 @@ CoreBlocks coreBlocksFromSets(const std::vector<std::string>& sets) {
   for (const std::string& text : sets) {
     const SetOverride s = parseSetOverride(text);
     if (!isCoreBlock(s.block))
-      throw std::invalid_argument("--set '" + text + "': slammot kitti takes tracker.*, odometry.* "
-                                  "or joint.* (no scenario, so no " + s.block + " block)");
+      throw std::invalid_argument("--set '" + text +
+                                  "': slammot kitti takes tracker.*, odometry.* "
+                                  "or joint.* (no scenario, so no " +
+                                  s.block + " block)");
     setYamlKey(coreBlock(core, s.block), s.path, s.value, "--set " + text);
   }
   return core;
@@ -54,10 +56,12 @@ KittiReplayConfig replayConfig(const KittiCommandOptions& options) {
   const std::filesystem::path root(options.root);
   if (options.detections.empty()) {
     if (!std::filesystem::is_directory(root / "detections"))
-      throw std::invalid_argument("--detections is required (no folder " + (root / "detections").string() + ")");
+      throw std::invalid_argument("--detections is required (no folder " +
+                                  (root / "detections").string() + ")");
     config.inputs.detections = root / "detections";
   }
-  if (!options.seqmap.empty()) config.inputs.seqmap = options.seqmap;
+  if (!options.seqmap.empty())
+    config.inputs.seqmap = options.seqmap;
   else if (std::filesystem::exists(root / "evaluate_tracking.seqmap"))
     config.inputs.seqmap = root / "evaluate_tracking.seqmap";
   config.inputs.allow_seqmap_mismatch = options.allow_seqmap_mismatch;
@@ -111,8 +115,9 @@ int kittiCommand(const KittiCommandOptions& options, std::ostream& out, std::ost
     }
     writeKittiReplayOutputs(config, result, reports);
     if (options.report) {
-      const ReportOutcome report = writeKittiReport(
-          config.out, reports.empty() ? "nothing scored (no label_02)\n" : kittiReplayTable(reports));
+      const ReportOutcome report =
+          writeKittiReport(config.out, reports.empty() ? "nothing scored (no label_02)\n"
+                                                       : kittiReplayTable(reports));
       if (!report.warning.empty()) err << "slammot kitti: warning: " << report.warning << "\n";
     }
     const double total_s =

@@ -24,7 +24,8 @@ class KittiFrameSource : public FrameSource {
     if (with_scans_) {
       out.frame.points = eval::readVelodyneBin(in_.scans[f]);
       if (!in_.point_times.empty())
-        out.frame.points.time_offset_s = eval::readPointTimes(in_.point_times[f], out.frame.points.size());
+        out.frame.points.time_offset_s =
+            eval::readPointTimes(in_.point_times[f], out.frame.points.size());
     }
     out.sim_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -42,7 +43,8 @@ class KittiFrameSource : public FrameSource {
 
 class GivenPoseStage : public PoseStage {
  public:
-  explicit GivenPoseStage(const std::vector<Eigen::Isometry3d>& T_world_ego) : poses_(T_world_ego) {}
+  explicit GivenPoseStage(const std::vector<Eigen::Isometry3d>& T_world_ego)
+      : poses_(T_world_ego) {}
   SharedPose step(const Frame& frame, const GroundTruthFrame& /*gt*/) override {
     SharedPose out;
     if (!poses_.empty()) out.T_world_ego = poses_[static_cast<std::size_t>(frame.index)];

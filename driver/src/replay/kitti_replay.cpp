@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <utility>
 
-#include "eval/kitti/poses.hpp"
-#include "eval/kitti/result_writer.hpp"
 #include "driver/replay/kitti_frame_source.hpp"
 #include "driver/replay/replay_trajectories.hpp"
 #include "driver/run/progress_bar.hpp"
 #include "driver/run/run_loop.hpp"
+#include "eval/kitti/poses.hpp"
+#include "eval/kitti/result_writer.hpp"
 
 namespace slammot::driver {
 
@@ -97,8 +97,7 @@ void decideMode(const KittiReplayConfig& config, const std::vector<KittiSequence
   const std::string scan_note =
       "velodyne scans: " + std::to_string(scans) + " of " + std::to_string(frames) + " frames";
   // Only an export carries per-point times (KITTI's scans have none): said only when present.
-  const std::string times_note =
-      timed ? ", deskewed with their point times" : std::string();
+  const std::string times_note = timed ? ", deskewed with their point times" : std::string();
   result.ego_source = summariseEgo(inputs);
   result.mode = result.full_mode
                     ? "full SLAMMOT (LiDAR odometry + joint graph; " + scan_note + times_note + ")"
@@ -133,7 +132,8 @@ void addSequence(const KittiSequenceInput& in, const MethodRecord& rec, MethodRe
     r.total.core_ms += t.core_ms;
   }
   r.frames += static_cast<long>(rec.timings.size());
-  writeKittiResultFile(r.data_dir, in.spec.name, tracksToKittiRows(rec.tracks, T_world_ego, in.calib));
+  writeKittiResultFile(r.data_dir, in.spec.name,
+                       tracksToKittiRows(rec.tracks, T_world_ego, in.calib));
   eval::writeKittiPoses(r.poses_dir / (in.spec.name + ".txt"), T_world_ego);
   r.T_world_ego.push_back(std::move(T_world_ego));
 }

@@ -21,8 +21,10 @@ std::string thresholdTag(double t) {
 
 nlohmann::json timingJson(const MethodReplayResult& m) {
   const double n = m.frames > 0 ? static_cast<double>(m.frames) : 1.0;
-  return {{"odometry_ms", m.total.odometry_ms / n}, {"association_ms", m.total.association_ms / n},
-          {"solve_ms", m.total.solve_ms / n},       {"core_ms", m.total.core_ms / n},
+  return {{"odometry_ms", m.total.odometry_ms / n},
+          {"association_ms", m.total.association_ms / n},
+          {"solve_ms", m.total.solve_ms / n},
+          {"core_ms", m.total.core_ms / n},
           {"sim_ms", 0.0}};
 }
 
@@ -126,7 +128,8 @@ nlohmann::json kittiReplayJson(const KittiReplayConfig& config, const KittiRepla
 
 std::string kittiReplayTable(const std::vector<KittiMethodReport>& reports) {
   std::string out =
-      "method      class       IoU    MOTA    MOTP  IDSW  FRAG    HOTA    DetA    AssA  sAMOTA  bestMOTA\n";
+      "method      class       IoU    MOTA    MOTP  IDSW  FRAG    HOTA    DetA    AssA  sAMOTA  "
+      "bestMOTA\n";
   char buf[256];
   for (const KittiMethodReport& r : reports) {
     for (const eval::KittiClassReport& c : r.reports) {

@@ -38,7 +38,8 @@ std::string frameFile(int frame) {
 }
 
 eval::DetectionsPerFrame readDetections(const KittiInputPaths& paths, const SequenceSpec& spec,
-                                  const eval::KittiCalib& calib, const eval::ScoreCalibration& calibration) {
+                                        const eval::KittiCalib& calib,
+                                        const eval::ScoreCalibration& calibration) {
   requireDir(paths.detections, "detections");
   eval::DetectionReadOptions options;
   options.score_calibration = calibration;
@@ -114,7 +115,8 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
   const fs::path labels = paths.root / "label_02";
   std::vector<SequenceSpec> specs;
   if (paths.seqmap) {
-    if (!fs::exists(*paths.seqmap)) throw std::runtime_error("seqmap not found: " + paths.seqmap->string());
+    if (!fs::exists(*paths.seqmap))
+      throw std::runtime_error("seqmap not found: " + paths.seqmap->string());
     const auto entries = eval::readSeqmap(*paths.seqmap, eval::SeqmapLayout::kLastFrameIndex);
     std::vector<int> last_gt;
     for (const auto& e : entries) last_gt.push_back(lastLabelFrame(labels, e.sequence));
@@ -134,7 +136,8 @@ std::vector<SequenceSpec> listKittiSequences(const KittiInputPaths& paths) {
     std::sort(names.begin(), names.end());
     for (const auto& n : names) specs.push_back({n, lastLabelFrame(labels, n) + 1});
   }
-  if (specs.empty()) throw std::runtime_error("no sequences to replay under " + paths.root.string());
+  if (specs.empty())
+    throw std::runtime_error("no sequences to replay under " + paths.root.string());
   return specs;
 }
 
@@ -143,7 +146,8 @@ KittiSequenceInput loadKittiSequence(const KittiInputPaths& paths, const Sequenc
   KittiSequenceInput in;
   in.spec = spec;
   const fs::path calib_file = paths.root / "calib" / (spec.name + ".txt");
-  if (!fs::exists(calib_file)) throw std::runtime_error("calibration not found: " + calib_file.string());
+  if (!fs::exists(calib_file))
+    throw std::runtime_error("calibration not found: " + calib_file.string());
   in.calib = eval::readKittiCalib(calib_file);
   in.detections = readDetections(paths, spec, in.calib, calibration);
   readEgoPoses(paths, in);

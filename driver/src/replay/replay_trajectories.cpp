@@ -13,13 +13,15 @@ namespace {
 
 std::string frameNote(const KittiReplayResult& result, double frame_period_s) {
   return "Ego poses of the replay, one per frame of the sequence (frame i at t = i * " +
-         std::to_string(frame_period_s) + " s).\n"
+         std::to_string(frame_period_s) +
+         " s).\n"
          "Frame: the LiDAR (velodyne) frame, x forward, y left, z up: T_world_lidar, 6-DoF, with\n"
          "world = the pipeline's world frame. NOT the camera frame of KITTI odometry poses\n"
          "(those are T_cam0_cami; convert with T_velo = Tr^-1 T_cam Tr before comparing).\n"
          "  <seq>.txt  KITTI odometry layout: row-major 3x4 [R|t] per line\n"
          "  <seq>.tum  TUM RGB-D: t x y z qx qy qz qw\n"
-         "Mode: " + result.mode + "\n" +
+         "Mode: " +
+         result.mode + "\n" +
          "Ego poses given: " + (result.ego_source.empty() ? "none" : result.ego_source) + "\n";
 }
 

@@ -113,24 +113,26 @@ std::string reportPythonPath() {
 }
 
 std::string fallbackRunReportHtml(const RunResults& results, const std::string& warning) {
-  std::string h = "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>slammot run report"
-                  "</title><style>body{font-family:sans-serif;margin:24px}table{border-collapse:"
-                  "collapse}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
-                  ".warn{background:#fff3cd;border:1px solid #e0b000;padding:8px}</style></head>"
-                  "<body>\n<h1>slammot run: " + escape(results.scenario) + "</h1>\n<p>seed " +
-                  std::to_string(results.seed) + "</p>\n";
+  std::string h =
+      "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>slammot run report"
+      "</title><style>body{font-family:sans-serif;margin:24px}table{border-collapse:"
+      "collapse}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
+      ".warn{background:#fff3cd;border:1px solid #e0b000;padding:8px}</style></head>"
+      "<body>\n<h1>slammot run: " +
+      escape(results.scenario) + "</h1>\n<p>seed " + std::to_string(results.seed) + "</p>\n";
   if (!warning.empty()) h += "<div class='warn'>Plots omitted: " + escape(warning) + "</div>\n";
   h += "<table><tr><th>method</th><th>MOTA</th><th>MOTP</th><th>HOTA</th><th>DetA</th>"
        "<th>AssA</th><th>IDSW</th><th>FRAG</th><th>recall</th><th>precision</th><th>ID recovery"
-       "</th><th>ATE RMSE [m]</th><th>ATE mean [m]</th><th>ego NEES (95 % band)</th><th>core ms</th><th>sim ms</th></tr>\n";
+       "</th><th>ATE RMSE [m]</th><th>ATE mean [m]</th><th>ego NEES (95 % band)</th><th>core "
+       "ms</th><th>sim ms</th></tr>\n";
   for (const auto& m : results.methods) {
     h += "<tr><td>" + escape(m.method) + "</td><td>" + cell(m.mota, "%.4f") + "</td><td>" +
          cell(m.motp, "%.4f") + "</td><td>" + cell(m.hota, "%.4f") + "</td><td>" +
          cell(m.deta, "%.4f") + "</td><td>" + cell(m.assa, "%.4f") + "</td><td>" +
          std::to_string(m.idsw) + "</td><td>" + std::to_string(m.frag) + "</td><td>" +
          cell(m.recall, "%.4f") + "</td><td>" + cell(m.precision, "%.4f") + "</td><td>" +
-         cell(m.pooledIdRecovery(), "%.3f") + "</td><td>" + cell(m.ate_rmse, "%.3f") +
-         "</td><td>" + cell(m.ate_mean, "%.3f") + "</td><td>" + cell(m.ego_nees_mean, "%.2f") + " (" +
+         cell(m.pooledIdRecovery(), "%.3f") + "</td><td>" + cell(m.ate_rmse, "%.3f") + "</td><td>" +
+         cell(m.ate_mean, "%.3f") + "</td><td>" + cell(m.ego_nees_mean, "%.2f") + " (" +
          cell(m.ego_nees_band_low, "%.2f") + "-" + cell(m.ego_nees_band_high, "%.2f") + ", n " +
          std::to_string(m.ego_nees_samples) + ")</td><td>" + cell(m.timing.core_ms, "%.2f") +
          "</td><td>" + cell(m.timing.sim_ms, "%.2f") + "</td></tr>\n";

@@ -95,7 +95,8 @@ void addNames(const Table<S>& table, const std::string& prefix, std::vector<std:
 /// A block's mapping: none when absent or null; anything but a mapping is an error.
 YAML::Node blockMapping(const YamlBlock& b, const std::string& where, const std::string& block) {
   if (!b.node || b.node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  if (!b.node.IsMap()) throw std::invalid_argument(where + ": key '" + block + "' is not a mapping");
+  if (!b.node.IsMap())
+    throw std::invalid_argument(where + ": key '" + block + "' is not a mapping");
   return b.node;
 }
 
@@ -164,7 +165,8 @@ void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::str
     throw std::invalid_argument(where + ": key 'tracker.method' is not settable (use --method)");
   if (isBlockKey(key)) {
     if (!v.IsMap()) badValue(where, full, v, "a mapping");
-    for (const auto& kv : v) applyTrackerKey(key + "." + kv.first.as<std::string>(), kv.second, where, c, seen);
+    for (const auto& kv : v)
+      applyTrackerKey(key + "." + kv.first.as<std::string>(), kv.second, where, c, seen);
     return;
   }
   bool known = false;
@@ -175,7 +177,8 @@ void applyTrackerKey(const std::string& key, const YAML::Node& v, const std::str
                     : cls == "pedestrian" ? &c.classes.pedestrian
                     : cls == "cyclist"    ? &c.classes.cyclist
                                           : nullptr;
-    known = m != nullptr && dot != std::string::npos && setModelKey(key.substr(dot + 1), v, where, full, *m);
+    known = m != nullptr && dot != std::string::npos &&
+            setModelKey(key.substr(dot + 1), v, where, full, *m);
   } else if (setModelKey(key, v, where, full, c.classes.car)) {
     known = setModelKey(key, v, where, full, c.classes.pedestrian) &&
             setModelKey(key, v, where, full, c.classes.cyclist);
@@ -231,8 +234,8 @@ void applyCoreSettings(const CoreBlocks& blocks, const std::string& where, SlamM
     applyTrackerKey(kv.first.as<std::string>(), kv.second, where, config.tracker, seen);
   applyFlat(blockMapping(blocks.odometry, where, "odometry"), odometryFields(), "odometry", where,
             config.odometry, "remove_dynamic", "--keep-dynamic-points");
-  applyFlat(blockMapping(blocks.joint, where, "joint"), jointFields(), "joint", where,
-            config.joint, nullptr, nullptr);
+  applyFlat(blockMapping(blocks.joint, where, "joint"), jointFields(), "joint", where, config.joint,
+            nullptr, nullptr);
   // AB3DMOT reports up to max_age - 1 predicted frames (trackerConfigFor); keep that rule.
   const bool ab3dmot =
       config.method == PipelineMethod::kAb3dmot || config.tracker.method == TrackerMethod::kAb3dmot;
@@ -252,7 +255,8 @@ void applyCoreSettings(const CoreBlocks& blocks, const std::string& where, SlamM
   }
 }
 
-SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks, const std::string& where) {
+SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks,
+                            const std::string& where) {
   SlamMotConfig config = slamMotConfigFor(method);
   applyCoreSettings(blocks, where, config);
   return config;

@@ -34,10 +34,9 @@ EvalSettings evalSettingsFromNode(const YAML::Node& root, const std::string& whe
   EvalSettings s;
   if (!root || root.IsNull()) return s;
   if (!root.IsMap()) throw std::invalid_argument(where + ": key 'evaluation' is not a mapping");
-  static const std::set<std::string> known{"iou_threshold",        "similarity",
-                                           "max_center_distance_m", "min_points_on_object",
-                                           "max_range_m",          "max_recovery_gap",
-                                           "detected_iou",         "min_points"};
+  static const std::set<std::string> known{
+      "iou_threshold", "similarity",       "max_center_distance_m", "min_points_on_object",
+      "max_range_m",   "max_recovery_gap", "detected_iou",          "min_points"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!known.count(key))
@@ -59,7 +58,8 @@ EvalSettings evalSettingsFromNode(const YAML::Node& root, const std::string& whe
   if (root["max_center_distance_m"])
     s.similarity.max_center_distance_m = get<double>(root, "max_center_distance_m", where);
   if (root["min_points_on_object"] && root["min_points"])
-    throw std::invalid_argument(where + ": give 'evaluation.min_points_on_object' or its alias "
+    throw std::invalid_argument(where +
+                                ": give 'evaluation.min_points_on_object' or its alias "
                                 "'evaluation.min_points', not both");
   if (root["min_points_on_object"])
     s.min_points_on_object = get<int>(root, "min_points_on_object", where);

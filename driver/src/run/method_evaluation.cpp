@@ -107,7 +107,8 @@ void egoNeesScores(const RunRecord& run, const MethodRecord& m, MethodScores* s)
   int n = 0;
   for (const auto& [i, P] : m.ego_covariances) {
     if (i >= run.stream.gt.size() || i >= m.estimate.size()) continue;
-    const double nees = egoNees(m.estimate[i].T_world_ego, T_method_gt * run.stream.gt[i].T_world_ego, P);
+    const double nees =
+        egoNees(m.estimate[i].T_world_ego, T_method_gt * run.stream.gt[i].T_world_ego, P);
     if (!std::isfinite(nees)) continue;
     sum += nees;
     ++n;
@@ -213,7 +214,8 @@ RunEvaluation evaluateRun(const RunRecord& run, const EvalSettings& settings) {
     eval::ObjectErrorSummary object_errors = eval::evaluateObjectErrors(seq, matches);
     me.object_errors = std::move(object_errors.objects);
     me.object_error_samples = std::move(object_errors.samples);
-    for (const ObjectClass c : {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist}) {
+    for (const ObjectClass c :
+         {ObjectClass::kCar, ObjectClass::kPedestrian, ObjectClass::kCyclist}) {
       eval::MotSequence class_seq;
       eval::SequenceMatches class_matches;
       me.scores.classes.push_back(

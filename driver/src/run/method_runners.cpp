@@ -49,7 +49,8 @@ class SlamMotRunner : public MethodRunner {
 
 std::unique_ptr<MethodRunner> makeMethodRunner(const MethodSetup& setup, bool poses_given,
                                                std::string stream) {
-  return std::make_unique<SlamMotRunner>(setup.name(), setup.config, poses_given, std::move(stream));
+  return std::make_unique<SlamMotRunner>(setup.name(), setup.config, poses_given,
+                                         std::move(stream));
 }
 
 std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given) {

@@ -40,8 +40,8 @@ void ProgressBar::draw() {
   const int filled = static_cast<int>(frac * kWidth);
   const double fps = elapsed_s > 0 ? done_ / elapsed_s : 0.0;
   const double eta_s = fps > 0 ? (total_ - done_) / fps : 0.0;
-  std::fprintf(out_, "%s%s [%s%s] %d/%d %s %5.1f s (%.2f/s, eta %.0f s)%s",
-               tty_ ? "\r" : "", label_.c_str(), std::string(filled, '#').c_str(),
+  std::fprintf(out_, "%s%s [%s%s] %d/%d %s %5.1f s (%.2f/s, eta %.0f s)%s", tty_ ? "\r" : "",
+               label_.c_str(), std::string(filled, '#').c_str(),
                std::string(kWidth - filled, '.').c_str(), done_, total_, unit_.c_str(), elapsed_s,
                fps, std::max(0.0, eta_s), tty_ ? "\x1b[K" : "\n");
   std::fflush(out_);

@@ -26,17 +26,18 @@ std::string classRows(const std::vector<MethodScores>& methods) {
     for (const auto& c : m.classes) {
       if (!std::isfinite(c.scores.mota)) continue;
       const MethodScores& s = c.scores;
-      std::string row = m.method + std::string(10 - std::min<std::size_t>(10, m.method.size()), ' ');
+      std::string row =
+          m.method + std::string(10 - std::min<std::size_t>(10, m.method.size()), ' ');
       row += " " + pad(c.name, 10) + " " + pad(fmt(s.mota, "%.4f"), 7) + " " +
              pad(fmt(s.hota, "%.4f"), 7) + " " + pad(std::to_string(s.idsw), 5) + " " +
-             pad(fmt(s.pooledIdRecovery(), "%.3f"), 7) + " " + pad(fmt(s.recall, "%.3f"), 7) +
-             " " + pad(fmt(s.precision, "%.3f"), 7);
+             pad(fmt(s.pooledIdRecovery(), "%.3f"), 7) + " " + pad(fmt(s.recall, "%.3f"), 7) + " " +
+             pad(fmt(s.precision, "%.3f"), 7);
       rows += row + "\n";
     }
   if (rows.empty()) return rows;
-  const std::string head = std::string("method    ") + " " + pad("class", 10) + " " + pad("MOTA", 7) +
-                           " " + pad("HOTA", 7) + " " + pad("IDSW", 5) + " " + pad("IDrec", 7) +
-                           " " + pad("recall", 7) + " " + pad("prec", 7);
+  const std::string head = std::string("method    ") + " " + pad("class", 10) + " " +
+                           pad("MOTA", 7) + " " + pad("HOTA", 7) + " " + pad("IDSW", 5) + " " +
+                           pad("IDrec", 7) + " " + pad("recall", 7) + " " + pad("prec", 7);
   return "per class (KITTI evaluation classes: van, truck and bus count as car)\n" + head + "\n" +
          std::string(head.size(), '-') + "\n" + rows;
 }
@@ -49,9 +50,9 @@ std::string formatResultsTable(const std::string& scenario, int frames,
     const char* head;
     std::size_t width;
   };
-  static const Col cols[] = {{"method", 10}, {"MOTA", 7},  {"HOTA", 7},   {"IDSW", 5},
+  static const Col cols[] = {{"method", 10}, {"MOTA", 7},  {"HOTA", 7},    {"IDSW", 5},
                              {"IDrec", 7},   {"ATE", 7},   {"ATEmean", 8}, {"odom", 7},
-                             {"assoc", 7},   {"solve", 7}, {"core", 7},   {"sim", 7}};
+                             {"assoc", 7},   {"solve", 7}, {"core", 7},    {"sim", 7}};
   std::string out = "scenario " + scenario + ", " + std::to_string(frames) +
                     " frames (ID recovery pooled over all gaps; ATE in m, unaligned from the "
                     "known start; times in ms/frame)\n";
@@ -71,7 +72,8 @@ std::string formatResultsTable(const std::string& scenario, int frames,
                                  fmt(m.timing.solve_ms, "%.2f"),
                                  fmt(m.timing.core_ms, "%.2f"),
                                  fmt(m.timing.sim_ms, "%.2f")};
-    std::string row = cells[0] + std::string(cols[0].width - std::min(cols[0].width, cells[0].size()), ' ');
+    std::string row =
+        cells[0] + std::string(cols[0].width - std::min(cols[0].width, cells[0].size()), ' ');
     for (std::size_t i = 1; i < std::size(cols); ++i) row += " " + pad(cells[i], cols[i].width);
     out += row + "\n";
   }

@@ -16,10 +16,10 @@
 #include "driver/run/run_folder.hpp"
 #include "driver/run/run_loop.hpp"
 #include "driver/run/run_outputs.hpp"
-#include "driver/run/stop_signal.hpp"
 #include "driver/run/sim_frame_source.hpp"
-#include "eval/run_paths.hpp"
+#include "driver/run/stop_signal.hpp"
 #include "driver/version.hpp"
+#include "eval/run_paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -81,8 +81,8 @@ RunRecord simulate(const RunOptions& o, const ResolvedRun& in,
 }
 
 /// Simulates, scores and writes the run folder's files (the folder is claimed by the caller).
-void runAndWrite(const RunOptions& o, const ResolvedRun& in, const fs::path& dir,
-                 std::ostream& out, std::ostream& err) {
+void runAndWrite(const RunOptions& o, const ResolvedRun& in, const fs::path& dir, std::ostream& out,
+                 std::ostream& err) {
   std::vector<std::unique_ptr<MethodRunner>> runners;
   const RunRecord record = simulate(o, in, runners);
   throwIfStopped();
@@ -90,8 +90,9 @@ void runAndWrite(const RunOptions& o, const ResolvedRun& in, const fs::path& dir
   writeRunOutputs(dir, record, evaluation);
   const std::string static_map_method = writeStaticMap(dir, record, runners);
   nlohmann::json config = runConfigJson(o, in, record.frameCount());
-  config["static_map"] = static_map_method.empty() ? nlohmann::json() : nlohmann::json{
-      {"file", "static_map.pcd"}, {"method", static_map_method}};
+  config["static_map"] = static_map_method.empty() ? nlohmann::json()
+                                                   : nlohmann::json{{"file", "static_map.pcd"},
+                                                                    {"method", static_map_method}};
   eval::writeFileAtomic(dir / "run_config.json", config.dump(2) + "\n");
   const RunResults results = runResults(record, evaluation);
   if (!o.quiet)
@@ -112,8 +113,9 @@ std::string forcedGapsYaml(int gap_length, int gap_start, int gap_period, int fr
   const int period = gap_period > 0 ? gap_period : gap_length + 40;
   std::string y = "[";
   for (int s = gap_start; s + gap_length <= frame_count; s += period)
-    y += std::string(y.size() > 1 ? ", " : "") + "{object_id: -1, start_frame: " +
-         std::to_string(s) + ", length_frames: " + std::to_string(gap_length) + "}";
+    y += std::string(y.size() > 1 ? ", " : "") +
+         "{object_id: -1, start_frame: " + std::to_string(s) +
+         ", length_frames: " + std::to_string(gap_length) + "}";
   return y + "]";
 }
 

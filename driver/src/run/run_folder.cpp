@@ -62,11 +62,15 @@ void checkRunFolder(const fs::path& dir, bool force, const std::string& command)
   if (entries.empty()) return;
   if (!force)
     throw RunFolderError(who + " is not empty (" + entries.front().filename().string() +
-                         ", ...): a second " + command + " would mix its files with the ones "
+                         ", ...): a second " + command +
+                         " would mix its files with the ones "
                          "there; choose a new folder or pass --force to clear it first");
   if (!isOurs(dir))
-    throw RunFolderError(who + ": --force clears only run folders (with results.json, "
-                         "run_config.json or " + kRunFolderMarker + "); this one is not, so it "
+    throw RunFolderError(who +
+                         ": --force clears only run folders (with results.json, "
+                         "run_config.json or " +
+                         kRunFolderMarker +
+                         "); this one is not, so it "
                          "is left alone");
 }
 

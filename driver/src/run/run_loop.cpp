@@ -48,7 +48,8 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
         rec.estimate.push_back({in.frame.stamp_s, steps[m].T_world_ego});
         rec.tracks.push_back(std::move(steps[m].tracks));
         rec.timings.push_back(steps[m].timings);
-        if (steps[m].ego_covariance) rec.ego_covariances.emplace_back(rec.estimate.size() - 1, *steps[m].ego_covariance);
+        if (steps[m].ego_covariance)
+          rec.ego_covariances.emplace_back(rec.estimate.size() - 1, *steps[m].ego_covariance);
       }
     } catch (const std::exception& e) {
       throw std::runtime_error("frame " + std::to_string(in.frame.index) + ": " + e.what());

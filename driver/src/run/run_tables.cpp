@@ -17,8 +17,16 @@ class Row {
   ~Row() { out_ += '\n'; }
   Row(const Row&) = delete;
   Row& operator=(const Row&) = delete;
-  Row& s(const std::string& v) { sep(); out_ += csvField(v); return *this; }
-  Row& i(long long v) { sep(); out_ += std::to_string(v); return *this; }
+  Row& s(const std::string& v) {
+    sep();
+    out_ += csvField(v);
+    return *this;
+  }
+  Row& i(long long v) {
+    sep();
+    out_ += std::to_string(v);
+    return *this;
+  }
   Row& d(double v) {
     sep();
     if (std::isfinite(v)) {
@@ -30,7 +38,10 @@ class Row {
   }
 
  private:
-  void sep() { if (!first_) out_ += ','; first_ = false; }
+  void sep() {
+    if (!first_) out_ += ',';
+    first_ = false;
+  }
   std::string& out_;
   bool first_ = true;
 };
@@ -41,10 +52,25 @@ std::string metricsCsv(const RunEvaluation& eval) {
       "odometry_ms,association_ms,solve_ms,core_ms,sim_ms\n";
   for (const auto& me : eval.methods) {
     const auto& s = me.scores;
-    Row(out).s(s.method).d(s.mota).d(s.motp).d(s.hota).d(s.deta).d(s.assa).i(s.idsw).i(s.frag)
-        .d(s.recall).d(s.precision).d(s.ate_rmse).d(s.ate_mean).d(s.pooledIdRecovery())
-        .d(s.timing.odometry_ms).d(s.timing.association_ms).d(s.timing.solve_ms)
-        .d(s.timing.core_ms).d(s.timing.sim_ms);
+    Row(out)
+        .s(s.method)
+        .d(s.mota)
+        .d(s.motp)
+        .d(s.hota)
+        .d(s.deta)
+        .d(s.assa)
+        .i(s.idsw)
+        .i(s.frag)
+        .d(s.recall)
+        .d(s.precision)
+        .d(s.ate_rmse)
+        .d(s.ate_mean)
+        .d(s.pooledIdRecovery())
+        .d(s.timing.odometry_ms)
+        .d(s.timing.association_ms)
+        .d(s.timing.solve_ms)
+        .d(s.timing.core_ms)
+        .d(s.timing.sim_ms);
   }
   return out;
 }
@@ -54,7 +80,10 @@ std::string recoveryCsv(const RunEvaluation& eval) {
   for (const auto& me : eval.methods)
     for (const auto& [k, rate] : me.scores.id_recovery) {
       const auto it = me.scores.id_recovery_gaps.find(k);
-      Row(out).s(me.scores.method).i(k).i(it == me.scores.id_recovery_gaps.end() ? 0 : it->second)
+      Row(out)
+          .s(me.scores.method)
+          .i(k)
+          .i(it == me.scores.id_recovery_gaps.end() ? 0 : it->second)
           .d(rate);
     }
   return out;
@@ -71,8 +100,19 @@ std::string egoErrorCsv(const RunRecord& run) {
       const auto& gt = run.stream.gt[f];
       const Eigen::Isometry3d est = align * m.estimate[f].T_world_ego;
       const Eigen::Vector3d g = gt.T_world_ego.translation(), e = est.translation();
-      Row(out).s(m.method).i(gt.index).d(gt.stamp_s).d(g.x()).d(g.y()).d(g.z())
-          .d(yawOf(gt.T_world_ego)).d(e.x()).d(e.y()).d(e.z()).d(yawOf(est)).d((e - g).norm())
+      Row(out)
+          .s(m.method)
+          .i(gt.index)
+          .d(gt.stamp_s)
+          .d(g.x())
+          .d(g.y())
+          .d(g.z())
+          .d(yawOf(gt.T_world_ego))
+          .d(e.x())
+          .d(e.y())
+          .d(e.z())
+          .d(yawOf(est))
+          .d((e - g).norm())
           .d(rotationAngle(gt.T_world_ego.inverse() * est));
     }
   }
@@ -89,10 +129,22 @@ std::string tracksCsv(const RunRecord& run) {
     for (std::size_t f = 0; f < n; ++f)
       for (const auto& t : m.tracks[f]) {
         const Box3 b = transformBox(align, t.box_world);
-        Row(out).s(m.method).i(run.stream.gt[f].index).d(run.stream.gt[f].stamp_s).i(t.id)
-            .s(std::string(toString(t.cls))).d(b.center_m.x()).d(b.center_m.y())
-            .d(b.center_m.z()).d(b.length_m).d(b.width_m).d(b.height_m).d(b.yaw_rad)
-            .d(t.speed_mps).d(t.confidence).i(t.updated ? 1 : 0);
+        Row(out)
+            .s(m.method)
+            .i(run.stream.gt[f].index)
+            .d(run.stream.gt[f].stamp_s)
+            .i(t.id)
+            .s(std::string(toString(t.cls)))
+            .d(b.center_m.x())
+            .d(b.center_m.y())
+            .d(b.center_m.z())
+            .d(b.length_m)
+            .d(b.width_m)
+            .d(b.height_m)
+            .d(b.yaw_rad)
+            .d(t.speed_mps)
+            .d(t.confidence)
+            .i(t.updated ? 1 : 0);
       }
   }
   return out;
@@ -111,10 +163,22 @@ std::string gtObjectsCsv(const RunRecord& run, const RunEvaluation& eval) {
     for (const auto& o : gt.objects) {
       const Box3& b = o.box_world;
       const bool det = f < eval.detected.size() && contains(eval.detected[f], o.id);
-      Row(out).i(gt.index).d(gt.stamp_s).i(o.id).s(std::string(toString(o.cls)))
-          .d(b.center_m.x()).d(b.center_m.y()).d(b.center_m.z()).d(b.length_m).d(b.width_m)
-          .d(b.height_m).d(b.yaw_rad).i(o.points_on_object).d(o.visible_fraction)
-          .i(det ? 1 : 0).i(o.ignored ? 1 : 0);
+      Row(out)
+          .i(gt.index)
+          .d(gt.stamp_s)
+          .i(o.id)
+          .s(std::string(toString(o.cls)))
+          .d(b.center_m.x())
+          .d(b.center_m.y())
+          .d(b.center_m.z())
+          .d(b.length_m)
+          .d(b.width_m)
+          .d(b.height_m)
+          .d(b.yaw_rad)
+          .i(o.points_on_object)
+          .d(o.visible_fraction)
+          .i(det ? 1 : 0)
+          .i(o.ignored ? 1 : 0);
     }
   }
   return out;
@@ -146,8 +210,14 @@ std::string timingCsv(const RunRecord& run) {
   for (const auto& m : run.methods)
     for (std::size_t f = 0; f < m.timings.size() && f < run.stream.gt.size(); ++f) {
       const auto& t = m.timings[f];
-      Row(out).s(m.method).i(run.stream.gt[f].index).d(t.odometry_ms).d(t.association_ms)
-          .d(t.solve_ms).d(t.core_ms).d(f < run.stream.sim_ms.size() ? run.stream.sim_ms[f] : 0.0);
+      Row(out)
+          .s(m.method)
+          .i(run.stream.gt[f].index)
+          .d(t.odometry_ms)
+          .d(t.association_ms)
+          .d(t.solve_ms)
+          .d(t.core_ms)
+          .d(f < run.stream.sim_ms.size() ? run.stream.sim_ms[f] : 0.0);
     }
   return out;
 }
@@ -158,8 +228,15 @@ std::string objectErrorsCsv(const RunEvaluation& eval) {
       "yaw_rmse_rad\n";
   for (const auto& me : eval.methods)
     for (const auto& o : me.object_errors)
-      Row(out).s(me.scores.method).i(o.gt_id).i(o.track_id).i(o.gt_frames).i(o.tracked_frames)
-          .d(o.longitudinal_rmse_m).d(o.lateral_rmse_m).d(o.yaw_rmse_rad);
+      Row(out)
+          .s(me.scores.method)
+          .i(o.gt_id)
+          .i(o.track_id)
+          .i(o.gt_frames)
+          .i(o.tracked_frames)
+          .d(o.longitudinal_rmse_m)
+          .d(o.lateral_rmse_m)
+          .d(o.yaw_rmse_rad);
   return out;
 }
 
@@ -171,8 +248,15 @@ std::string objectErrorFramesCsv(const RunRecord& run, const RunEvaluation& eval
   for (const auto& me : eval.methods)
     for (const auto& e : me.object_error_samples) {
       const auto& gt = run.stream.gt.at(static_cast<std::size_t>(e.frame));
-      Row(out).s(me.scores.method).i(gt.index).d(gt.stamp_s).i(e.gt_id).i(e.track_id)
-          .d(e.longitudinal_m).d(e.lateral_m).d(e.yaw_rad);
+      Row(out)
+          .s(me.scores.method)
+          .i(gt.index)
+          .d(gt.stamp_s)
+          .i(e.gt_id)
+          .i(e.track_id)
+          .d(e.longitudinal_m)
+          .d(e.lateral_m)
+          .d(e.yaw_rad);
     }
   return out;
 }
@@ -187,10 +271,14 @@ std::string csvField(const std::string& s) {
 }
 
 std::map<std::string, std::string> runTables(const RunRecord& run, const RunEvaluation& eval) {
-  return {{"metrics.csv", metricsCsv(eval)},          {"id_recovery.csv", recoveryCsv(eval)},
-          {"ego_error.csv", egoErrorCsv(run)},        {"tracks.csv", tracksCsv(run)},
-          {"gt_objects.csv", gtObjectsCsv(run, eval)}, {"id_timeline.csv", timelineCsv(run, eval)},
-          {"timing.csv", timingCsv(run)},            {"object_errors.csv", objectErrorsCsv(eval)},
+  return {{"metrics.csv", metricsCsv(eval)},
+          {"id_recovery.csv", recoveryCsv(eval)},
+          {"ego_error.csv", egoErrorCsv(run)},
+          {"tracks.csv", tracksCsv(run)},
+          {"gt_objects.csv", gtObjectsCsv(run, eval)},
+          {"id_timeline.csv", timelineCsv(run, eval)},
+          {"timing.csv", timingCsv(run)},
+          {"object_errors.csv", objectErrorsCsv(eval)},
           {"object_error_frames.csv", objectErrorFramesCsv(run, eval)}};
 }
 

@@ -21,8 +21,8 @@ constexpr const char* kFramesNote =
     "ATE as results.json states it: evo_ape tum gt_ego.tum <method>_ego.tum\n"
     "(no --align, no --correct_scale; --align_origin gives the same figure).\n";
 
-void addTrajectory(std::vector<std::pair<std::string, std::string>>& files,
-                   const std::string& name, const Trajectory& poses) {
+void addTrajectory(std::vector<std::pair<std::string, std::string>>& files, const std::string& name,
+                   const Trajectory& poses) {
   std::vector<Eigen::Isometry3d> matrices;
   matrices.reserve(poses.size());
   for (const auto& p : poses) matrices.push_back(p.T_world_ego);
@@ -42,7 +42,8 @@ std::vector<std::pair<std::string, std::string>> runTrajectoryFiles(const RunRec
     if (m.estimate.size() != gt.size()) continue;
     const Eigen::Isometry3d T_start = knownStartAlignment(run, m);
     Trajectory est = gt;  // the frame's stamp: ATE pairs poses by frame, evo by stamp
-    for (std::size_t f = 0; f < est.size(); ++f) est[f].T_world_ego = T_start * m.estimate[f].T_world_ego;
+    for (std::size_t f = 0; f < est.size(); ++f)
+      est[f].T_world_ego = T_start * m.estimate[f].T_world_ego;
     addTrajectory(files, m.method, est);
   }
   files.emplace_back("trajectories/FRAMES.txt", kFramesNote);

@@ -40,7 +40,8 @@ void mergeInto(YamlBlock& block, const YAML::Node& over, const std::string& wher
 
 }  // namespace
 
-YAML::Node parseYamlMapping(const std::string& text, const std::string& where, const std::string& what) {
+YAML::Node parseYamlMapping(const std::string& text, const std::string& where,
+                            const std::string& what) {
   YAML::Node node;
   try {
     node = YAML::Load(text);
@@ -64,7 +65,8 @@ YamlBlock fileBlock(const YAML::Node& root, const std::string& key) {
   return block;
 }
 
-void mergeYamlOverride(YamlBlock& block, const std::string& override_yaml, const std::string& where) {
+void mergeYamlOverride(YamlBlock& block, const std::string& override_yaml,
+                       const std::string& where) {
   const YAML::Node over = parseYamlMapping(override_yaml, where, "override");
   mergeInto(block, over, where);
 }

@@ -23,7 +23,8 @@ namespace {
 /// sent SIGTERM should this process die, even by SIGKILL (PR_SET_PDEATHSIG). Between fork and
 /// exec the child calls async-signal-safe functions only.
 pid_t spawn(const ProcessSpec& spec) {
-  if (spec.log_path.has_parent_path()) std::filesystem::create_directories(spec.log_path.parent_path());
+  if (spec.log_path.has_parent_path())
+    std::filesystem::create_directories(spec.log_path.parent_path());
   std::vector<char*> argv;
   for (const auto& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

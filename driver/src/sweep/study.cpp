@@ -25,11 +25,14 @@ namespace {
 void checkKeys(const YAML::Node& node, const std::set<std::string>& known, const std::string& where,
                const std::string& prefix) {
   for (const auto& kv : node) {
-    if (!kv.first.IsScalar()) fail(where, prefix + "?", "a key must be a plain name, not a list or map");
+    if (!kv.first.IsScalar())
+      fail(where, prefix + "?", "a key must be a plain name, not a list or map");
     const std::string key = kv.first.as<std::string>();
     if (known.count(key)) continue;
     const YAML::Mark m = kv.first.Mark();
-    fail(m.is_null() ? where : where + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1),
+    fail(m.is_null()
+             ? where
+             : where + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1),
          prefix + key, "unknown key");
   }
 }
@@ -138,8 +141,8 @@ StudyAxis axisOf(const YAML::Node& a, const std::string& key, const std::string&
                  a["flag"] ? a["flag"].as<std::string>() : "",
                  scalarList(a["values"], where, key + ".values")};
   if (!axis.flag.empty() && !isStudyFlag(axis.flag))
-    fail(where, key + ".flag", "'" + axis.flag +
-                                   "' (expected --gap-length, --gap-start or --gap-period)");
+    fail(where, key + ".flag",
+         "'" + axis.flag + "' (expected --gap-length, --gap-start or --gap-period)");
   if (!axis.set_key.empty()) {
     try {
       parseSetOverride(axis.set_key + "=0");
@@ -196,12 +199,14 @@ bool isStudyFlag(const std::string& flag) {
   return flag == "--gap-length" || flag == "--gap-start" || flag == "--gap-period";
 }
 
-bool isStudySwitch(const std::string& flag) { return flag == "--gt-ego" || flag == "--keep-dynamic-points"; }
+bool isStudySwitch(const std::string& flag) {
+  return flag == "--gt-ego" || flag == "--keep-dynamic-points";
+}
 
 Study parseStudy(const std::string& yaml_text, const std::string& where) {
   const YAML::Node root = parseRoot(yaml_text, where);
-  checkKeys(root, {"scenario", "methods", "frames", "seeds", "axes", "fixed", "curve_axis"},
-            where, "");
+  checkKeys(root, {"scenario", "methods", "frames", "seeds", "axes", "fixed", "curve_axis"}, where,
+            "");
   Study s;
   if (!root["scenario"]) fail(where, "scenario", "missing");
   s.scenario = root["scenario"].as<std::string>();
@@ -212,7 +217,8 @@ Study parseStudy(const std::string& yaml_text, const std::string& where) {
   if (const YAML::Node fixed = root["fixed"]) {
     if (!fixed.IsMap()) fail(where, "fixed", "expected a mapping BLOCK.KEY: value");
     for (const auto& kv : fixed) {
-      if (!kv.first.IsScalar()) fail(where, "fixed", "a key must be a plain name, not a list or map");
+      if (!kv.first.IsScalar())
+        fail(where, "fixed", "a key must be a plain name, not a list or map");
       readFixed(kv.first.as<std::string>(), kv.second, where, s);
     }
   }
@@ -232,7 +238,8 @@ Study loadStudy(const std::string& path) {
   ss << in.rdbuf();
   const std::string why_not = sim::whyNotText(ss.str());
   if (!why_not.empty())
-    throw std::invalid_argument(path + ": not a text file (" + why_not + "): a study YAML file "
+    throw std::invalid_argument(path + ": not a text file (" + why_not +
+                                "): a study YAML file "
                                 "must be text");
   Study s = parseStudy(ss.str(), path);
   s.name = std::filesystem::path(path).stem().string();

@@ -18,9 +18,9 @@ std::vector<SweepJob> expandJobs(const Study& study, const std::filesystem::path
       job.id = id;
       job.seed = seed;
       job.out_dir = sweep_dir / job.id;
-      job.args = {"run",     study.scenario,          "--method",      study.methods,
-                  "--seed",  std::to_string(seed),     "--out",         job.out_dir.string(),
-                  "--quiet", "--no-report", "--force"};  // the sweep owns its job folders
+      job.args = {"run",     study.scenario,       "--method", study.methods,
+                  "--seed",  std::to_string(seed), "--out",    job.out_dir.string(),
+                  "--quiet", "--no-report",        "--force"};  // the sweep owns its job folders
       if (study.frames > 0) {
         job.args.push_back("--frames");
         job.args.push_back(std::to_string(study.frames));
@@ -75,19 +75,26 @@ nlohmann::json jobJson(const SweepJob& job, const std::string& binary) {
   for (const auto& [name, value] : job.params) params[name] = value;
   nlohmann::json command = nlohmann::json::array({binary});
   for (const auto& a : job.args) command.push_back(a);
-  return {{"schema_version", kJsonSchemaVersion}, {"id", job.id}, {"seed", job.seed},
-          {"params", params}, {"command", command}};
+  return {{"schema_version", kJsonSchemaVersion},
+          {"id", job.id},
+          {"seed", job.seed},
+          {"params", params},
+          {"command", command}};
 }
 
 nlohmann::json studyJson(const Study& study) {
   nlohmann::json axes = nlohmann::json::array();
   for (const auto& a : study.axes)
-    axes.push_back(
-        {{"name", a.name}, {"set", a.set_key}, {"flag", a.flag}, {"values", a.values}});
+    axes.push_back({{"name", a.name}, {"set", a.set_key}, {"flag", a.flag}, {"values", a.values}});
   return {{"schema_version", kJsonSchemaVersion},
-          {"name", study.name},     {"scenario", study.scenario}, {"methods", study.methods},
-          {"frames", study.frames}, {"seeds", study.seeds},       {"axes", axes},
-          {"fixed", study.fixed},   {"fixed_flags", study.fixed_flags},
+          {"name", study.name},
+          {"scenario", study.scenario},
+          {"methods", study.methods},
+          {"frames", study.frames},
+          {"seeds", study.seeds},
+          {"axes", axes},
+          {"fixed", study.fixed},
+          {"fixed_flags", study.fixed_flags},
           {"curve_axis", study.curve_axis}};
 }
 

@@ -78,7 +78,8 @@ std::vector<CurvePoint> curve(const SweepMerge& m) {
     key.push_back(row.scores.method);
     auto it = std::find_if(points.begin(), points.end(),
                            [&](const CurvePoint& p) { return p.key == key; });
-    if (it == points.end()) it = points.insert(points.end(), CurvePoint{key, 0, {}, {}, {}, {}, {}});
+    if (it == points.end())
+      it = points.insert(points.end(), CurvePoint{key, 0, {}, {}, {}, {}, {}});
     ++it->runs;
     it->idsw.add(row.scores.idsw);
     it->rec_k.add(recoveryAtK(m, row));
@@ -143,7 +144,8 @@ std::vector<std::string> listedJobs(const fs::path& dir) {
 }  // namespace
 
 SweepMerge mergeSweep(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw std::runtime_error("sweep folder " + dir.string() + " not found");
+  if (!fs::is_directory(dir))
+    throw std::runtime_error("sweep folder " + dir.string() + " not found");
   SweepMerge m;
   const fs::path study = dir / "study.json";
   if (fs::exists(study)) {
@@ -187,8 +189,7 @@ SweepMerge mergeSweep(const fs::path& dir) {
       m.missing.push_back(id);
       m.missing_why.push_back(id + ": listed in jobs.txt, no folder");
     }
-  if (m.curve_axis.empty() &&
-      std::find(m.axes.begin(), m.axes.end(), "gap_length") != m.axes.end())
+  if (m.curve_axis.empty() && std::find(m.axes.begin(), m.axes.end(), "gap_length") != m.axes.end())
     m.curve_axis = "gap_length";
   return m;
 }
@@ -211,8 +212,9 @@ std::string sweepRunsCsv(const SweepMerge& m) {
 std::string sweepCurveCsv(const SweepMerge& m) {
   std::string out;
   for (const auto& a : m.axes) out += csvField(a) + ",";
-  out += "method,runs,idsw_mean,idsw_std,id_recovery_at_k_mean,id_recovery_mean,mota_mean,"
-         "hota_mean\n";
+  out +=
+      "method,runs,idsw_mean,idsw_std,id_recovery_at_k_mean,id_recovery_mean,mota_mean,"
+      "hota_mean\n";
   for (const auto& p : curve(m)) {
     for (const auto& k : p.key) out += csvField(k) + ",";
     out += std::to_string(p.runs) + "," + num(p.idsw.mean()) + "," + num(p.idsw.stddev()) + "," +

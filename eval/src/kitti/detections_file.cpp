@@ -16,8 +16,8 @@ namespace {
 
 // A frame number past the plausibility bound is a corrupt file, not a long drive; the bound also
 // limits the memory a file can claim.
-const int kMaxFramesWithoutCount = static_cast<int>(
-    plausibility::rule(plausibility::Quantity::kFrame).hi);
+const int kMaxFramesWithoutCount =
+    static_cast<int>(plausibility::rule(plausibility::Quantity::kFrame).hi);
 
 constexpr ObjectClass kAb3dmotClasses[] = {ObjectClass::kCar, ObjectClass::kPedestrian,
                                            ObjectClass::kCyclist};
@@ -52,8 +52,9 @@ Detection makeDetection(const kitti_detail::TextTable& t, ObjectClass cls, std::
   det.raw_score = t.plausible(score_col, Quantity::kScore, "score");
   const auto c = options.score_calibration.apply(det.raw_score);
   if (!c) {
-    t.failAt(score_col, "score " + std::string(t.token(score_col).text) + " is outside [0, 1] for " +
-                            "score calibration '" + toString(options.score_calibration) +
+    t.failAt(score_col, "score " + std::string(t.token(score_col).text) +
+                            " is outside [0, 1] for " + "score calibration '" +
+                            toString(options.score_calibration) +
                             "' (choose sigmoid or linear for this detector)");
   }
   det.confidence = *c;
@@ -77,7 +78,8 @@ void place(const kitti_detail::TextTable& t, std::size_t frame_col, int frame,
                             std::to_string(options.num_frames) + " frames");
   }
   t.checkPlausible(frame_col, Quantity::kFrame, "frame", frame);
-  if (static_cast<std::size_t>(frame) >= out.size()) out.resize(static_cast<std::size_t>(frame) + 1);
+  if (static_cast<std::size_t>(frame) >= out.size())
+    out.resize(static_cast<std::size_t>(frame) + 1);
   out[static_cast<std::size_t>(frame)].push_back(det);
 }
 
@@ -92,13 +94,14 @@ std::string ab3dmotClassFolder(ObjectClass cls) {
     case ObjectClass::kCar: return "Car";
     case ObjectClass::kPedestrian: return "Pedestrian";
     case ObjectClass::kCyclist: return "Cyclist";
-    default: throw std::invalid_argument("no AB3DMOT folder for class " + std::string(toString(cls)));
+    default:
+      throw std::invalid_argument("no AB3DMOT folder for class " + std::string(toString(cls)));
   }
 }
 
-void parseAb3dmotDetections(std::string_view text, const std::string& source, ObjectClass file_class,
-                            const Eigen::Affine3d& T_rect_velo, const DetectionReadOptions& options,
-                            DetectionsPerFrame& out) {
+void parseAb3dmotDetections(std::string_view text, const std::string& source,
+                            ObjectClass file_class, const Eigen::Affine3d& T_rect_velo,
+                            const DetectionReadOptions& options, DetectionsPerFrame& out) {
   kitti_detail::TextTable t(text, source, ',');
   while (t.next()) {
     t.expectColumns(15, "AB3DMOT detection");
@@ -129,18 +132,21 @@ void parseKittiObjectDetections(std::string_view text, const std::string& source
   }
 }
 
-DetectionLayout detectDetectionLayout(const std::filesystem::path& det_dir, const std::string& seq) {
+DetectionLayout detectDetectionLayout(const std::filesystem::path& det_dir,
+                                      const std::string& seq) {
   for (const ObjectClass cls : kAb3dmotClasses) {
     if (std::filesystem::exists(det_dir / ab3dmotClassFolder(cls) / (seq + ".txt")))
       return DetectionLayout::kAb3dmot;
   }
   if (std::filesystem::is_directory(det_dir / seq)) return DetectionLayout::kKittiObject;
   throw std::runtime_error("no detections for sequence " + seq + " in " + det_dir.string() +
-                           " (looked for {Car,Pedestrian,Cyclist}/" + seq + ".txt and " + seq + "/)");
+                           " (looked for {Car,Pedestrian,Cyclist}/" + seq + ".txt and " + seq +
+                           "/)");
 }
 
-DetectionsPerFrame readAb3dmotDetections(const std::filesystem::path& det_dir, const std::string& seq,
-                                         const KittiCalib& calib, const DetectionReadOptions& options,
+DetectionsPerFrame readAb3dmotDetections(const std::filesystem::path& det_dir,
+                                         const std::string& seq, const KittiCalib& calib,
+                                         const DetectionReadOptions& options,
                                          const std::vector<ObjectClass>& classes) {
   const Eigen::Affine3d T_rect_velo = rectFromVelo(calib);
   DetectionsPerFrame out;
@@ -176,7 +182,8 @@ DetectionsPerFrame readKittiObjectDetections(const std::filesystem::path& det_di
     if (options.num_frames > 0 && frame >= options.num_frames)
       throw std::runtime_error(path.string() + ": frame beyond the sequence's " +
                                std::to_string(options.num_frames) + " frames");
-    if (static_cast<std::size_t>(frame) >= out.size()) out.resize(static_cast<std::size_t>(frame) + 1);
+    if (static_cast<std::size_t>(frame) >= out.size())
+      out.resize(static_cast<std::size_t>(frame) + 1);
     parseKittiObjectDetections(kitti_detail::readFileBytes(path), path.string(), frame, T_rect_velo,
                                options, out);
   }
@@ -187,7 +194,8 @@ DetectionsPerFrame readKittiObjectDetections(const std::filesystem::path& det_di
 std::string formatAb3dmotDetections(const DetectionsPerFrame& detections, ObjectClass cls,
                                     const KittiCalib& calib, const DetectionWriteOptions& options) {
   const int code = ab3dmotTypeCode(cls);
-  if (code == 0) throw std::invalid_argument("AB3DMOT layout has no class " + std::string(toString(cls)));
+  if (code == 0)
+    throw std::invalid_argument("AB3DMOT layout has no class " + std::string(toString(cls)));
   const Eigen::Affine3d T_rect_velo = rectFromVelo(calib);
   std::string out;
   char buf[512];

@@ -62,11 +62,14 @@ std::vector<OxtsRecord> imuPosesToOxts(const std::vector<Eigen::Isometry3d>& T_w
   const double scale = std::cos(origin.lat_deg * kDegToRad);  // latToScale at the first record
   const double er = scale * kEarthRadiusM;
   const Eigen::Vector3d m0(er * origin.lon_deg * kDegToRad,
-                           er * std::log(std::tan((90.0 + origin.lat_deg) * M_PI / 360.0)), origin.alt_m);
+                           er * std::log(std::tan((90.0 + origin.lat_deg) * M_PI / 360.0)),
+                           origin.alt_m);
   std::vector<Eigen::Vector3d> positions;
   for (const auto& T : T_world_imu) positions.push_back(T.translation());
-  const std::vector<Eigen::Vector3d> v_world = differences(positions, stamps_s, Eigen::Vector3d::Zero().eval());
-  const std::vector<Eigen::Vector3d> a_world = differences(v_world, stamps_s, Eigen::Vector3d::Zero().eval());
+  const std::vector<Eigen::Vector3d> v_world =
+      differences(positions, stamps_s, Eigen::Vector3d::Zero().eval());
+  const std::vector<Eigen::Vector3d> a_world =
+      differences(v_world, stamps_s, Eigen::Vector3d::Zero().eval());
   const std::vector<Eigen::Vector3d> w_body = angularRates(T_world_imu, stamps_s);
   for (std::size_t i = 0; i < T_world_imu.size(); ++i) {
     OxtsRecord r;
@@ -79,16 +82,17 @@ std::vector<OxtsRecord> imuPosesToOxts(const std::vector<Eigen::Isometry3d>& T_w
     r.yaw_rad = std::atan2(R(1, 0), R(0, 0));
     r.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
     r.roll_rad = std::atan2(R(2, 1), R(2, 2));
-    const Eigen::Matrix3d R_heading = Eigen::AngleAxisd(r.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d R_heading =
+        Eigen::AngleAxisd(r.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Vector3d accel = a_world[i] + Eigen::Vector3d(0.0, 0.0, kGravityMps2);
-    r.values = {r.lat_deg, r.lon_deg, r.alt_m, r.roll_rad, r.pitch_rad, r.yaw_rad,
-                v_world[i].y(), v_world[i].x()};  // vn, ve
-    setVector(r, 8, R_heading.transpose() * v_world[i]);   // vf vl vu: level, along the heading
-    setVector(r, 11, R.transpose() * accel);               // ax ay az: the IMU's axes
-    setVector(r, 14, R_heading.transpose() * accel);       // af al au
-    setVector(r, 17, w_body[i]);                           // wx wy wz
+    r.values = {r.lat_deg,   r.lon_deg, r.alt_m,        r.roll_rad,
+                r.pitch_rad, r.yaw_rad, v_world[i].y(), v_world[i].x()};  // vn, ve
+    setVector(r, 8, R_heading.transpose() * v_world[i]);      // vf vl vu: level, along the heading
+    setVector(r, 11, R.transpose() * accel);                  // ax ay az: the IMU's axes
+    setVector(r, 14, R_heading.transpose() * accel);          // af al au
+    setVector(r, 17, w_body[i]);                              // wx wy wz
     setVector(r, 20, R_heading.transpose() * R * w_body[i]);  // wf wl wu
-    const double status[] = {0.01, 0.01, 4, 10, 4, 4, 0};  // accuracies (m, m/s), modes
+    const double status[] = {0.01, 0.01, 4, 10, 4, 4, 0};     // accuracies (m, m/s), modes
     for (std::size_t k = 0; k < 7; ++k) r.values[23 + k] = status[k];
     out.push_back(r);
   }
@@ -110,7 +114,11 @@ std::string formatOxts(const std::vector<OxtsRecord>& records) {
   char buf[64];
   for (const OxtsRecord& r : records) {
     for (std::size_t k = 0; k < 30; ++k) {
-      const char* format = k < 2 ? "%.12f" : k == 2 ? "%.6f" : k < 6 ? "%.12f" : k < 25 ? "%.6f" : "%.0f";
+      const char* format = k < 2    ? "%.12f"
+                           : k == 2 ? "%.6f"
+                           : k < 6  ? "%.12f"
+                           : k < 25 ? "%.6f"
+                                    : "%.0f";
       std::snprintf(buf, sizeof buf, format, r.values[k]);
       out += (k ? " " : "") + std::string(buf);
     }

@@ -63,8 +63,8 @@ std::optional<std::string> rotationViolation(const Eigen::Matrix3d& R) {
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   const double det = R.determinant();
   if (err <= kOrthonormalTolerance && det > 0.0) return std::nullopt;
-  return "rotation is not orthonormal with det > 0 (max |R^T R - I| = " + number(err) + ", det = " +
-         number(det) + "; need <= " + number(kOrthonormalTolerance) + " and det > 0)";
+  return "rotation is not orthonormal with det > 0 (max |R^T R - I| = " + number(err) +
+         ", det = " + number(det) + "; need <= " + number(kOrthonormalTolerance) + " and det > 0)";
 }
 
 }  // namespace slammot::eval::plausibility

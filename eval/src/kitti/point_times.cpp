@@ -19,8 +19,9 @@ std::vector<float> parsePointTimes(std::string_view bytes, std::size_t num_point
   if (bytes.size() != num_points * sizeof(float))
     throw KittiParseError(source, 0, 0,
                           "size " + std::to_string(bytes.size()) + " bytes, expected " +
-                              std::to_string(num_points * sizeof(float)) + " (one float32 for each of the " +
-                              std::to_string(num_points) + " points of its scan)");
+                              std::to_string(num_points * sizeof(float)) +
+                              " (one float32 for each of the " + std::to_string(num_points) +
+                              " points of its scan)");
   std::vector<float> times(num_points);
   if (num_points) std::memcpy(times.data(), bytes.data(), bytes.size());
   for (std::size_t i = 0; i < num_points; ++i)

@@ -12,7 +12,8 @@
 namespace slammot::eval {
 
 Eigen::Isometry3d nearestIsometry(const Eigen::Affine3d& T) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(T.linear(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(T.linear(),
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
   if (R.determinant() < 0.0) {
     Eigen::Matrix3d U = svd.matrixU();
@@ -79,7 +80,8 @@ std::string formatKittiPoses(const std::vector<Eigen::Isometry3d>& poses) {
   return out;
 }
 
-void writeKittiPoses(const std::filesystem::path& path, const std::vector<Eigen::Isometry3d>& poses) {
+void writeKittiPoses(const std::filesystem::path& path,
+                     const std::vector<Eigen::Isometry3d>& poses) {
   writeFileAtomic(path, formatKittiPoses(poses));
 }
 

@@ -24,9 +24,10 @@ std::string kittiResultType(ObjectClass cls) {
   return "Misc";
 }
 
-KittiTrackingSequence tracksToKittiRows(const std::vector<std::vector<TrackOutput>>& tracks_per_frame,
-                                        const std::vector<Eigen::Isometry3d>& T_world_ego,
-                                        const KittiCalib& calib, const ResultWriterOptions& options) {
+KittiTrackingSequence tracksToKittiRows(
+    const std::vector<std::vector<TrackOutput>>& tracks_per_frame,
+    const std::vector<Eigen::Isometry3d>& T_world_ego, const KittiCalib& calib,
+    const ResultWriterOptions& options) {
   if (!T_world_ego.empty() && T_world_ego.size() != tracks_per_frame.size()) {
     throw std::invalid_argument("tracksToKittiRows: " + std::to_string(T_world_ego.size()) +
                                 " ego poses for " + std::to_string(tracks_per_frame.size()) +
@@ -68,11 +69,12 @@ std::string formatKittiResultRows(const KittiTrackingSequence& rows) {
   std::string out;
   char buf[512];
   for (const KittiTrackingRow& r : rows) {
-    std::snprintf(buf, sizeof(buf),
-                  "%d %d %s %d %d %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n",
-                  r.frame, r.track_id, r.type.c_str(), r.truncated, r.occluded, r.alpha, r.bbox_2d[0],
-                  r.bbox_2d[1], r.bbox_2d[2], r.bbox_2d[3], r.h, r.w, r.l, r.location.x(),
-                  r.location.y(), r.location.z(), r.rotation_y, r.score);
+    std::snprintf(
+        buf, sizeof(buf),
+        "%d %d %s %d %d %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n",
+        r.frame, r.track_id, r.type.c_str(), r.truncated, r.occluded, r.alpha, r.bbox_2d[0],
+        r.bbox_2d[1], r.bbox_2d[2], r.bbox_2d[3], r.h, r.w, r.l, r.location.x(), r.location.y(),
+        r.location.z(), r.rotation_y, r.score);
     out += buf;
   }
   return out;

@@ -40,7 +40,8 @@ bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' ||
 
 bool parseFiniteDouble(std::string_view text, double& value) {
   if (text.empty()) return false;
-  // from_chars rejects a leading '+', which some writers emit for exponents only; allow it in front.
+  // from_chars rejects a leading '+', which some writers emit for exponents only; allow it in
+  // front.
   if (text.front() == '+') text.remove_prefix(1);
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);

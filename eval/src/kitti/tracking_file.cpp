@@ -19,9 +19,9 @@ namespace slammot::eval {
 namespace {
 
 constexpr const char* kFieldNames[18] = {
-    "frame", "track_id", "type", "truncated", "occluded", "alpha", "bbox_left", "bbox_top",
-    "bbox_right", "bbox_bottom", "height", "width", "length", "x", "y", "z", "rotation_y",
-    "score"};
+    "frame",     "track_id", "type",       "truncated",   "occluded",   "alpha",
+    "bbox_left", "bbox_top", "bbox_right", "bbox_bottom", "height",     "width",
+    "length",    "x",        "y",          "z",           "rotation_y", "score"};
 
 struct Field {
   std::string text;
@@ -32,9 +32,9 @@ struct Field {
 [[noreturn]] void fail(const std::string& source, long line, const std::vector<Field>& fields,
                        int index, const std::string& what) {
   if (index < 0) throw KittiParseError(source, static_cast<int>(line), 1, what);
-  throw KittiParseError(source, static_cast<int>(line), fields[index].column,
-                        "field " + std::to_string(index + 1) + " (" + kFieldNames[index] + "): " +
-                            what);
+  throw KittiParseError(
+      source, static_cast<int>(line), fields[index].column,
+      "field " + std::to_string(index + 1) + " (" + kFieldNames[index] + "): " + what);
 }
 
 std::vector<Field> splitFields(const std::string& line) {
@@ -63,7 +63,8 @@ double toDouble(const std::string& source, long line, const std::vector<Field>& 
 // Integer fields may be written as floats ("0.000000"); like the devkit, int(float(x)).
 int toInt(const std::string& source, long line, const std::vector<Field>& f, int index) {
   const double v = toDouble(source, line, f, index);
-  if (std::abs(v) > 1e9) fail(source, line, f, index, "integer '" + f[index].text + "' out of range");
+  if (std::abs(v) > 1e9)
+    fail(source, line, f, index, "integer '" + f[index].text + "' out of range");
   return static_cast<int>(v);
 }
 
@@ -133,8 +134,9 @@ KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& so
                (f.size() < 17 ? " (truncated line?)" : ""));
     KittiTrackingRow r = parseRow(source, line_no, f);
     if (num_frames > 0 && r.frame >= num_frames)
-      fail(source, line_no, f, 0, "frame " + f[0].text + " beyond the sequence's " +
-                                      std::to_string(num_frames) + " frames");
+      fail(source, line_no, f, 0,
+           "frame " + f[0].text + " beyond the sequence's " + std::to_string(num_frames) +
+               " frames");
     if (kind == KittiTrackingKind::kResults && r.track_id >= 0 &&
         !seen.emplace(r.frame, r.track_id).second)
       fail(source, line_no, f, 1,
@@ -142,7 +144,8 @@ KittiTrackingSequence parseKittiTracking(std::istream& in, const std::string& so
                std::to_string(r.frame));
     rows.push_back(std::move(r));
   }
-  if (in.bad()) throw std::runtime_error(source + ": read error after line " + std::to_string(line_no));
+  if (in.bad())
+    throw std::runtime_error(source + ": read error after line " + std::to_string(line_no));
   return rows;
 }
 
@@ -169,11 +172,12 @@ std::string formatKittiTracking(const KittiTrackingSequence& rows, bool with_sco
   std::string out;
   char buf[512];
   for (const auto& r : rows) {
-    int n = std::snprintf(buf, sizeof(buf),
-                          "%d %d %s %d %d %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
-                          r.frame, r.track_id, r.type.c_str(), r.truncated, r.occluded, r.alpha,
-                          r.bbox_2d[0], r.bbox_2d[1], r.bbox_2d[2], r.bbox_2d[3], r.h, r.w, r.l,
-                          r.location[0], r.location[1], r.location[2], r.rotation_y);
+    int n =
+        std::snprintf(buf, sizeof(buf),
+                      "%d %d %s %d %d %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f",
+                      r.frame, r.track_id, r.type.c_str(), r.truncated, r.occluded, r.alpha,
+                      r.bbox_2d[0], r.bbox_2d[1], r.bbox_2d[2], r.bbox_2d[3], r.h, r.w, r.l,
+                      r.location[0], r.location[1], r.location[2], r.rotation_y);
     if (n < 0 || n >= static_cast<int>(sizeof(buf)))
       throw std::runtime_error("formatKittiTracking: row too long (type '" + r.type + "')");
     out.append(buf, static_cast<std::size_t>(n));
@@ -198,9 +202,9 @@ std::vector<SeqmapEntry> parseSeqmap(std::istream& in, const std::string& source
     if (f.empty()) continue;
     const int line = static_cast<int>(line_no);
     if (f.size() != 4)
-      throw KittiParseError(source, line, 1,
-                            "expected 4 columns '<seq> empty <first> <last|count>', got " +
-                                std::to_string(f.size()));
+      throw KittiParseError(
+          source, line, 1,
+          "expected 4 columns '<seq> empty <first> <last|count>', got " + std::to_string(f.size()));
     auto num = [&](int col) {
       char* end = nullptr;
       errno = 0;
@@ -220,9 +224,9 @@ std::vector<SeqmapEntry> parseSeqmap(std::istream& in, const std::string& source
       throw KittiParseError(source, line, 1, "field 1 (sequence): '" + e.sequence + "' " + *why);
     const auto [prev, fresh] = first_line.emplace(e.sequence, line);
     if (!fresh)
-      throw KittiParseError(source, line, 1, "field 1 (sequence): " + e.sequence +
-                                                 " listed twice (first on line " +
-                                                 std::to_string(prev->second) + ")");
+      throw KittiParseError(source, line, 1,
+                            "field 1 (sequence): " + e.sequence + " listed twice (first on line " +
+                                std::to_string(prev->second) + ")");
     e.first_frame = num(2);
     const int fourth = num(3);
     e.last_frame = layout == SeqmapLayout::kFrameCount ? e.first_frame + fourth - 1 : fourth;

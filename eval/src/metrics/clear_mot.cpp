@@ -37,15 +37,13 @@ void scoreTrajectory(const GtTrajectory& tr, ClearMotResult& res) {
       continue;
     }
     if (last_id != g[f] && last_id != -1 && g[f] != -1 && g[f - 1] != -1) ++res.idsw;
-    if (f < n - 1 && g[f - 1] != g[f] && last_id != -1 && g[f] != -1 && g[f + 1] != -1)
-      ++res.frag;
+    if (f < n - 1 && g[f - 1] != g[f] && last_id != -1 && g[f] != -1 && g[f + 1] != -1) ++res.frag;
     if (g[f] != -1) {
       ++tracked;
       last_id = g[f];
     }
   }
-  if (n > 1 && g[n - 2] != g[n - 1] && last_id != -1 && g[n - 1] != -1 && !ign[n - 1])
-    ++res.frag;
+  if (n > 1 && g[n - 2] != g[n - 1] && last_id != -1 && g[n - 1] != -1 && !ign[n - 1]) ++res.frag;
   const long n_ignored = std::count_if(ign.begin(), ign.end(), [](char c) { return c != 0; });
   const double ratio = tracked / static_cast<double>(n - n_ignored);
   if (ratio > 0.8)

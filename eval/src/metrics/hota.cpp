@@ -108,7 +108,8 @@ HotaResult evaluateHota(const MotSequence& raw, const HotaConfig& config) {
     }
     Eigen::MatrixXd score(ng, nt);
     for (int r = 0; r < ng; ++r)
-      for (int c = 0; c < nt; ++c) score(r, c) = alignment(gi[f][r], ti[f][c]) * frame.similarity(r, c);
+      for (int c = 0; c < nt; ++c)
+        score(r, c) = alignment(gi[f][r], ti[f][c]) * frame.similarity(r, c);
     const std::vector<int> col = solveAssignment(-score);
     for (int a = 0; a < kHotaAlphas; ++a) {
       const double alpha = hotaAlpha(a);

@@ -26,7 +26,8 @@ IdRecoveryResult evaluateIdRecovery(const MotSequence& seq, const SequenceMatche
                                     const std::map<int, std::vector<int>>& undetected,
                                     const IdRecoveryConfig& cfg) {
   if (matches.size() != seq.frames.size())
-    throw std::invalid_argument("evaluateIdRecovery: matches do not cover sequence '" + seq.name + "'");
+    throw std::invalid_argument("evaluateIdRecovery: matches do not cover sequence '" + seq.name +
+                                "'");
   const int n_frames = static_cast<int>(seq.frames.size());
   IdRecoveryResult out;
   for (const auto& [gt_id, frames_in] : undetected) {
@@ -43,7 +44,8 @@ IdRecoveryResult evaluateIdRecovery(const MotSequence& seq, const SequenceMatche
       const int before = matchedTrack(matches, first - 1, gt_id);
       if (before < 0 || !eligible(seq, last + 1, gt_id)) continue;
       int after = -1;
-      for (int f = last + 1; f < std::min(n_frames, last + 1 + cfg.max_frames_after_gap) && after < 0; ++f)
+      for (int f = last + 1;
+           f < std::min(n_frames, last + 1 + cfg.max_frames_after_gap) && after < 0; ++f)
         after = matchedTrack(matches, f, gt_id);
       IdRecoveryCount& c = out.by_gap[k];
       ++c.gaps;

@@ -93,8 +93,8 @@ KittiDataset loadKittiDataset(const fs::path& gt_dir, const fs::path& results_di
                                               KittiTrackingKind::kResults, frames));
   }
   for (std::size_t i = 0; i < entries.size(); ++i)
-    d.num_frames.push_back(std::max({entries[i].last_frame + 1, maxFrame(d.gt[i]) + 1,
-                                     maxFrame(d.results[i]) + 1}));
+    d.num_frames.push_back(
+        std::max({entries[i].last_frame + 1, maxFrame(d.gt[i]) + 1, maxFrame(d.results[i]) + 1}));
   return d;
 }
 
@@ -183,10 +183,13 @@ std::string toCsv(const KittiClassReport& r) {
 std::string formatTable(const KittiClassReport& r) {
   std::string out;
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "class %s, threshold %.2f (KITTI 3D devkit; HOTA/IDF1 TrackEval)\n",
+  std::snprintf(buf, sizeof(buf),
+                "class %s, threshold %.2f (KITTI 3D devkit; HOTA/IDF1 TrackEval)\n",
                 std::string(toString(r.cls)).c_str(), r.threshold);
   out += buf;
-  out += "sequence     MOTA    MOTP   IDSW  FRAG     TP     FP     FN  MT     ML     HOTA   DetA   AssA   IDF1\n";
+  out +=
+      "sequence     MOTA    MOTP   IDSW  FRAG     TP     FP     FN  MT     ML     HOTA   DetA   "
+      "AssA   IDF1\n";
   auto line = [&](const std::string& name, const ClearMotResult& c, const HotaResult* h,
                   const IdentityResult* id) {
     if (!hasGroundTruth(c)) {
@@ -194,8 +197,9 @@ std::string formatTable(const KittiClassReport& r) {
       out += buf;
       return;
     }
-    std::snprintf(buf, sizeof(buf), "%-10s %7.4f %7.4f %5ld %5ld %6ld %6ld %6ld %6.3f %6.3f", name.c_str(),
-                  c.mota, c.motp, c.idsw, c.frag, c.tp, c.fp, c.fn, c.mt_ratio, c.ml_ratio);
+    std::snprintf(buf, sizeof(buf), "%-10s %7.4f %7.4f %5ld %5ld %6ld %6ld %6ld %6.3f %6.3f",
+                  name.c_str(), c.mota, c.motp, c.idsw, c.frag, c.tp, c.fp, c.fn, c.mt_ratio,
+                  c.ml_ratio);
     out += buf;
     if (h && id) {
       std::snprintf(buf, sizeof(buf), " %6.3f %6.3f %6.3f %6.3f", h->hota_mean, h->deta_mean,
@@ -211,11 +215,12 @@ std::string formatTable(const KittiClassReport& r) {
   line("combined", r.devkit, te ? &r.hota : nullptr, te ? &r.identity : nullptr);
   if (r.sweep) {
     const auto& s = *r.sweep;
-    std::snprintf(buf, sizeof(buf),
-                  "sweep: sAMOTA %.4f AMOTA %.4f AMOTP %.4f | best MOTA %.4f at score %.4f: MOTP %.4f "
-                  "IDSW %ld FRAG %ld TP %ld FP %ld FN %ld recall %.4f precision %.4f\n",
-                  s.samota, s.amota, s.amotp, s.best.mota, s.best_threshold, s.best.motp, s.best.idsw,
-                  s.best.frag, s.best.tp, s.best.fp, s.best.fn, s.best.recall, s.best.precision);
+    std::snprintf(
+        buf, sizeof(buf),
+        "sweep: sAMOTA %.4f AMOTA %.4f AMOTP %.4f | best MOTA %.4f at score %.4f: MOTP %.4f "
+        "IDSW %ld FRAG %ld TP %ld FP %ld FN %ld recall %.4f precision %.4f\n",
+        s.samota, s.amota, s.amotp, s.best.mota, s.best_threshold, s.best.motp, s.best.idsw,
+        s.best.frag, s.best.tp, s.best.fp, s.best.fn, s.best.recall, s.best.precision);
     out += buf;
   }
   return out;

@@ -85,8 +85,8 @@ MotSequence buildKittiSequence(const std::string& name, const KittiTrackingSeque
     MotGtObject g;
     g.id = r.track_id;
     g.box = kittiRowToCameraBox(r);
-    g.ignored = isNeighbour(type) || r.occluded > cfg.max_occlusion ||
-                r.truncated > cfg.max_truncation;
+    g.ignored =
+        isNeighbour(type) || r.occluded > cfg.max_occlusion || r.truncated > cfg.max_truncation;
     seq.frames[r.frame].gt.push_back(g);
   }
   const bool load_neighbours = cfg.protocol == ClearMotProtocol::kKittiDevkit;
@@ -99,10 +99,10 @@ MotSequence buildKittiSequence(const std::string& name, const KittiTrackingSeque
     t.score = r.has_score ? r.score : -1.0;
     const double height_px = std::abs(r.bbox_2d[3] - r.bbox_2d[1]);
     // TrackEval compares with a float epsilon; the devkit without. Same on real data.
-    const double tol = cfg.protocol == ClearMotProtocol::kTrackEval
-                           ? std::numeric_limits<double>::epsilon()
-                           : 0.0;
-    t.ignorable = isNeighbour(type) || (cfg.min_height_filter && height_px <= cfg.min_height_px + tol);
+    const double tol =
+        cfg.protocol == ClearMotProtocol::kTrackEval ? std::numeric_limits<double>::epsilon() : 0.0;
+    t.ignorable =
+        isNeighbour(type) || (cfg.min_height_filter && height_px <= cfg.min_height_px + tol);
     for (const auto& region : dontcare[r.frame])
       if (overlapOfBox(r.bbox_2d, region) > cfg.dontcare_min_overlap + tol) t.ignorable = true;
     seq.frames[r.frame].tracks.push_back(t);

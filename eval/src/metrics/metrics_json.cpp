@@ -7,7 +7,9 @@
 namespace slammot::eval {
 namespace {
 
-nlohmann::json array(const HotaArray& a) { return nlohmann::json(std::vector<double>(a.begin(), a.end())); }
+nlohmann::json array(const HotaArray& a) {
+  return nlohmann::json(std::vector<double>(a.begin(), a.end()));
+}
 
 void flatten(const nlohmann::json& j, const std::string& prefix,
              std::vector<std::pair<std::string, nlohmann::json>>& out) {
@@ -40,16 +42,26 @@ std::string csvCell(const nlohmann::json& v) {
 }  // namespace
 
 nlohmann::json toJson(const ClearMotResult& r) {
-  return {{"mota", r.mota},           {"motp", r.motp},
-          {"moda", r.moda},           {"idsw", r.idsw},
-          {"frag", r.frag},           {"recall", r.recall},
-          {"precision", r.precision}, {"f1", r.f1},
-          {"mt", r.mt},               {"pt", r.pt},
-          {"ml", r.ml},               {"mt_ratio", r.mt_ratio},
-          {"pt_ratio", r.pt_ratio},   {"ml_ratio", r.ml_ratio},
-          {"tp", r.tp},               {"fp", r.fp},
-          {"fn", r.fn},               {"tp_ignored", r.tp_ignored},
-          {"fn_ignored", r.fn_ignored}, {"num_gt", r.num_gt},
+  return {{"mota", r.mota},
+          {"motp", r.motp},
+          {"moda", r.moda},
+          {"idsw", r.idsw},
+          {"frag", r.frag},
+          {"recall", r.recall},
+          {"precision", r.precision},
+          {"f1", r.f1},
+          {"mt", r.mt},
+          {"pt", r.pt},
+          {"ml", r.ml},
+          {"mt_ratio", r.mt_ratio},
+          {"pt_ratio", r.pt_ratio},
+          {"ml_ratio", r.ml_ratio},
+          {"tp", r.tp},
+          {"fp", r.fp},
+          {"fn", r.fn},
+          {"tp_ignored", r.tp_ignored},
+          {"fn_ignored", r.fn_ignored},
+          {"num_gt", r.num_gt},
           {"num_frames", r.num_frames}};
 }
 
@@ -77,14 +89,14 @@ nlohmann::json toJson(const IdentityResult& r) {
 nlohmann::json toJson(const RecallSweepResult& r) {
   nlohmann::json points = nlohmann::json::array();
   for (const auto& p : r.points)
-    points.push_back({{"score_threshold", p.score_threshold}, {"recall", p.recall},
-                      {"smota", p.smota}, {"mota", p.mota}, {"motp", p.motp}});
-  return {{"samota", r.samota},
-          {"amota", r.amota},
-          {"amotp", r.amotp},
-          {"best_threshold", r.best_threshold},
-          {"best_mota", r.best.mota},
-          {"best", toJson(r.best)},
+    points.push_back({{"score_threshold", p.score_threshold},
+                      {"recall", p.recall},
+                      {"smota", p.smota},
+                      {"mota", p.mota},
+                      {"motp", p.motp}});
+  return {{"samota", r.samota},       {"amota", r.amota},
+          {"amotp", r.amotp},         {"best_threshold", r.best_threshold},
+          {"best_mota", r.best.mota}, {"best", toJson(r.best)},
           {"points", points}};
 }
 
@@ -116,8 +128,11 @@ nlohmann::json toJson(const IdRecoveryResult& r) {
     gaps[std::to_string(k)] = c.gaps;
     rec[std::to_string(k)] = c.recovered;
   }
-  return {{"rates", idRecoveryRates(r)}, {"gaps", gaps}, {"recovered", rec},
-          {"total_rate", r.total.rate()}, {"total_gaps", r.total.gaps}};
+  return {{"rates", idRecoveryRates(r)},
+          {"gaps", gaps},
+          {"recovered", rec},
+          {"total_rate", r.total.rate()},
+          {"total_gaps", r.total.gaps}};
 }
 
 nlohmann::json toJson(const ObjectErrorSummary& r) {
@@ -141,7 +156,8 @@ std::string jsonRowsToCsv(const std::vector<nlohmann::json>& rows) {
   // Identifying columns first, the metrics after them (JSON objects iterate alphabetically).
   std::vector<std::string> header;
   for (const char* key : {"sequence", "class", "method"})
-    if (std::any_of(rows.begin(), rows.end(), [&](const nlohmann::json& r) { return r.contains(key); }))
+    if (std::any_of(rows.begin(), rows.end(),
+                    [&](const nlohmann::json& r) { return r.contains(key); }))
       header.emplace_back(key);
   std::vector<std::map<std::string, nlohmann::json>> flat;
   for (const auto& row : rows) {

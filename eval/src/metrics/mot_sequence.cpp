@@ -12,10 +12,8 @@ namespace slammot::eval {
 
 double similarity(const Box3& gt, const Box3& track, const SimilarityConfig& config) {
   switch (config.kind) {
-    case SimilarityKind::kIou3d:
-      return iou3d(gt, track);
-    case SimilarityKind::kIouBev:
-      return iouBev(gt, track);
+    case SimilarityKind::kIou3d: return iou3d(gt, track);
+    case SimilarityKind::kIouBev: return iouBev(gt, track);
     case SimilarityKind::kCenterDistance: {
       const double d = (gt.center_m - track.center_m).norm();
       return std::max(0.0, 1.0 - d / config.max_center_distance_m);
@@ -102,8 +100,7 @@ MotSequence removeIgnored(const MotSequence& sequence, double match_threshold) {
   return out;
 }
 
-MotSequence selectTracks(const MotSequence& sequence,
-                         const std::vector<std::vector<char>>& keep) {
+MotSequence selectTracks(const MotSequence& sequence, const std::vector<std::vector<char>>& keep) {
   if (keep.size() != sequence.frames.size())
     throw std::invalid_argument("selectTracks: mask size differs from the frame count");
   MotSequence out;

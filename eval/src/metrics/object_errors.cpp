@@ -98,7 +98,8 @@ ObjectErrorSummary evaluateObjectErrors(const MotSequence& seq, const SequenceMa
     out.lateral_rmse_m = std::sqrt(lat / static_cast<double>(n_all));
     out.yaw_rmse_rad = std::sqrt(yaw / static_cast<double>(n_all));
   }
-  if (!out.objects.empty()) out.mean_tracked_frames = tracked / static_cast<double>(out.objects.size());
+  if (!out.objects.empty())
+    out.mean_tracked_frames = tracked / static_cast<double>(out.objects.size());
   return out;
 }
 

@@ -93,7 +93,8 @@ void recallThresholds(std::vector<double> scores, long num_gt, int num_sample_po
   const auto n = scores.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double left = static_cast<double>(i + 1) / static_cast<double>(num_gt);
-    const double right = i + 1 < n ? static_cast<double>(i + 2) / static_cast<double>(num_gt) : left;
+    const double right =
+        i + 1 < n ? static_cast<double>(i + 2) / static_cast<double>(num_gt) : left;
     // Skip scores until the next one would overshoot the current grid recall more than this one.
     if (right - current < current - left && i + 1 < n) continue;
     thresholds.push_back(scores[i]);
@@ -125,10 +126,11 @@ RecallSweepResult evaluateRecallSweep(const std::vector<MotSequence>& seqs,
     const double rec = recalls[k];
     // sMOTA (AB3DMOT Eq. 5): MOTA rescaled so that recall `rec` at best scores 1.
     const double smota =
-        n_gt > 0 ? std::clamp(1.0 - (static_cast<double>(r.fn + r.fp + r.idsw) - (1.0 - rec) * n_gt) /
-                                        (rec * n_gt),
-                              0.0, 1.0)
-                 : 0.0;
+        n_gt > 0
+            ? std::clamp(1.0 - (static_cast<double>(r.fn + r.fp + r.idsw) - (1.0 - rec) * n_gt) /
+                                   (rec * n_gt),
+                         0.0, 1.0)
+            : 0.0;
     out.points.push_back({thresholds[k], rec, smota, r.mota, r.motp});
     smota_sum += smota;
     mota_sum += r.mota;

@@ -29,7 +29,8 @@ void check(const Trajectory& gt, const Trajectory& est) {
 std::vector<double> pathLengths(const Trajectory& gt) {
   std::vector<double> d(gt.size(), 0.0);
   for (std::size_t i = 1; i < gt.size(); ++i)
-    d[i] = d[i - 1] + (gt[i].T_world_ego.translation() - gt[i - 1].T_world_ego.translation()).norm();
+    d[i] =
+        d[i - 1] + (gt[i].T_world_ego.translation() - gt[i - 1].T_world_ego.translation()).norm();
   return d;
 }
 
@@ -113,8 +114,8 @@ TrajectoryErrorResult evaluateTrajectory(const Trajectory& gt, const Trajectory&
   const auto step = static_cast<std::size_t>(std::max(1, cfg.segment_step_frames));
   for (std::size_t first = 0; first < gt.size(); first += step)
     for (double len : cfg.segment_lengths_m) {
-      const auto it = std::upper_bound(dist.begin() + static_cast<std::ptrdiff_t>(first), dist.end(),
-                                       dist[first] + len);
+      const auto it = std::upper_bound(dist.begin() + static_cast<std::ptrdiff_t>(first),
+                                       dist.end(), dist[first] + len);
       if (it == dist.end()) continue;
       const auto last = static_cast<std::size_t>(it - dist.begin());
       const Eigen::Isometry3d e = relativeError(gt, est, first, last);

@@ -86,7 +86,8 @@ DetectorProfile profileFromNode(const YAML::Node& node, const std::string& where
   return p;
 }
 
-DetectorProfile profileOf(const YAML::Node& prof, const std::string& where, const std::string& key) {
+DetectorProfile profileOf(const YAML::Node& prof, const std::string& where,
+                          const std::string& key) {
   if (prof.IsMap()) return profileFromNode(prof, where + ": " + key);
   try {
     return detectorProfileByName(scalarAs<std::string>(prof, where, key));
@@ -121,7 +122,8 @@ std::vector<ForcedGap> forcedGapsOf(const YAML::Node& v, const std::string& wher
     if (gap.length_frames < 0) fail(where + ": forced_gaps", "length_frames", "must be >= 0");
     if (gap.repeat_every_frames < 0 ||
         (gap.repeat_every_frames > 0 && gap.repeat_every_frames <= gap.length_frames)) {
-      fail(where + ": forced_gaps", "repeat_every_frames", "must be 0 or longer than length_frames");
+      fail(where + ": forced_gaps", "repeat_every_frames",
+           "must be 0 or longer than length_frames");
     }
     gaps.push_back(gap);
   }
@@ -173,7 +175,8 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
       cfg.seed = scalarAs<std::uint64_t>(v, where, key);
     } else if (key == "random_miss_rate") {
       cfg.random_miss_rate = finiteDouble(v, where, key);
-      if (cfg.random_miss_rate < 0.0 || cfg.random_miss_rate >= 1.0) fail(where, key, "must be in [0, 1)");
+      if (cfg.random_miss_rate < 0.0 || cfg.random_miss_rate >= 1.0)
+        fail(where, key, "must be in [0, 1)");
     } else if (key == "random_miss_mean_run_frames") {
       cfg.random_miss_mean_run_frames = finiteDouble(v, where, key);
       if (cfg.random_miss_mean_run_frames < 1.0) fail(where, key, "must be >= 1");
@@ -185,7 +188,8 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
       if (!v.IsMap()) fail(where, key, "expected a map of profile fields");
       for (const auto& o : v) {
         const auto field = o.first.as<std::string>();
-        if (field == "name" || !setProfileField(cfg.profile, field, o.second, where + ": overrides")) {
+        if (field == "name" ||
+            !setProfileField(cfg.profile, field, o.second, where + ": overrides")) {
           fail(where + ": overrides", field, "unknown profile key");
         }
       }
@@ -198,7 +202,8 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
     }
   }
   if (cfg.profile.fp_rate_per_frame < 0.0) fail(where, "fp_rate_per_frame", "must be >= 0");
-  if (const YAML::Node pfp = root["persistent_false_positives"]) detail::applyPersistentFpYaml(pfp, cfg, where);
+  if (const YAML::Node pfp = root["persistent_false_positives"])
+    detail::applyPersistentFpYaml(pfp, cfg, where);
   return cfg;
 }
 

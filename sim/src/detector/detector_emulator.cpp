@@ -25,7 +25,8 @@ void arStep(double& z, double rho, int dt, double n) {
 }
 
 /// One on/off Markov chain advanced by `dt` frames (stationary draw after a long absence).
-bool markovStep(bool off, const OnOffMarkov& m, double stationary_off, int dt, std::mt19937_64& rng) {
+bool markovStep(bool off, const OnOffMarkov& m, double stationary_off, int dt,
+                std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u01;
   if (dt > 64) return u01(rng) < stationary_off;
   for (int k = 0; k < dt; ++k) {
@@ -43,14 +44,16 @@ struct HitSummary {
 }  // namespace
 
 DetectorEmulator::DetectorEmulator(DetectorConfig config)
-    : config_(std::move(config)), fp_rng_(mixSeed(config_.seed ^ kFpStreamTag)),
+    : config_(std::move(config)),
+      fp_rng_(mixSeed(config_.seed ^ kFpStreamTag)),
       phantoms_(mixSeed(config_.seed ^ kPhantomStreamTag)),
       fp_pedestrian_rng_(mixSeed(config_.seed ^ kPedestrianFpStreamTag)),
       fp_cyclist_rng_(mixSeed(config_.seed ^ kCyclistFpStreamTag)) {}
 
 bool DetectorEmulator::inForcedGap(int object_id, int frame_index) const {
-  return std::any_of(config_.forced_gaps.begin(), config_.forced_gaps.end(),
-                     [&](const ForcedGap& g) { return sim::inForcedGap(g, object_id, frame_index); });
+  return std::any_of(
+      config_.forced_gaps.begin(), config_.forced_gaps.end(),
+      [&](const ForcedGap& g) { return sim::inForcedGap(g, object_id, frame_index); });
 }
 
 DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int frame_index,
@@ -62,7 +65,8 @@ DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int fra
     // First sight: every latent from its stationary distribution, so the first frame already has
     // the marginal statistics of any later one.
     ObjectState st;
-    st.rng.seed(mixSeed(config_.seed ^ mixSeed(static_cast<std::uint64_t>(static_cast<std::int64_t>(object_id)))));
+    st.rng.seed(mixSeed(config_.seed ^
+                        mixSeed(static_cast<std::uint64_t>(static_cast<std::int64_t>(object_id)))));
     st.last_frame = frame_index;
     st.detect_latent = n01(st.rng);
     for (double& z : st.center_latent) z = n01(st.rng);
@@ -82,10 +86,12 @@ DetectorEmulator::ObjectState& DetectorEmulator::stateFor(int object_id, int fra
   arStep(st.yaw_latent, p.yaw_error_corr, dt, n01(st.rng));
   arStep(st.score_latent, p.score_noise_corr, dt, n01(st.rng));
   st.random_miss_off =
-      markovStep(st.random_miss_off, onOffMarkov(config_.random_miss_rate, config_.random_miss_mean_run_frames),
+      markovStep(st.random_miss_off,
+                 onOffMarkov(config_.random_miss_rate, config_.random_miss_mean_run_frames),
                  config_.random_miss_rate, dt, st.rng);
-  st.yaw_flipped = markovStep(st.yaw_flipped, onOffMarkov(p.yaw_flip_rate, p.yaw_flip_mean_run_frames),
-                              p.yaw_flip_rate, dt, st.rng);
+  st.yaw_flipped =
+      markovStep(st.yaw_flipped, onOffMarkov(p.yaw_flip_rate, p.yaw_flip_mean_run_frames),
+                 p.yaw_flip_rate, dt, st.rng);
   return st;
 }
 
@@ -97,10 +103,12 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
   // Where each object was actually hit (sensor frame): the visible faces, for the occlusion bias.
   // Only needed when some object is occluded enough to be pulled.
   std::unordered_map<int, HitSummary> hits;
-  const bool any_pull = std::any_of(gt.objects.begin(), gt.objects.end(), [&](const GroundTruthObject& o) {
-    const DetectorProfile& p = config_.profileFor(o.cls);
-    return o.visible_fraction < p.occlusion_bias_below_visible && p.occlusion_bias_fraction > 0.0;
-  });
+  const bool any_pull =
+      std::any_of(gt.objects.begin(), gt.objects.end(), [&](const GroundTruthObject& o) {
+        const DetectorProfile& p = config_.profileFor(o.cls);
+        return o.visible_fraction < p.occlusion_bias_below_visible &&
+               p.occlusion_bias_fraction > 0.0;
+      });
   if (any_pull && gt.point_hit_id.size() == frame.points.size()) {
     for (std::size_t i = 0; i < frame.points.size(); ++i) {
       if (gt.point_hit_id[i] < 0) continue;
@@ -130,12 +138,14 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
     if (!seen || st.random_miss_off || inForcedGap(obj.id, gt.index)) continue;
 
     // Centre error in ray coordinates (docs/simulation.md): larger along the ray than across it.
-    const Eigen::Vector2d ray =
-        range_m > 1e-6 ? Eigen::Vector2d(gt_box.center_m.head<2>() / range_m) : Eigen::Vector2d::UnitX();
+    const Eigen::Vector2d ray = range_m > 1e-6
+                                    ? Eigen::Vector2d(gt_box.center_m.head<2>() / range_m)
+                                    : Eigen::Vector2d::UnitX();
     const Eigen::Vector2d across(-ray.y(), ray.x());
     const CenterSigmas cs = centerSigmas(p, range_m, vf);
     Box3 box = gt_box;
-    box.center_m.head<2>() += cs.along_m * st.center_latent[0] * ray + cs.across_m * st.center_latent[1] * across;
+    box.center_m.head<2>() +=
+        cs.along_m * st.center_latent[0] * ray + cs.across_m * st.center_latent[1] * across;
     box.center_m.z() += cs.z_m * st.center_latent[2];
 
     // Heavily occluded: pulled toward the faces the sensor saw (centroid of the object's returns,
@@ -149,17 +159,20 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
         target = (h->second.sum / h->second.count).head<2>();
       } else {
         const double rel = gt_box.yaw_rad - std::atan2(ray.y(), ray.x());
-        const double half_depth =
-            0.5 * (gt_box.length_m * std::abs(std::cos(rel)) + gt_box.width_m * std::abs(std::sin(rel)));
+        const double half_depth = 0.5 * (gt_box.length_m * std::abs(std::cos(rel)) +
+                                         gt_box.width_m * std::abs(std::sin(rel)));
         target = gt_box.center_m.head<2>() - 0.5 * half_depth * ray;
       }
       box.center_m.head<2>() += pull * (target - gt_box.center_m.head<2>());
     }
 
-    const SizeSigmas ss = sizeSigmas(p, range_m, vf, gt_box.length_m, gt_box.width_m, gt_box.height_m);
-    box.length_m = std::max(0.3 * gt_box.length_m, gt_box.length_m + ss.length_m * st.size_latent[0]);
+    const SizeSigmas ss =
+        sizeSigmas(p, range_m, vf, gt_box.length_m, gt_box.width_m, gt_box.height_m);
+    box.length_m =
+        std::max(0.3 * gt_box.length_m, gt_box.length_m + ss.length_m * st.size_latent[0]);
     box.width_m = std::max(0.3 * gt_box.width_m, gt_box.width_m + ss.width_m * st.size_latent[1]);
-    box.height_m = std::max(0.3 * gt_box.height_m, gt_box.height_m + ss.height_m * st.size_latent[2]);
+    box.height_m =
+        std::max(0.3 * gt_box.height_m, gt_box.height_m + ss.height_m * st.size_latent[2]);
     box.yaw_rad = wrapAngle(gt_box.yaw_rad + yawSigma(p, range_m, vf) * st.yaw_latent +
                             (st.yaw_flipped ? kPi : 0.0));
 
@@ -189,7 +202,8 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
   // Car false positives from the main profile, then each per-class detector's own, from their own
   // streams (a config without per-class profiles draws exactly what it drew before classes).
   auto addFalsePositives = [&](const DetectorProfile& p, ObjectClass cls, std::mt19937_64& rng) {
-    for (Detection& fp : detail::drawFalsePositives(config_, p, cls, frame, gt, boxes_sensor, rng)) {
+    for (Detection& fp :
+         detail::drawFalsePositives(config_, p, cls, frame, gt, boxes_sensor, rng)) {
       out.push_back(fp);
       last_source_ids_.push_back(-1);
     }

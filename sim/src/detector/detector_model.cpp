@@ -51,7 +51,8 @@ SizeSigmas sizeSigmas(const DetectorProfile& p, double range_m, double visible_f
                       double length_m, double width_m, double height_m) {
   const double g = occlusionGain(p, visible_fraction);
   SizeSigmas s;
-  s.length_m = g * sizeScale(length_m, kRefLength) * (p.length_sigma_m + p.length_sigma_per_m * range_m);
+  s.length_m =
+      g * sizeScale(length_m, kRefLength) * (p.length_sigma_m + p.length_sigma_per_m * range_m);
   s.width_m = g * sizeScale(width_m, kRefWidth) * p.width_sigma_m;
   s.height_m = g * sizeScale(height_m, kRefHeight) * p.height_sigma_m;
   return s;

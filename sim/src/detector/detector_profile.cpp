@@ -32,27 +32,27 @@ DetectorProfile pointrcnnProfile() {
   p.points_at_half_recall = 8.0;
   p.center_sigma_across_m = 0.055;  // M: fit of the across-ray sigmas above
   p.center_sigma_across_per_m = 0.0011;
-  p.center_sigma_along_m = 0.04;    // M: fit of the along-ray sigmas above
+  p.center_sigma_along_m = 0.04;  // M: fit of the along-ray sigmas above
   p.center_sigma_along_per_m = 0.0042;
-  p.center_sigma_z_m = 0.055;       // M: 0.064 .. 0.113 m
+  p.center_sigma_z_m = 0.055;  // M: 0.064 .. 0.113 m
   p.center_sigma_z_per_m = 0.001;
-  p.length_sigma_m = 0.19;          // M: 0.22 .. 0.38 m
+  p.length_sigma_m = 0.19;  // M: 0.22 .. 0.38 m
   p.length_sigma_per_m = 0.003;
-  p.width_sigma_m = 0.10;           // M: 0.10 m at every range
-  p.height_sigma_m = 0.075;         // M: 0.073 .. 0.114 m
-  p.yaw_sigma_rad = 0.015;          // M: 0.021 .. 0.054 rad
+  p.width_sigma_m = 0.10;    // M: 0.10 m at every range
+  p.height_sigma_m = 0.075;  // M: 0.073 .. 0.114 m
+  p.yaw_sigma_rad = 0.015;   // M: 0.021 .. 0.054 rad
   p.yaw_sigma_per_m = 0.0007;
-  p.yaw_flip_rate = 0.018;          // M
-  p.center_error_corr = 0.7;        // M
-  p.score_offset = 2.7;             // with gain and noise: TP raw 5/50/95 % 2.4/8.5/13.3 and
-  p.score_iou_gain = 8.0;           // Spearman 0.61 on the synthetic stream (M: 2.4/8.9/13.3,
-  p.score_noise_sigma = 1.1;        // 0.63)
-  p.score_floor = -2.045;           // M: raw floor -0.85 = 2 s + 3.24
+  p.yaw_flip_rate = 0.018;    // M
+  p.center_error_corr = 0.7;  // M
+  p.score_offset = 2.7;       // with gain and noise: TP raw 5/50/95 % 2.4/8.5/13.3 and
+  p.score_iou_gain = 8.0;     // Spearman 0.61 on the synthetic stream (M: 2.4/8.9/13.3,
+  p.score_noise_sigma = 1.1;  // 0.63)
+  p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
-  p.raw_score_scale = 2.0;          // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
-  p.raw_score_offset = 3.240738;    // AB3DMOT operating point
-  p.fp_rate_per_frame = 2.8;        // M (camera field of view only)
-  p.fp_score_mean_excess = 0.915;   // M: 1.83 raw / scale 2
+  p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
+  p.raw_score_offset = 3.240738;   // AB3DMOT operating point
+  p.fp_rate_per_frame = 2.8;       // M (camera field of view only)
+  p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
   // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",
   // jitter = "from median step", score = chained mean excess and sd within, raw / scale 2.
@@ -67,7 +67,7 @@ DetectorProfile secondProfile() {
   p.name = "second";
   p.recall_max = 0.93;
   p.points_at_half_recall = 10.0;
-  p.center_sigma_across_m = 0.06;   // PointRCNN measurement x 1.1 (assumption)
+  p.center_sigma_across_m = 0.06;  // PointRCNN measurement x 1.1 (assumption)
   p.center_sigma_across_per_m = 0.0012;
   p.center_sigma_along_m = 0.045;
   p.center_sigma_along_per_m = 0.0046;
@@ -79,13 +79,13 @@ DetectorProfile secondProfile() {
   p.height_sigma_m = 0.08;
   p.yaw_sigma_rad = 0.017;
   p.yaw_sigma_per_m = 0.0008;
-  p.yaw_flip_rate = 0.03;           // single-stage, coarser direction classifier (assumption)
+  p.yaw_flip_rate = 0.03;  // single-stage, coarser direction classifier (assumption)
   p.score_offset = 1.8;
-  p.score_iou_gain = 5.5;           // classification-only score: flatter quality relation than
-  p.score_noise_sigma = 1.1;        // the IoU-guided heads of PV-RCNN / PointRCNN (assumption)
+  p.score_iou_gain = 5.5;     // classification-only score: flatter quality relation than
+  p.score_noise_sigma = 1.1;  // the IoU-guided heads of PV-RCNN / PointRCNN (assumption)
   p.raw_score_scale = 0.8;
   p.raw_score_offset = -0.2;
-  p.score_floor = -2.496;           // sigmoid(0.8 s - 0.2) = 0.1 (OpenPCDet SCORE_THRESH)
+  p.score_floor = -2.496;  // sigmoid(0.8 s - 0.2) = 0.1 (OpenPCDet SCORE_THRESH)
   p.fp_rate_per_frame = 2.5;
   p.fp_score_mean_excess = 1.1;
   return p;

@@ -33,15 +33,18 @@ double median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
   const double hi = values[mid];
   if (values.size() % 2 == 1) return hi;
-  const double lo = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  const double lo =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
   return 0.5 * (lo + hi);
 }
 
 double spearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = std::min(x.size(), y.size());
   if (n < 2) return 0.0;
-  const std::vector<double> rx = averageRanks(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)));
-  const std::vector<double> ry = averageRanks(std::vector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n)));
+  const std::vector<double> rx =
+      averageRanks(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)));
+  const std::vector<double> ry =
+      averageRanks(std::vector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n)));
   const double mean = 0.5 * static_cast<double>(n - 1);
   double sxy = 0.0, sxx = 0.0, syy = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -54,7 +57,8 @@ double spearmanCorrelation(const std::vector<double>& x, const std::vector<doubl
 
 DetectorStatsAccumulator::DetectorStatsAccumulator(DetectorStatsConfig config) : config_(config) {}
 
-void DetectorStatsAccumulator::add(const std::vector<Detection>& detections, const GroundTruthFrame& gt) {
+void DetectorStatsAccumulator::add(const std::vector<Detection>& detections,
+                                   const GroundTruthFrame& gt) {
   ++counts_.frames;
   const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
   std::vector<Box3> gt_boxes;
@@ -103,21 +107,24 @@ DetectorStats DetectorStatsAccumulator::result() const {
   s.precision = dets > 0 ? static_cast<double>(s.true_positives) / dets : 0.0;
   s.fp_per_frame = s.frames > 0 ? static_cast<double>(s.false_positives) / s.frames : 0.0;
   s.spearman_conf_iou = spearmanCorrelation(tp_confidence_, tp_iou_);
-  s.mean_tp_iou = tp_iou_.empty() ? 0.0
-                                  : std::accumulate(tp_iou_.begin(), tp_iou_.end(), 0.0) / tp_iou_.size();
+  s.mean_tp_iou =
+      tp_iou_.empty() ? 0.0 : std::accumulate(tp_iou_.begin(), tp_iou_.end(), 0.0) / tp_iou_.size();
   s.median_tp_confidence = median(tp_confidence_);
   s.median_fp_confidence = median(fp_confidence_);
   return s;
 }
 
-std::string formatDetectorStatsTable(const std::vector<std::pair<std::string, DetectorStats>>& rows) {
+std::string formatDetectorStatsTable(
+    const std::vector<std::pair<std::string, DetectorStats>>& rows) {
   std::string out =
-      "| profile | frames | recall | precision | FP/frame | Spearman(conf, IoU) | mean TP IoU | median conf TP / FP |\n"
+      "| profile | frames | recall | precision | FP/frame | Spearman(conf, IoU) | mean TP IoU | "
+      "median conf TP / FP |\n"
       "|---|---|---|---|---|---|---|---|\n";
   char line[256];
   for (const auto& [label, s] : rows) {
-    std::snprintf(line, sizeof(line), "| %s | %d | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f / %.2f |\n",
-                  label.c_str(), s.frames, s.recall, s.precision, s.fp_per_frame, s.spearman_conf_iou,
+    std::snprintf(line, sizeof(line),
+                  "| %s | %d | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f / %.2f |\n", label.c_str(),
+                  s.frames, s.recall, s.precision, s.fp_per_frame, s.spearman_conf_iou,
                   s.mean_tp_iou, s.median_tp_confidence, s.median_fp_confidence);
     out += line;
   }

@@ -101,8 +101,8 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     const double u_a = u01(rng);
     const double u_b = u01(rng);
     if (!clutter.empty() && u_place < p.fp_on_clutter_fraction) {
-      const std::size_t i = clutter[std::min(clutter.size() - 1,
-                                             static_cast<std::size_t>(u_pick * clutter.size()))];
+      const std::size_t i =
+          clutter[std::min(clutter.size() - 1, static_cast<std::size_t>(u_pick * clutter.size()))];
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       const std::int32_t id = gt.point_hit_id[i];
       if (id >= 0) {

@@ -53,9 +53,9 @@ struct PersistentFalsePositives::Clutter {
 
 PersistentFalsePositives::PersistentFalsePositives(std::uint64_t seed) : rng_(seed) {}
 
-void PersistentFalsePositives::birth(ObjectClass cls,
-                                     const PersistentFpClass& params, const Clutter& clutter,
-                                     const Frame& frame, const GroundTruthFrame& gt, double ground_z) {
+void PersistentFalsePositives::birth(ObjectClass cls, const PersistentFpClass& params,
+                                     const Clutter& clutter, const Frame& frame,
+                                     const GroundTruthFrame& gt, double ground_z) {
   std::uniform_real_distribution<double> u01;
   std::normal_distribution<double> n01;
   std::exponential_distribution<double> level(1.0 / params.score_mean_excess);
@@ -63,7 +63,8 @@ void PersistentFalsePositives::birth(ObjectClass cls,
   const double u_pick = u01(rng_), u_a = u01(rng_), u_b = u01(rng_);
   const double n_size[3] = {n01(rng_), n01(rng_), n01(rng_)};
   const bool long_mode = u01(rng_) < params.long_lifetime_fraction;
-  const double mean = long_mode ? params.long_mean_lifetime_frames : params.short_mean_lifetime_frames;
+  const double mean =
+      long_mode ? params.long_mean_lifetime_frames : params.short_mean_lifetime_frames;
   std::geometric_distribution<int> extra(1.0 / (1.0 + mean - params.min_lifetime_frames));
   Phantom ph;
   ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(rng_);
@@ -77,7 +78,8 @@ void PersistentFalsePositives::birth(ObjectClass cls,
   const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
   ph.anchor_world = gt.T_world_ego * q;
   Box3 b = classSize(cls, n_size);
-  const GroundTruthObject* parked = isWall(ph.anchor_object) ? nullptr : findObject(gt, ph.anchor_object);
+  const GroundTruthObject* parked =
+      isWall(ph.anchor_object) ? nullptr : findObject(gt, ph.anchor_object);
   if (parked != nullptr) {
     detail::placeBesideParked(parked->box_world, u_a, u_b, b);  // as the i.i.d. clutter does
   } else {
@@ -94,7 +96,8 @@ void PersistentFalsePositives::birth(ObjectClass cls,
 }
 
 bool PersistentFalsePositives::anchorInView(const Phantom& ph, const DetectorConfig& config,
-                                            const Clutter& clutter, const GroundTruthFrame& gt) const {
+                                            const Clutter& clutter,
+                                            const GroundTruthFrame& gt) const {
   const PersistentFpParams& p = config.profile.persistent_fp;
   if (!isWall(ph.anchor_object)) {
     const GroundTruthObject* o = findObject(gt, ph.anchor_object);
@@ -139,7 +142,9 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
   const Clutter clutter = collectClutter(p, frame, gt);
   const double ground_z = detail::groundZ(frame, gt, config.ground_z_sensor_m);
   const std::pair<ObjectClass, const PersistentFpClass*> classes[] = {
-      {ObjectClass::kCar, &pfp.car}, {ObjectClass::kPedestrian, &pfp.pedestrian}, {ObjectClass::kCyclist, &pfp.cyclist}};
+      {ObjectClass::kCar, &pfp.car},
+      {ObjectClass::kPedestrian, &pfp.pedestrian},
+      {ObjectClass::kCyclist, &pfp.cyclist}};
   for (const auto& [cls, params] : classes) {
     if (params->birth_rate_per_frame <= 0.0) continue;
     std::poisson_distribution<int> births(params->birth_rate_per_frame);
@@ -150,8 +155,9 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
   const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
   std::normal_distribution<double> n01;
   for (Phantom& ph : live_) {
-    const PersistentFpClass& params =
-        ph.cls == ObjectClass::kPedestrian ? pfp.pedestrian : ph.cls == ObjectClass::kCyclist ? pfp.cyclist : pfp.car;
+    const PersistentFpClass& params = ph.cls == ObjectClass::kPedestrian ? pfp.pedestrian
+                                      : ph.cls == ObjectClass::kCyclist  ? pfp.cyclist
+                                                                         : pfp.car;
     const double jx = n01(rng_), jy = n01(rng_), js = n01(rng_);
     Box3 b = ph.box_world;
     b.center_m.x() += params.jitter_sigma_m * jx;
@@ -170,7 +176,8 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     out.push_back(d);
     phantom_ids.push_back(ph.id);
   }
-  live_.erase(std::remove_if(live_.begin(), live_.end(), [](const Phantom& ph) { return ph.frames_left <= 0; }),
+  live_.erase(std::remove_if(live_.begin(), live_.end(),
+                             [](const Phantom& ph) { return ph.frames_left <= 0; }),
               live_.end());
 }
 

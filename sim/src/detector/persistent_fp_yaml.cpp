@@ -60,15 +60,18 @@ void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string&
   }
 }
 
-void validateClass(const PersistentFpClass& c, const std::string& where, const std::string& prefix) {
+void validateClass(const PersistentFpClass& c, const std::string& where,
+                   const std::string& prefix) {
   if (c.birth_rate_per_frame < 0.0) fail(where, prefix + ".birth_rate_per_frame", "must be >= 0");
   if (c.min_lifetime_frames < 1.0 || c.min_lifetime_frames != std::floor(c.min_lifetime_frames)) {
     fail(where, prefix + ".min_lifetime_frames", "must be a whole number >= 1");
   }
-  for (const auto& [key, mean] : {std::make_pair("short_mean_lifetime_frames", c.short_mean_lifetime_frames),
-                                   std::make_pair("long_mean_lifetime_frames", c.long_mean_lifetime_frames)}) {
+  for (const auto& [key, mean] :
+       {std::make_pair("short_mean_lifetime_frames", c.short_mean_lifetime_frames),
+        std::make_pair("long_mean_lifetime_frames", c.long_mean_lifetime_frames)}) {
     if (mean < c.min_lifetime_frames) {
-      fail(where, prefix + "." + key, "must be >= min_lifetime_frames (" + std::to_string(c.min_lifetime_frames) + ")");
+      fail(where, prefix + "." + key,
+           "must be >= min_lifetime_frames (" + std::to_string(c.min_lifetime_frames) + ")");
     }
   }
   if (c.long_lifetime_fraction < 0.0 || c.long_lifetime_fraction > 1.0) {
@@ -106,13 +109,18 @@ void applyPersistentFpYaml(const YAML::Node& node, DetectorConfig& cfg, const st
       p.anchor_radius_m = number(kv.second, where, dotted);
     } else if (key == "anchor_min_points") {
       const double v = number(kv.second, where, dotted);
-      if (v != std::floor(v) || v < 1.0 || v > 1e6) fail(where, dotted, "must be a whole number >= 1");
+      if (v != std::floor(v) || v < 1.0 || v > 1e6)
+        fail(where, dotted, "must be a whole number >= 1");
       p.anchor_min_points = static_cast<int>(v);
     } else if (key == "car" || key == "pedestrian" || key == "cyclist") {
-      applyClass(kv.second, key == "car" ? p.car : key == "pedestrian" ? p.pedestrian : p.cyclist,
+      applyClass(kv.second,
+                 key == "car"          ? p.car
+                 : key == "pedestrian" ? p.pedestrian
+                                       : p.cyclist,
                  where, dotted);
     } else {
-      fail(where, dotted, "unknown key (enabled, anchor_radius_m, anchor_min_points, car, pedestrian, cyclist)");
+      fail(where, dotted,
+           "unknown key (enabled, anchor_radius_m, anchor_min_points, car, pedestrian, cyclist)");
     }
   }
   validatePersistentFp(p, where);

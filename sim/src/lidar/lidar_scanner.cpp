@@ -90,8 +90,8 @@ void fillPacket(RTCRayHit16& rh, int* valid, int r0, int R, const Eigen::Matrix3
     const int r = r0 + i;
     valid[i] = r < R ? -1 : 0;
     const auto rr = static_cast<std::size_t>(std::min(r, R - 1));
-    const Eigen::Vector3f d = R_c * Eigen::Vector3f(cos_el[rr] * cos_az, cos_el[rr] * sin_az,
-                                                    sin_el[rr]);
+    const Eigen::Vector3f d =
+        R_c * Eigen::Vector3f(cos_el[rr] * cos_az, cos_el[rr] * sin_az, sin_el[rr]);
     rh.ray.org_x[i] = o.x();
     rh.ray.org_y[i] = o.y();
     rh.ray.org_z[i] = o.z();
@@ -186,13 +186,13 @@ int LidarScanner::castColumn(const Scene& scene, const std::vector<ObjectNormalF
       const float range = rh.ray.tfar[i];
       out.ray_hit[k] = code;
       out.ray_range_m[k] = range;
-      const float intensity = returnIntensity(rh, i, code, m.objectIndex(rh.hit.instID[0][i]),
-                                              frames, range, config_);
+      const float intensity =
+          returnIntensity(rh, i, code, m.objectIndex(rh.hit.instID[0][i]), frames, range, config_);
       const double noisy = range + config_.range_noise_sigma_m * hashGaussian(seed, k);
       double p_drop = config_.dropout_probability;
       if (intensity < config_.weak_intensity_limit)
-        p_drop += config_.weak_dropout_probability *
-                  (1.0 - intensity / config_.weak_intensity_limit);
+        p_drop +=
+            config_.weak_dropout_probability * (1.0 - intensity / config_.weak_intensity_limit);
       if (noisy < config_.min_range_m || hashUniform(seed, k, 3) < p_drop) continue;
       const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
       const Eigen::Vector3d p_world = T_c.translation() + noisy * d.cast<double>();
@@ -223,8 +223,8 @@ void LidarScanner::compactReturns(const std::vector<int>& kept_in_column, ScanRe
       std::size_t j = first[static_cast<std::size_t>(c)];
       const auto time = static_cast<float>(columnTime_s(c));
       for (int r = 0; r < R; ++r) {
-        const std::size_t k = static_cast<std::size_t>(c) * static_cast<std::size_t>(R) +
-                              static_cast<std::size_t>(r);
+        const std::size_t k =
+            static_cast<std::size_t>(c) * static_cast<std::size_t>(R) + static_cast<std::size_t>(r);
         if (!out.ray_kept[k]) continue;
         pc.xyz_m[j] = out.ray_point[k];
         pc.intensity[j] = out.ray_intensity[k];

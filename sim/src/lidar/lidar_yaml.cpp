@@ -27,13 +27,24 @@ LidarConfig parseLidarNode(const YAML::Node& node, const std::string& context) {
     return config;
   }
   if (!node.IsMap()) throw std::invalid_argument(context + ": expected a preset name or a map");
-  LidarConfig c = node["preset"] ? loadLidarPreset(read<std::string>(node, "preset", context))
-                                 : hdl64eConfig();
-  static const std::set<std::string> kKeys = {
-      "preset", "name", "elevation_deg", "azimuth_steps", "rotation_rate_hz", "min_range_m",
-      "max_range_m", "range_noise_sigma_m", "dropout_probability", "weak_dropout_probability",
-      "weak_intensity_limit", "atmosphere_attenuation_per_m", "mount_height_m", "mount_forward_m",
-      "motion_compensated", "source"};
+  LidarConfig c =
+      node["preset"] ? loadLidarPreset(read<std::string>(node, "preset", context)) : hdl64eConfig();
+  static const std::set<std::string> kKeys = {"preset",
+                                              "name",
+                                              "elevation_deg",
+                                              "azimuth_steps",
+                                              "rotation_rate_hz",
+                                              "min_range_m",
+                                              "max_range_m",
+                                              "range_noise_sigma_m",
+                                              "dropout_probability",
+                                              "weak_dropout_probability",
+                                              "weak_intensity_limit",
+                                              "atmosphere_attenuation_per_m",
+                                              "mount_height_m",
+                                              "mount_forward_m",
+                                              "motion_compensated",
+                                              "source"};
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();
     if (!kKeys.count(key)) throw std::invalid_argument(context + "." + key + ": unknown key");
@@ -42,7 +53,8 @@ LidarConfig parseLidarNode(const YAML::Node& node, const std::string& context) {
     if (node[key]) field = read<double>(node, key, context);
   };
   if (node["name"]) c.name = read<std::string>(node, "name", context);
-  if (node["elevation_deg"]) c.elevation_deg = read<std::vector<double>>(node, "elevation_deg", context);
+  if (node["elevation_deg"])
+    c.elevation_deg = read<std::vector<double>>(node, "elevation_deg", context);
   if (node["azimuth_steps"]) c.azimuth_steps = read<int>(node, "azimuth_steps", context);
   num("rotation_rate_hz", c.rotation_rate_hz);
   num("min_range_m", c.min_range_m);
@@ -54,7 +66,8 @@ LidarConfig parseLidarNode(const YAML::Node& node, const std::string& context) {
   num("atmosphere_attenuation_per_m", c.atmosphere_attenuation_per_m);
   num("mount_height_m", c.mount_height_m);
   num("mount_forward_m", c.mount_forward_m);
-  if (node["motion_compensated"]) c.motion_compensated = read<bool>(node, "motion_compensated", context);
+  if (node["motion_compensated"])
+    c.motion_compensated = read<bool>(node, "motion_compensated", context);
   validateLidarConfig(c, context);
   return c;
 }

@@ -25,8 +25,9 @@ inline double hashUniform(std::uint64_t seed, std::uint64_t ray, std::uint64_t s
 /// Box-Muller, which matters at ~10^5 returns per scan.
 inline double hashGaussian(std::uint64_t seed, std::uint64_t ray) {
   const std::uint64_t h = splitmix64(splitmix64(seed ^ 0x5851F42D4C957F2Dull) + ray);
-  const double sum = static_cast<double>((h & 0xFFFF) + ((h >> 16) & 0xFFFF) + ((h >> 32) & 0xFFFF) +
-                                         (h >> 48)) + 2.0;  // four (k + 0.5), k in [0, 65535]
+  const double sum =
+      static_cast<double>((h & 0xFFFF) + ((h >> 16) & 0xFFFF) + ((h >> 32) & 0xFFFF) + (h >> 48)) +
+      2.0;                                            // four (k + 0.5), k in [0, 65535]
   return (sum / 65536.0 - 2.0) * 1.7320508075688772;  // (sum of 4 U - 2) / sqrt(4 / 12)
 }
 

@@ -16,9 +16,8 @@ using Tri = std::array<unsigned, 3>;
 unsigned addMesh(RTCDevice device, RTCScene scene, const std::vector<Eigen::Vector3f>& vertices,
                  const std::vector<Tri>& triangles) {
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                        vertices.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles.size()));
   for (std::size_t i = 0; i < vertices.size(); ++i)
@@ -62,11 +61,21 @@ void throwOnEmbreeError(RTCDevice device, const char* what) {
 }
 
 InstanceTransform unitBoxTransform(const Box3& b) {
-  const float c = static_cast<float>(std::cos(b.yaw_rad)), s = static_cast<float>(std::sin(b.yaw_rad));
+  const float c = static_cast<float>(std::cos(b.yaw_rad)),
+              s = static_cast<float>(std::sin(b.yaw_rad));
   const auto L = static_cast<float>(b.length_m), W = static_cast<float>(b.width_m),
              H = static_cast<float>(b.height_m);
-  return {c * L,  s * L,  0.0f, -s * W, c * W, 0.0f, 0.0f, 0.0f, H,
-          static_cast<float>(b.center_m.x()), static_cast<float>(b.center_m.y()),
+  return {c * L,
+          s * L,
+          0.0f,
+          -s * W,
+          c * W,
+          0.0f,
+          0.0f,
+          0.0f,
+          H,
+          static_cast<float>(b.center_m.x()),
+          static_cast<float>(b.center_m.y()),
           static_cast<float>(b.center_m.z())};
 }
 
@@ -90,10 +99,10 @@ Scene::Scene(const StaticWorld& world) : impl_(std::make_unique<Impl>()) {
 
   const auto g0 = world.ground_min_m.cast<float>(), g1 = world.ground_max_m.cast<float>();
   const auto gz = static_cast<float>(world.ground_z_m);
-  const unsigned ground = addMesh(m.device, m.static_scene,
-                                  {{g0.x(), g0.y(), gz}, {g1.x(), g0.y(), gz},
-                                   {g1.x(), g1.y(), gz}, {g0.x(), g1.y(), gz}},
-                                  {Tri{0, 1, 2}, Tri{0, 2, 3}});
+  const unsigned ground = addMesh(
+      m.device, m.static_scene,
+      {{g0.x(), g0.y(), gz}, {g1.x(), g0.y(), gz}, {g1.x(), g1.y(), gz}, {g0.x(), g1.y(), gz}},
+      {Tri{0, 1, 2}, Tri{0, 2, 3}});
   std::vector<std::pair<unsigned, std::int32_t>> codes{{ground, kHitGround}};
 
   std::vector<Eigen::Vector3f> bv;
@@ -105,7 +114,8 @@ Scene::Scene(const StaticWorld& world) : impl_(std::make_unique<Impl>()) {
       const auto& p = b.footprint_m[i];
       const auto& q = b.footprint_m[(i + 1) % n];
       const auto base = static_cast<unsigned>(bv.size());
-      const auto z0 = static_cast<float>(b.base_z_m), z1 = static_cast<float>(b.base_z_m + b.height_m);
+      const auto z0 = static_cast<float>(b.base_z_m),
+                 z1 = static_cast<float>(b.base_z_m + b.height_m);
       bv.emplace_back(float(p.x()), float(p.y()), z0);
       bv.emplace_back(float(q.x()), float(q.y()), z0);
       bv.emplace_back(float(q.x()), float(q.y()), z1);

@@ -78,8 +78,8 @@ std::vector<ObjectVisibility> computeVisibility(const Scene& scene, const LidarS
     const Affine M1 = toAffine(unitBoxTransform(obj.box_end_world));
     // Bounding sphere of the box swept over the sweep.
     const Eigen::Vector3d centre = 0.5 * (M0.col(3) + M1.col(3));
-    const double radius = 0.5 * (M1.col(3) - M0.col(3)).norm() +
-                          0.5 * obj.box_start_world.size_m().norm() + 0.05;
+    const double radius =
+        0.5 * (M1.col(3) - M0.col(3)).norm() + 0.5 * obj.box_start_world.size_m().norm() + 0.05;
     ObjectVisibility& v = result[i];
     // Columns whose azimuth can see the sphere: between its azimuths at sweep start and end, plus
     // its angular half-width (all columns when the sensor is inside or the arc is wide).
@@ -122,8 +122,8 @@ std::vector<ObjectVisibility> computeVisibility(const Scene& scene, const LidarS
       const Eigen::Matrix3d Ainv = Ms.leftCols<3>().inverse();
       const Eigen::Vector3d o = T_c.translation(), o_box = Ainv * (o - Ms.col(3));
       for (int r = ring_lo; r <= ring_hi; ++r) {
-        const std::size_t k = static_cast<std::size_t>(c) * static_cast<std::size_t>(R) +
-                              static_cast<std::size_t>(r);
+        const std::size_t k =
+            static_cast<std::size_t>(c) * static_cast<std::size_t>(R) + static_cast<std::size_t>(r);
         const std::int32_t hit = scan.ray_hit[k];
         if (hit == obj.id) {
           ++v.rays_hit;

@@ -27,7 +27,9 @@ std::vector<Building> blockBuildings(const NetInfo& net, const BlockBuildings& p
   };
 
   // Runs of built cells per row, merged with identical runs of the rows above into rectangles.
-  struct Open { int y0; };
+  struct Open {
+    int y0;
+  };
   std::map<std::pair<int, int>, Open> open;  // (x0, x1) -> first row
   std::vector<std::array<int, 4>> rects;     // x0, x1, y0, y1 (cells, half-open)
   for (int iy = 0; iy <= ny; ++iy) {
@@ -35,7 +37,10 @@ std::vector<Building> blockBuildings(const NetInfo& net, const BlockBuildings& p
     if (iy < ny) {
       int ix = 0;
       while (ix < nx) {
-        if (!built(ix, iy)) { ++ix; continue; }
+        if (!built(ix, iy)) {
+          ++ix;
+          continue;
+        }
         const int x0 = ix;
         while (ix < nx && built(ix, iy)) ++ix;
         const auto key = std::make_pair(x0, ix);

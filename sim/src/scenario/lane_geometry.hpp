@@ -8,7 +8,8 @@
 
 namespace slammot::sim {
 
-inline double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+inline double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -20,7 +21,8 @@ inline double laneClearance(const Eigen::Vector2d& p, const NetInfo& net) {
   double best = 1e300;
   for (const LaneShape& lane : net.lanes)
     for (std::size_t i = 0; i + 1 < lane.points_m.size(); ++i)
-      best = std::min(best, segmentDistance(p, lane.points_m[i], lane.points_m[i + 1]) - 0.5 * lane.width_m);
+      best = std::min(
+          best, segmentDistance(p, lane.points_m[i], lane.points_m[i + 1]) - 0.5 * lane.width_m);
   return best;
 }
 

@@ -7,10 +7,10 @@
 
 #include "../lidar/lidar_yaml.hpp"
 #include "block_buildings.hpp"
-#include "street_furniture.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/scenario/scenario_file.hpp"
 #include "sim/scenario/text_file.hpp"
+#include "street_furniture.hpp"
 #include "sumo_xml.hpp"
 #include "yaml_keys.hpp"
 
@@ -74,7 +74,8 @@ Eigen::Vector2d vec2(const YAML::Node& node, const std::string& key, const Ctx& 
 
 /// A placed box: position [x, y] (bottom centre), size [l, w, h], yaw_deg (ENU, CCW from east),
 /// z_m (base height, default ground).
-Box3 placedBox(const YAML::Node& node, const Ctx& ctx, double ground_z, std::set<std::string> keys) {
+Box3 placedBox(const YAML::Node& node, const Ctx& ctx, double ground_z,
+               std::set<std::string> keys) {
   keys.insert({"position", "size", "yaw_deg", "z_m"});
   checkKeys(node, ctx, keys);
   const Eigen::Vector2d xy = vec2(node, "position", ctx);
@@ -90,8 +91,8 @@ Box3 placedBox(const YAML::Node& node, const Ctx& ctx, double ground_z, std::set
   return b;
 }
 
-void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
-                   const NetInfo& net, Scenario& s) {
+void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, const NetInfo& net,
+                   Scenario& s) {
   checkKeys(node, ctx, {"polygons", "from_blocks", "list"});
   if (const auto poly = node["polygons"]) {
     const Ctx pc = ctx / "polygons";
@@ -113,8 +114,9 @@ void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
     BlockBuildings& p = s.block_buildings;
     p.enabled = true;
     if (!blocks.IsScalar() || blocks.as<std::string>() != "true") {
-      checkKeys(blocks, bc, {"setback_m", "min_height_m", "max_height_m", "cell_m", "min_area_m2",
-                             "lot_length_m", "lot_max_inset_m"});
+      checkKeys(blocks, bc,
+                {"setback_m", "min_height_m", "max_height_m", "cell_m", "min_area_m2",
+                 "lot_length_m", "lot_max_inset_m"});
       p.lot_length_m = getOr(blocks, "lot_length_m", bc, p.lot_length_m);
       p.lot_max_inset_m = getOr(blocks, "lot_max_inset_m", bc, p.lot_max_inset_m);
       p.setback_m = getOr(blocks, "setback_m", bc, p.setback_m);
@@ -149,8 +151,9 @@ void readBuildings(const YAML::Node& node, const Ctx& ctx, const fs::path& dir,
 
 void readScene(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, const NetInfo& net,
                Scenario& s) {
-  checkKeys(node, ctx,
-            {"ground_margin_m", "ground_z_m", "buildings", "obstacles", "parked", "street_furniture"});
+  checkKeys(
+      node, ctx,
+      {"ground_margin_m", "ground_z_m", "buildings", "obstacles", "parked", "street_furniture"});
   const double margin = getOr<double>(node, "ground_margin_m", ctx, s.sensor.max_range_m + 30.0);
   s.world.ground_z_m = getOr<double>(node, "ground_z_m", ctx, 0.0);
   s.world.ground_min_m = net.boundary_min_m - Eigen::Vector2d::Constant(margin);
@@ -158,14 +161,17 @@ void readScene(const YAML::Node& node, const Ctx& ctx, const fs::path& dir, cons
   if (node["buildings"]) readBuildings(node["buildings"], ctx / "buildings", dir, net, s);
   if (const auto obs = node["obstacles"]) {
     for (std::size_t i = 0; i < obs.size(); ++i)
-      s.world.obstacles.push_back(placedBox(obs[i], (ctx / "obstacles").at(i), s.world.ground_z_m, {}));
+      s.world.obstacles.push_back(
+          placedBox(obs[i], (ctx / "obstacles").at(i), s.world.ground_z_m, {}));
   }
   if (const auto sf = node["street_furniture"]) {
     const Ctx fc = ctx / "street_furniture";
     StreetFurniture& f = s.street_furniture;
     f.enabled = true;
     if (!sf.IsScalar() || sf.as<std::string>() != "true") {
-      checkKeys(sf, fc, {"pole_spacing_m", "spacing_jitter_m", "curb_offset_m", "pole_width_m", "pole_height_m"});
+      checkKeys(
+          sf, fc,
+          {"pole_spacing_m", "spacing_jitter_m", "curb_offset_m", "pole_width_m", "pole_height_m"});
       f.pole_spacing_m = getOr(sf, "pole_spacing_m", fc, f.pole_spacing_m);
       f.spacing_jitter_m = getOr(sf, "spacing_jitter_m", fc, f.spacing_jitter_m);
       f.curb_offset_m = getOr(sf, "curb_offset_m", fc, f.curb_offset_m);
@@ -209,8 +215,9 @@ namespace {
 
 SumoSettings readSumo(const YAML::Node& sumo, const Ctx& sc, const fs::path& dir) {
   if (!sumo) sc.fail("missing");
-  checkKeys(sumo, sc, {"net", "routes", "additional", "lanechange_duration_s",
-                       "lateral_resolution_m", "context_margin_m"});
+  checkKeys(sumo, sc,
+            {"net", "routes", "additional", "lanechange_duration_s", "lateral_resolution_m",
+             "context_margin_m"});
   SumoSettings out;
   out.net_file = existingFile(dir, get<std::string>(sumo, "net", sc), sc / "net");
   out.routes_file = existingFile(dir, get<std::string>(sumo, "routes", sc), sc / "routes");
@@ -234,15 +241,16 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {  // "file:line:col: msg", not yaml-cpp's "error at line"
-    throw ScenarioError(e.mark.is_null() ? file.string() + ": " + e.what()
-                                         : file.string() + ":" + std::to_string(e.mark.line + 1) +
-                                               ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw ScenarioError(e.mark.is_null()
+                            ? file.string() + ": " + e.what()
+                            : file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                  std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   yaml_keys::rejectDuplicateKeys(root, file.string());
   const Ctx ctx{file.string(), ""};
-  checkKeys(root, ctx, {"name", "description", "sumo", "ego", "duration_s", "seed", "sensor",
-                        "scene", "detector", "evaluation", "expected", "methods", "tracker",
-                        "odometry", "joint"});
+  checkKeys(root, ctx,
+            {"name", "description", "sumo", "ego", "duration_s", "seed", "sensor", "scene",
+             "detector", "evaluation", "expected", "methods", "tracker", "odometry", "joint"});
   const fs::path dir = file.parent_path();
   Scenario s;
   s.file = file;
@@ -250,7 +258,8 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   s.description = getOr<std::string>(root, "description", ctx, "");
   s.ego_id = get<std::string>(root, "ego", ctx);
   s.duration_s = get<double>(root, "duration_s", ctx);
-  if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s)) (ctx / "duration_s").fail("must be > 0");
+  if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s))
+    (ctx / "duration_s").fail("must be > 0");
   s.seed = getOr<std::uint64_t>(root, "seed", ctx, 1);
 
   s.sumo = readSumo(root["sumo"], ctx / "sumo", dir);
@@ -258,7 +267,8 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   for (const auto& [edge, line] : routeEdgeRefs(s.sumo.routes_file))
     if (!net.edges.count(edge))
       throw ScenarioError(s.sumo.routes_file.string() + ":" + std::to_string(line) +
-                          ": sumo.routes: edge '" + edge + "' is not in " + s.sumo.net_file.string());
+                          ": sumo.routes: edge '" + edge + "' is not in " +
+                          s.sumo.net_file.string());
 
   checkDepartureOrder(s.sumo.routes_file);
 
@@ -274,8 +284,10 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
   if (std::abs(s.sensor.sweepPeriod_s() - 0.1) > 1e-9)
     (ctx / "sensor").fail("rotation_rate_hz must be 10 (one sweep per 0.1 s SUMO step)");
 
-  s.world.ground_min_m = net.boundary_min_m - Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
-  s.world.ground_max_m = net.boundary_max_m + Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
+  s.world.ground_min_m =
+      net.boundary_min_m - Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
+  s.world.ground_max_m =
+      net.boundary_max_m + Eigen::Vector2d::Constant(s.sensor.max_range_m + 30.0);
   if (root["scene"]) readScene(root["scene"], ctx / "scene", dir, net, s);
 
   return {std::move(s), root};
@@ -283,7 +295,9 @@ ScenarioFile loadScenarioUnguarded(const fs::path& name_or_path) {
 
 }  // namespace
 
-Scenario loadScenario(const fs::path& name_or_path) { return loadScenarioFile(name_or_path).scenario; }
+Scenario loadScenario(const fs::path& name_or_path) {
+  return loadScenarioFile(name_or_path).scenario;
+}
 
 ScenarioFile loadScenarioFile(const fs::path& name_or_path) {
   try {

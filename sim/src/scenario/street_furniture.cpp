@@ -26,11 +26,13 @@ std::vector<Box3> streetPoles(const NetInfo& net, const StreetFurniture& params,
       const double offset = 0.5 * lane.width_m + params.curb_offset_m;
       for (double s = 0.5 * params.pole_spacing_m; s < len; s += params.pole_spacing_m) {
         for (const double side : {1.0, -1.0}) {
-          const Eigen::Vector2d p = a + std::clamp(s + jitter(rng), 0.0, len) * dir + side * offset * normal;
+          const Eigen::Vector2d p =
+              a + std::clamp(s + jitter(rng), 0.0, len) * dir + side * offset * normal;
           // Beside the outermost lane only, and never where a pole already stands.
           if (laneClearance(p, net) < params.curb_offset_m - 0.05) continue;
-          const bool crowded = std::any_of(placed.begin(), placed.end(),
-                                           [&](const Eigen::Vector2d& q) { return (q - p).norm() < min_gap; });
+          const bool crowded =
+              std::any_of(placed.begin(), placed.end(),
+                          [&](const Eigen::Vector2d& q) { return (q - p).norm() < min_gap; });
           if (crowded) continue;
           placed.push_back(p);
           Box3 box;

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "slammot/core/box3.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "slammot/core/box3.hpp"
 #include "sumo_xml.hpp"
 
 namespace slammot::sim {

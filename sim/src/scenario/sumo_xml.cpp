@@ -30,7 +30,8 @@ void scanXmlTags(const std::filesystem::path& file,
       if (pos == std::string::npos) break;
       continue;
     }
-    if (pos + 1 < text.size() && (text[pos + 1] == '?' || text[pos + 1] == '/' || text[pos + 1] == '!')) {
+    if (pos + 1 < text.size() &&
+        (text[pos + 1] == '?' || text[pos + 1] == '/' || text[pos + 1] == '!')) {
       pos = text.find('>', pos);
       if (pos == std::string::npos) break;
       continue;
@@ -38,23 +39,26 @@ void scanXmlTags(const std::filesystem::path& file,
     XmlTag tag;
     tag.line = lineAt(pos);
     std::size_t p = pos + 1;
-    while (p < text.size() && !std::isspace(static_cast<unsigned char>(text[p])) && text[p] != '>' &&
-           text[p] != '/')
+    while (p < text.size() && !std::isspace(static_cast<unsigned char>(text[p])) &&
+           text[p] != '>' && text[p] != '/')
       tag.name.push_back(text[p++]);
     for (;;) {
       while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
       if (p >= text.size() || text[p] == '>' || text[p] == '/') break;
       const std::size_t eq = text.find('=', p);
-      if (eq == std::string::npos) throw ScenarioError(file.string() + ":" + std::to_string(tag.line) + ": malformed tag");
+      if (eq == std::string::npos)
+        throw ScenarioError(file.string() + ":" + std::to_string(tag.line) + ": malformed tag");
       std::string key = text.substr(p, eq - p);
       while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
       std::size_t q = eq + 1;
       while (q < text.size() && std::isspace(static_cast<unsigned char>(text[q]))) ++q;
       if (q >= text.size() || (text[q] != '"' && text[q] != '\''))
-        throw ScenarioError(file.string() + ":" + std::to_string(tag.line) + ": unquoted attribute " + key);
+        throw ScenarioError(file.string() + ":" + std::to_string(tag.line) +
+                            ": unquoted attribute " + key);
       const std::size_t end = text.find(text[q], q + 1);
       if (end == std::string::npos)
-        throw ScenarioError(file.string() + ":" + std::to_string(tag.line) + ": unterminated attribute " + key);
+        throw ScenarioError(file.string() + ":" + std::to_string(tag.line) +
+                            ": unterminated attribute " + key);
       tag.attrs[key] = text.substr(q + 1, end - q - 1);
       p = end + 1;
     }
@@ -96,8 +100,8 @@ NetInfo readNet(const std::filesystem::path& net_file) {
     } else if (tag.name == "edge") {
       const auto fn = tag.attrs.find("function");
       const std::string id = tag.attrs.count("id") ? tag.attrs.at("id") : "";
-      in_internal_edge = (fn != tag.attrs.end() && fn->second == "internal") ||
-                         (!id.empty() && id[0] == ':');
+      in_internal_edge =
+          (fn != tag.attrs.end() && fn->second == "internal") || (!id.empty() && id[0] == ':');
       if (!in_internal_edge) net.edges.insert(id);
     } else if (tag.name == "lane" && !in_internal_edge) {
       LaneShape lane;
@@ -118,8 +122,8 @@ std::vector<std::pair<std::string, int>> routeEdgeRefs(const std::filesystem::pa
     for (const char* key : {"edges", "from", "to", "via"}) {
       auto it = tag.attrs.find(key);
       if (it == tag.attrs.end()) continue;
-      if (tag.name != "route" && tag.name != "trip" && tag.name != "flow" && tag.name != "vehicle" &&
-          tag.name != "walk" && tag.name != "personTrip")
+      if (tag.name != "route" && tag.name != "trip" && tag.name != "flow" &&
+          tag.name != "vehicle" && tag.name != "walk" && tag.name != "personTrip")
         continue;
       std::istringstream in(it->second);
       std::string edge;

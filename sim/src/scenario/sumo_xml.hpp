@@ -22,7 +22,8 @@ struct XmlTag {
 };
 
 /// Calls `visit` for every opening tag, in file order. Throws ScenarioError on unreadable files.
-void scanXmlTags(const std::filesystem::path& file, const std::function<void(const XmlTag&)>& visit);
+void scanXmlTags(const std::filesystem::path& file,
+                 const std::function<void(const XmlTag&)>& visit);
 
 struct LaneShape {
   std::vector<Eigen::Vector2d> points_m;
@@ -30,8 +31,8 @@ struct LaneShape {
 };
 
 struct NetInfo {
-  std::set<std::string> edges;         ///< Non-internal edge ids.
-  std::vector<LaneShape> lanes;        ///< Non-internal lanes.
+  std::set<std::string> edges;                               ///< Non-internal edge ids.
+  std::vector<LaneShape> lanes;                              ///< Non-internal lanes.
   Eigen::Vector2d boundary_min_m = Eigen::Vector2d::Zero();  ///< location convBoundary.
   Eigen::Vector2d boundary_max_m = Eigen::Vector2d::Zero();
 };
@@ -42,8 +43,8 @@ NetInfo readNet(const std::filesystem::path& net_file);
 /// their lines.
 std::vector<std::pair<std::string, int>> routeEdgeRefs(const std::filesystem::path& routes_file);
 
-/// SUMO silently drops vehicles, persons and flows listed out of departure order; throws ScenarioError
-/// naming the line of the first one.
+/// SUMO silently drops vehicles, persons and flows listed out of departure order; throws
+/// ScenarioError naming the line of the first one.
 void checkDepartureOrder(const std::filesystem::path& routes_file);
 
 /// Buildings from a SUMO polygon file: every <poly> (optionally only those of `type`), height from

@@ -53,7 +53,8 @@ std::string yamlKeyLocation(const std::filesystem::path& file, const std::string
     std::size_t start = 0;
     while (true) {
       const std::size_t dot = dotted_key.find('.', start);
-      const std::string key = dotted_key.substr(start, dot == std::string::npos ? dot : dot - start);
+      const std::string key =
+          dotted_key.substr(start, dot == std::string::npos ? dot : dot - start);
       if (!node.IsMap()) return "";
       bool found = false;
       for (const auto& kv : node) {

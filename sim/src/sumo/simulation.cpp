@@ -88,15 +88,16 @@ bool SimulatedRun::next(SimFrame& out) {
     const bool moved_on = j < cur.others.size() && cur.others[j].sumo_id == v.sumo_id;
     const Box3 box1 = moved_on ? sumoToBox(cur.others[j].pose) : box0;
     objects.push_back({objectId(v.sumo_id), box0, box1});
-    meta.push_back({v.sumo_id, v.cls, v.speed_mps, angleDiff(box1.yaw_rad, box0.yaw_rad) / kStep_s,
-                    v.parked});
+    meta.push_back(
+        {v.sumo_id, v.cls, v.speed_mps, angleDiff(box1.yaw_rad, box0.yaw_rad) / kStep_s, v.parked});
   }
   scene_.setObjects(objects);
   out.timings.scene_ms = msSince(t);
 
   t = std::chrono::steady_clock::now();
   scanner_.scan(scene_, T_world_lidar0, T_world_lidar1,
-                splitmix64(scenario_.seed * 1000003ull + static_cast<std::uint64_t>(frames_)), scan_);
+                splitmix64(scenario_.seed * 1000003ull + static_cast<std::uint64_t>(frames_)),
+                scan_);
   out.timings.raycast_ms = msSince(t);
 
   t = std::chrono::steady_clock::now();

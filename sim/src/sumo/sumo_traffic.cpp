@@ -29,32 +29,41 @@ std::string number(double v) {
 }  // namespace
 
 ObjectClass classFromVClass(const std::string& v) {
-  static const std::map<std::string, ObjectClass> kMap = {
-      {"passenger", ObjectClass::kCar},       {"private", ObjectClass::kCar},
-      {"taxi", ObjectClass::kCar},            {"evehicle", ObjectClass::kCar},
-      {"hov", ObjectClass::kCar},             {"emergency", ObjectClass::kCar},
-      {"authority", ObjectClass::kCar},       {"army", ObjectClass::kTruck},
-      {"delivery", ObjectClass::kVan},        {"truck", ObjectClass::kTruck},
-      {"trailer", ObjectClass::kTruck},       {"bus", ObjectClass::kBus},
-      {"coach", ObjectClass::kBus},           {"tram", ObjectClass::kBus},
-      {"motorcycle", ObjectClass::kMotorcycle}, {"moped", ObjectClass::kMotorcycle},
-      {"bicycle", ObjectClass::kCyclist},     {"pedestrian", ObjectClass::kPedestrian}};
+  static const std::map<std::string, ObjectClass> kMap = {{"passenger", ObjectClass::kCar},
+                                                          {"private", ObjectClass::kCar},
+                                                          {"taxi", ObjectClass::kCar},
+                                                          {"evehicle", ObjectClass::kCar},
+                                                          {"hov", ObjectClass::kCar},
+                                                          {"emergency", ObjectClass::kCar},
+                                                          {"authority", ObjectClass::kCar},
+                                                          {"army", ObjectClass::kTruck},
+                                                          {"delivery", ObjectClass::kVan},
+                                                          {"truck", ObjectClass::kTruck},
+                                                          {"trailer", ObjectClass::kTruck},
+                                                          {"bus", ObjectClass::kBus},
+                                                          {"coach", ObjectClass::kBus},
+                                                          {"tram", ObjectClass::kBus},
+                                                          {"motorcycle", ObjectClass::kMotorcycle},
+                                                          {"moped", ObjectClass::kMotorcycle},
+                                                          {"bicycle", ObjectClass::kCyclist},
+                                                          {"pedestrian", ObjectClass::kPedestrian}};
   auto it = kMap.find(v);
   return it == kMap.end() ? ObjectClass::kUnknown : it->second;
 }
 
 std::vector<std::string> sumoCommandLine(const Scenario& s) {
-  std::vector<std::string> cmd = {"sumo", "--net-file", s.sumo.net_file.string(),
-                                  "--route-files", s.sumo.routes_file.string()};
+  std::vector<std::string> cmd = {"sumo", "--net-file", s.sumo.net_file.string(), "--route-files",
+                                  s.sumo.routes_file.string()};
   if (!s.sumo.additional_files.empty()) {
     std::string joined;
-    for (const auto& f : s.sumo.additional_files) joined += (joined.empty() ? "" : ",") + f.string();
+    for (const auto& f : s.sumo.additional_files)
+      joined += (joined.empty() ? "" : ",") + f.string();
     cmd.insert(cmd.end(), {"--additional-files", joined});
   }
-  cmd.insert(cmd.end(), {"--step-length", "0.1", "--time-to-teleport", "-1", "--seed",
-                         std::to_string(s.seed % 2147483647ull), "--no-step-log", "true",
-                         "--no-warnings", "true", "--duration-log.disable", "true",
-                         "--collision.action", "warn"});
+  cmd.insert(cmd.end(),
+             {"--step-length", "0.1", "--time-to-teleport", "-1", "--seed",
+              std::to_string(s.seed % 2147483647ull), "--no-step-log", "true", "--no-warnings",
+              "true", "--duration-log.disable", "true", "--collision.action", "warn"});
   if (s.sumo.lateral_resolution_m > 0.0)
     cmd.insert(cmd.end(), {"--lateral-resolution", number(s.sumo.lateral_resolution_m)});
   else
@@ -101,7 +110,8 @@ void SumoTraffic::waitForEgo(double max_wait_s) {
 
 void SumoTraffic::step() {
   libsumo::Simulation::step();
-  for (const auto& id : libsumo::Simulation::getParkingStartingVehiclesIDList()) parked_ids_.push_back(id);
+  for (const auto& id : libsumo::Simulation::getParkingStartingVehiclesIDList())
+    parked_ids_.push_back(id);
   for (const auto& id : libsumo::Simulation::getParkingEndingVehiclesIDList())
     parked_ids_.erase(std::remove(parked_ids_.begin(), parked_ids_.end(), id), parked_ids_.end());
   for (const auto& id : libsumo::Simulation::getArrivedIDList())
@@ -121,13 +131,15 @@ ObjectClass SumoTraffic::classOfType(const std::string& type_id) {
 SumoTraffic::TypeSize SumoTraffic::sizeOfType(const std::string& type_id) {
   for (const auto& [t, size] : type_sizes_)
     if (t == type_id) return size;
-  const TypeSize size{libsumo::VehicleType::getLength(type_id), libsumo::VehicleType::getWidth(type_id),
+  const TypeSize size{libsumo::VehicleType::getLength(type_id),
+                      libsumo::VehicleType::getWidth(type_id),
                       libsumo::VehicleType::getHeight(type_id)};
   type_sizes_.emplace_back(type_id, size);
   return size;
 }
 
-void SumoTraffic::appendPersons(const Eigen::Vector3d& ego_front_m, std::vector<VehicleState>& out) {
+void SumoTraffic::appendPersons(const Eigen::Vector3d& ego_front_m,
+                                std::vector<VehicleState>& out) {
   for (const auto& id : libsumo::Person::getIDList()) {
     if (!libsumo::Person::getVehicle(id).empty()) continue;  // riding: inside its vehicle's box
     const auto p = libsumo::Person::getPosition3D(id);
@@ -172,15 +184,18 @@ TrafficSnapshot SumoTraffic::snapshot() {
     return v;
   };
   for (const auto& [id, r] : results) {
-    if (id == scenario_.ego_id) snap.ego = fill(id, r);
-    else snap.others.push_back(fill(id, r));
+    if (id == scenario_.ego_id)
+      snap.ego = fill(id, r);
+    else
+      snap.others.push_back(fill(id, r));
   }
   if (!snap.ego) return snap;  // arrived: the subscription is gone with it
   // Parked vehicles leave their lane, so the lane-based context search may miss them.
   for (const auto& id : parked_ids_) {
     if (results.count(id)) continue;
     const auto p = libsumo::Vehicle::getPosition3D(id);
-    if ((Eigen::Vector3d(p.x, p.y, p.z) - snap.ego->pose.front_bumper_m).norm() > radius_m_) continue;
+    if ((Eigen::Vector3d(p.x, p.y, p.z) - snap.ego->pose.front_bumper_m).norm() > radius_m_)
+      continue;
     VehicleState v;
     v.sumo_id = id;
     v.pose.front_bumper_m = {p.x, p.y, p.z};
@@ -196,7 +211,8 @@ TrafficSnapshot SumoTraffic::snapshot() {
   }
   appendPersons(snap.ego->pose.front_bumper_m, snap.others);
   for (auto& v : snap.others)
-    if (!v.parked && v.speed_mps == 0.0 && std::find(parked_ids_.begin(), parked_ids_.end(), v.sumo_id) != parked_ids_.end())
+    if (!v.parked && v.speed_mps == 0.0 &&
+        std::find(parked_ids_.begin(), parked_ids_.end(), v.sumo_id) != parked_ids_.end())
       v.parked = true;
   std::sort(snap.others.begin(), snap.others.end(),
             [](const VehicleState& a, const VehicleState& b) { return a.sumo_id < b.sumo_id; });

@@ -6,7 +6,9 @@
 
 namespace slammot {
 
-double sumoAngleToEnuYaw(double angle_deg) { return wrapAngle(M_PI / 2.0 - angle_deg * M_PI / 180.0); }
+double sumoAngleToEnuYaw(double angle_deg) {
+  return wrapAngle(M_PI / 2.0 - angle_deg * M_PI / 180.0);
+}
 
 Box3 sumoToBox(const SumoVehiclePose& pose) {
   const double yaw = sumoAngleToEnuYaw(pose.angle_deg);
@@ -25,7 +27,7 @@ Box3 sumoToBox(const SumoVehiclePose& pose) {
 }
 
 Eigen::Affine3d kittiRectFromVelo(const Eigen::Matrix3d& R_rect,
-                                    const Eigen::Matrix<double, 3, 4>& Tr_velo_cam) {
+                                  const Eigen::Matrix<double, 3, 4>& Tr_velo_cam) {
   Eigen::Matrix4d R = Eigen::Matrix4d::Identity();
   R.topLeftCorner<3, 3>() = R_rect;
   Eigen::Matrix4d Tr = Eigen::Matrix4d::Identity();

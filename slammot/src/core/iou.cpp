@@ -77,7 +77,8 @@ double iou3d(const Box3& a, const Box3& b) {
   const double dz = zOverlap(a, b);
   if (dz <= 0.0) return 0.0;
   const double inter = intersectionAreaBev(a, b) * dz;
-  const double uni = a.length_m * a.width_m * a.height_m + b.length_m * b.width_m * b.height_m - inter;
+  const double uni =
+      a.length_m * a.width_m * a.height_m + b.length_m * b.width_m * b.height_m - inter;
   return uni > 0.0 ? std::clamp(inter / uni, 0.0, 1.0) : 0.0;
 }
 

@@ -22,16 +22,26 @@ std::string_view toString(ObjectClass cls) {
 
 std::optional<ObjectClass> parseObjectClass(std::string_view name) {
   static const std::array<std::pair<std::string_view, ObjectClass>, 20> kNames = {{
-      {"car", ObjectClass::kCar},           {"Car", ObjectClass::kCar},
-      {"van", ObjectClass::kVan},           {"Van", ObjectClass::kVan},
-      {"truck", ObjectClass::kTruck},       {"Truck", ObjectClass::kTruck},
-      {"bus", ObjectClass::kBus},           {"Tram", ObjectClass::kBus},
-      {"motorcycle", ObjectClass::kMotorcycle}, {"bicycle", ObjectClass::kBicycle},
-      {"pedestrian", ObjectClass::kPedestrian}, {"Pedestrian", ObjectClass::kPedestrian},
-      {"Person_sitting", ObjectClass::kPedestrian}, {"Person", ObjectClass::kPedestrian},
-      {"cyclist", ObjectClass::kCyclist},   {"Cyclist", ObjectClass::kCyclist},
-      {"unknown", ObjectClass::kUnknown},   {"Misc", ObjectClass::kUnknown},
-      {"DontCare", ObjectClass::kUnknown},  {"Bus", ObjectClass::kBus},
+      {"car", ObjectClass::kCar},
+      {"Car", ObjectClass::kCar},
+      {"van", ObjectClass::kVan},
+      {"Van", ObjectClass::kVan},
+      {"truck", ObjectClass::kTruck},
+      {"Truck", ObjectClass::kTruck},
+      {"bus", ObjectClass::kBus},
+      {"Tram", ObjectClass::kBus},
+      {"motorcycle", ObjectClass::kMotorcycle},
+      {"bicycle", ObjectClass::kBicycle},
+      {"pedestrian", ObjectClass::kPedestrian},
+      {"Pedestrian", ObjectClass::kPedestrian},
+      {"Person_sitting", ObjectClass::kPedestrian},
+      {"Person", ObjectClass::kPedestrian},
+      {"cyclist", ObjectClass::kCyclist},
+      {"Cyclist", ObjectClass::kCyclist},
+      {"unknown", ObjectClass::kUnknown},
+      {"Misc", ObjectClass::kUnknown},
+      {"DontCare", ObjectClass::kUnknown},
+      {"Bus", ObjectClass::kBus},
   }};
   for (const auto& [n, c] : kNames) {
     if (n == name) return c;

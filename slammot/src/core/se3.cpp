@@ -25,7 +25,8 @@ Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi) {
 
 }  // namespace
 
-Eigen::Isometry3d poseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw) {
+Eigen::Isometry3d poseFromXyzRpy(double x, double y, double z, double roll, double pitch,
+                                 double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *

@@ -9,10 +9,10 @@
 namespace slammot {
 namespace {
 
-using std::atan2;
-using std::sqrt;
 using ceres::atan2;
 using ceres::sqrt;
+using std::atan2;
+using std::sqrt;
 
 /// log(q q0^-1) in Ceres' EigenQuaternionManifold tangent (xyzw storage).
 template <typename T>
@@ -58,9 +58,11 @@ void marginalBlockMinus(const MarginalBlock& b, const T* y, const double* x, T* 
   quaternionMinus(y + 3, x + 3, out + 3);
 }
 
-template void marginalBlockMinus<double>(const MarginalBlock&, const double*, const double*, double*);
-template void marginalBlockMinus<ceres::Jet<double, 4>>(const MarginalBlock&, const ceres::Jet<double, 4>*,
-                                                        const double*, ceres::Jet<double, 4>*);
+template void marginalBlockMinus<double>(const MarginalBlock&, const double*, const double*,
+                                         double*);
+template void marginalBlockMinus<ceres::Jet<double, 4>>(const MarginalBlock&,
+                                                        const ceres::Jet<double, 4>*, const double*,
+                                                        ceres::Jet<double, 4>*);
 
 MarginalPriorFactor::MarginalPriorFactor(MarginalPrior prior) : prior_(std::move(prior)) {
   if (prior_.x0.size() != prior_.blocks.size() || prior_.sqrt_information.rows() != prior_.rank() ||

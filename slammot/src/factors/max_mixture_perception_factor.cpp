@@ -23,8 +23,10 @@ Eigen::Matrix<T, 4, 1> componentError(const PerceptionComponent& c, const T* pos
   const Eigen::Matrix<T, 3, 1> t_world_ego(ego[0], ego[1], ego[2]);
   const Eigen::Matrix<T, 3, 1> p_world(pose[0], pose[1], pose[2]);
   Eigen::Matrix<T, 4, 1> e;
-  e.template head<3>() = q_world_ego.conjugate() * (p_world - t_world_ego) - c.center_ego_m.cast<T>();
-  const Eigen::Matrix<T, 3, 1> h_ego(T(std::cos(c.yaw_ego_rad)), T(std::sin(c.yaw_ego_rad)), T(0.0));
+  e.template head<3>() =
+      q_world_ego.conjugate() * (p_world - t_world_ego) - c.center_ego_m.cast<T>();
+  const Eigen::Matrix<T, 3, 1> h_ego(T(std::cos(c.yaw_ego_rad)), T(std::sin(c.yaw_ego_rad)),
+                                     T(0.0));
   const Eigen::Matrix<T, 3, 1> h_world = q_world_ego * h_ego;
   const T co = cos(pose[3]);
   const T so = sin(pose[3]);
@@ -71,7 +73,8 @@ MaxMixturePerceptionFactor::Selection MaxMixturePerceptionFactor::select(const d
   Selection s;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < components_.size(); ++j) {
-    const Eigen::Vector4d r = components_[j].sqrt_information * componentError(components_[j], pose, ego);
+    const Eigen::Vector4d r =
+        components_[j].sqrt_information * componentError(components_[j], pose, ego);
     const double d2 = r.squaredNorm();
     const double total = normalisation_[j] * normalisation_[j] + d2;  // Eq. 6
     if (total < best) {  // strict: ties keep the lower index
@@ -113,7 +116,8 @@ bool MaxMixturePerceptionFactor::Evaluate(double const* const* parameters, doubl
   Jet ego_j[7];
   for (int i = 0; i < 4; ++i) pose_j[i] = Jet(pose[i], i);
   for (int i = 0; i < 7; ++i) ego_j[i] = Jet(ego[i], 4 + i);
-  const Eigen::Matrix<Jet, 4, 1> r = c.sqrt_information.cast<Jet>() * componentError(c, pose_j, ego_j);
+  const Eigen::Matrix<Jet, 4, 1> r =
+      c.sqrt_information.cast<Jet>() * componentError(c, pose_j, ego_j);
   for (int row = 0; row < 4; ++row) residuals[1 + row] = r(row).a;
   if (jacobians[0] != nullptr) {
     std::fill(jacobians[0], jacobians[0] + 4, 0.0);  // the normalisation row is constant

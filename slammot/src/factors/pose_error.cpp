@@ -5,13 +5,15 @@
 namespace slammot {
 
 Eigen::Matrix<double, 6, 6> poseSqrtInformation(const Eigen::Matrix<double, 6, 6>& Sigma,
-                                                double floor_translation_m, double floor_rotation_rad,
+                                                double floor_translation_m,
+                                                double floor_rotation_rad,
                                                 double fallback_translation_m,
                                                 double fallback_rotation_rad) {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   Vector6d floor_sigma;
-  floor_sigma << Eigen::Vector3d::Constant(floor_translation_m), Eigen::Vector3d::Constant(floor_rotation_rad);
+  floor_sigma << Eigen::Vector3d::Constant(floor_translation_m),
+      Eigen::Vector3d::Constant(floor_rotation_rad);
   Vector6d fallback_sigma;
   fallback_sigma << Eigen::Vector3d::Constant(fallback_translation_m),
       Eigen::Vector3d::Constant(fallback_rotation_rad);

@@ -20,7 +20,8 @@
 namespace slammot {
 
 void BatchHistory::recordFrame(int frame_index, double stamp_s, int keyframe_serial,
-                               const Eigen::Isometry3d& T_kf_ego, const std::vector<Detection>& detections_kf) {
+                               const Eigen::Isometry3d& T_kf_ego,
+                               const std::vector<Detection>& detections_kf) {
   frame_slot_[frame_index] = frames_.size();
   frames_.push_back({frame_index, stamp_s, keyframe_serial, T_kf_ego, detections_kf});
 }
@@ -42,14 +43,16 @@ void BatchHistory::recordTracks(const std::vector<Track>& tracks) {
 namespace {
 
 /// The ego half of the batch problem: every keyframe, its prior (if any) and odometry factor.
-void addEgoFactors(ceres::Problem& problem, std::map<int, EgoKeyframe>& kfs, const JointConfig& joint) {
+void addEgoFactors(ceres::Problem& problem, std::map<int, EgoKeyframe>& kfs,
+                   const JointConfig& joint) {
   for (auto& [serial, kf] : kfs) {
     problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
     if (kf.given) problem.SetParameterBlockConstant(kf.pose.data());
     if (kf.has_prior) {
-      problem.AddResidualBlock(EgoPosePriorFactor::Create(kf.T_odom_kf, joint.prior_sigma_translation_m,
-                                                          joint.prior_sigma_rotation_rad),
-                               nullptr, kf.pose.data());  // Eq. 13, e_p
+      problem.AddResidualBlock(
+          EgoPosePriorFactor::Create(kf.T_odom_kf, joint.prior_sigma_translation_m,
+                                     joint.prior_sigma_rotation_rad),
+          nullptr, kf.pose.data());  // Eq. 13, e_p
     }
     const auto prev = kfs.find(serial - 1);
     if (kf.has_odometry && prev != kfs.end()) {
@@ -81,7 +84,8 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
       if (prev != nullptr) {
         const double dt = node.stamp_s - prev->stamp_s;
         problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)),
-                                 nullptr, prev->pose.data(), prev->velocity.data(), node.pose.data());  // Eq. 11
+                                 nullptr, prev->pose.data(), prev->velocity.data(),
+                                 node.pose.data());  // Eq. 11
         problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)),
                                  nullptr, prev->velocity.data(), node.velocity.data());  // Eq. 12
       }
@@ -90,13 +94,15 @@ Trajectory BatchHistory::smooth(const TrackerConfig& tracker, const JointConfig&
       if (node.detection_index < 0 || slot == frame_slot_.end()) continue;
       const FrameRecord& f = frames_[slot->second];
       const auto kf = kfs.find(f.keyframe_serial);
-      if (kf == kfs.end() || node.detection_index >= static_cast<int>(f.detections_kf.size())) continue;
+      if (kf == kfs.end() || node.detection_index >= static_cast<int>(f.detections_kf.size()))
+        continue;
       Track as_of_node = rec.track;
       as_of_node.nodes = {node};  // the yaw-flip test looks at the state of that frame
-      std::vector<PerceptionComponent> held{perceptionComponentFor(
-          tracker, as_of_node, f.detections_kf[node.detection_index], node.detection_index, kf->second.pose.data())};
-      problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(std::move(held), 1.0, held_gate), nullptr,
-                               node.pose.data(), kf->second.pose.data());  // Eq. 10
+      std::vector<PerceptionComponent> held{
+          perceptionComponentFor(tracker, as_of_node, f.detections_kf[node.detection_index],
+                                 node.detection_index, kf->second.pose.data())};
+      problem.AddResidualBlock(MaxMixturePerceptionFactor::Create(std::move(held), 1.0, held_gate),
+                               nullptr, node.pose.data(), kf->second.pose.data());  // Eq. 10
     }
   }
 

@@ -96,14 +96,16 @@ std::pair<double, double> chiSquareMeanBand(int n, int dof) {
 }
 
 bool covarianceDue(const JointConfig& config, int keyframe_serial) {
-  return config.covariance_every_n_keyframes > 0 && keyframe_serial % config.covariance_every_n_keyframes == 0;
+  return config.covariance_every_n_keyframes > 0 &&
+         keyframe_serial % config.covariance_every_n_keyframes == 0;
 }
 
 OdometryChainCovariance::OdometryChainCovariance(const JointConfig& config)
     : config_(config), window_(chainConfig(config), 2) {}
 
-std::optional<Matrix6d> OdometryChainCovariance::add(const OdometryResult& odometry, int frame_index,
-                                                     const Eigen::Isometry3d& T_world_ego_predicted) {
+std::optional<Matrix6d> OdometryChainCovariance::add(
+    const OdometryResult& odometry, int frame_index,
+    const Eigen::Isometry3d& T_world_ego_predicted) {
   const EgoAnchor a = window_.addOdometry(odometry, frame_index, T_world_ego_predicted);
   window_.prune(std::deque<WindowFrame>{});
   if (!a.new_keyframe || !covarianceDue(config_, a.keyframe_serial)) return std::nullopt;

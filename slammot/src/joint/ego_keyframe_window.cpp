@@ -17,10 +17,9 @@ EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframe
     : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
 
 Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
-  return poseSqrtInformation(covariance, config_.min_odometry_sigma_translation_m,
-                             config_.min_odometry_sigma_rotation_rad,
-                             config_.fallback_odometry_sigma_translation_m,
-                             config_.fallback_odometry_sigma_rotation_rad);
+  return poseSqrtInformation(
+      covariance, config_.min_odometry_sigma_translation_m, config_.min_odometry_sigma_rotation_rad,
+      config_.fallback_odometry_sigma_translation_m, config_.fallback_odometry_sigma_rotation_rad);
 }
 
 Matrix6d EgoKeyframeWindow::fallbackSqrtInformation() const {
@@ -39,7 +38,8 @@ EgoAnchor EgoKeyframeWindow::pushKeyframe(EgoKeyframe kf, const Eigen::Isometry3
   return a;
 }
 
-EgoAnchor EgoKeyframeWindow::addPredicted(EgoKeyframe kf, const Eigen::Isometry3d& T_world_ego_predicted) {
+EgoAnchor EgoKeyframeWindow::addPredicted(EgoKeyframe kf,
+                                          const Eigen::Isometry3d& T_world_ego_predicted) {
   // Unusable odometry: the frame is placed by the prediction, relative to the latest keyframe.
   EgoAnchor a;
   a.odometry_valid = false;
@@ -69,8 +69,8 @@ EgoAnchor EgoKeyframeWindow::addOdometry(const OdometryResult& odo, int frame_in
     kf.T_odom_kf = odo.T_world_ego;
     return pushKeyframe(std::move(kf), prior_used_ ? T_world_ego_predicted : odo.T_world_ego);
   }
-  const bool chained = !keyframes_.empty() &&
-                       keyframes_.back().odometry_keyframe == odo.keyframe_index - (odo.is_keyframe ? 1 : 0);
+  const bool chained = !keyframes_.empty() && keyframes_.back().odometry_keyframe ==
+                                                  odo.keyframe_index - (odo.is_keyframe ? 1 : 0);
   if (odo.is_keyframe) {
     kf.odometry_keyframe = odo.keyframe_index;
     kf.T_odom_kf = odo.T_world_ego;
@@ -141,9 +141,10 @@ void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, boo
       problem.SetParameterBlockConstant(kf.held_copy.data());
     }
     if (kf.has_prior) {
-      problem.AddResidualBlock(EgoPosePriorFactor::Create(kf.T_odom_kf, config_.prior_sigma_translation_m,
-                                                          config_.prior_sigma_rotation_rad),
-                               nullptr, kf.pose.data());  // Eq. 13, e_p
+      problem.AddResidualBlock(
+          EgoPosePriorFactor::Create(kf.T_odom_kf, config_.prior_sigma_translation_m,
+                                     config_.prior_sigma_rotation_rad),
+          nullptr, kf.pose.data());  // Eq. 13, e_p
     }
     if (kf.has_odometry && i > 0) {
       problem.AddResidualBlock(OdometryFactor::Create(kf.T_prevkf_kf, kf.sqrt_information), nullptr,
@@ -176,7 +177,8 @@ void EgoKeyframeWindow::marginalizeFront() {
     auto* f = MarginalPriorFactor::Create(*marginal_prior_);
     add(f, f->parameterBlocks());
   }
-  if (next.has_odometry) add(OdometryFactor::Create(next.T_prevkf_kf, next.sqrt_information), {x_front, x_next});
+  if (next.has_odometry)
+    add(OdometryFactor::Create(next.T_prevkf_kf, next.sqrt_information), {x_front, x_next});
   const bool front_constant = front.given || frontHeld();
   std::vector<MarginalizationBlock> blocks{
       {{x_front, MarginalBlockKind::kEgoPose, kEgoPoseSize}, true, front_constant},
@@ -185,7 +187,8 @@ void EgoKeyframeWindow::marginalizeFront() {
   marginal_prior_ = factors.empty() ? std::nullopt : marginalize(factors, blocks);
 }
 
-void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames, std::vector<EgoKeyframe>* dropped) {
+void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames,
+                              std::vector<EgoKeyframe>* dropped) {
   while (static_cast<int>(keyframes_.size()) > max_keyframes_) {
     const double* front = keyframes_.front().pose.data();
     const bool in_use = std::any_of(frames.begin(), frames.end(),

@@ -46,8 +46,9 @@ JointBackend::JointBackend(const TrackerConfig& tracker, const JointConfig& join
 void JointBackend::checkStamp(double stamp_s) const {
   if (!std::isfinite(stamp_s)) throw std::invalid_argument("JointBackend: non-finite stamp_s");
   if (!last_poses_.empty() && !(stamp_s > last_poses_.back().stamp_s)) {
-    throw std::invalid_argument("JointBackend: stamp_s must increase (got " + std::to_string(stamp_s) +
-                                " after " + std::to_string(last_poses_.back().stamp_s) + ")");
+    throw std::invalid_argument("JointBackend: stamp_s must increase (got " +
+                                std::to_string(stamp_s) + " after " +
+                                std::to_string(last_poses_.back().stamp_s) + ")");
   }
 }
 
@@ -58,7 +59,8 @@ Eigen::Isometry3d JointBackend::predictEgo(double stamp_s) const {
 }
 
 JointStepResult JointBackend::step(const OdometryResult& odometry,
-                                   const std::vector<Detection>& detections_sensor, int frame_index) {
+                                   const std::vector<Detection>& detections_sensor,
+                                   int frame_index) {
   checkStamp(odometry.stamp_s);
   const EgoAnchor anchor = ego_.addOdometry(odometry, frame_index, predictEgo(odometry.stamp_s));
   return run(anchor, detections_sensor, frame_index, odometry.stamp_s);
@@ -68,18 +70,22 @@ JointStepResult JointBackend::stepWithGivenPose(const Eigen::Isometry3d& T_world
                                                 const std::vector<Detection>& detections_sensor,
                                                 int frame_index, double stamp_s) {
   checkStamp(stamp_s);
-  if (!isValidPose(T_world_ego)) throw std::invalid_argument("JointBackend: invalid given T_world_ego");
+  if (!isValidPose(T_world_ego))
+    throw std::invalid_argument("JointBackend: invalid given T_world_ego");
   const EgoAnchor anchor = ego_.addGivenPose(T_world_ego, frame_index, stamp_s);
   return run(anchor, detections_sensor, frame_index, stamp_s);
 }
 
-void JointBackend::beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
-                              int frame_index, double stamp_s) {
+void JointBackend::beginFrame(const EgoAnchor& anchor,
+                              const std::vector<Detection>& detections_sensor, int frame_index,
+                              double stamp_s) {
   // Asynchronous estimation: detections of this frame become virtual measurements in the
   // keyframe it is tied to, Z' = T_kf_ego Z (identity for a keyframe itself).
   std::vector<Detection> detections_kf = filterDetections(tracker_config_, detections_sensor);
   for (Detection& d : detections_kf) d.box_sensor = transformBox(anchor.T_kf_ego, d.box_sensor);
-  if (history_) history_->recordFrame(frame_index, stamp_s, anchor.keyframe_serial, anchor.T_kf_ego, detections_kf);
+  if (history_)
+    history_->recordFrame(frame_index, stamp_s, anchor.keyframe_serial, anchor.T_kf_ego,
+                          detections_kf);
   objects_.beginFrame(frame_index, stamp_s, std::move(detections_kf), anchor.block);
   std::vector<EgoKeyframe> dropped;
   ego_.prune(objects_.frames(), history_ ? &dropped : nullptr);
@@ -110,7 +116,8 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
                            [this](const double* block) { return ego_.heldCopy(block); }};
-  const bool want_covariance = anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
+  const bool want_covariance =
+      anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
   const AssociationRoundHooks hooks{
       [&](ceres::Problem& problem) {
         ego_.addToProblem(problem, hold_ego, decouple);
@@ -129,16 +136,19 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
         return RoundVerdict::kRedo;
       },
       [&](ceres::Problem& problem) {
-        if (want_covariance && !hold_ego) out.ego_covariance = egoBlockCovariance(problem, anchor.block);
+        if (want_covariance && !hold_ego)
+          out.ego_covariance = egoBlockCovariance(problem, anchor.block);
       }};
-  const AssociationRoundsResult rounds = runAssociationRounds(
-      objects_, config_.solver_max_iterations, tracker_config_.window.max_association_rounds, hooks);
+  const AssociationRoundsResult rounds =
+      runAssociationRounds(objects_, config_.solver_max_iterations,
+                           tracker_config_.window.max_association_rounds, hooks);
   out.solve_ms = rounds.solve_ms;
   out.solve_rounds = rounds.solve_rounds;
 }
 
-JointStepResult JointBackend::run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
-                                  int frame_index, double stamp_s) {
+JointStepResult JointBackend::run(const EgoAnchor& anchor,
+                                  const std::vector<Detection>& detections_sensor, int frame_index,
+                                  double stamp_s) {
   const auto t_start = Clock::now();
   JointStepResult out;
   out.odometry_valid = anchor.odometry_valid;

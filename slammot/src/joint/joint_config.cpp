@@ -16,7 +16,8 @@ void requirePositive(double v, const char* field) {
 }  // namespace
 
 void validateJointConfig(const JointConfig& c) {
-  if (c.window_keyframes < 2) throw std::invalid_argument("JointConfig.window_keyframes must be >= 2");
+  if (c.window_keyframes < 2)
+    throw std::invalid_argument("JointConfig.window_keyframes must be >= 2");
   if (!(c.decouple_ego_below_speed_mps >= 0.0) || !std::isfinite(c.decouple_ego_below_speed_mps)) {
     throw std::invalid_argument("JointConfig.decouple_ego_below_speed_mps must be finite and >= 0");
   }
@@ -26,7 +27,8 @@ void validateJointConfig(const JointConfig& c) {
   requirePositive(c.min_odometry_sigma_rotation_rad, "min_odometry_sigma_rotation_rad");
   requirePositive(c.fallback_odometry_sigma_translation_m, "fallback_odometry_sigma_translation_m");
   requirePositive(c.fallback_odometry_sigma_rotation_rad, "fallback_odometry_sigma_rotation_rad");
-  if (c.solver_max_iterations < 1) throw std::invalid_argument("JointConfig.solver_max_iterations must be >= 1");
+  if (c.solver_max_iterations < 1)
+    throw std::invalid_argument("JointConfig.solver_max_iterations must be >= 1");
   requirePositive(c.max_ego_correction_m, "max_ego_correction_m");
   requirePositive(c.max_ego_correction_rad, "max_ego_correction_rad");
   if (!(c.max_cost_increase_ratio >= 1.0)) {
@@ -35,7 +37,8 @@ void validateJointConfig(const JointConfig& c) {
   if (c.covariance_every_n_keyframes < 0) {
     throw std::invalid_argument("JointConfig.covariance_every_n_keyframes must be >= 0");
   }
-  if (c.batch_max_iterations < 1) throw std::invalid_argument("JointConfig.batch_max_iterations must be >= 1");
+  if (c.batch_max_iterations < 1)
+    throw std::invalid_argument("JointConfig.batch_max_iterations must be >= 1");
 }
 
 }  // namespace slammot

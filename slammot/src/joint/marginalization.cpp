@@ -28,8 +28,8 @@ Eigen::MatrixXd plusJacobian(const MarginalBlock& b) {
 }
 
 /// Columns: kept blocks first, in the order given, then dropped ones.
-std::map<const double*, Column> layColumns(const std::vector<MarginalizationBlock>& blocks, int* n_keep,
-                                           int* n_total) {
+std::map<const double*, Column> layColumns(const std::vector<MarginalizationBlock>& blocks,
+                                           int* n_keep, int* n_total) {
   std::map<const double*, Column> cols;
   int offset = 0;
   for (int pass = 0; pass < 2; ++pass) {
@@ -48,13 +48,15 @@ std::map<const double*, Column> layColumns(const std::vector<MarginalizationBloc
 }
 
 /// H = sum J^T J and b = sum J^T r of the factors, in the tangent columns of `cols`.
-void accumulate(const std::vector<MarginalFactor>& factors, const std::map<const double*, Column>& cols,
-                Eigen::MatrixXd* H, Eigen::VectorXd* b) {
+void accumulate(const std::vector<MarginalFactor>& factors,
+                const std::map<const double*, Column>& cols, Eigen::MatrixXd* H,
+                Eigen::VectorXd* b) {
   const int n = static_cast<int>(b->size());
   for (const MarginalFactor& f : factors) {
     const int m = f.cost->num_residuals();
     const auto& sizes = f.cost->parameter_block_sizes();
-    if (sizes.size() != f.blocks.size()) throw std::invalid_argument("marginalize: factor block count");
+    if (sizes.size() != f.blocks.size())
+      throw std::invalid_argument("marginalize: factor block count");
     std::vector<RowMatrix> J_ambient(sizes.size());
     std::vector<double*> J_ptr(sizes.size());
     for (std::size_t i = 0; i < sizes.size(); ++i) {
@@ -80,18 +82,20 @@ void accumulate(const std::vector<MarginalFactor>& factors, const std::map<const
 
 /// H* and b* of the header: the dropped columns (after the first n_keep) eliminated, H_mm through
 /// its eigen-decomposition (pseudo-inverse).
-void schurComplement(const Eigen::MatrixXd& H, const Eigen::VectorXd& b, int n_keep, double relative_eps,
-                     Eigen::MatrixXd* H_star, Eigen::VectorXd* b_star) {
+void schurComplement(const Eigen::MatrixXd& H, const Eigen::VectorXd& b, int n_keep,
+                     double relative_eps, Eigen::MatrixXd* H_star, Eigen::VectorXd* b_star) {
   const int n_drop = static_cast<int>(b.size()) - n_keep;
   *H_star = H.topLeftCorner(n_keep, n_keep);
   *b_star = b.head(n_keep);
   if (n_drop == 0) return;
-  const Eigen::MatrixXd H_mm = 0.5 * (H.bottomRightCorner(n_drop, n_drop) +
-                                      H.bottomRightCorner(n_drop, n_drop).transpose());
+  const Eigen::MatrixXd H_mm =
+      0.5 * (H.bottomRightCorner(n_drop, n_drop) + H.bottomRightCorner(n_drop, n_drop).transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H_mm);
   const double eps_m = relative_eps * std::max(es.eigenvalues().maxCoeff(), 0.0);
-  const Eigen::VectorXd inv = (es.eigenvalues().array() > eps_m).select(es.eigenvalues().cwiseInverse(), 0.0);
-  const Eigen::MatrixXd H_mm_inv = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+  const Eigen::VectorXd inv =
+      (es.eigenvalues().array() > eps_m).select(es.eigenvalues().cwiseInverse(), 0.0);
+  const Eigen::MatrixXd H_mm_inv =
+      es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
   const Eigen::MatrixXd H_km = H.topRightCorner(n_keep, n_drop);
   *H_star -= H_km * H_mm_inv * H_km.transpose();
   *b_star -= H_km * H_mm_inv * b.tail(n_drop);

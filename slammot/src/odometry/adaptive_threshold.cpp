@@ -7,8 +7,8 @@
 
 namespace slammot {
 
-AdaptiveThreshold::AdaptiveThreshold(double initial_sigma_m, double min_motion_m, double max_range_m,
-                                     double min_sigma_m)
+AdaptiveThreshold::AdaptiveThreshold(double initial_sigma_m, double min_motion_m,
+                                     double max_range_m, double min_sigma_m)
     : initial_sigma_m_(initial_sigma_m),
       min_motion_m_(min_motion_m),
       max_range_m_(max_range_m),

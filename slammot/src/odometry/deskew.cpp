@@ -47,18 +47,20 @@ void deskewPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<
   // Each output depends on its own input only: a parallel loop gives the same bits.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out->size(), 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t o = range.begin(); o != range.end(); ++o) {
-      const std::size_t i = static_cast<std::size_t>(idx[o * step]);
-      const float t = time_offset_s[i];
-      // A point without a usable time is taken as fired at the reference time.
-      if (!std::isfinite(t)) {
-        (*out)[o] = R_out * points[i] + t_out;
-        continue;
-      }
-      const int b = std::clamp(static_cast<int>((t - t_min) / kBin_s), 0, bins - 1);
-      (*out)[o] = rotations[static_cast<std::size_t>(b)] * points[i] + translations[static_cast<std::size_t>(b)];
-    }
-  });
+                      for (std::size_t o = range.begin(); o != range.end(); ++o) {
+                        const std::size_t i = static_cast<std::size_t>(idx[o * step]);
+                        const float t = time_offset_s[i];
+                        // A point without a usable time is taken as fired at the reference time.
+                        if (!std::isfinite(t)) {
+                          (*out)[o] = R_out * points[i] + t_out;
+                          continue;
+                        }
+                        const int b =
+                            std::clamp(static_cast<int>((t - t_min) / kBin_s), 0, bins - 1);
+                        (*out)[o] = rotations[static_cast<std::size_t>(b)] * points[i] +
+                                    translations[static_cast<std::size_t>(b)];
+                      }
+                    });
 }
 
 }  // namespace slammot

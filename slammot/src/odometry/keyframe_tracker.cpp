@@ -5,8 +5,9 @@
 
 namespace slammot {
 
-void KeyframeTracker::addFrame(const Eigen::Isometry3d& T_world_ego, const Matrix6d& step_covariance,
-                               double stamp_s, bool may_be_keyframe, OdometryResult* result) {
+void KeyframeTracker::addFrame(const Eigen::Isometry3d& T_world_ego,
+                               const Matrix6d& step_covariance, double stamp_s,
+                               bool may_be_keyframe, OdometryResult* result) {
   if (num_keyframes_ == 0) {
     // No keyframe yet: only a registered scan can start the chain.
     has_previous_ = true;
@@ -32,9 +33,10 @@ void KeyframeTracker::addFrame(const Eigen::Isometry3d& T_world_ego, const Matri
   const Eigen::Isometry3d T_kf_ego = T_world_kf_.inverse() * T_world_ego;
   T_world_prev_ = T_world_ego;
 
-  const bool far =
-      T_kf_ego.translation().norm() >= criteria_.distance_m || rotationAngle(T_kf_ego) >= criteria_.angle_rad;
-  const bool late = criteria_.max_interval_s > 0.0 && stamp_s - kf_stamp_s_ >= criteria_.max_interval_s;
+  const bool far = T_kf_ego.translation().norm() >= criteria_.distance_m ||
+                   rotationAngle(T_kf_ego) >= criteria_.angle_rad;
+  const bool late =
+      criteria_.max_interval_s > 0.0 && stamp_s - kf_stamp_s_ >= criteria_.max_interval_s;
   if (may_be_keyframe && (far || late)) {
     result->is_keyframe = true;
     result->keyframe_index = num_keyframes_++;

@@ -23,14 +23,10 @@ constexpr double kTypicalRange_m = 30.0;
 
 OdometryStatus statusOf(IcpStatus s) {
   switch (s) {
-    case IcpStatus::kConverged:
-      return OdometryStatus::kOk;
-    case IcpStatus::kMaxIterations:
-      return OdometryStatus::kMaxIterations;
-    case IcpStatus::kTooFewCorrespondences:
-      return OdometryStatus::kTooFewCorrespondences;
-    case IcpStatus::kNumericalFailure:
-      return OdometryStatus::kNumericalFailure;
+    case IcpStatus::kConverged: return OdometryStatus::kOk;
+    case IcpStatus::kMaxIterations: return OdometryStatus::kMaxIterations;
+    case IcpStatus::kTooFewCorrespondences: return OdometryStatus::kTooFewCorrespondences;
+    case IcpStatus::kNumericalFailure: return OdometryStatus::kNumericalFailure;
   }
   return OdometryStatus::kNumericalFailure;
 }
@@ -70,29 +66,34 @@ void validateOdometryConfig(const OdometryConfig& c) {
   require(c.prediction_sigma_translation_m > 0.0, "prediction_sigma_translation_m", "must be > 0");
   require(c.prediction_sigma_rotation_rad > 0.0, "prediction_sigma_rotation_rad", "must be > 0");
   require(c.output_map_voxel_m > 0.0, "output_map_voxel_m", "must be > 0");
-  require(c.motion_prior_weight >= 0.0 && std::isfinite(c.motion_prior_weight), "motion_prior_weight",
-          "must be >= 0");
+  require(c.motion_prior_weight >= 0.0 && std::isfinite(c.motion_prior_weight),
+          "motion_prior_weight", "must be >= 0");
   require(c.motion_prior_lever_m > 0.0, "motion_prior_lever_m", "must be > 0");
   require(c.plane_sample_stride >= 1, "plane_sample_stride", "must be >= 1");
 }
 
-LidarOdometry::LidarOdometry(const OdometryConfig& config, const Eigen::Isometry3d& T_world_ego_initial)
+LidarOdometry::LidarOdometry(const OdometryConfig& config,
+                             const Eigen::Isometry3d& T_world_ego_initial)
     : config_((validateOdometryConfig(config), config)),
       local_map_(config.voxel_size_m, config.max_points_per_voxel, config.min_map_point_spacing_m),
       output_map_(config.output_map_voxel_m),
-      threshold_(config.initial_threshold_m, config.min_motion_m, config.max_range_m, config.min_threshold_m),
-      keyframes_({config.keyframe_distance_m, config.keyframe_angle_rad, config.keyframe_max_interval_s}),
-      T_world_prev_(isValidPose(T_world_ego_initial) ? T_world_ego_initial : Eigen::Isometry3d::Identity()),
+      threshold_(config.initial_threshold_m, config.min_motion_m, config.max_range_m,
+                 config.min_threshold_m),
+      keyframes_(
+          {config.keyframe_distance_m, config.keyframe_angle_rad, config.keyframe_max_interval_s}),
+      T_world_prev_(isValidPose(T_world_ego_initial) ? T_world_ego_initial
+                                                     : Eigen::Isometry3d::Identity()),
       T_world_first_(Eigen::Isometry3d::Identity()) {}
 
 void LidarOdometry::selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes,
                                        OdometryResult* result) {
   selectValidPoints(scan, config_.min_range_m, config_.max_range_m, &valid_idx_);
   if (config_.remove_dynamic && !boxes.empty()) {
-    result->points_dynamic =
-        removePointsInBoxes(scan.xyz_m, BoxSetFilter(boxes, config_.dynamic_box_margin_m), &valid_idx_);
+    result->points_dynamic = removePointsInBoxes(
+        scan.xyz_m, BoxSetFilter(boxes, config_.dynamic_box_margin_m), &valid_idx_);
   }
-  downsampler_.select(scan.xyz_m, valid_idx_, config_.frame_voxel_ratio * config_.voxel_size_m, &frame_idx_);
+  downsampler_.select(scan.xyz_m, valid_idx_, config_.frame_voxel_ratio * config_.voxel_size_m,
+                      &frame_idx_);
 }
 
 void LidarOdometry::prepareSource(const PointCloud& scan, const Vector6d& twist_per_s) {
@@ -100,15 +101,16 @@ void LidarOdometry::prepareSource(const PointCloud& scan, const Vector6d& twist_
   deskew_twist_ = twist;
   deskewPoints(scan.xyz_m, frame_idx_, scan.time_offset_s, twist, config_.reference_time_offset_s,
                &frame_ego_);
-  source_ego_ = downsampler_.downsample(frame_ego_, config_.source_voxel_ratio * config_.voxel_size_m);
+  source_ego_ =
+      downsampler_.downsample(frame_ego_, config_.source_voxel_ratio * config_.voxel_size_m);
 }
 
 void LidarOdometry::restartMapFromFirstScan(const Vector6d& twist_per_s) {
   std::vector<int> all(first_raw_.size());
   std::iota(all.begin(), all.end(), 0);
   std::vector<Eigen::Vector3f> first_world;
-  deskewPoints(first_raw_, all, first_times_s_, twist_per_s, config_.reference_time_offset_s, &first_world,
-               T_world_first_);
+  deskewPoints(first_raw_, all, first_times_s_, twist_per_s, config_.reference_time_offset_s,
+               &first_world, T_world_first_);
   const std::vector<Eigen::Vector3f> samples =
       downsampler_.downsample(first_world, config_.frame_voxel_ratio * config_.voxel_size_m);
   local_map_.clear();
@@ -130,8 +132,9 @@ void LidarOdometry::insertIntoMaps(const PointCloud& scan, const Eigen::Isometry
   if (keyframe && config_.build_output_map) output_map_.add(world_buffer_);
   if (config_.point_to_plane) {
     // Static points at full density (every plane_sample_stride-th) sharpen the voxel planes.
-    deskewPoints(scan.xyz_m, valid_idx_, scan.time_offset_s, deskew_twist_, config_.reference_time_offset_s,
-                 &world_buffer_, T_world_ego, config_.plane_sample_stride);
+    deskewPoints(scan.xyz_m, valid_idx_, scan.time_offset_s, deskew_twist_,
+                 config_.reference_time_offset_s, &world_buffer_, T_world_ego,
+                 config_.plane_sample_stride);
     local_map_.addPlaneSamples(world_buffer_);
   }
   local_map_.removeFarFrom(T_world_ego.translation(), config_.max_range_m);
@@ -200,8 +203,9 @@ IcpOptions LidarOdometry::icpOptions(double sigma, double max_correspondence_m) 
   return options;
 }
 
-void LidarOdometry::refineWithDeskew(const PointCloud& scan, const ScanStep& step, const IcpOptions& options,
-                                     IcpResult* icp, OdometryResult* result) {
+void LidarOdometry::refineWithDeskew(const PointCloud& scan, const ScanStep& step,
+                                     const IcpOptions& options, IcpResult* icp,
+                                     OdometryResult* result) {
   const bool timed = config_.deskew && scan.time_offset_s.size() == scan.size();
   // Refinement passes start at the estimate, so only the narrow stage runs.
   IcpOptions fine = options;
@@ -214,8 +218,8 @@ void LidarOdometry::refineWithDeskew(const PointCloud& scan, const ScanStep& ste
     // unless the velocity barely changed (the sweep would move by under the set distance).
     const Vector6d twist = logSE3(T_world_prev_.inverse() * icp->T_world_ego) / step.dt_s;
     const Vector6d change = twist - deskew_twist_;
-    const double smear_m =
-        config_.sweep_period_s * (change.head<3>().norm() + kTypicalRange_m * change.tail<3>().norm());
+    const double smear_m = config_.sweep_period_s *
+                           (change.head<3>().norm() + kTypicalRange_m * change.tail<3>().norm());
     const bool restart = scans_ == 1 && !first_times_s_.empty();
     if (!restart && smear_m < config_.deskew_refine_min_change_m) break;
     if (restart) restartMapFromFirstScan(twist);
@@ -225,7 +229,8 @@ void LidarOdometry::refineWithDeskew(const PointCloud& scan, const ScanStep& ste
   }
 }
 
-void LidarOdometry::registerAndRefine(const PointCloud& scan, ScanStep& step, OdometryResult* result) {
+void LidarOdometry::registerAndRefine(const PointCloud& scan, ScanStep& step,
+                                      OdometryResult* result) {
   const double sigma = threshold_.sigma();
   result->threshold_m = config_.threshold_ratio * sigma;
   if (frame_idx_.empty()) {
@@ -252,7 +257,8 @@ void LidarOdometry::registerAndRefine(const PointCloud& scan, ScanStep& step, Od
                         (T_world_prev_.inverse() * step.T_world_ego).translation().norm());
     }
   }
-  result->converged = result->status == OdometryStatus::kOk || result->status == OdometryStatus::kFirstScan;
+  result->converged =
+      result->status == OdometryStatus::kOk || result->status == OdometryStatus::kFirstScan;
   result->T_world_ego = step.T_world_ego;
 }
 
@@ -260,11 +266,12 @@ void LidarOdometry::commit(const PointCloud& scan, double stamp_s, const ScanSte
                            OdometryResult* result) {
   const Eigen::Isometry3d& T = step.T_world_ego;
   const bool registered = step.registered;
-  keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered), stamp_s, registered, result);
+  keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered), stamp_s, registered,
+                      result);
   if (step.update_map) insertIntoMaps(scan, T, result->is_keyframe);
   if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / step.dt_s;
-  twist_measured_ = scans_ > 0 && registered && prev_registered_ &&
-                    result->status != OdometryStatus::kFirstScan;
+  twist_measured_ =
+      scans_ > 0 && registered && prev_registered_ && result->status != OdometryStatus::kFirstScan;
   prev_registered_ = registered;
   if (!twist_per_s_.allFinite()) twist_per_s_.setZero();
   if (scans_ >= 1) {
@@ -286,7 +293,8 @@ OdometryResult LidarOdometry::registerScan(const PointCloud& scan, double stamp_
   selectAndDeskew(scan, dynamic_boxes_sensor, &result);
   registerAndRefine(scan, step, &result);
   commit(scan, stamp_s, step, &result);
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 

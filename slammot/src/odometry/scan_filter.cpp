@@ -34,7 +34,8 @@ BoxSetFilter::BoxSetFilter(const std::vector<Box3>& boxes, double margin_m) {
     // Rotated rectangle's axis-aligned half extents, padded so rounding never loses a point.
     const double ex = std::abs(p.cos_yaw) * p.half_l + std::abs(p.sin_yaw) * p.half_w + 1e-3;
     const double ey = std::abs(p.sin_yaw) * p.half_l + std::abs(p.cos_yaw) * p.half_w + 1e-3;
-    const Eigen::Vector4d e(p.center.x() - ex, p.center.y() - ey, p.center.x() + ex, p.center.y() + ey);
+    const Eigen::Vector4d e(p.center.x() - ex, p.center.y() - ey, p.center.x() + ex,
+                            p.center.y() + ey);
     if (boxes_.empty()) {
       lo_x = e[0], lo_y = e[1], hi_x = e[2], hi_y = e[3];
     } else {
@@ -55,11 +56,14 @@ BoxSetFilter::BoxSetFilter(const std::vector<Box3>& boxes, double margin_m) {
   cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
   for (std::size_t k = 0; k < extents.size(); ++k) {
     const Eigen::Vector4d& e = extents[k];
-    const int x0 = static_cast<int>((e[0] - min_x_) / cell), x1 = static_cast<int>((e[2] - min_x_) / cell);
-    const int y0 = static_cast<int>((e[1] - min_y_) / cell), y1 = static_cast<int>((e[3] - min_y_) / cell);
+    const int x0 = static_cast<int>((e[0] - min_x_) / cell),
+              x1 = static_cast<int>((e[2] - min_x_) / cell);
+    const int y0 = static_cast<int>((e[1] - min_y_) / cell),
+              y1 = static_cast<int>((e[3] - min_y_) / cell);
     for (int ix = std::max(0, x0); ix <= std::min(nx_ - 1, x1); ++ix) {
       for (int iy = std::max(0, y0); iy <= std::min(ny_ - 1, y1); ++iy) {
-        cells_[static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(iy)]
+        cells_[static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) +
+               static_cast<std::size_t>(iy)]
             .push_back(static_cast<int>(k));
       }
     }
@@ -80,8 +84,8 @@ bool BoxSetFilter::inAnyBox(const Eigen::Vector3f& pf) const {
   const float fy = (pf.y() - min_y_) * inv_cell_;
   if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(nx_) && fy < static_cast<float>(ny_)))
     return false;
-  const auto& cell =
-      cells_[static_cast<std::size_t>(fx) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(fy)];
+  const auto& cell = cells_[static_cast<std::size_t>(fx) * static_cast<std::size_t>(ny_) +
+                            static_cast<std::size_t>(fy)];
   if (cell.empty()) return false;
   const Eigen::Vector3d p = pf.cast<double>();
   for (const int k : cell) {

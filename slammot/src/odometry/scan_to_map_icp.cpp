@@ -133,7 +133,8 @@ NormalEquations linearise(const std::vector<Eigen::Vector3f>& source, const Voxe
 }
 
 // Left update about c: T <- Tr(c) exp(delta) Tr(-c) T.
-Eigen::Isometry3d applyAbout(const Eigen::Vector3d& c, const Vector6d& delta, const Eigen::Isometry3d& T) {
+Eigen::Isometry3d applyAbout(const Eigen::Vector3d& c, const Vector6d& delta,
+                             const Eigen::Isometry3d& T) {
   return Eigen::Translation3d(c) * expSE3(delta) * Eigen::Translation3d(-c) * T;
 }
 
@@ -142,8 +143,8 @@ Eigen::Isometry3d applyAbout(const Eigen::Vector3d& c, const Vector6d& delta, co
 // weight * N * diag(1, 1, 1, L^2, L^2, L^2) (N correspondences, L the lever arm): a direction
 // that fewer than about weight * N correspondences constrain (a straight corridor along its
 // axis) follows the prediction instead of sliding.
-void addMotionPrior(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_prior, const IcpOptions& o,
-                    NormalEquations* ne) {
+void addMotionPrior(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_prior,
+                    const IcpOptions& o, NormalEquations* ne) {
   if (o.motion_prior_weight <= 0.0) return;
   const Eigen::Vector3d c = T.translation();
   const Vector6d r0 =
@@ -172,7 +173,8 @@ namespace {
 
 /// Covariance of the solution T in the ego tangent, from the last linearisation (about centre c);
 /// zero when H is singular or the result is not finite.
-Matrix6d egoCovariance(const NormalEquations& ne, const Eigen::Vector3d& c, const Eigen::Isometry3d& T) {
+Matrix6d egoCovariance(const NormalEquations& ne, const Eigen::Vector3d& c,
+                       const Eigen::Isometry3d& T) {
   Matrix6d covariance_ego = Matrix6d::Zero();
   // Weighted residual variance per residual dimension (6 parameters).
   const double dof = std::max(1.0, ne.dof - 6.0);
@@ -238,7 +240,8 @@ IcpResult alignScanToMap(const std::vector<Eigen::Vector3f>& source_ego, const V
         break;
       }
     }
-    if (result.status == IcpStatus::kTooFewCorrespondences || result.status == IcpStatus::kNumericalFailure)
+    if (result.status == IcpStatus::kTooFewCorrespondences ||
+        result.status == IcpStatus::kNumericalFailure)
       break;
   }
   if (!result.registered() || !isValidPose(T)) {

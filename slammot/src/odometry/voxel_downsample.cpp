@@ -4,8 +4,9 @@
 
 namespace slammot {
 
-void VoxelDownsampler::select(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& candidates,
-                              double voxel_m, std::vector<int>* kept) {
+void VoxelDownsampler::select(const std::vector<Eigen::Vector3f>& points,
+                              const std::vector<int>& candidates, double voxel_m,
+                              std::vector<int>* kept) {
   kept->clear();
   table_.clear();
   const float inv = static_cast<float>(1.0 / voxel_m);
@@ -28,8 +29,8 @@ void VoxelDownsampler::select(const std::vector<Eigen::Vector3f>& points, const 
   }
 }
 
-std::vector<Eigen::Vector3f> VoxelDownsampler::downsample(const std::vector<Eigen::Vector3f>& points,
-                                                          double voxel_m) {
+std::vector<Eigen::Vector3f> VoxelDownsampler::downsample(
+    const std::vector<Eigen::Vector3f>& points, double voxel_m) {
   std::vector<int> all(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) all[i] = static_cast<int>(i);
   std::vector<int> kept;

@@ -14,7 +14,8 @@ VoxelHashMap::VoxelHashMap(double voxel_m, int max_points_per_voxel, double min_
       min_spacing_sq_(static_cast<float>(min_point_spacing_m * min_point_spacing_m)),
       table_(1 << 15) {
   if (!(voxel_m > 0.0) || max_points_per_voxel < 1 || max_points_per_voxel > 255) {
-    throw std::invalid_argument("VoxelHashMap: voxel_m must be > 0 and max_points_per_voxel in [1, 255]");
+    throw std::invalid_argument(
+        "VoxelHashMap: voxel_m must be > 0 and max_points_per_voxel in [1, 255]");
   }
 }
 
@@ -61,8 +62,8 @@ void VoxelHashMap::refit(std::size_t b) {
   }
 }
 
-void VoxelHashMap::accumulate(std::size_t b, const Eigen::Vector3f& sum_rel, const Eigen::Matrix3f& outer_rel,
-                              int n) {
+void VoxelHashMap::accumulate(std::size_t b, const Eigen::Vector3f& sum_rel,
+                              const Eigen::Matrix3f& outer_rel, int n) {
   Moments& m = moments_[b];
   m.sum += sum_rel;
   m.sum_outer += outer_rel;
@@ -96,8 +97,9 @@ void VoxelHashMap::addPlaneSamples(const std::vector<Eigen::Vector3f>& points_wo
   };
   for (const Eigen::Vector3f& p : points_world) {
     if (!p.allFinite()) continue;
-    const std::uint64_t key = packVoxelKey(voxelCoord(p.x(), inv_voxel_), voxelCoord(p.y(), inv_voxel_),
-                                           voxelCoord(p.z(), inv_voxel_));
+    const std::uint64_t key =
+        packVoxelKey(voxelCoord(p.x(), inv_voxel_), voxelCoord(p.y(), inv_voxel_),
+                     voxelCoord(p.z(), inv_voxel_));
     if (key != run_key) {
       flush();
       run_key = key;
@@ -116,8 +118,9 @@ void VoxelHashMap::addPlaneSamples(const std::vector<Eigen::Vector3f>& points_wo
 void VoxelHashMap::addPoints(const std::vector<Eigen::Vector3f>& points_world, bool update_planes) {
   for (const Eigen::Vector3f& p : points_world) {
     if (!p.allFinite()) continue;
-    const std::uint64_t key = packVoxelKey(voxelCoord(p.x(), inv_voxel_), voxelCoord(p.y(), inv_voxel_),
-                                           voxelCoord(p.z(), inv_voxel_));
+    const std::uint64_t key =
+        packVoxelKey(voxelCoord(p.x(), inv_voxel_), voxelCoord(p.y(), inv_voxel_),
+                     voxelCoord(p.z(), inv_voxel_));
     std::int32_t block = table_.find(key);
     if (block == VoxelIndexTable::kAbsent) {
       block = allocateBlock(key, p);
@@ -133,7 +136,8 @@ void VoxelHashMap::addPoints(const std::vector<Eigen::Vector3f>& points_world, b
     if (n >= max_per_voxel_) continue;
     const Eigen::Vector3f* base = &slots_[b * static_cast<std::size_t>(max_per_voxel_)];
     bool too_close = false;
-    for (int k = 0; k < n && !too_close; ++k) too_close = (base[k] - p).squaredNorm() < min_spacing_sq_;
+    for (int k = 0; k < n && !too_close; ++k)
+      too_close = (base[k] - p).squaredNorm() < min_spacing_sq_;
     if (too_close) continue;
     slots_[b * static_cast<std::size_t>(max_per_voxel_) + static_cast<std::size_t>(n)] = p;
     counts_[b] = static_cast<std::uint8_t>(n + 1);
@@ -146,7 +150,8 @@ void VoxelHashMap::removeFarFrom(const Eigen::Vector3d& center_world, double max
   const float max_sq = static_cast<float>(max_distance_m * max_distance_m);
   for (std::size_t b = 0; b < counts_.size(); ++b) {
     if (counts_[b] == 0) continue;
-    if ((slots_[b * static_cast<std::size_t>(max_per_voxel_)] - c).squaredNorm() <= max_sq) continue;
+    if ((slots_[b * static_cast<std::size_t>(max_per_voxel_)] - c).squaredNorm() <= max_sq)
+      continue;
     table_.erase(block_keys_[b]);
     num_points_ -= counts_[b];
     counts_[b] = 0;
@@ -179,7 +184,8 @@ const Offsets kOffsets;
 
 }  // namespace
 
-bool VoxelHashMap::nearest(const Eigen::Vector3f& query, float max_distance_m, MapNeighbor* neighbor) const {
+bool VoxelHashMap::nearest(const Eigen::Vector3f& query, float max_distance_m,
+                           MapNeighbor* neighbor) const {
   const float r = std::min(max_distance_m, voxel_m_);
   int c[3];
   int lo[3];

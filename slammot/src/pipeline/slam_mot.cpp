@@ -31,7 +31,8 @@ SlamMotConfig prepared(SlamMotConfig c) {
   validateJointConfig(c.joint);
   if (c.method == PipelineMethod::kAb3dmot) c.tracker.method = TrackerMethod::kAb3dmot;
   if (usesJointSolve(c.method) && c.tracker.method == TrackerMethod::kAb3dmot) {
-    throw std::invalid_argument("SlamMotConfig.tracker.method: ab3dmot cannot run in the joint graph");
+    throw std::invalid_argument(
+        "SlamMotConfig.tracker.method: ab3dmot cannot run in the joint graph");
   }
   return c;
 }
@@ -68,17 +69,18 @@ struct SlamMot::Impl {
 
   SlamMotConfig config;
   LidarOdometry odometry;
-  std::unique_ptr<JointBackend> backend;  ///< Joint methods.
-  std::unique_ptr<Tracker> tracker;       ///< separate, ab3dmot.
+  std::unique_ptr<JointBackend> backend;                      ///< Joint methods.
+  std::unique_ptr<Tracker> tracker;                           ///< separate, ab3dmot.
   std::unique_ptr<OdometryChainCovariance> chain_covariance;  ///< Their ego covariance (NEES).
   std::optional<OdometryResult> last_odometry;
-  std::vector<StampedPose> poses;         ///< The last two outputs.
+  std::vector<StampedPose> poses;  ///< The last two outputs.
   std::vector<TrackOutput> last_tracks;
   double last_tracks_stamp_s = 0.0;
 };
 
 /// The given pose, or the scan registered from the prediction with the dynamic boxes removed.
-EgoInput SlamMot::Impl::pose(const Frame& frame, const Eigen::Isometry3d* given, SlamMotFrameResult& out) {
+EgoInput SlamMot::Impl::pose(const Frame& frame, const Eigen::Isometry3d* given,
+                             SlamMotFrameResult& out) {
   EgoInput ego;
   if (given != nullptr) {
     ego.given = given;
@@ -90,9 +92,11 @@ EgoInput SlamMot::Impl::pose(const Frame& frame, const Eigen::Isometry3d* given,
   ego.T_pred = backend ? backend->predictEgo(frame.stamp_s) : predictedPose(frame.stamp_s);
   std::vector<Box3> boxes;
   if (config.remove_dynamic_points) {
-    const DynamicBoxOptions opt{config.dynamic_boxes_from_tracks, config.dynamic_boxes_from_detections,
-                                config.dynamic_min_detection_confidence, config.dynamic_track_min_speed_mps};
-    boxes = dynamicBoxesSensor(last_tracks, last_tracks_stamp_s, frame.detections, frame.stamp_s, ego.T_pred, opt);
+    const DynamicBoxOptions opt{
+        config.dynamic_boxes_from_tracks, config.dynamic_boxes_from_detections,
+        config.dynamic_min_detection_confidence, config.dynamic_track_min_speed_mps};
+    boxes = dynamicBoxesSensor(last_tracks, last_tracks_stamp_s, frame.detections, frame.stamp_s,
+                               ego.T_pred, opt);
   }
   ego.odometry = odometry.registerScan(frame.points, frame.stamp_s, boxes);
   last_odometry = ego.odometry;
@@ -121,7 +125,8 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
     out.T_world_ego = *ego.given;
   } else {
     out.T_world_ego = isValidPose(ego.odometry.T_world_ego) ? ego.odometry.T_world_ego : ego.T_pred;
-    if (chain_covariance) out.ego_covariance = chain_covariance->add(ego.odometry, frame.index, ego.T_pred);
+    if (chain_covariance)
+      out.ego_covariance = chain_covariance->add(ego.odometry, frame.index, ego.T_pred);
   }
   out.tracks = tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
   out.timings.association_ms = tracker->lastTimings().association_ms;
@@ -133,10 +138,12 @@ SlamMot::~SlamMot() = default;
 SlamMot::SlamMot(SlamMot&&) noexcept = default;
 SlamMot& SlamMot::operator=(SlamMot&&) noexcept = default;
 
-SlamMotFrameResult SlamMot::process(const Frame& frame, const Eigen::Isometry3d* T_world_ego_override) {
+SlamMotFrameResult SlamMot::process(const Frame& frame,
+                                    const Eigen::Isometry3d* T_world_ego_override) {
   Impl& m = *impl_;
   const auto t_start = Clock::now();
-  if (!std::isfinite(frame.stamp_s) || (!m.poses.empty() && !(frame.stamp_s > m.poses.back().stamp_s))) {
+  if (!std::isfinite(frame.stamp_s) ||
+      (!m.poses.empty() && !(frame.stamp_s > m.poses.back().stamp_s))) {
     throw std::invalid_argument("SlamMot::process: frame " + std::to_string(frame.index) +
                                 ": stamp_s must be finite and increase");
   }
@@ -156,9 +163,10 @@ SlamMotFrameResult SlamMot::process(const Frame& frame, const Eigen::Isometry3d*
   m.last_tracks = out.tracks;
   m.last_tracks_stamp_s = frame.stamp_s;
   const TrackerConfig& tracker_config = m.config.tracker;
-  out.tracks.erase(std::remove_if(out.tracks.begin(), out.tracks.end(),
-                                  [&](const TrackOutput& t) { return !isReported(tracker_config, t); }),
-                   out.tracks.end());
+  out.tracks.erase(
+      std::remove_if(out.tracks.begin(), out.tracks.end(),
+                     [&](const TrackOutput& t) { return !isReported(tracker_config, t); }),
+      out.tracks.end());
   out.timings.core_ms = msSince(t_start);
   return out;
 }
@@ -169,6 +177,8 @@ std::vector<StampedPose> SlamMot::smoothedTrajectory() const {
 
 const std::optional<OdometryResult>& SlamMot::lastOdometry() const { return impl_->last_odometry; }
 const SlamMotConfig& SlamMot::config() const { return impl_->config; }
-const std::vector<Eigen::Vector3f>& SlamMot::staticMapPoints() const { return impl_->odometry.mapPoints(); }
+const std::vector<Eigen::Vector3f>& SlamMot::staticMapPoints() const {
+  return impl_->odometry.mapPoints();
+}
 
 }  // namespace slammot

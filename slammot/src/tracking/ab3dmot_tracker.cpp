@@ -88,7 +88,8 @@ TrackOutput Ab3dmotTracker::outputOf(const KalmanTrack& t, double dt) {
 }
 
 std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& detections_sensor,
-                                                const Eigen::Isometry3d& T_world_ego, double stamp_s) {
+                                                const Eigen::Isometry3d& T_world_ego,
+                                                double stamp_s) {
   const auto t0 = Clock::now();
   const double dt = frame_count_ > 0 ? stamp_s - last_stamp_s_ : 0.1;
   last_stamp_s_ = stamp_s;
@@ -100,11 +101,12 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
   for (KalmanTrack& t : tracks_) predict(t);
 
   // Hungarian on -IoU (different classes never pair), pairs under the IoU threshold rejected.
-  Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(static_cast<int>(dets.size()), static_cast<int>(tracks_.size()));
+  Eigen::MatrixXd cost =
+      Eigen::MatrixXd::Zero(static_cast<int>(dets.size()), static_cast<int>(tracks_.size()));
   for (std::size_t i = 0; i < dets.size(); ++i) {
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      const bool same =
-          !config_.lifecycle.class_aware || kittiEvalClass(dets[i].cls) == kittiEvalClass(tracks_[k].cls);
+      const bool same = !config_.lifecycle.class_aware ||
+                        kittiEvalClass(dets[i].cls) == kittiEvalClass(tracks_[k].cls);
       cost(i, k) = same ? -iou3d(boxes[i], boxOf(tracks_[k].x)) : 0.0;
     }
   }
@@ -138,9 +140,10 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     if (t.hits < min_hits && frame_count_ > min_hits) continue;
     out.push_back(outputOf(t, dt));
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const KalmanTrack& t) { return t.time_since_update >= max_age; }),
-                tracks_.end());
+  tracks_.erase(
+      std::remove_if(tracks_.begin(), tracks_.end(),
+                     [&](const KalmanTrack& t) { return t.time_since_update >= max_age; }),
+      tracks_.end());
   association_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;
 }

@@ -25,7 +25,8 @@ ceres::Solver::Options objectGraphSolverOptions(int max_iterations) {
 }
 
 AssociationRoundsResult runAssociationRounds(ObjectWindow& window, int solver_max_iterations,
-                                             int max_association_rounds, const AssociationRoundHooks& hooks) {
+                                             int max_association_rounds,
+                                             const AssociationRoundHooks& hooks) {
   const ceres::Solver::Options options = objectGraphSolverOptions(solver_max_iterations);
   const int max_rounds = std::max(1, max_association_rounds);
   AssociationRoundsResult out;

@@ -12,8 +12,9 @@ Eigen::Matrix4d detectorBaseCovariance(const DetectionNoiseConfig& noise,
   ray = range > 1e-6 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d across(-ray.y(), ray.x());
   Eigen::Matrix4d gamma = Eigen::Matrix4d::Zero();
-  gamma.topLeftCorner<2, 2>() = noise.sigma_along_ray_m * noise.sigma_along_ray_m * ray * ray.transpose() +
-                                noise.sigma_across_ray_m * noise.sigma_across_ray_m * across * across.transpose();
+  gamma.topLeftCorner<2, 2>() =
+      noise.sigma_along_ray_m * noise.sigma_along_ray_m * ray * ray.transpose() +
+      noise.sigma_across_ray_m * noise.sigma_across_ray_m * across * across.transpose();
   gamma(2, 2) = noise.sigma_z_m * noise.sigma_z_m;
   gamma(3, 3) = noise.sigma_yaw_rad * noise.sigma_yaw_rad;
   return gamma;

@@ -37,7 +37,8 @@ void absorb(Track& keep, const Track& gone) {
 
 bool overlaps(const TrackerConfig& config, const Track& a, const Box3& ba, const Box3& bb) {
   // Boxes whose centres are further apart than half their summed diagonals cannot overlap.
-  const double reach = 0.5 * (std::hypot(ba.length_m, ba.width_m) + std::hypot(bb.length_m, bb.width_m));
+  const double reach =
+      0.5 * (std::hypot(ba.length_m, ba.width_m) + std::hypot(bb.length_m, bb.width_m));
   if ((ba.center_m - bb.center_m).head<2>().norm() >= reach) return false;
   return iouBev(ba, bb) >= config.model(a.cls).duplicate_min_bev_iou;
 }
@@ -65,8 +66,10 @@ std::vector<std::size_t> mergeDuplicateTracks(const TrackerConfig& config,
       const bool keep_a = established(ta, tb);
       absorb(keep_a ? ta : tb, keep_a ? tb : ta);
       gone[keep_a ? confirmed[b] : confirmed[a]] = 1;
-      if (keep_a) boxes[a] = ta.boxWorld();
-      else boxes[b] = tb.boxWorld();
+      if (keep_a)
+        boxes[a] = ta.boxWorld();
+      else
+        boxes[b] = tb.boxWorld();
     }
   }
   std::vector<std::size_t> out;

@@ -69,7 +69,8 @@ FactorGraphTracker::FactorGraphTracker(const TrackerConfig& config)
 std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>& detections_sensor,
                                                     const Eigen::Isometry3d& T_world_ego,
                                                     double stamp_s) {
-  if (!isValidPose(T_world_ego)) throw std::invalid_argument("Tracker::update: invalid T_world_ego");
+  if (!isValidPose(T_world_ego))
+    throw std::invalid_argument("Tracker::update: invalid T_world_ego");
   if (!std::isfinite(stamp_s)) throw std::invalid_argument("Tracker::update: non-finite stamp_s");
   if (!window_.empty() && !(stamp_s > window_.currentFrame().stamp_s)) {
     throw std::invalid_argument("Tracker::update: stamp_s must increase");
@@ -96,9 +97,8 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
         return RoundVerdict::kAccepted;
       },
       {}};
-  const AssociationRoundsResult rounds =
-      runAssociationRounds(window_, config_.window.solver_max_iterations, config_.window.max_association_rounds,
-                           hooks);
+  const AssociationRoundsResult rounds = runAssociationRounds(
+      window_, config_.window.solver_max_iterations, config_.window.max_association_rounds, hooks);
   timings_.solve_ms = rounds.solve_ms;
   timings_.solve_rounds = rounds.solve_rounds;
   manager_.step(window_);

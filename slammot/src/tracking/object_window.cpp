@@ -39,18 +39,21 @@ PerceptionComponent perceptionComponentFor(const TrackerConfig& config, const Tr
       std::abs(angleDiff(box.yaw_rad + egoYaw(ego_block), track.current().pose[3])) > M_PI / 2.0) {
     box.yaw_rad = wrapAngle(box.yaw_rad + M_PI);
   }
-  const double weight =
-      config.confidence.weight_by_detection_confidence ? std::max(detection_ego.confidence, 1e-3) : 1.0;
+  const double weight = config.confidence.weight_by_detection_confidence
+                            ? std::max(detection_ego.confidence, 1e-3)
+                            : 1.0;
   return makePerceptionComponent(
-      detection_index, box, detectionCovariance(config, detection_ego.cls, box.center_m, detection_ego.confidence), weight);
+      detection_index, box,
+      detectionCovariance(config, detection_ego.cls, box.center_m, detection_ego.confidence),
+      weight);
 }
 
 ObjectWindow::ObjectWindow(const TrackerConfig& config) : config_(config) {
   config_.window.window_frames = std::max(config_.window.window_frames, 2);
 }
 
-void ObjectWindow::beginFrame(int frame_index, double stamp_s, std::vector<Detection> detections_ego,
-                              double* ego_block) {
+void ObjectWindow::beginFrame(int frame_index, double stamp_s,
+                              std::vector<Detection> detections_ego, double* ego_block) {
   if (ego_block == nullptr) throw std::invalid_argument("ObjectWindow::beginFrame: null ego block");
   if (!frames_.empty() && !(stamp_s > frames_.back().stamp_s)) {
     throw std::invalid_argument("ObjectWindow::beginFrame: stamps must increase");
@@ -79,7 +82,8 @@ void ObjectWindow::computePredictionGateCosts() {
   const std::size_t n_det = f.detections.size();
   const Eigen::Isometry3d T_world_ego = fromEgoPoseBlock(f.ego_block);
   std::vector<Eigen::Vector3d> det_world(n_det);
-  for (std::size_t j = 0; j < n_det; ++j) det_world[j] = T_world_ego * f.detections[j].box_sensor.center_m;
+  for (std::size_t j = 0; j < n_det; ++j)
+    det_world[j] = T_world_ego * f.detections[j].box_sensor.center_m;
   for (std::size_t ti = 0; ti < tracks_.size(); ++ti) {
     const Track& t = tracks_[ti];
     auto& costs = prediction_gate_costs_[ti];
@@ -110,10 +114,9 @@ const WindowFrame* ObjectWindow::frameByIndex(int frame_index) const {
   return nullptr;
 }
 
-std::vector<PerceptionComponent> ObjectWindow::componentsFor(const Track& track,
-                                                             const WindowFrame& frame,
-                                                             const std::vector<char>* excluded,
-                                                             const std::vector<double>* gate_costs) const {
+std::vector<PerceptionComponent> ObjectWindow::componentsFor(
+    const Track& track, const WindowFrame& frame, const std::vector<char>* excluded,
+    const std::vector<double>* gate_costs) const {
   std::vector<PerceptionComponent> out;
   out.reserve(frame.detections.size());
   for (std::size_t j = 0; j < frame.detections.size(); ++j) {
@@ -136,17 +139,20 @@ void ObjectWindow::addToProblem(ceres::Problem& problem, const EgoDecoupling* de
                              std::to_string(f.frame_index) + " is not in the problem");
     }
   }
-  for (std::size_t ti = 0; ti < tracks_.size(); ++ti) blocks += addTrackToProblem(problem, ti, decoupling);
+  for (std::size_t ti = 0; ti < tracks_.size(); ++ti)
+    blocks += addTrackToProblem(problem, ti, decoupling);
   last_residual_blocks_ = blocks;
 }
 
-int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti, const EgoDecoupling* decoupling) {
+int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti,
+                                    const EgoDecoupling* decoupling) {
   const WindowFrame& current = frames_.back();
   const double held_gate = std::numeric_limits<double>::infinity();  // past associations are held
   int blocks = 0;
   Track& t = tracks_[ti];
   if (!t.velocity_initialised || t.nodes.size() < 2) return blocks;
-  const bool held_ego = decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
+  const bool held_ego =
+      decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
   auto egoFor = [&](double* block) {
     double* held = held_ego ? decoupling->held_block(block) : nullptr;
     return held != nullptr ? held : block;
@@ -163,24 +169,24 @@ int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti, con
     ObjectNode& p = t.nodes[i - 1];
     const double dt = n.stamp_s - p.stamp_s;
     const CtrvNoiseConfig& q = config_.model(t.cls).process_noise;
-    problem.AddResidualBlock(
-        CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)), nullptr,
-        p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
-    problem.AddResidualBlock(
-        ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)), nullptr,
-        p.velocity.data(), n.velocity.data());  // Eq. 12
+    problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)),
+                             nullptr, p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
+    problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)),
+                             nullptr, p.velocity.data(), n.velocity.data());  // Eq. 12
     blocks += 2;
     const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;
     if (is_current) {
       const bool pre_gated = config_.gate.gate_with_prediction_covariance;
-      auto components =
-          componentsFor(t, current, &excluded_[ti], pre_gated ? &prediction_gate_costs_[ti] : nullptr);
+      auto components = componentsFor(t, current, &excluded_[ti],
+                                      pre_gated ? &prediction_gate_costs_[ti] : nullptr);
       if (components.empty()) continue;
       const double c_gate = config_.confidence.use_prediction_confidence ? t.c_hat : 1.0;
       // Pre-gated components are all admissible: no null component in the mixture.
-      const double sigma = pre_gated ? std::numeric_limits<double>::infinity() : config_.gate.gate_sigma;
+      const double sigma =
+          pre_gated ? std::numeric_limits<double>::infinity() : config_.gate.gate_sigma;
       auto* factor = MaxMixturePerceptionFactor::Create(std::move(components), c_gate, sigma);
-      problem.AddResidualBlock(factor, nullptr, n.pose.data(), egoFor(current.ego_block));  // Eq. 10
+      problem.AddResidualBlock(factor, nullptr, n.pose.data(),
+                               egoFor(current.ego_block));  // Eq. 10
       current_factors_[ti] = factor;
       ++blocks;
     } else if (n.detection_index >= 0) {
@@ -209,8 +215,9 @@ bool ObjectWindow::resolveAssociations() {
     const auto s = f->select(tracks_[ti].current().pose.data(), ego);
     if (s.component < 0) continue;
     const int det = f->components()[s.component].detection_index;
-    const double cost =
-        config_.gate.gate_with_prediction_covariance ? prediction_gate_costs_[ti][det] : s.gated_cost;
+    const double cost = config_.gate.gate_with_prediction_covariance
+                            ? prediction_gate_costs_[ti][det]
+                            : s.gated_cost;
     claims.emplace_back(det, cost, tracks_[ti].id, ti);
   }
   std::sort(claims.begin(), claims.end());

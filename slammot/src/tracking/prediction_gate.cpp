@@ -37,8 +37,9 @@ GateSigmaCaps gateSigmaCaps(const ClassModel& model, double tau_s) {
           model.prediction_gate_max_sigma_m + model.prediction_gate_accel_across_mps2 * half_tau2};
 }
 
-Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
-                                         double yaw_rad, const GateSigmaCaps& caps) {
+Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s,
+                                         double speed_mps, double yaw_rad,
+                                         const GateSigmaCaps& caps) {
   const double tau = std::max(tau_s, 0.0);
   const double q_xy = noise.sigma_xy_m_per_sqrt_s * noise.sigma_xy_m_per_sqrt_s;
   const double q_z = noise.sigma_z_m_per_sqrt_s * noise.sigma_z_m_per_sqrt_s;
@@ -65,18 +66,19 @@ Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& t
   const double tau_s = n.stamp_s - track.last_update_stamp_s;
   const ClassModel& model = config.model(track.cls);
   const GateSigmaCaps caps = gateSigmaCaps(model, tau_s);
-  Eigen::Matrix4d P = track.P_post_world +
-                      ctrvPredictionCovariance(model.process_noise, tau_s, n.velocity[0], n.pose[3], caps);
+  Eigen::Matrix4d P = track.P_post_world + ctrvPredictionCovariance(model.process_noise, tau_s,
+                                                                    n.velocity[0], n.pose[3], caps);
   const double max_sigma_m = std::max(caps.along_m, caps.across_m);
   capHorizontal(P, max_sigma_m * max_sigma_m);
   return P;
 }
 
-Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config, const Detection& detection_ego,
-                                         const double* ego_block) {
-  return egoToWorld(fromEgoPoseBlock(ego_block),
-                    detectionCovariance(config, detection_ego.cls, detection_ego.box_sensor.center_m,
-                                        detection_ego.confidence));
+Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config,
+                                         const Detection& detection_ego, const double* ego_block) {
+  return egoToWorld(
+      fromEgoPoseBlock(ego_block),
+      detectionCovariance(config, detection_ego.cls, detection_ego.box_sensor.center_m,
+                          detection_ego.confidence));
 }
 
 Eigen::Matrix4d fusedCovariance(const Eigen::Matrix4d& P_prior, const Eigen::Matrix4d& Sigma) {
@@ -91,9 +93,9 @@ double detectorNoiseTrace(const TrackerConfig& config, ObjectClass cls) {
 }
 
 double predictionGateScale(const TrackerConfig& config, const Track& track) {
-  const double c_gate =
-      config.confidence.use_prediction_confidence ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
-                                                  : 1.0;
+  const double c_gate = config.confidence.use_prediction_confidence
+                            ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
+                            : 1.0;
   return 1.001 * config.gate.prediction_gate_chi2 / c_gate;  // 1.001: rounding margin
 }
 
@@ -108,7 +110,8 @@ double predictionGateCost(const TrackerConfig& config, const Track& track,
   const ObjectNode& n = track.current();
   // Innovation in the ego frame, where Gamma is defined (along/across the sensor ray).
   Eigen::Vector4d e;
-  e.head<3>() = R.transpose() * (Eigen::Vector3d(n.pose[0], n.pose[1], n.pose[2]) - T_world_ego.translation()) -
+  e.head<3>() = R.transpose() *
+                    (Eigen::Vector3d(n.pose[0], n.pose[1], n.pose[2]) - T_world_ego.translation()) -
                 detection_ego.box_sensor.center_m;
   double yaw_err = angleDiff(n.pose[3], detection_ego.box_sensor.yaw_rad + ego_yaw);
   if (config.lifecycle.correct_yaw_flips && std::abs(yaw_err) > M_PI / 2.0) {
@@ -121,9 +124,9 @@ double predictionGateCost(const TrackerConfig& config, const Track& track,
                                                    detection_ego.box_sensor.center_m) +
                             R4 * trackPriorCovariance(config, track) * R4.transpose();
   const double d2 = e.dot(Eigen::LLT<Eigen::Matrix4d>(S).solve(e));
-  const double c_gate =
-      config.confidence.use_prediction_confidence ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
-                                                  : 1.0;
+  const double c_gate = config.confidence.use_prediction_confidence
+                            ? std::max(track.c_hat, config.gate.prediction_gate_min_c_pre)
+                            : 1.0;
   return c_gate * d2 - 2.0 * std::log(std::clamp(detection_ego.confidence, 1e-6, 1.0));  // Eq. 7'
 }
 

@@ -29,9 +29,10 @@ ObjectPoseBlock detectionPoseWorld(const TrackerConfig& config, const WindowFram
   return {b.center_m.x(), b.center_m.y(), b.center_m.z(), yaw};
 }
 
-/// Re-seats a track that takes detection j after a long coast (LifecycleConfig::reacquire_min_misses):
-/// the state at the detection, speed and turn rate of the chord from the last update, and a window
-/// restarted from there (its coasted nodes and their fixed anchor are dropped).
+/// Re-seats a track that takes detection j after a long coast
+/// (LifecycleConfig::reacquire_min_misses): the state at the detection, speed and turn rate of the
+/// chord from the last update, and a window restarted from there (its coasted nodes and their fixed
+/// anchor are dropped).
 void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
   ObjectNode& n = t.current();
   const ObjectPoseBlock z = detectionPoseWorld(config, frame, j, n.pose[3]);
@@ -46,8 +47,10 @@ void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int
     // not reversing a car that drove forward.
     const double mean_speed_mps = forward * chord.norm() / tau_s;
     double speed_mps = 2.0 * mean_speed_mps - t.last_update_speed_mps;
-    if (mean_speed_mps >= 0.0) speed_mps = std::max(speed_mps, 0.0);
-    else speed_mps = std::min(speed_mps, 0.0);
+    if (mean_speed_mps >= 0.0)
+      speed_mps = std::max(speed_mps, 0.0);
+    else
+      speed_mps = std::min(speed_mps, 0.0);
     const double max_change_mps = config.lifecycle.reacquire_max_accel_mps2 * tau_s;
     speed_mps = std::clamp(speed_mps, t.last_update_speed_mps - max_change_mps,
                            t.last_update_speed_mps + max_change_mps);
@@ -107,7 +110,8 @@ void TrackManager::step(ObjectWindow& window) {
     miss(t);
     if (t.nodes.size() >= 2) {  // unmatched: the motion model alone decides the current state
       const ObjectNode& prev = t.nodes[t.nodes.size() - 2];
-      const CtrvState p = predictCtrv({prev.pose, prev.velocity}, t.current().stamp_s - prev.stamp_s);
+      const CtrvState p =
+          predictCtrv({prev.pose, prev.velocity}, t.current().stamp_s - prev.stamp_s);
       t.current().pose = p.pose;
       t.current().velocity = p.velocity;
     }
@@ -146,7 +150,8 @@ void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>&
       if (used[j]) continue;
       if (config_.lifecycle.class_aware && kittiEvalClass(d.cls) != kittiEvalClass(t.cls)) continue;
       const Box3 b = detectionWorld(frame, static_cast<int>(j));
-      const double dist = std::hypot(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
+      const double dist =
+          std::hypot(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
       if (dist <= gate) pairs.emplace_back(dist, t.id, ti, static_cast<int>(j));
     }
   }
@@ -205,8 +210,10 @@ void TrackManager::birth(ObjectWindow& window, const std::vector<char>& used) {
     t.hits = 1;
     t.confidence_sum = d.confidence;
     t.confirmed = confirms(m, t);
-    t.nodes.push_back({frame.frame_index, frame.stamp_s,
-                       {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad}, {0.0, 0.0},
+    t.nodes.push_back({frame.frame_index,
+                       frame.stamp_s,
+                       {b.center_m.x(), b.center_m.y(), b.center_m.z(), b.yaw_rad},
+                       {0.0, 0.0},
                        static_cast<int>(j)});
     window.tracks().push_back(std::move(t));
   }

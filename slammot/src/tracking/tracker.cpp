@@ -37,7 +37,8 @@ std::vector<TrackOutput> Tracker::update(const std::vector<Detection>& detection
     impl_->timings = impl_->graph->lastTimings();
     return out;
   }
-  if (!isValidPose(T_world_ego)) throw std::invalid_argument("Tracker::update: invalid T_world_ego");
+  if (!isValidPose(T_world_ego))
+    throw std::invalid_argument("Tracker::update: invalid T_world_ego");
   if (!std::isfinite(stamp_s) || (impl_->last_stamp_s && !(stamp_s > *impl_->last_stamp_s))) {
     throw std::invalid_argument("Tracker::update: stamp_s must be finite and increase");
   }

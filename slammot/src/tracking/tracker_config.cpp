@@ -73,7 +73,8 @@ TrackerConfig withUnknownEgoMotion(TrackerConfig c) {
   for (ClassModel* m : {&c.classes.car, &c.classes.pedestrian, &c.classes.cyclist}) {
     double& q = m->process_noise.sigma_xy_m_per_sqrt_s;
     q = std::max(q, c.unknown_ego.sigma_xy_m_per_sqrt_s);
-    m->prediction_gate_max_sigma_m = std::max(m->prediction_gate_max_sigma_m, c.unknown_ego.gate_max_sigma_m);
+    m->prediction_gate_max_sigma_m =
+        std::max(m->prediction_gate_max_sigma_m, c.unknown_ego.gate_max_sigma_m);
     m->prediction_gate_accel_across_mps2 =
         std::max(m->prediction_gate_accel_across_mps2, c.unknown_ego.gate_accel_across_mps2);
   }
@@ -84,8 +85,7 @@ TrackerConfig trackerConfigFor(TrackerMethod method) {
   TrackerConfig c;
   c.method = method;
   switch (method) {
-    case TrackerMethod::kConf:
-      break;
+    case TrackerMethod::kConf: break;
     case TrackerMethod::kConfPred:
       c.confidence.use_detection_covariance = false;
       c.confidence.weight_by_detection_confidence = false;

@@ -85,8 +85,8 @@ void validateTrackerConfig(const TrackerConfig& c) {
   requirePositive(c.gate.gate_sigma, "gate_sigma");
   requirePositive(c.confidence.min_covariance_scale, "min_covariance_scale");
   requirePositive(c.confidence.max_covariance_scale, "max_covariance_scale");
-  require(c.confidence.min_covariance_scale <= c.confidence.max_covariance_scale, "min_covariance_scale",
-          "<= max_covariance_scale", c.confidence.min_covariance_scale);
+  require(c.confidence.min_covariance_scale <= c.confidence.max_covariance_scale,
+          "min_covariance_scale", "<= max_covariance_scale", c.confidence.min_covariance_scale);
   // Prediction gate (Eq. 7').
   requirePositive(c.gate.prediction_gate_chi2, "prediction_gate_chi2");
   require(c.gate.prediction_gate_min_c_pre > 0.0 && c.gate.prediction_gate_min_c_pre <= 1.0,

@@ -10,7 +10,8 @@
 //         conf: {mota_min: 0.5, hota_min: 0.4, idsw_max: 9}
 //
 // and the check of a scored method against them, parsed from the scenario file's node
-// (sim/scenario/scenario_file.hpp). Shared by the regression test (tests/regression) and `slammot check`.
+// (sim/scenario/scenario_file.hpp). Shared by the regression test (tests/regression) and `slammot
+// check`.
 
 #include <map>
 #include <optional>
@@ -34,8 +35,8 @@ struct MethodBounds {
 };
 
 struct ExpectedFigures {
-  int frames = 0;                                 ///< Length of the shortened run (> 0).
-  std::map<std::string, MethodBounds> methods;    ///< Method name -> bounds.
+  int frames = 0;                               ///< Length of the shortened run (> 0).
+  std::map<std::string, MethodBounds> methods;  ///< Method name -> bounds.
   /// Class name -> method name -> bounds on that class's figures.
   std::map<std::string, std::map<std::string, MethodBounds>> classes;
 };
@@ -48,12 +49,12 @@ ExpectedFigures parseExpectedFigures(const YAML::Node& block, const std::string&
 
 /// One bound checked against a measured figure.
 struct BoundCheck {
-  std::string bound;        ///< Key of the expected block: mota_min, hota_min, idsw_max, ...
-                            ///< (classes.<class>.mota_min, ... for class bounds)
-  double measured = 0.0;    ///< NaN when the run gave none (fails).
+  std::string bound;      ///< Key of the expected block: mota_min, hota_min, idsw_max, ...
+                          ///< (classes.<class>.mota_min, ... for class bounds)
+  double measured = 0.0;  ///< NaN when the run gave none (fails).
   double threshold = 0.0;
   bool passed = false;
-  std::string message;      ///< "roundabout / conf: MOTA 0.7120 < mota_min 0.7500" (>= when passed)
+  std::string message;  ///< "roundabout / conf: MOTA 0.7120 < mota_min 0.7500" (>= when passed)
 };
 
 /// Every bound `bounds` sets, in the order mota_min, hota_min, idsw_max, ate_rmse_max_m.

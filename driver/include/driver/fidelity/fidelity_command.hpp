@@ -15,19 +15,20 @@
 namespace slammot::driver {
 
 struct FidelityOptions {
-  std::filesystem::path kitti_root;              ///< Real KITTI tracking root (label_02, ...).
-  std::filesystem::path detections;              ///< Empty: <kitti>/detections/pointrcnn_val.
-  std::filesystem::path seqmap;                  ///< Empty: <kitti>/seqmaps/evaluate_tracking.seqmap.val.
-  std::filesystem::path poses;                   ///< Empty: <kitti>/poses_orbslam3_estimated.
-  std::string profile;                           ///< Detector profile of the emulator side.
-  std::vector<std::string> scenarios;            ///< Empty: the bench suite (fidelitySuite()).
-  std::vector<std::string> detector_sets;        ///< detector.KEY=VALUE, applied to every export.
+  std::filesystem::path kitti_root;        ///< Real KITTI tracking root (label_02, ...).
+  std::filesystem::path detections;        ///< Empty: <kitti>/detections/pointrcnn_val.
+  std::filesystem::path seqmap;            ///< Empty: <kitti>/seqmaps/evaluate_tracking.seqmap.val.
+  std::filesystem::path poses;             ///< Empty: <kitti>/poses_orbslam3_estimated.
+  std::string profile;                     ///< Detector profile of the emulator side.
+  std::vector<std::string> scenarios;      ///< Empty: the bench suite (fidelitySuite()).
+  std::vector<std::string> detector_sets;  ///< detector.KEY=VALUE, applied to every export.
   std::string classes = "Car,Pedestrian,Cyclist";
-  int frames = 0;                                ///< Per scenario (0: whole scenario).
-  std::filesystem::path out_dir;                 ///< Empty: runs/fidelity-<profile>.
+  int frames = 0;                 ///< Per scenario (0: whole scenario).
+  std::filesystem::path out_dir;  ///< Empty: runs/fidelity-<profile>.
   bool transfer = false;
-  std::vector<std::filesystem::path> suite_results;  ///< --transfer: `slammot run` folders or results.json.
-  std::filesystem::path kitti_results;               ///< --transfer: `slammot kitti` folder or results.json.
+  std::vector<std::filesystem::path>
+      suite_results;                    ///< --transfer: `slammot run` folders or results.json.
+  std::filesystem::path kitti_results;  ///< --transfer: `slammot kitti` folder or results.json.
 };
 
 /// The bench suite's scenarios (the simulated-scenario table of eval/BENCHMARKS.md).

@@ -11,7 +11,8 @@ namespace slammot::driver {
 /// Writes the points (world frame of the method) to `path` atomically (temporary file + rename).
 /// Throws std::invalid_argument for an empty map (PCL writes none) and std::runtime_error naming
 /// the path when the file cannot be written.
-void writeStaticMapPcd(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points_world);
+void writeStaticMapPcd(const std::filesystem::path& path,
+                       const std::vector<Eigen::Vector3f>& points_world);
 
 /// Reads a PCD file's xyz points (for tests and tools); throws std::runtime_error naming the path.
 std::vector<Eigen::Vector3f> readPcdPoints(const std::filesystem::path& path);

@@ -24,7 +24,7 @@ struct KittiReplayConfig {
   /// The methods with their core configs, resolved once at the edge (resolveMethods; the
   /// replay gives a sensor-frame tracker to sequences without ego poses).
   std::vector<MethodSetup> methods;
-  std::filesystem::path out;         ///< Results go to <out>/<method>/data/<seq>.txt.
+  std::filesystem::path out;  ///< Results go to <out>/<method>/data/<seq>.txt.
   /// Score calibration spec (parseScoreCalibration), or "auto": identity when every raw score of
   /// the replayed detections lies in [0, 1], else sigmoid; the choice is printed and recorded.
   std::string score_calibration = "auto";
@@ -39,8 +39,8 @@ struct KittiReplayConfig {
 struct MethodReplayResult {
   std::string method;
   long frames = 0;
-  double wall_s = 0.0;     ///< Time inside the pipeline (StageTimings::core_ms), all sequences.
-  StageTimings total;      ///< Stage timings summed over frames.
+  double wall_s = 0.0;  ///< Time inside the pipeline (StageTimings::core_ms), all sequences.
+  StageTimings total;   ///< Stage timings summed over frames.
   std::filesystem::path data_dir;   ///< <out>/<method>/data: KITTI result files.
   std::filesystem::path poses_dir;  ///< <out>/<method>/poses: T_world_ego per frame, LiDAR frame.
   /// Per sequence (config order), the pipeline's T_world_ego per frame.
@@ -52,14 +52,14 @@ struct MethodReplayResult {
 
 struct KittiReplayResult {
   bool full_mode = false;
-  std::string mode;                 ///< Human-readable mode line.
-  std::string ego_source;           ///< Per-sequence sources, summarised.
-  std::string score_calibration;    ///< The spec used (toString).
+  std::string mode;               ///< Human-readable mode line.
+  std::string ego_source;         ///< Per-sequence sources, summarised.
+  std::string score_calibration;  ///< The spec used (toString).
   std::string score_calibration_note;
   double raw_score_min = 0.0, raw_score_max = 0.0;
   long detections = 0;
   std::vector<SequenceSpec> sequences;
-  double load_s = 0.0;              ///< Reading every input file.
+  double load_s = 0.0;  ///< Reading every input file.
   std::vector<MethodReplayResult> methods;
 };
 

@@ -17,7 +17,8 @@ namespace slammot::driver {
 
 /// Which sensor the poses of a pose file describe.
 enum class PoseFileFrame {
-  kCamera,  ///< Rectified camera 0 (KITTI odometry convention, ORB-SLAM3): converted with R_rect*Tr.
+  kCamera,  ///< Rectified camera 0 (KITTI odometry convention, ORB-SLAM3): converted with
+            ///< R_rect*Tr.
   kLidar,   ///< Already T_velo0_veloi.
 };
 
@@ -40,11 +41,11 @@ struct SequenceSpec {
 struct KittiSequenceInput {
   SequenceSpec spec;
   eval::KittiCalib calib;
-  eval::DetectionsPerFrame detections;           ///< Exactly spec.num_frames entries.
-  std::vector<Eigen::Isometry3d> T_world_ego;    ///< One per frame; empty: no ego motion known.
-  std::string ego_source;                        ///< "oxts", "poses (camera frame)", "none".
-  std::vector<std::filesystem::path> scans;      ///< Every frame's scan, or empty when incomplete.
-  int scans_found = 0;                           ///< velodyne/<seq>/*.bin present.
+  eval::DetectionsPerFrame detections;         ///< Exactly spec.num_frames entries.
+  std::vector<Eigen::Isometry3d> T_world_ego;  ///< One per frame; empty: no ego motion known.
+  std::string ego_source;                      ///< "oxts", "poses (camera frame)", "none".
+  std::vector<std::filesystem::path> scans;    ///< Every frame's scan, or empty when incomplete.
+  int scans_found = 0;                         ///< velodyne/<seq>/*.bin present.
   /// velodyne_point_times/<seq>/<frame>.bin of every scan (point_times.hpp), or empty.
   std::vector<std::filesystem::path> point_times;
 };

@@ -12,8 +12,8 @@
 namespace slammot::driver {
 
 struct ReportOutcome {
-  bool with_plots = false;   ///< The script ran and made the plots.
-  std::string warning;       ///< Empty when all went well; else what the user should know.
+  bool with_plots = false;  ///< The script ran and made the plots.
+  std::string warning;      ///< Empty when all went well; else what the user should know.
 };
 
 /// $SLAMMOT_REPORT_SCRIPT, else <source>/scripts/report.py.

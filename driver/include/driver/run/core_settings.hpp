@@ -43,7 +43,8 @@ YamlBlock& coreBlock(CoreBlocks& blocks, const std::string& block);
 void applyCoreSettings(const CoreBlocks& blocks, const std::string& where, SlamMotConfig& config);
 
 /// slamMotConfigFor(method) with the blocks applied.
-SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks, const std::string& where);
+SlamMotConfig coreConfigFor(PipelineMethod method, const CoreBlocks& blocks,
+                            const std::string& where);
 
 /// One selected method with its core config: the method's defaults, the blocks, validated once.
 struct MethodSetup {

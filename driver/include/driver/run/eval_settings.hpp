@@ -15,11 +15,11 @@ class Node;
 namespace slammot::driver {
 
 struct EvalSettings {
-  double iou_threshold = 0.5;        ///< Similarity of a true positive (CLEAR MOT, HOTA's ID map).
+  double iou_threshold = 0.5;         ///< Similarity of a true positive (CLEAR MOT, HOTA's ID map).
   eval::SimilarityConfig similarity;  ///< 3D IoU by default.
-  int min_points_on_object = 5;      ///< GT objects with fewer LiDAR points are ignored.
-  double max_range_m = 80.0;         ///< GT objects farther from the ego are ignored.
-  int max_recovery_gap = 20;         ///< ID recovery reported for gaps k = 1..this.
+  int min_points_on_object = 5;       ///< GT objects with fewer LiDAR points are ignored.
+  double max_range_m = 80.0;          ///< GT objects farther from the ego are ignored.
+  int max_recovery_gap = 20;          ///< ID recovery reported for gaps k = 1..this.
   /// BEV IoU for "this GT object was detected" when the source does not say which object each
   /// detection came from (replayed streams).
   double detected_iou = 0.1;

@@ -12,9 +12,9 @@
 namespace slammot::driver {
 
 struct StreamFrame {
-  Frame frame;              ///< Points + detections, what the core sees.
-  GroundTruthFrame gt;      ///< What the evaluation sees.
-  double sim_ms = 0.0;      ///< Time spent producing the frame (simulation + detector).
+  Frame frame;          ///< Points + detections, what the core sees.
+  GroundTruthFrame gt;  ///< What the evaluation sees.
+  double sim_ms = 0.0;  ///< Time spent producing the frame (simulation + detector).
   /// Per detection, the GT id it came from (-1: false positive); empty when the source cannot say.
   std::vector<int> detection_source_ids;
 };

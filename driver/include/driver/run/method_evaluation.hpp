@@ -31,8 +31,8 @@ struct MethodEvaluation {
 };
 
 struct RunEvaluation {
-  DetectedIds detected;                     ///< Shared by all methods.
-  std::vector<MethodEvaluation> methods;    ///< Same order as RunRecord::methods.
+  DetectedIds detected;                   ///< Shared by all methods.
+  std::vector<MethodEvaluation> methods;  ///< Same order as RunRecord::methods.
 };
 
 /// T_gtworld_estworld from the known start: the estimate's first pose is put on the GT's first.

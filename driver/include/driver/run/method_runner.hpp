@@ -21,12 +21,12 @@ namespace slammot::driver {
 /// Ego pose of one frame from the shared pose stage.
 struct SharedPose {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
-  bool valid = false;   ///< False when no shared stage ran (no runner needs one).
+  bool valid = false;  ///< False when no shared stage ran (no runner needs one).
 };
 
 struct MethodStep {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
-  std::vector<TrackOutput> tracks;   ///< Track boxes in the method's world frame.
+  std::vector<TrackOutput> tracks;  ///< Track boxes in the method's world frame.
   StageTimings timings;
   std::optional<Matrix6d> ego_covariance;  ///< SlamMotFrameResult::ego_covariance.
 };
@@ -54,8 +54,9 @@ class PoseStage {
 /// separate: tracking on the odometry poses) with its resolved config (resolved_run.hpp). With
 /// `poses_given` it uses the shared stage's poses instead of registering scans. `stream` names
 /// the input in the detection-flood warning (flood_watch.hpp).
-std::unique_ptr<MethodRunner> makeMethodRunner(const MethodSetup& setup, bool poses_given,
-                                               std::string stream = "the simulated detection stream");
+std::unique_ptr<MethodRunner> makeMethodRunner(
+    const MethodSetup& setup, bool poses_given,
+    std::string stream = "the simulated detection stream");
 /// The method's defaults (synthetic streams, tests). Throws std::invalid_argument on an unknown
 /// method name.
 std::unique_ptr<MethodRunner> makeMethodRunner(const std::string& method, bool poses_given);

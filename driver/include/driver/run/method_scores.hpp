@@ -32,9 +32,9 @@ struct MethodScores {
   int frag = 0;
   double recall = kNaN;
   double precision = kNaN;
-  std::map<int, double> id_recovery;   ///< Gap length k (frames) -> recovered fraction.
-  std::map<int, int> id_recovery_gaps; ///< Gap length k -> number of gaps seen (not in JSON).
-  double ate_rmse = kNaN;              ///< Unaligned from the known start (m).
+  std::map<int, double> id_recovery;    ///< Gap length k (frames) -> recovered fraction.
+  std::map<int, int> id_recovery_gaps;  ///< Gap length k -> number of gaps seen (not in JSON).
+  double ate_rmse = kNaN;               ///< Unaligned from the known start (m).
   double ate_mean = kNaN;
   /// Mean ego NEES at the due keyframes (ego_covariance.hpp), their count and the 95 % band of
   /// a consistent estimator's mean (NaN / 0 without covariances).

@@ -23,7 +23,7 @@ struct ScenarioFile;
 namespace slammot::driver {
 
 struct ResolvedRun {
-  sim::Scenario scenario;            ///< --seed applied.
+  sim::Scenario scenario;  ///< --seed applied.
   sim::DetectorConfig detector;
   EvalSettings evaluation;
   std::vector<MethodSetup> methods;  ///< The --method selection, in order, each config checked.

@@ -25,9 +25,9 @@ struct RunOptions {
   bool ego_from_gt = false;  ///< Track on ground-truth ego poses instead of LiDAR odometry.
   /// The odometry keeps the points of detected/tracked objects (the paper's X* rows).
   bool keep_dynamic_points = false;
-  bool quiet = false;        ///< No progress bar and no table (sweep jobs).
-  bool report = true;        ///< Make report.html (needs /usr/bin/python3 for the plots).
-  bool force = false;        ///< Clear a non-empty run folder first (run_folder.hpp).
+  bool quiet = false;  ///< No progress bar and no table (sweep jobs).
+  bool report = true;  ///< Make report.html (needs /usr/bin/python3 for the plots).
+  bool force = false;  ///< Clear a non-empty run folder first (run_folder.hpp).
 };
 
 /// Runs and writes everything; returns the process exit code (0 ok, 1 failure, 2 bad input).

@@ -26,8 +26,8 @@ struct StageTimings {
 /// Per-method record over the whole stream (one entry per frame, same order as the stream).
 struct MethodRecord {
   std::string method;
-  Trajectory estimate;                               ///< Ego pose in the method's world frame.
-  std::vector<std::vector<TrackOutput>> tracks;      ///< Tracks output at each frame.
+  Trajectory estimate;                           ///< Ego pose in the method's world frame.
+  std::vector<std::vector<TrackOutput>> tracks;  ///< Tracks output at each frame.
   std::vector<StageTimings> timings;
   /// (frame position in the stream, solver covariance of the ego pose there), due keyframes only.
   std::vector<std::pair<std::size_t, Matrix6d>> ego_covariances;
@@ -37,10 +37,10 @@ struct MethodRecord {
 struct StreamRecord {
   std::string scenario;
   std::uint64_t seed = 0;
-  std::vector<GroundTruthFrame> gt;                  ///< point_hit_id dropped after detection.
-  std::vector<std::vector<Detection>> detections;    ///< Sensor frame, as the methods saw them.
-  std::vector<std::vector<int>> detection_source_ids; ///< Per frame; may be empty (unknown).
-  std::vector<double> sim_ms;                        ///< Simulation + detector time per frame.
+  std::vector<GroundTruthFrame> gt;                    ///< point_hit_id dropped after detection.
+  std::vector<std::vector<Detection>> detections;      ///< Sensor frame, as the methods saw them.
+  std::vector<std::vector<int>> detection_source_ids;  ///< Per frame; may be empty (unknown).
+  std::vector<double> sim_ms;                          ///< Simulation + detector time per frame.
 };
 
 struct RunRecord {

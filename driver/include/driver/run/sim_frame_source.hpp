@@ -9,7 +9,7 @@
 namespace slammot::sim {
 struct Scenario;
 struct DetectorConfig;
-}
+}  // namespace slammot::sim
 
 namespace slammot::driver {
 

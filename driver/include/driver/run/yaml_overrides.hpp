@@ -14,7 +14,7 @@ namespace slammot::driver {
 /// overrides merged in. The parsers take `node`; the text is only recorded (run_config.json).
 struct YamlBlock {
   YAML::Node node{YAML::NodeType::Undefined};  ///< Undefined: no such block (the defaults).
-  bool overridden = false;  ///< An override was merged in.
+  bool overridden = false;                     ///< An override was merged in.
   /// The block as run_config.json records it: "" when absent, the file's block emitted, or once
   /// overridden the merged mapping emitted with a newline (the text the recorded runs show).
   std::string recordedText() const;
@@ -26,7 +26,8 @@ YamlBlock fileBlock(const YAML::Node& root, const std::string& key);
 /// Deep-merges the mapping `override_yaml` into the block (maps merge key by key, anything else
 /// replaces). Throws std::invalid_argument naming `where` when either is not a mapping or the
 /// override does not parse.
-void mergeYamlOverride(YamlBlock& block, const std::string& override_yaml, const std::string& where);
+void mergeYamlOverride(YamlBlock& block, const std::string& override_yaml,
+                       const std::string& where);
 
 /// Sets the dotted path (`forced_gaps.length_frames`) to `value_yaml` (parsed as YAML, so "5",
 /// "pvrcnn", "[1, 2]" all work), creating intermediate maps.

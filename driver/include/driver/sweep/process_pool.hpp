@@ -13,8 +13,8 @@
 namespace slammot::driver {
 
 struct ProcessSpec {
-  std::vector<std::string> argv;      ///< argv[0] is the executable's path.
-  std::filesystem::path log_path;     ///< Created (with parents) before the start.
+  std::vector<std::string> argv;   ///< argv[0] is the executable's path.
+  std::filesystem::path log_path;  ///< Created (with parents) before the start.
 };
 
 /// (finished, total, failed so far) after each process ends.

@@ -29,15 +29,16 @@ struct StudyAxis {
 };
 
 struct Study {
-  std::string name;                 ///< File stem.
+  std::string name;  ///< File stem.
   std::string scenario;
-  std::string methods = "all";      ///< A `--method` selection.
-  int frames = 0;                   ///< 0: the scenario's full length.
+  std::string methods = "all";  ///< A `--method` selection.
+  int frames = 0;               ///< 0: the scenario's full length.
   std::vector<std::uint64_t> seeds;
   std::vector<StudyAxis> axes;
-  std::vector<std::string> fixed;   ///< "BLOCK.KEY=VALUE" overrides for every job.
-  std::vector<std::string> fixed_flags;  ///< Run flags and values for every job ("--gap-period", "50").
-  std::string curve_axis;           ///< Axis whose value is the forced gap length k (may be empty).
+  std::vector<std::string> fixed;  ///< "BLOCK.KEY=VALUE" overrides for every job.
+  std::vector<std::string>
+      fixed_flags;         ///< Run flags and values for every job ("--gap-period", "50").
+  std::string curve_axis;  ///< Axis whose value is the forced gap length k (may be empty).
 };
 
 /// The run flags an axis or `fixed` may pass.

@@ -10,13 +10,13 @@
 namespace slammot::driver {
 
 struct SweepOptions {
-  std::string study;                    ///< Study YAML path (not with merge_dir).
-  int jobs = 1;                         ///< Local processes at once.
-  std::filesystem::path emit_jobs;      ///< Non-empty: write the job list here, run nothing.
-  std::filesystem::path merge_dir;      ///< Non-empty: only merge this sweep folder.
-  std::filesystem::path out_dir;        ///< Empty: runs/sweep-<study>-<time>/.
-  std::string binary;                   ///< The slammot executable (empty: this process's).
-  bool report = true;                   ///< sweep_report.html with the curves.
+  std::string study;                ///< Study YAML path (not with merge_dir).
+  int jobs = 1;                     ///< Local processes at once.
+  std::filesystem::path emit_jobs;  ///< Non-empty: write the job list here, run nothing.
+  std::filesystem::path merge_dir;  ///< Non-empty: only merge this sweep folder.
+  std::filesystem::path out_dir;    ///< Empty: runs/sweep-<study>-<time>/.
+  std::string binary;               ///< The slammot executable (empty: this process's).
+  bool report = true;               ///< sweep_report.html with the curves.
   bool quiet = false;
   /// Merge even when jobs are missing or failed: exit 0 with a warning instead of 1.
   bool allow_partial = false;
@@ -27,8 +27,8 @@ struct SweepOptions {
 int sweepCommand(const SweepOptions& options, std::ostream& out, std::ostream& err);
 
 struct MergeOutcome {
-  std::string table;                ///< The terminal table.
-  std::vector<std::string> missing; ///< One line per missing or failed job, saying why.
+  std::string table;                 ///< The terminal table.
+  std::vector<std::string> missing;  ///< One line per missing or failed job, saying why.
 };
 
 /// Merges `dir` and writes sweep_runs.csv, sweep_curve.csv (and the report).

@@ -15,11 +15,11 @@
 namespace slammot::driver {
 
 struct SweepJob {
-  std::string id;                                           ///< "job-0001", ...
+  std::string id;  ///< "job-0001", ...
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, std::string>> params;  ///< Axis name -> value, axis order.
   std::filesystem::path out_dir;
-  std::vector<std::string> args;                            ///< After the binary: run ... --out.
+  std::vector<std::string> args;  ///< After the binary: run ... --out.
 };
 
 /// Cross product of seeds and axis values, seeds innermost (so a partial job list still covers

@@ -21,8 +21,8 @@ struct SweepRow {
 };
 
 struct SweepMerge {
-  std::vector<std::string> axes;     ///< Axis names, study order.
-  std::string curve_axis;            ///< May be empty (then the curve is per axis combination).
+  std::vector<std::string> axes;  ///< Axis names, study order.
+  std::string curve_axis;         ///< May be empty (then the curve is per axis combination).
   std::vector<SweepRow> rows;
   std::vector<std::string> missing;  ///< Jobs without a readable results.json (failed, not run).
   /// One line per job in `missing`, saying why ("job-0003: failed or interrupted (...)").

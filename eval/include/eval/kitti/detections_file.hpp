@@ -37,9 +37,9 @@ std::string ab3dmotClassFolder(ObjectClass cls);
 /// An empty text is valid (no detections). A type not matching `file_class`, a negative frame,
 /// a frame >= num_frames, a score the calibration rejects or a malformed line throws
 /// KittiParseError.
-void parseAb3dmotDetections(std::string_view text, const std::string& source, ObjectClass file_class,
-                            const Eigen::Affine3d& T_rect_velo, const DetectionReadOptions& options,
-                            DetectionsPerFrame& out);
+void parseAb3dmotDetections(std::string_view text, const std::string& source,
+                            ObjectClass file_class, const Eigen::Affine3d& T_rect_velo,
+                            const DetectionReadOptions& options, DetectionsPerFrame& out);
 /// Appends the detections of one KITTI object-result text (one frame) to out[frame].
 void parseKittiObjectDetections(std::string_view text, const std::string& source, int frame,
                                 const Eigen::Affine3d& T_rect_velo,
@@ -49,8 +49,9 @@ void parseKittiObjectDetections(std::string_view text, const std::string& source
 /// folder); throws std::runtime_error naming what was looked for when neither exists.
 DetectionLayout detectDetectionLayout(const std::filesystem::path& det_dir, const std::string& seq);
 /// Reads the class files of `classes` (each must exist) and merges them per frame.
-DetectionsPerFrame readAb3dmotDetections(const std::filesystem::path& det_dir, const std::string& seq,
-                                         const KittiCalib& calib, const DetectionReadOptions& options,
+DetectionsPerFrame readAb3dmotDetections(const std::filesystem::path& det_dir,
+                                         const std::string& seq, const KittiCalib& calib,
+                                         const DetectionReadOptions& options,
                                          const std::vector<ObjectClass>& classes);
 /// Reads every <det_dir>/<seq>/<frame>.txt (file stem = frame number); frames without a file have
 /// no detections.
@@ -59,13 +60,14 @@ DetectionsPerFrame readKittiObjectDetections(const std::filesystem::path& det_di
                                              const DetectionReadOptions& options);
 
 struct DetectionWriteOptions {
-  ImageSize image;                ///< For the 2D box column.
-  bool skip_outside_image = true; ///< Drop boxes with no visible 2D box (as KITTI detectors do).
+  ImageSize image;                 ///< For the 2D box column.
+  bool skip_outside_image = true;  ///< Drop boxes with no visible 2D box (as KITTI detectors do).
 };
 /// AB3DMOT-layout text of the detections whose KITTI evaluation class (kittiEvalClass) is `cls`;
 /// the score column is raw_score, the 2D box the projected 3D box.
 std::string formatAb3dmotDetections(const DetectionsPerFrame& detections, ObjectClass cls,
-                                    const KittiCalib& calib, const DetectionWriteOptions& options = {});
+                                    const KittiCalib& calib,
+                                    const DetectionWriteOptions& options = {});
 /// Writes <det_dir>/{Car,Pedestrian,Cyclist}/<seq>.txt atomically, each even if empty.
 void writeAb3dmotDetections(const std::filesystem::path& det_dir, const std::string& seq,
                             const DetectionsPerFrame& detections, const KittiCalib& calib,

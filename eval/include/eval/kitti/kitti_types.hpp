@@ -11,16 +11,16 @@ namespace slammot::eval {
 /// One line of a KITTI tracking label (17 columns) or result file (18: + score).
 struct KittiTrackingRow {
   int frame = 0;
-  int track_id = -1;            ///< -1 for DontCare.
-  std::string type;             ///< "Car", "Van", "Pedestrian", "DontCare", ... as written.
-  int truncated = 0;            ///< Tracking benchmark: integer 0/1/2.
-  int occluded = 0;             ///< 0 visible, 1 partly, 2 largely, 3 unknown.
+  int track_id = -1;  ///< -1 for DontCare.
+  std::string type;   ///< "Car", "Van", "Pedestrian", "DontCare", ... as written.
+  int truncated = 0;  ///< Tracking benchmark: integer 0/1/2.
+  int occluded = 0;   ///< 0 visible, 1 partly, 2 largely, 3 unknown.
   double alpha = -10.0;
   Eigen::Vector4d bbox_2d = Eigen::Vector4d::Zero();  ///< left, top, right, bottom (pixels).
   double h = -1.0, w = -1.0, l = -1.0;                ///< Metres.
   Eigen::Vector3d location = Eigen::Vector3d::Constant(-1000.0);  ///< Bottom centre, rect. camera.
   double rotation_y = -10.0;
-  double score = 1.0;           ///< Results only.
+  double score = 1.0;  ///< Results only.
   bool has_score = false;
 };
 
@@ -39,7 +39,7 @@ struct KittiCalib {
 struct SeqmapEntry {
   std::string sequence;  ///< "0001"
   int first_frame = 0;
-  int last_frame = 0;    ///< Inclusive.
+  int last_frame = 0;  ///< Inclusive.
 };
 
 }  // namespace slammot::eval

@@ -18,9 +18,9 @@ struct OxtsRecord {
   double lat_deg = 0.0;
   double lon_deg = 0.0;
   double alt_m = 0.0;
-  double roll_rad = 0.0;   ///< 0 = level, positive = left side up.
-  double pitch_rad = 0.0;  ///< 0 = level, positive = front down.
-  double yaw_rad = 0.0;    ///< 0 = east, positive = counter-clockwise.
+  double roll_rad = 0.0;            ///< 0 = level, positive = left side up.
+  double pitch_rad = 0.0;           ///< 0 = level, positive = front down.
+  double yaw_rad = 0.0;             ///< 0 = east, positive = counter-clockwise.
   std::array<double, 30> values{};  ///< All 30 columns as read (velocities, rates, accuracies...).
 };
 

@@ -27,8 +27,8 @@ struct OxtsOrigin {
 /// world rotation R = Rz(yaw) Ry(pitch) Rx(roll), so oxtsToImuPoses gives back
 /// T_world_imu0^-1 T_world_imui. Velocities, accelerations (with gravity, as an accelerometer
 /// reads) and angular rates are central differences over `stamps_s`; accuracies 0.01 m and
-/// 0.01 m/s (the simulator's poses are exact), status columns 4 10 4 4 0. Throws std::invalid_argument when the sizes
-/// differ or a stamp does not increase.
+/// 0.01 m/s (the simulator's poses are exact), status columns 4 10 4 4 0. Throws
+/// std::invalid_argument when the sizes differ or a stamp does not increase.
 std::vector<OxtsRecord> imuPosesToOxts(const std::vector<Eigen::Isometry3d>& T_world_imu,
                                        const std::vector<double>& stamps_s,
                                        const OxtsOrigin& origin = {});

@@ -12,29 +12,29 @@
 namespace slammot::eval::plausibility {
 
 enum class Quantity {
-  kBoxSize,          ///< h, w, l of a 3D box (m).
-  kPosition,         ///< One coordinate of a box centre relative to the sensor (m).
-  kAngle,            ///< rotation_y, alpha, roll/pitch/yaw (rad).
-  kScore,            ///< Detector or tracker score (logit or probability).
-  kImageCoordinate,  ///< 2D box corner (px).
-  kFrame,            ///< Frame index.
-  kTrackId,          ///< Track id (-1: DontCare / none).
-  kPoseTranslation,  ///< One coordinate of an ego pose translation (m).
-  kPoseStep,         ///< Distance between consecutive ego poses (m per frame).
+  kBoxSize,               ///< h, w, l of a 3D box (m).
+  kPosition,              ///< One coordinate of a box centre relative to the sensor (m).
+  kAngle,                 ///< rotation_y, alpha, roll/pitch/yaw (rad).
+  kScore,                 ///< Detector or tracker score (logit or probability).
+  kImageCoordinate,       ///< 2D box corner (px).
+  kFrame,                 ///< Frame index.
+  kTrackId,               ///< Track id (-1: DontCare / none).
+  kPoseTranslation,       ///< One coordinate of an ego pose translation (m).
+  kPoseStep,              ///< Distance between consecutive ego poses (m per frame).
   kExtrinsicTranslation,  ///< One coordinate of a sensor-to-sensor translation (m).
-  kFocalLength,      ///< fx, fy of a projection matrix (px).
-  kLatitude,         ///< oxts latitude (deg).
-  kLongitude,        ///< oxts longitude (deg).
-  kAltitude,         ///< oxts altitude (m).
+  kFocalLength,           ///< fx, fy of a projection matrix (px).
+  kLatitude,              ///< oxts latitude (deg).
+  kLongitude,             ///< oxts longitude (deg).
+  kAltitude,              ///< oxts altitude (m).
 };
 
 struct Rule {
   double lo;
   double hi;
-  bool lo_open;       ///< lo itself is excluded.
-  bool hi_open;       ///< hi itself is excluded.
+  bool lo_open;  ///< lo itself is excluded.
+  bool hi_open;  ///< hi itself is excluded.
   const char* unit;
-  const char* why;    ///< The reason for the bound, for the error message.
+  const char* why;  ///< The reason for the bound, for the error message.
 };
 
 /// The rule of a quantity (the single table, in plausibility.cpp).

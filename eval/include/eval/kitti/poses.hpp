@@ -20,7 +20,8 @@ std::vector<Eigen::Isometry3d> parseKittiPoses(std::string_view text, const std:
 std::vector<Eigen::Isometry3d> readKittiPoses(const std::filesystem::path& path);
 /// One line per pose, 12 numbers in %.9e.
 std::string formatKittiPoses(const std::vector<Eigen::Isometry3d>& poses);
-void writeKittiPoses(const std::filesystem::path& path, const std::vector<Eigen::Isometry3d>& poses);
+void writeKittiPoses(const std::filesystem::path& path,
+                     const std::vector<Eigen::Isometry3d>& poses);
 
 /// Nearest isometry to an affine transform (rotation by SVD projection, translation kept).
 Eigen::Isometry3d nearestIsometry(const Eigen::Affine3d& T);

@@ -29,10 +29,10 @@ std::string kittiResultType(ObjectClass cls);
 /// to be in the sensor (LiDAR) frame already. Tracks wholly behind the camera or outside the image
 /// give no row. Throws std::invalid_argument when T_world_ego is neither empty nor one per frame,
 /// or a track id is negative.
-KittiTrackingSequence tracksToKittiRows(const std::vector<std::vector<TrackOutput>>& tracks_per_frame,
-                                        const std::vector<Eigen::Isometry3d>& T_world_ego,
-                                        const KittiCalib& calib,
-                                        const ResultWriterOptions& options = {});
+KittiTrackingSequence tracksToKittiRows(
+    const std::vector<std::vector<TrackOutput>>& tracks_per_frame,
+    const std::vector<Eigen::Isometry3d>& T_world_ego, const KittiCalib& calib,
+    const ResultWriterOptions& options = {});
 
 /// One 18-column line per row (KITTI precision: %.6f).
 std::string formatKittiResultRows(const KittiTrackingSequence& rows);

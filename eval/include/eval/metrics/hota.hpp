@@ -37,7 +37,7 @@ HotaResult evaluateHota(const MotSequence& sequence, const HotaConfig& config = 
 HotaResult combineHota(const std::vector<HotaResult>& parts);
 
 struct IdentityConfig {
-  double threshold = 0.5;               ///< Similarity at which a pair counts as an ID match.
+  double threshold = 0.5;  ///< Similarity at which a pair counts as an ID match.
   double ignore_match_threshold = 0.5;
 };
 

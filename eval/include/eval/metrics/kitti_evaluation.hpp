@@ -40,8 +40,8 @@ struct KittiEvalConfig {
   KittiClass cls = KittiClass::kCar;
   double threshold = 0.25;  ///< Devkit CLEAR threshold on the similarity (3D IoU).
   SimilarityConfig similarity;
-  bool sweep = false;       ///< Also AB3DMOT's sAMOTA/AMOTA/AMOTP score sweep.
-  bool hota = true;         ///< Also TrackEval HOTA, CLEAR and Identity.
+  bool sweep = false;  ///< Also AB3DMOT's sAMOTA/AMOTA/AMOTP score sweep.
+  bool hota = true;    ///< Also TrackEval HOTA, CLEAR and Identity.
   /// TrackEval CLEAR and Identity threshold (the reference TrackEval run used 0.25 for both).
   double trackeval_threshold = 0.25;
   /// TrackEval's KITTI preprocessing: tracker boxes matched at this similarity to an ignored GT

@@ -23,13 +23,13 @@ struct KittiProtocolConfig {
   /// kKittiDevkit: neighbour-class tracker boxes are loaded as ignorable (devkit); kTrackEval:
   /// only the class's own tracker boxes are loaded (TrackEval's KITTI preprocessing).
   ClearMotProtocol protocol = ClearMotProtocol::kKittiDevkit;
-  int max_truncation = 0;       ///< GT with a larger truncation level is ignored.
-  int max_occlusion = 2;        ///< GT with a larger occlusion level is ignored.
+  int max_truncation = 0;         ///< GT with a larger truncation level is ignored.
+  int max_occlusion = 2;          ///< GT with a larger occlusion level is ignored.
   bool min_height_filter = true;  ///< Unmatched tracker boxes <= min_height_px tall are dropped.
   double min_height_px = 25.0;
   double dontcare_min_overlap = 0.5;  ///< Unmatched tracker box dropped when this much of it
                                       ///< (intersection / its 2D area) lies in a DontCare box.
-  SimilarityConfig similarity;  ///< 3D IoU by default.
+  SimilarityConfig similarity;        ///< 3D IoU by default.
 };
 
 /// The label box in camera axes re-ordered to (x_cam, z_cam, -y_cam): a right-handed, z-up frame,

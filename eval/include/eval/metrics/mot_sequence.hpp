@@ -63,7 +63,6 @@ void validateSequence(const MotSequence& sequence);
 MotSequence removeIgnored(const MotSequence& sequence, double match_threshold);
 
 /// Keeps only the tracks for which `keep[frame][index]` is true (similarity columns follow).
-MotSequence selectTracks(const MotSequence& sequence,
-                         const std::vector<std::vector<char>>& keep);
+MotSequence selectTracks(const MotSequence& sequence, const std::vector<std::vector<char>>& keep);
 
 }  // namespace slammot::eval

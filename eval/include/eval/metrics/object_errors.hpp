@@ -12,9 +12,9 @@ namespace slammot::eval {
 
 struct ObjectError {
   int gt_id = -1;
-  int track_id = -1;          ///< Majority-matched track (-1: never matched).
-  int gt_frames = 0;          ///< Frames the (non-ignored) object is present.
-  int tracked_frames = 0;     ///< Frames matched to the majority track.
+  int track_id = -1;       ///< Majority-matched track (-1: never matched).
+  int gt_frames = 0;       ///< Frames the (non-ignored) object is present.
+  int tracked_frames = 0;  ///< Frames matched to the majority track.
   double longitudinal_rmse_m = 0.0;
   double lateral_rmse_m = 0.0;
   double yaw_rmse_rad = 0.0;  ///< Yaw difference wrapped to [-pi, pi).
@@ -29,7 +29,7 @@ struct ObjectErrorSample {
 };
 
 struct ObjectErrorSummary {
-  std::vector<ObjectError> objects;  ///< Sorted by gt_id.
+  std::vector<ObjectError> objects;        ///< Sorted by gt_id.
   std::vector<ObjectErrorSample> samples;  ///< By frame, then match order.
   /// Over all frames of all objects matched to their majority track.
   double longitudinal_rmse_m = 0.0, lateral_rmse_m = 0.0, yaw_rmse_rad = 0.0;
@@ -37,6 +37,7 @@ struct ObjectErrorSummary {
 };
 
 /// `matches` are the per-frame matches of `sequence` (e.g. from evaluateClearMot), by ids.
-ObjectErrorSummary evaluateObjectErrors(const MotSequence& sequence, const SequenceMatches& matches);
+ObjectErrorSummary evaluateObjectErrors(const MotSequence& sequence,
+                                        const SequenceMatches& matches);
 
 }  // namespace slammot::eval

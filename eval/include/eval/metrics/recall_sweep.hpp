@@ -11,7 +11,7 @@
 namespace slammot::eval {
 
 struct RecallSweepConfig {
-  ClearMotConfig clear;     ///< Protocol and match threshold (AB3DMOT: devkit, 3D IoU 0.25).
+  ClearMotConfig clear;        ///< Protocol and match threshold (AB3DMOT: devkit, 3D IoU 0.25).
   int num_sample_points = 41;  ///< Recall grid 0, 1/40, ..., 1 (the first is dropped).
   /// Reproduce the state AB3DMOT's evaluator carries between its threshold runs (scores
   /// re-averaged in place each run, matched boxes never ignored again); off: each run independent.
@@ -25,11 +25,11 @@ struct RecallSweepPoint {
 };
 
 struct RecallSweepResult {
-  ClearMotResult all_boxes;        ///< No score threshold.
+  ClearMotResult all_boxes;  ///< No score threshold.
   std::vector<RecallSweepPoint> points;
   double samota = 0.0, amota = 0.0, amotp = 0.0;
   double best_threshold = -10000.0;  ///< Mean track score at the best MOTA (-10000: none).
-  ClearMotResult best;             ///< CLEAR MOT at best_threshold.
+  ClearMotResult best;               ///< CLEAR MOT at best_threshold.
 };
 
 /// Each track's score is replaced by its mean over the sequence, as AB3DMOT's evaluator does. The

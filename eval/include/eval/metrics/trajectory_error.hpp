@@ -21,9 +21,9 @@ struct TrajectoryErrorConfig {
 };
 
 struct TrajectoryErrorResult {
-  AteResult ate;          ///< Unaligned, from the shared first pose.
-  AteResult ate_aligned;  ///< After the least-squares SE(3) alignment.
-  double rpe_trans_rmse_m = 0.0;    ///< Per `rpe_delta_frames`.
+  AteResult ate;                  ///< Unaligned, from the shared first pose.
+  AteResult ate_aligned;          ///< After the least-squares SE(3) alignment.
+  double rpe_trans_rmse_m = 0.0;  ///< Per `rpe_delta_frames`.
   double rpe_rot_rmse_deg = 0.0;
   double rpe_trans_mean_m = 0.0;
   double rpe_rot_mean_deg = 0.0;

@@ -39,7 +39,7 @@ class DetectorEmulator {
   struct ObjectState {
     std::mt19937_64 rng;
     int last_frame = 0;
-    double detect_latent = 0.0;     // Gaussian copula of the point-driven draw
+    double detect_latent = 0.0;                 // Gaussian copula of the point-driven draw
     double center_latent[3] = {0.0, 0.0, 0.0};  // along, across, z
     double size_latent[3] = {0.0, 0.0, 0.0};    // length, width, height
     double yaw_latent = 0.0;

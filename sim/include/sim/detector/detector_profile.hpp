@@ -21,11 +21,11 @@ struct PersistentFpClass {
   double birth_rate_per_frame = 0.35;  ///< Poisson mean of new phantoms per frame.
   double min_lifetime_frames = 2.0;    ///< Lifetime = min + Geometric(mean - min) frames, the mean
   double short_mean_lifetime_frames = 2.56;  ///< being the short mode's, or with probability
-  double jitter_sigma_m = 0.13;        ///< Per-axis (x, y) Gaussian jitter about the anchor, per frame.
-  double score_mean_excess = 1.0;      ///< Phantom level: s = score_floor + Exponential(mean), logit.
-  double score_sigma = 0.38;           ///< Per-frame score noise about that level, logit units.
-  double long_lifetime_fraction = 0.2;       ///< this fraction the long mode's (walls that fire
-  double long_mean_lifetime_frames = 7.7;    ///< for seconds, the tail a single mode misses).
+  double jitter_sigma_m = 0.13;    ///< Per-axis (x, y) Gaussian jitter about the anchor, per frame.
+  double score_mean_excess = 1.0;  ///< Phantom level: s = score_floor + Exponential(mean), logit.
+  double score_sigma = 0.38;       ///< Per-frame score noise about that level, logit units.
+  double long_lifetime_fraction = 0.2;     ///< this fraction the long mode's (walls that fire
+  double long_mean_lifetime_frames = 7.7;  ///< for seconds, the tail a single mode misses).
 };
 
 /// Per-class phantoms and the test that their clutter anchor is in view.
@@ -34,67 +34,69 @@ struct PersistentFpParams {
   PersistentFpClass pedestrian{0.19, 2.0, 2.7, 0.05, 0.63, 0.26, 0.08, 10.0};
   PersistentFpClass cyclist{0.07, 2.0, 2.4, 0.07, 0.72, 0.29, 0.2, 5.5};
   double anchor_radius_m = 1.5;  ///< A wall anchor is in view while this close to its return ...
-  int anchor_min_points = 3;     ///< ... lie at least this many wall returns (parked: points on it).
+  int anchor_min_points = 3;  ///< ... lie at least this many wall returns (parked: points on it).
 };
 
 struct DetectorProfile {
   std::string name = "pvrcnn";
 
-  // --- Detection probability: p = recall_max * sigmoid(k (log(n+1) - log(n50+1))) * occ(vf), 0 at n = 0.
-  double recall_max = 0.97;             ///< Saturated recall of a fully visible, well-sampled object.
-  double points_at_half_recall = 5.0;   ///< n50: points on object where p = recall_max / 2 (vf = 1).
-  double recall_slope = 2.5;            ///< k: logistic slope per unit of log(points + 1).
+  // --- Detection probability: p = recall_max * sigmoid(k (log(n+1) - log(n50+1))) * occ(vf), 0 at
+  // n = 0.
+  double recall_max = 0.97;  ///< Saturated recall of a fully visible, well-sampled object.
+  double points_at_half_recall = 5.0;  ///< n50: points on object where p = recall_max / 2 (vf = 1).
+  double recall_slope = 2.5;           ///< k: logistic slope per unit of log(points + 1).
   double occlusion_recall_drop = 0.25;  ///< occ(vf) = 1 - drop (1 - visible_fraction).
   double detection_latent_corr = 0.6;   ///< Frame-to-frame correlation of the point-driven draw.
   double max_range_m = 100.0;           ///< Objects farther (horizontal range) are never detected.
 
-  // --- Centre noise, 1-sigma, in the sensor frame; sigma = base + per_m * range, times occlusion gain.
-  double center_sigma_across_m = 0.045;      ///< Across the sensor ray (horizontal).
+  // --- Centre noise, 1-sigma, in the sensor frame; sigma = base + per_m * range, times occlusion
+  // gain.
+  double center_sigma_across_m = 0.045;  ///< Across the sensor ray (horizontal).
   double center_sigma_across_per_m = 0.0009;
-  double center_sigma_along_m = 0.032;       ///< Along the sensor ray (depth).
+  double center_sigma_along_m = 0.032;  ///< Along the sensor ray (depth).
   double center_sigma_along_per_m = 0.0034;
   double center_sigma_z_m = 0.045;
   double center_sigma_z_per_m = 0.0008;
-  double occlusion_sigma_gain = 1.0;         ///< All sigmas times 1 + gain (1 - visible_fraction).
-  double occlusion_bias_fraction = 0.5;      ///< Pull toward the visible points' centroid, at vf = 0.
-  double occlusion_bias_below_visible = 0.5; ///< No pull above this visible fraction.
-  double center_error_corr = 0.75;           ///< AR(1) coefficient per frame of the centre error.
+  double occlusion_sigma_gain = 1.0;     ///< All sigmas times 1 + gain (1 - visible_fraction).
+  double occlusion_bias_fraction = 0.5;  ///< Pull toward the visible points' centroid, at vf = 0.
+  double occlusion_bias_below_visible = 0.5;  ///< No pull above this visible fraction.
+  double center_error_corr = 0.75;            ///< AR(1) coefficient per frame of the centre error.
 
   // --- Size and yaw noise, 1-sigma. Size sigmas scale with the object's size over a KITTI car's.
   double length_sigma_m = 0.15;
   double length_sigma_per_m = 0.0025;
   double width_sigma_m = 0.08;
   double height_sigma_m = 0.06;
-  double size_error_corr = 0.9;          ///< AR(1) coefficient per frame of the size error.
+  double size_error_corr = 0.9;  ///< AR(1) coefficient per frame of the size error.
   double yaw_sigma_rad = 0.012;
-  double yaw_sigma_per_m = 0.0006;       ///< rad per metre of range.
+  double yaw_sigma_per_m = 0.0006;  ///< rad per metre of range.
   double yaw_error_corr = 0.7;
-  double yaw_flip_rate = 0.015;          ///< Stationary fraction of frames with heading off by pi.
-  double yaw_flip_mean_run_frames = 2.0; ///< Mean length of a flip episode.
+  double yaw_flip_rate = 0.015;           ///< Stationary fraction of frames with heading off by pi.
+  double yaw_flip_mean_run_frames = 2.0;  ///< Mean length of a flip episode.
 
   // --- Score: s = offset + iou_gain (IoU - iou_ref) + points_gain min(log((n+1)/(n50+1)), sat)
   //     + AR(1) noise; confidence = sigmoid(s).
   double score_offset = 2.2;
-  double score_iou_gain = 9.0;        ///< Per unit of 3D IoU of the emitted box with GT.
+  double score_iou_gain = 9.0;  ///< Per unit of 3D IoU of the emitted box with GT.
   double score_iou_ref = 0.8;
-  double score_points_gain = 0.5;     ///< Per unit of log point ratio.
+  double score_points_gain = 0.5;        ///< Per unit of log point ratio.
   double score_points_saturation = 2.0;  ///< Log point ratio above which evidence adds nothing.
-  double score_noise_sigma = 1.0;     ///< Logit units.
-  double score_noise_corr = 0.5;      ///< AR(1) coefficient per frame of the score noise.
-  double score_floor = -2.197;        ///< Output threshold of the detector, logit units (TPs clamp).
+  double score_noise_sigma = 1.0;        ///< Logit units.
+  double score_noise_corr = 0.5;         ///< AR(1) coefficient per frame of the score noise.
+  double score_floor = -2.197;  ///< Output threshold of the detector, logit units (TPs clamp).
   RawScoreKind raw_score_kind = RawScoreKind::kSigmoid;
   double raw_score_scale = 1.0;
   double raw_score_offset = 0.0;
 
   // --- False positives and duplicates.
-  double fp_rate_per_frame = 1.5;        ///< Poisson mean of false positives per frame.
-  double fp_on_clutter_fraction = 0.8;   ///< Share placed on buildings/obstacles/parked rows.
-  double fp_score_mean_excess = 0.9;     ///< FP s = score_floor + Exponential(mean), logit units.
+  double fp_rate_per_frame = 1.5;       ///< Poisson mean of false positives per frame.
+  double fp_on_clutter_fraction = 0.8;  ///< Share placed on buildings/obstacles/parked rows.
+  double fp_score_mean_excess = 0.9;    ///< FP s = score_floor + Exponential(mean), logit units.
   double fp_min_range_m = 3.0;
   double fp_max_range_m = 60.0;
-  double duplicate_rate = 0.0;           ///< Per emitted true detection, chance of a second box.
-  double duplicate_score_drop = 2.0;     ///< Logit units below the original's score.
-  double duplicate_sigma_m = 0.4;        ///< Extra centre offset of the duplicate.
+  double duplicate_rate = 0.0;        ///< Per emitted true detection, chance of a second box.
+  double duplicate_score_drop = 2.0;  ///< Logit units below the original's score.
+  double duplicate_sigma_m = 0.4;     ///< Extra centre offset of the duplicate.
 
   // --- Persistent false positives (off unless DetectorConfig::persistent_fp_enabled).
   PersistentFpParams persistent_fp;

@@ -13,14 +13,15 @@
 namespace slammot::sim {
 
 struct DetectorStatsConfig {
-  double iou_threshold = 0.5;  ///< 3D IoU for a detection to match a GT box (one-to-one, greedy by score).
-  int min_gt_points = 1;       ///< GT objects with fewer LiDAR points are "don't care": not in the
-                               ///< recall, and a detection on them is neither TP nor FP.
+  double iou_threshold =
+      0.5;  ///< 3D IoU for a detection to match a GT box (one-to-one, greedy by score).
+  int min_gt_points = 1;  ///< GT objects with fewer LiDAR points are "don't care": not in the
+                          ///< recall, and a detection on them is neither TP nor FP.
 };
 
 struct DetectorStats {
   int frames = 0;
-  int gt_objects = 0;          ///< Eligible GT objects summed over frames.
+  int gt_objects = 0;  ///< Eligible GT objects summed over frames.
   int true_positives = 0;
   int false_positives = 0;
   double recall = 0.0;
@@ -52,6 +53,7 @@ double spearmanCorrelation(const std::vector<double>& x, const std::vector<doubl
 double median(std::vector<double> values);
 
 /// Markdown table, one row per (label, stats).
-std::string formatDetectorStatsTable(const std::vector<std::pair<std::string, DetectorStats>>& rows);
+std::string formatDetectorStatsTable(
+    const std::vector<std::pair<std::string, DetectorStats>>& rows);
 
 }  // namespace slammot::sim

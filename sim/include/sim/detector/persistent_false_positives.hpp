@@ -1,9 +1,9 @@
 #pragma once
 // Persistent false positives of the detector emulator (issue 20): phantoms born on static clutter
 // the sensor sees (building/obstacle returns, parked rows), fixed in the world, living a
-// min + geometric lifetime (two modes), jittering each frame and reported only while their anchor is in view.
-// Real detectors fire on the same wall or parked row for several frames in a row, which the
-// i.i.d. clutter of false_positives.cpp never does, so no tracker ever confirms one of those.
+// min + geometric lifetime (two modes), jittering each frame and reported only while their anchor
+// is in view. Real detectors fire on the same wall or parked row for several frames in a row, which
+// the i.i.d. clutter of false_positives.cpp never does, so no tracker ever confirms one of those.
 
 #include <cstdint>
 #include <random>
@@ -31,15 +31,16 @@ class PersistentFalsePositives {
   struct Phantom {
     int id = 0;
     ObjectClass cls = ObjectClass::kCar;
-    int anchor_object = 0;            ///< parked object id, or kHitBuilding/kHitObstacle (a wall)
+    int anchor_object = 0;  ///< parked object id, or kHitBuilding/kHitObstacle (a wall)
     Eigen::Vector3d anchor_world{0.0, 0.0, 0.0};  ///< the clutter return it was born on
     Box3 box_world;
     int frames_left = 0;
-    double score_level = 0.0;         ///< logit units above the profile's score floor
+    double score_level = 0.0;  ///< logit units above the profile's score floor
   };
   struct Clutter;
 
-  static Clutter collectClutter(const DetectorProfile& p, const Frame& frame, const GroundTruthFrame& gt);
+  static Clutter collectClutter(const DetectorProfile& p, const Frame& frame,
+                                const GroundTruthFrame& gt);
   void birth(ObjectClass cls, const PersistentFpClass& params, const Clutter& clutter,
              const Frame& frame, const GroundTruthFrame& gt, double ground_z);
   bool anchorInView(const Phantom& ph, const DetectorConfig& config, const Clutter& clutter,

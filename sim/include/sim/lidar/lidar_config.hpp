@@ -12,9 +12,9 @@ struct LidarConfig {
   std::string name = "hdl64e";
   /// Elevation of each laser, ring 0 = top beam, strictly descending (degrees).
   std::vector<double> elevation_deg;
-  int azimuth_steps = 2048;           ///< Firings per laser per revolution (0.176 deg at 10 Hz).
-  double rotation_rate_hz = 10.0;     ///< One sweep = 1 / rate; must equal the SUMO step.
-  double min_range_m = 0.9;           ///< Returns closer than this are discarded.
+  int azimuth_steps = 2048;        ///< Firings per laser per revolution (0.176 deg at 10 Hz).
+  double rotation_rate_hz = 10.0;  ///< One sweep = 1 / rate; must equal the SUMO step.
+  double min_range_m = 0.9;        ///< Returns closer than this are discarded.
   double max_range_m = 120.0;
   double range_noise_sigma_m = 0.02;  ///< Gaussian, per return (spec: +-2 cm).
   double dropout_probability = 0.02;  ///< Random loss of any return.
@@ -23,8 +23,8 @@ struct LidarConfig {
   double weak_dropout_probability = 0.3;
   double weak_intensity_limit = 0.15;
   double atmosphere_attenuation_per_m = 0.004;  ///< Intensity *= exp(-a r) (CARLA default).
-  double mount_height_m = 1.73;       ///< LiDAR origin above the road (KITTI).
-  double mount_forward_m = 0.0;       ///< LiDAR origin ahead of the ego box centre.
+  double mount_height_m = 1.73;                 ///< LiDAR origin above the road (KITTI).
+  double mount_forward_m = 0.0;                 ///< LiDAR origin ahead of the ego box centre.
   /// false (default): each point in the sensor frame at its own firing time, as a real spinning
   /// LiDAR (and KITTI's .bin) reports it, so the odometry's deskew has real work to do. true:
   /// points already motion-compensated into the sweep-start frame (an ideal deskew).

@@ -19,17 +19,17 @@ struct ObjectNormalFrame;  // lidar_scanner.cpp: per-object shading data of one 
 
 /// One scan: the emitted points plus the per-ray record the visibility pass re-uses.
 struct ScanResult {
-  PointCloud points;                   ///< Sensor frame at sweep start.
-  std::vector<std::int32_t> hit_id;    ///< Per point: object id >= 0 or a negative HitId.
+  PointCloud points;                 ///< Sensor frame at sweep start.
+  std::vector<std::int32_t> hit_id;  ///< Per point: object id >= 0 or a negative HitId.
   /// Per ray (index column * rings + ring), before noise and drop-out:
-  std::vector<std::int32_t> ray_hit;   ///< What the ray hit first (kHitNothing for none).
-  std::vector<float> ray_range_m;      ///< Distance to that hit (max range when none).
+  std::vector<std::int32_t> ray_hit;  ///< What the ray hit first (kHitNothing for none).
+  std::vector<float> ray_range_m;     ///< Distance to that hit (max range when none).
   /// Per column: sensor pose at the column's firing time (world frame).
   std::vector<Eigen::Isometry3d> T_world_sensor_column;
   /// Per ray, after noise and drop-out (scratch of the cast, reused between scans).
   std::vector<Eigen::Vector3f> ray_point;  ///< Sensor frame at sweep start.
   std::vector<float> ray_intensity;
-  std::vector<std::uint8_t> ray_kept;      ///< 1 when the return survived drop-out.
+  std::vector<std::uint8_t> ray_kept;  ///< 1 when the return survived drop-out.
 };
 
 class LidarScanner {
@@ -48,8 +48,7 @@ class LidarScanner {
   /// Casts one sweep. `T_world_sensor_end` is the pose one sweep period later; `seed` drives the
   /// range noise and drop-out through a counter-based hash, so results do not depend on threads.
   void scan(const Scene& scene, const Eigen::Isometry3d& T_world_sensor_start,
-            const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
-            ScanResult& out) const;
+            const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed, ScanResult& out) const;
 
  private:
   /// Casts, shades and records column `c`'s rays; returns how many returns it kept.
@@ -65,6 +64,7 @@ class LidarScanner {
 };
 
 /// Pose at fraction `s` in [0, 1] between two poses (linear translation, slerp rotation).
-Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& T0, const Eigen::Isometry3d& T1, double s);
+Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& T0, const Eigen::Isometry3d& T1,
+                                  double s);
 
 }  // namespace slammot::sim

@@ -14,9 +14,9 @@ namespace slammot::sim {
 /// One object to place for a sweep. Embree interpolates its transform linearly between the two
 /// boxes over ray time 0..1 (motion blur, Embree RTC_GEOMETRY_TYPE_INSTANCE with 2 time steps).
 struct SceneObject {
-  int id = -1;            ///< GroundTruthObject id (>= 0), returned per hit.
-  Box3 box_start_world;   ///< At sweep start.
-  Box3 box_end_world;     ///< At sweep end (equal to box_start_world for a static object).
+  int id = -1;           ///< GroundTruthObject id (>= 0), returned per hit.
+  Box3 box_start_world;  ///< At sweep start.
+  Box3 box_end_world;    ///< At sweep end (equal to box_start_world for a static object).
 };
 
 class Scene {

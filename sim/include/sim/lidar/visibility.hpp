@@ -13,8 +13,8 @@
 namespace slammot::sim {
 
 struct ObjectVisibility {
-  int rays_hit = 0;          ///< Rays whose first hit is the object (before noise and drop-out).
-  int rays_unoccluded = 0;   ///< Rays that would hit it with every other object removed.
+  int rays_hit = 0;         ///< Rays whose first hit is the object (before noise and drop-out).
+  int rays_unoccluded = 0;  ///< Rays that would hit it with every other object removed.
   double visible_fraction = 0.0;  ///< rays_hit / rays_unoccluded, 0 when it would get none.
 };
 

@@ -23,8 +23,8 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct SumoSettings {
-  std::filesystem::path net_file;                  ///< key sumo.net (relative to the YAML).
-  std::filesystem::path routes_file;               ///< key sumo.routes.
+  std::filesystem::path net_file;                       ///< key sumo.net (relative to the YAML).
+  std::filesystem::path routes_file;                    ///< key sumo.routes.
   std::vector<std::filesystem::path> additional_files;  ///< key sumo.additional (optional).
   double lanechange_duration_s = 3.0;  ///< > 0: lane changes take this long (no 3.2 m jumps).
   double lateral_resolution_m = 0.0;   ///< > 0: sublane model instead of lanechange.duration.
@@ -41,11 +41,11 @@ struct ParkedVehicle {
 /// Buildings filling the blocks between the network's edges (key scene.buildings.from_blocks).
 struct BlockBuildings {
   bool enabled = false;
-  double setback_m = 4.0;        ///< Free margin beyond the outermost lane edge.
-  double min_height_m = 8.0;     ///< Heights drawn per block in [min, max] from the seed.
+  double setback_m = 4.0;     ///< Free margin beyond the outermost lane edge.
+  double min_height_m = 8.0;  ///< Heights drawn per block in [min, max] from the seed.
   double max_height_m = 20.0;
-  double cell_m = 1.0;           ///< Raster resolution of the block finder.
-  double min_area_m2 = 30.0;     ///< Smaller blocks are left empty.
+  double cell_m = 1.0;        ///< Raster resolution of the block finder.
+  double min_area_m2 = 30.0;  ///< Smaller blocks are left empty.
   /// Blocks split into lots of about this frontage, each its own height and set back by a random
   /// inset, so facades have steps and gaps as real streets do (0 = one building per block).
   double lot_length_m = 0.0;
@@ -63,14 +63,14 @@ struct StreetFurniture {  ///< key scene.street_furniture
 
 struct Scenario {
   std::string name;
-  std::filesystem::path file;    ///< The scenario.yaml it came from.
+  std::filesystem::path file;  ///< The scenario.yaml it came from.
   std::string description;
   SumoSettings sumo;
   std::string ego_id;
   double duration_s = 30.0;
   std::uint64_t seed = 1;
   LidarConfig sensor;
-  StaticWorld world;             ///< Ground (from the net boundary), buildings, obstacles.
+  StaticWorld world;  ///< Ground (from the net boundary), buildings, obstacles.
   BlockBuildings block_buildings;
   StreetFurniture street_furniture;
   std::vector<ParkedVehicle> parked;

@@ -15,17 +15,17 @@ namespace slammot::sim {
 
 struct VehicleState {
   std::string sumo_id;
-  SumoVehiclePose pose;          ///< As libsumo reports it (front bumper, navigation angle).
+  SumoVehiclePose pose;  ///< As libsumo reports it (front bumper, navigation angle).
   double speed_mps = 0.0;
   ObjectClass cls = ObjectClass::kCar;
-  bool parked = false;           ///< Stopped in a parking place (off the lane).
+  bool parked = false;  ///< Stopped in a parking place (off the lane).
 };
 
 struct TrafficSnapshot {
   double time_s = 0.0;
-  std::optional<VehicleState> ego;     ///< Empty once the ego has arrived.
-  std::vector<VehicleState> others;    ///< Within the subscription radius, ego excluded, by id;
-                                       ///< walking persons (SUMO persons) among them.
+  std::optional<VehicleState> ego;   ///< Empty once the ego has arrived.
+  std::vector<VehicleState> others;  ///< Within the subscription radius, ego excluded, by id;
+                                     ///< walking persons (SUMO persons) among them.
 };
 
 /// Vehicle class of a SUMO vClass ("passenger" -> car, "delivery" -> van, "truck"/"trailer" ->

@@ -7,7 +7,8 @@ namespace slammot {
 double wrapAngle(double angle_rad);
 /// Smallest signed difference a - b, wrapped to [-pi, pi).
 double angleDiff(double a_rad, double b_rad);
-/// Yaw (rotation about z) of a rotation given as its first column's xy, robust for near-level poses.
+/// Yaw (rotation about z) of a rotation given as its first column's xy, robust for near-level
+/// poses.
 double yawFromRotationXY(double r00, double r10);
 
 }  // namespace slammot

@@ -7,8 +7,8 @@
 namespace slammot {
 
 /// Centre-based box. `length_m` lies along the heading (yaw), `width_m` across it, `height_m` along
-/// z. Yaw is about +z, counter-clockwise from the frame's x axis (ENU in the world, x-forward in the
-/// sensor frame). Which frame the box lives in is said by the name of the variable holding it.
+/// z. Yaw is about +z, counter-clockwise from the frame's x axis (ENU in the world, x-forward in
+/// the sensor frame). Which frame the box lives in is said by the name of the variable holding it.
 struct Box3 {
   Eigen::Vector3d center_m = Eigen::Vector3d::Zero();
   double length_m = 0.0;

@@ -11,9 +11,10 @@ namespace slammot {
 
 /// SUMO vehicle state as libsumo reports it.
 struct SumoVehiclePose {
-  Eigen::Vector3d front_bumper_m = Eigen::Vector3d::Zero();  ///< getPosition3D: front bumper centre.
-  double angle_deg = 0.0;   ///< getAngle: navigation heading, 0 = north, clockwise.
-  double slope_deg = 0.0;   ///< getSlope: positive uphill.
+  Eigen::Vector3d front_bumper_m =
+      Eigen::Vector3d::Zero();  ///< getPosition3D: front bumper centre.
+  double angle_deg = 0.0;       ///< getAngle: navigation heading, 0 = north, clockwise.
+  double slope_deg = 0.0;       ///< getSlope: positive uphill.
   double length_m = 5.0;
   double width_m = 1.8;
   double height_m = 1.5;
@@ -39,7 +40,7 @@ struct KittiCameraBox {
 /// camera frame. Affine, not Isometry: the printed calibration is only orthonormal to ~1e-7, and
 /// the round trip camera -> LiDAR -> camera must be exact, so inverses use the full matrix.
 Eigen::Affine3d kittiRectFromVelo(const Eigen::Matrix3d& R_rect,
-                                    const Eigen::Matrix<double, 3, 4>& Tr_velo_cam);
+                                  const Eigen::Matrix<double, 3, 4>& Tr_velo_cam);
 /// Camera label box -> LiDAR centre box: centre = T_rect_velo^-1 * bottom + h/2 along LiDAR z (the
 /// camera's -y); yaw_lidar = -(ry + pi/2).
 Box3 kittiCameraToLidar(const KittiCameraBox& cam, const Eigen::Affine3d& T_rect_velo);

@@ -7,10 +7,10 @@
 namespace slammot {
 
 struct Detection {
-  Box3 box_sensor;                         ///< In the LiDAR frame of the scan it came from.
+  Box3 box_sensor;  ///< In the LiDAR frame of the scan it came from.
   ObjectClass cls = ObjectClass::kCar;
-  double confidence = 0.0;                 ///< Calibrated c_det in [0, 1].
-  double raw_score = 0.0;                  ///< The detector's own score (logit, [0,1], ...).
+  double confidence = 0.0;  ///< Calibrated c_det in [0, 1].
+  double raw_score = 0.0;   ///< The detector's own score (logit, [0,1], ...).
 };
 
 }  // namespace slammot

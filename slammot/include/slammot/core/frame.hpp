@@ -10,9 +10,9 @@
 namespace slammot {
 
 struct Frame {
-  int index = 0;            ///< Frame number within the sequence, from 0.
-  double stamp_s = 0.0;     ///< Sweep start time.
-  PointCloud points;        ///< Sensor frame; may be empty (tracking-only replay).
+  int index = 0;         ///< Frame number within the sequence, from 0.
+  double stamp_s = 0.0;  ///< Sweep start time.
+  PointCloud points;     ///< Sensor frame; may be empty (tracking-only replay).
   std::vector<Detection> detections;
 };
 

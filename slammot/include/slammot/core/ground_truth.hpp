@@ -13,16 +13,16 @@
 namespace slammot {
 
 struct GroundTruthObject {
-  int id = -1;                 ///< Stable track id over the sequence.
-  std::string name;            ///< Source name (SUMO vehicle id, KITTI "<track_id>").
+  int id = -1;       ///< Stable track id over the sequence.
+  std::string name;  ///< Source name (SUMO vehicle id, KITTI "<track_id>").
   ObjectClass cls = ObjectClass::kCar;
-  Box3 box_world;              ///< World frame (ENU for the simulator).
+  Box3 box_world;  ///< World frame (ENU for the simulator).
   double speed_mps = 0.0;
   double yaw_rate_radps = 0.0;
-  int points_on_object = 0;    ///< LiDAR returns that hit this object in the frame's sweep.
+  int points_on_object = 0;       ///< LiDAR returns that hit this object in the frame's sweep.
   double visible_fraction = 0.0;  ///< points_on_object / points if every other object were removed.
-  bool parked = false;         ///< Static scene vehicle (parked or stopped for the whole run).
-  bool ignored = false;        ///< Evaluation ignores it (KITTI DontCare-like, too few points).
+  bool parked = false;            ///< Static scene vehicle (parked or stopped for the whole run).
+  bool ignored = false;           ///< Evaluation ignores it (KITTI DontCare-like, too few points).
 };
 
 /// Per-point hit ids (same order as the Frame's PointCloud): >= 0 a GroundTruthObject id, or one

@@ -12,9 +12,10 @@ namespace slammot {
 /// length as `xyz_m` (checked by `consistent()`).
 struct PointCloud {
   std::vector<Eigen::Vector3f> xyz_m;
-  std::vector<float> intensity;       ///< Reflectance in [0, 1].
-  std::vector<float> time_offset_s;   ///< Firing time relative to the sweep start (0 .. sweep period).
-  std::vector<std::uint16_t> ring;    ///< Laser index, 0 = top beam.
+  std::vector<float> intensity;  ///< Reflectance in [0, 1].
+  std::vector<float>
+      time_offset_s;  ///< Firing time relative to the sweep start (0 .. sweep period).
+  std::vector<std::uint16_t> ring;  ///< Laser index, 0 = top beam.
 
   std::size_t size() const { return xyz_m.size(); }
   bool empty() const { return xyz_m.empty(); }

@@ -11,7 +11,8 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 /// The skew-symmetric matrix of v: hat(v) w = v x w.
 Eigen::Matrix3d hat(const Eigen::Vector3d& v);
 /// Pose from translation and roll/pitch/yaw (rotation = Rz(yaw) Ry(pitch) Rx(roll)).
-Eigen::Isometry3d poseFromXyzRpy(double x, double y, double z, double roll, double pitch, double yaw);
+Eigen::Isometry3d poseFromXyzRpy(double x, double y, double z, double roll, double pitch,
+                                 double yaw);
 /// Exponential map of [rho; phi] (translation part first) to SE(3).
 Eigen::Isometry3d expSE3(const Vector6d& xi);
 /// Logarithm of SE(3): [rho; phi] with expSE3(logSE3(T)) == T.

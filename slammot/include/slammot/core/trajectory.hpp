@@ -20,12 +20,12 @@ using Trajectory = std::vector<StampedPose>;
 struct TrackOutput {
   int id = -1;
   ObjectClass cls = ObjectClass::kCar;
-  Box3 box_world;                ///< In the core's world (odometry) frame.
+  Box3 box_world;  ///< In the core's world (odometry) frame.
   double speed_mps = 0.0;
   double yaw_rate_radps = 0.0;
-  double confidence = 0.0;       ///< Prediction confidence c_pre (Eq. 1, 7).
-  double score = 0.0;            ///< Score written to KITTI results (varies per track).
-  bool updated = false;          ///< Matched a detection this frame (false: predicted only).
+  double confidence = 0.0;  ///< Prediction confidence c_pre (Eq. 1, 7).
+  double score = 0.0;       ///< Score written to KITTI results (varies per track).
+  bool updated = false;     ///< Matched a detection this frame (false: predicted only).
   int age_frames = 0;
   int misses = 0;                ///< Consecutive frames without a match.
   int hits = 0;                  ///< Frames with a match over the track's life.

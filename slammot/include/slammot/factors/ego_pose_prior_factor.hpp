@@ -30,8 +30,8 @@ class EgoPosePriorFactor {
   bool operator()(const T* pose, T* residual) const {
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(pose);
     const Eigen::Map<const Eigen::Quaternion<T>> q(pose + 3);
-    const Eigen::Matrix<T, 6, 1> e = poseError(q_prior_, t_prior_, Eigen::Quaternion<T>(q),
-                                               Eigen::Matrix<T, 3, 1>(t));
+    const Eigen::Matrix<T, 6, 1> e =
+        poseError(q_prior_, t_prior_, Eigen::Quaternion<T>(q), Eigen::Matrix<T, 3, 1>(t));
     for (int i = 0; i < 3; ++i) residual[i] = e(i) * inv_sigma_t_;
     for (int i = 3; i < 6; ++i) residual[i] = e(i) * inv_sigma_r_;
     return true;

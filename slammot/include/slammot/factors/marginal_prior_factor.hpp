@@ -6,7 +6,8 @@
 // touch x_m (the Markov blanket). Linearised at the current estimate x0 on the manifold,
 // x = x0 [+] dx, each factor i gives r_i(x) ~ r_i + J_i dx, with J_i the tangent Jacobian
 // (ambient Jacobian times the manifold's PlusJacobian). Their cost
-//   1/2 sum_i |r_i + J_i dx|^2 = 1/2 dx^T H dx + b^T dx + c,   H = sum J_i^T J_i,  b = sum J_i^T r_i
+//   1/2 sum_i |r_i + J_i dx|^2 = 1/2 dx^T H dx + b^T dx + c,   H = sum J_i^T J_i,  b = sum J_i^T
+//   r_i
 // is minimised over dx_m in closed form (Schur complement):
 //   H* = H_kk - H_km H_mm^-1 H_mk,   b* = b_k - H_km H_mm^-1 b_m
 // leaving 1/2 dx_k^T H* dx_k + b*^T dx_k: exactly what F said about x_k (for linear-Gaussian
@@ -47,7 +48,7 @@ enum class MarginalBlockKind { kEuclidean, kEgoPose };
 struct MarginalBlock {
   double* values = nullptr;  ///< Not owned.
   MarginalBlockKind kind = MarginalBlockKind::kEuclidean;
-  int size = 0;              ///< Ambient size (7 for an ego pose).
+  int size = 0;  ///< Ambient size (7 for an ego pose).
   int tangentSize() const { return kind == MarginalBlockKind::kEgoPose ? 6 : size; }
 };
 
@@ -68,12 +69,15 @@ void marginalBlockMinus(const MarginalBlock& b, const T* y, const double* x, T* 
 class MarginalPriorFactor : public ceres::CostFunction {
  public:
   explicit MarginalPriorFactor(MarginalPrior prior);
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
   /// Parameter blocks in the order the factor expects them.
   std::vector<double*> parameterBlocks() const;
   const MarginalPrior& prior() const { return prior_; }
 
-  static MarginalPriorFactor* Create(const MarginalPrior& prior) { return new MarginalPriorFactor(prior); }
+  static MarginalPriorFactor* Create(const MarginalPrior& prior) {
+    return new MarginalPriorFactor(prior);
+  }
 
  private:
   MarginalPrior prior_;

@@ -26,11 +26,11 @@ namespace slammot {
 
 /// One mixture component: a detection in the ego block's frame.
 struct PerceptionComponent {
-  int detection_index = -1;                     ///< Index in the frame's detection list.
+  int detection_index = -1;  ///< Index in the frame's detection list.
   Eigen::Vector3d center_ego_m = Eigen::Vector3d::Zero();
   double yaw_ego_rad = 0.0;
   Eigen::Matrix4d sqrt_information = Eigen::Matrix4d::Identity();  ///< Sigma_j^{-1/2} (upper).
-  double log_c = 0.0;                           ///< ln c_j = ln w_j + ln det(Sigma_j^{-1/2}).
+  double log_c = 0.0;  ///< ln c_j = ln w_j + ln det(Sigma_j^{-1/2}).
 };
 
 /// Component of a detection box (ego frame) with covariance Sigma_ego and mixture weight w > 0.
@@ -50,8 +50,8 @@ class MaxMixturePerceptionFactor : public ceres::SizedCostFunction<5, 4, 7> {
                 double** jacobians) const override;
 
   struct Selection {
-    int component = -1;           ///< Index into components(); -1 when the selected one is gated out.
-    int best_component = -1;      ///< argmin_j ||r_j||^2, gated or not.
+    int component = -1;       ///< Index into components(); -1 when the selected one is gated out.
+    int best_component = -1;  ///< argmin_j ||r_j||^2, gated or not.
     double mahalanobis_sq = 0.0;  ///< ||Sigma_j*^{-1/2} e_j*||^2.
     double gated_cost = 0.0;      ///< c_pre * mahalanobis_sq (Eq. 7, compared with sigma).
   };

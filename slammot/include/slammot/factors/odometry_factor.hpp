@@ -3,9 +3,9 @@
 //   e_odo(X_{k*-1}, X_{k*}) = T_{k*-1}^{k*} X_{k*-1} - X_{k*}
 // read on SE(3): the estimated relative pose X_{k*-1}^-1 X_{k*} against the odometry's T_prevkf_kf,
 //   e = poseError(T_prevkf_kf, X_{k*-1}^-1 X_{k*})          (pose_error.hpp)
-// with X^-1 Y = (R_X^T R_Y, R_X^T (t_Y - t_X)). Whitened by the odometry's covariance of T_prevkf_kf
-// (right perturbation in the later keyframe's frame): r = Sigma_odo^-1/2 e, r ~ N(0, I).
-// Parameter blocks: X_{k*-1} (7), X_{k*} (7), each t (3) + Eigen quaternion xyzw (4)
+// with X^-1 Y = (R_X^T R_Y, R_X^T (t_Y - t_X)). Whitened by the odometry's covariance of
+// T_prevkf_kf (right perturbation in the later keyframe's frame): r = Sigma_odo^-1/2 e, r ~ N(0,
+// I). Parameter blocks: X_{k*-1} (7), X_{k*} (7), each t (3) + Eigen quaternion xyzw (4)
 // (ego_pose_block.hpp, with makeEgoPoseManifold()). Residual 6.
 
 #include <ceres/autodiff_cost_function.h>
@@ -17,7 +17,8 @@ namespace slammot {
 
 class OdometryFactor {
  public:
-  OdometryFactor(const Eigen::Isometry3d& T_prevkf_kf, const Eigen::Matrix<double, 6, 6>& sqrt_information)
+  OdometryFactor(const Eigen::Isometry3d& T_prevkf_kf,
+                 const Eigen::Matrix<double, 6, 6>& sqrt_information)
       : q_meas_(Eigen::Quaterniond(T_prevkf_kf.rotation()).normalized()),
         t_meas_(T_prevkf_kf.translation()),
         sqrt_information_(sqrt_information) {}

@@ -5,8 +5,8 @@
 //   T_meas^-1 T_est = (R_m^T R_e,  R_m^T (t_e - t_m))
 //   e = [ R_m^T (t_e - t_m) ;  2 vec(q_m^-1 q_e) ]        (q_m^-1 q_e taken with w >= 0)
 // To first order e = delta: the translation of exp(delta) is V(phi) rho = rho + O(|phi||rho|), and
-// q(exp(phi)) = [cos(|phi|/2); sin(|phi|/2) phi/|phi|], whose vector part doubled is phi + O(|phi|^3).
-// So e is whitened by the covariance of delta as given: r = Sigma^-1/2 e.
+// q(exp(phi)) = [cos(|phi|/2); sin(|phi|/2) phi/|phi|], whose vector part doubled is phi +
+// O(|phi|^3). So e is whitened by the covariance of delta as given: r = Sigma^-1/2 e.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -16,7 +16,8 @@ namespace slammot {
 /// e of the header for double or ceres::Jet.
 template <typename T>
 Eigen::Matrix<T, 6, 1> poseError(const Eigen::Quaterniond& q_meas, const Eigen::Vector3d& t_meas,
-                                 const Eigen::Quaternion<T>& q_est, const Eigen::Matrix<T, 3, 1>& t_est) {
+                                 const Eigen::Quaternion<T>& q_est,
+                                 const Eigen::Matrix<T, 3, 1>& t_est) {
   const Eigen::Quaternion<T> q_meas_inv = q_meas.conjugate().cast<T>();
   Eigen::Quaternion<T> dq = q_meas_inv * q_est;
   if (dq.w() < T(0.0)) dq.coeffs() = -dq.coeffs();  // same rotation, the short way round
@@ -29,7 +30,8 @@ Eigen::Matrix<T, 6, 1> poseError(const Eigen::Quaterniond& q_meas, const Eigen::
 /// S (lower triangular) with S^T S = Sigma^-1 (so ||S e||^2 = e^T Sigma^-1 e), after adding
 /// diag(floor^2) to Sigma; the fallback sigmas replace a non-finite or non-SPD Sigma.
 Eigen::Matrix<double, 6, 6> poseSqrtInformation(const Eigen::Matrix<double, 6, 6>& Sigma,
-                                                double floor_translation_m, double floor_rotation_rad,
+                                                double floor_translation_m,
+                                                double floor_rotation_rad,
                                                 double fallback_translation_m,
                                                 double fallback_rotation_rad);
 

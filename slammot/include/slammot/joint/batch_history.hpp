@@ -20,8 +20,8 @@ namespace slammot {
 
 class BatchHistory {
  public:
-  void recordFrame(int frame_index, double stamp_s, int keyframe_serial, const Eigen::Isometry3d& T_kf_ego,
-                   const std::vector<Detection>& detections_kf);
+  void recordFrame(int frame_index, double stamp_s, int keyframe_serial,
+                   const Eigen::Isometry3d& T_kf_ego, const std::vector<Detection>& detections_kf);
   /// Keyframes that left the online window (final online values).
   void recordKeyframes(const std::vector<EgoKeyframe>& keyframes);
   /// Latest values of the window's object states (overwrites earlier ones of the same frame).
@@ -41,13 +41,13 @@ class BatchHistory {
     std::vector<Detection> detections_kf;
   };
   struct TrackRecord {
-    Track track;                         ///< Identity, class, size (nodes unused).
-    std::map<int, ObjectNode> nodes;     ///< By frame index.
+    Track track;                      ///< Identity, class, size (nodes unused).
+    std::map<int, ObjectNode> nodes;  ///< By frame index.
   };
   std::vector<FrameRecord> frames_;
   std::map<int, std::size_t> frame_slot_;  ///< frame index -> frames_ position.
   std::vector<EgoKeyframe> keyframes_;
-  std::map<int, TrackRecord> tracks_;      ///< By track id.
+  std::map<int, TrackRecord> tracks_;  ///< By track id.
 };
 
 }  // namespace slammot

@@ -23,8 +23,8 @@ struct DynamicBoxOptions {
 /// `tracks` were output at `tracks_stamp_s` in the world frame; the scan is at `stamp_s`, taken
 /// from `T_world_ego_predicted`.
 std::vector<Box3> dynamicBoxesSensor(const std::vector<TrackOutput>& tracks, double tracks_stamp_s,
-                                     const std::vector<Detection>& detections_sensor, double stamp_s,
-                                     const Eigen::Isometry3d& T_world_ego_predicted,
+                                     const std::vector<Detection>& detections_sensor,
+                                     double stamp_s, const Eigen::Isometry3d& T_world_ego_predicted,
                                      const DynamicBoxOptions& options);
 
 }  // namespace slammot

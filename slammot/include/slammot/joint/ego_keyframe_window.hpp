@@ -27,14 +27,14 @@
 namespace slammot {
 
 struct EgoKeyframe {
-  EgoPoseBlock pose{};                  ///< Estimated T_world_kf (the joint graph's world).
+  EgoPoseBlock pose{};  ///< Estimated T_world_kf (the joint graph's world).
   Eigen::Isometry3d T_odom_kf = Eigen::Isometry3d::Identity();  ///< The odometry's own pose of it.
-  int odometry_keyframe = -1;           ///< OdometryResult::keyframe_index; -1: given pose.
-  int serial = 0;                       ///< 0, 1, 2, ... in order of creation.
+  int odometry_keyframe = -1;  ///< OdometryResult::keyframe_index; -1: given pose.
+  int serial = 0;              ///< 0, 1, 2, ... in order of creation.
   int frame_index = 0;
   double stamp_s = 0.0;
-  bool given = false;       ///< Pose given from outside (tracking-only replay): always constant.
-  bool has_prior = false;   ///< First keyframe: carries the gauge prior.
+  bool given = false;      ///< Pose given from outside (tracking-only replay): always constant.
+  bool has_prior = false;  ///< First keyframe: carries the gauge prior.
   /// Odometry factor from the previous keyframe of the deque (when there is one).
   bool has_odometry = false;
   Eigen::Isometry3d T_prevkf_kf = Eigen::Isometry3d::Identity();

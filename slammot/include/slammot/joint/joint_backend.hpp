@@ -32,12 +32,12 @@ struct JointStepResult {
   bool solve_ok = true;        ///< False: a solve was rejected and the predicted state kept.
   bool odometry_valid = true;  ///< False: the odometry input was unusable (prediction used).
   bool is_keyframe = false;
-  int keyframe_serial = -1;    ///< The keyframe this frame's detections were tied to.
+  int keyframe_serial = -1;         ///< The keyframe this frame's detections were tied to.
   std::vector<TrackOutput> tracks;  ///< Confirmed tracks.
   double association_ms = 0.0;
   double solve_ms = 0.0;
   int solve_rounds = 0;
-  std::string solve_message;   ///< Why a solve was rejected (empty when solve_ok).
+  std::string solve_message;  ///< Why a solve was rejected (empty when solve_ok).
   /// On a keyframe that is due (JointConfig::covariance_every_n_keyframes): the solver's
   /// covariance of T_world_ego in the ego block's tangent (ego_covariance.hpp).
   std::optional<Matrix6d> ego_covariance;
@@ -51,12 +51,12 @@ class JointBackend {
   /// One frame: its odometry (OdometryResult fields used: stamp_s, T_world_ego, is_keyframe,
   /// keyframe_index, T_prevkf_kf, covariance_prevkf_kf, T_kf_ego) and its detections in the sensor
   /// frame. Stamps must increase (std::invalid_argument otherwise).
-  JointStepResult step(const OdometryResult& odometry, const std::vector<Detection>& detections_sensor,
-                       int frame_index);
+  JointStepResult step(const OdometryResult& odometry,
+                       const std::vector<Detection>& detections_sensor, int frame_index);
   /// Tracking-only: the ego pose is given and held constant (ground truth, replayed poses).
   JointStepResult stepWithGivenPose(const Eigen::Isometry3d& T_world_ego,
-                                    const std::vector<Detection>& detections_sensor, int frame_index,
-                                    double stamp_s);
+                                    const std::vector<Detection>& detections_sensor,
+                                    int frame_index, double stamp_s);
 
   /// Constant-velocity prediction of the ego pose at stamp_s from the last two outputs.
   Eigen::Isometry3d predictEgo(double stamp_s) const;
@@ -73,8 +73,8 @@ class JointBackend {
   JointStepResult run(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
                       int frame_index, double stamp_s);
   /// Ties the frame's detections to its keyframe and opens the window frame (run's first step).
-  void beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor, int frame_index,
-                  double stamp_s);
+  void beginFrame(const EgoAnchor& anchor, const std::vector<Detection>& detections_sensor,
+                  int frame_index, double stamp_s);
   /// The joint solve with its association rounds and fallbacks (run's second step).
   void solve(const EgoAnchor& anchor, JointStepResult& out);
   void checkStamp(double stamp_s) const;
@@ -84,7 +84,7 @@ class JointBackend {
   EgoKeyframeWindow ego_;
   ObjectWindow objects_;
   TrackManager manager_;
-  std::vector<StampedPose> last_poses_;  ///< The last two online outputs (ego prediction).
+  std::vector<StampedPose> last_poses_;    ///< The last two online outputs (ego prediction).
   std::unique_ptr<BatchHistory> history_;  ///< Only with keep_history_for_batch.
 };
 

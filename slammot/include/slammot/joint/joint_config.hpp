@@ -8,7 +8,8 @@ namespace slammot {
 struct JointConfig {
   // --- ego keyframe window (fixed lag) ---
   /// Ego keyframes kept as states; the oldest is held constant (older states are fixed) unless
-  /// marginalize_ego_keyframes. Raised to the tracker's window_frames so every window frame has its keyframe.
+  /// marginalize_ego_keyframes. Raised to the tracker's window_frames so every window frame has its
+  /// keyframe.
   int window_keyframes = 8;
   /// A keyframe leaving the window is marginalised (marginal_prior_factor.hpp): its factors become
   /// a Gaussian prior on the new oldest keyframe, which is then a state, not held constant.
@@ -32,7 +33,7 @@ struct JointConfig {
   double fallback_odometry_sigma_rotation_rad = 0.05;
 
   // --- solver ---
-  int solver_max_iterations = 10;       ///< Per association round.
+  int solver_max_iterations = 10;  ///< Per association round.
   /// A solve is rejected (state kept as predicted) when it moves the current keyframe farther
   /// than this from where the odometry put it, ...
   double max_ego_correction_m = 2.0;

@@ -30,11 +30,11 @@ class BlockSnapshot {
 };
 
 struct GuardedSolveResult {
-  bool ok = false;            ///< False: values were restored.
+  bool ok = false;  ///< False: values were restored.
   double initial_cost = 0.0;
   double final_cost = 0.0;
   int iterations = 0;
-  std::string reason;         ///< Why it was rejected (empty when ok).
+  std::string reason;  ///< Why it was rejected (empty when ok).
 };
 
 /// Extra acceptance test run on the solution: an empty string accepts, anything else is the reason.

@@ -10,7 +10,8 @@ namespace slammot {
 
 class AdaptiveThreshold {
  public:
-  AdaptiveThreshold(double initial_sigma_m, double min_motion_m, double max_range_m, double min_sigma_m);
+  AdaptiveThreshold(double initial_sigma_m, double min_motion_m, double max_range_m,
+                    double min_sigma_m);
   /// Adds the correction of one frame when the frame moved at least min_motion_m.
   void update(const Eigen::Isometry3d& T_pred_est, double frame_motion_m);
   /// Current sigma (m): initial_sigma until a sample exists, never below min_sigma.

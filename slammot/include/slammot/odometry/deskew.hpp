@@ -22,6 +22,7 @@ namespace slammot {
 void deskewPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
                   const std::vector<float>& time_offset_s, const Vector6d& twist_per_s,
                   double reference_offset_s, std::vector<Eigen::Vector3f>* out,
-                  const Eigen::Isometry3d& T_out_ref = Eigen::Isometry3d::Identity(), int stride = 1);
+                  const Eigen::Isometry3d& T_out_ref = Eigen::Isometry3d::Identity(),
+                  int stride = 1);
 
 }  // namespace slammot

@@ -25,8 +25,8 @@ class KeyframeTracker {
   /// Adds the pose of the next scan with the covariance of its step from the previous scan.
   /// Only `may_be_keyframe` scans (registered ones) can become keyframes; the first such scan is
   /// keyframe 0. Fills the keyframe fields of `result`.
-  void addFrame(const Eigen::Isometry3d& T_world_ego, const Matrix6d& step_covariance, double stamp_s,
-                bool may_be_keyframe, OdometryResult* result);
+  void addFrame(const Eigen::Isometry3d& T_world_ego, const Matrix6d& step_covariance,
+                double stamp_s, bool may_be_keyframe, OdometryResult* result);
 
   int numKeyframes() const { return num_keyframes_; }
 

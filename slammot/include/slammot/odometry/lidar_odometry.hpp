@@ -27,8 +27,9 @@ void validateOdometryConfig(const OdometryConfig& config);
 class LidarOdometry {
  public:
   /// `T_world_ego_initial`: the pose given to the first scan (e.g. a known start).
-  explicit LidarOdometry(const OdometryConfig& config = {},
-                         const Eigen::Isometry3d& T_world_ego_initial = Eigen::Isometry3d::Identity());
+  explicit LidarOdometry(
+      const OdometryConfig& config = {},
+      const Eigen::Isometry3d& T_world_ego_initial = Eigen::Isometry3d::Identity());
 
   /// Registers one sweep. `scan` is in the sensor frame, each point at its firing time
   /// (time_offset_s from the sweep start; no times = already compensated). `stamp_s` is the sweep
@@ -52,7 +53,8 @@ class LidarOdometry {
   struct ScanStep {
     double dt_s = 0.0;  ///< Since the last scan (the sweep period when implausible).
     Eigen::Isometry3d T_world_pred = Eigen::Isometry3d::Identity();  ///< Constant-velocity guess.
-    Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();   ///< Result; pred if unregistered.
+    Eigen::Isometry3d T_world_ego =
+        Eigen::Isometry3d::Identity();  ///< Result; pred if unregistered.
     Matrix6d icp_covariance = Matrix6d::Zero();
     bool registered = false;
     bool update_map = false;
@@ -60,15 +62,17 @@ class LidarOdometry {
 
   // registerScan's steps, in order.
   ScanStep predict(double stamp_s) const;
-  void selectAndDeskew(const PointCloud& scan, const std::vector<Box3>& boxes, OdometryResult* result);
+  void selectAndDeskew(const PointCloud& scan, const std::vector<Box3>& boxes,
+                       OdometryResult* result);
   void registerAndRefine(const PointCloud& scan, ScanStep& step, OdometryResult* result);
   void commit(const PointCloud& scan, double stamp_s, const ScanStep& step, OdometryResult* result);
 
   void keepFirstScan(const PointCloud& scan, const Eigen::Isometry3d& T_world_pred);
   IcpOptions icpOptions(double sigma, double max_correspondence_m) const;
-  void refineWithDeskew(const PointCloud& scan, const ScanStep& step, const IcpOptions& options, IcpResult* icp,
-                        OdometryResult* result);
-  void selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes, OdometryResult* result);
+  void refineWithDeskew(const PointCloud& scan, const ScanStep& step, const IcpOptions& options,
+                        IcpResult* icp, OdometryResult* result);
+  void selectStaticPoints(const PointCloud& scan, const std::vector<Box3>& boxes,
+                          OdometryResult* result);
   void prepareSource(const PointCloud& scan, const Vector6d& twist_per_s);
   void restartMapFromFirstScan(const Vector6d& twist_per_s);
   void insertIntoMaps(const PointCloud& scan, const Eigen::Isometry3d& T_world_ego, bool keyframe);
@@ -81,7 +85,7 @@ class LidarOdometry {
   KeyframeTracker keyframes_;
   VoxelDownsampler downsampler_;
 
-  int scans_ = 0;  // scans seen
+  int scans_ = 0;                 // scans seen
   bool prev_registered_ = false;  // the last scan registered (or started the map)
   bool twist_measured_ = false;   // twist_per_s_ comes from two registered scans
   double prev_stamp_s_ = 0.0;

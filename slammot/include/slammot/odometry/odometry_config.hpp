@@ -63,9 +63,10 @@ struct OdometryConfig {
   double motion_prior_lever_m = 10.0;  ///< Lever arm scaling the rotation prior (m).
 
   // --- keyframes and the odometry factor's covariance ---
-  double keyframe_distance_m = 1.0;      ///< New keyframe after this travel since the last one ...
-  double keyframe_angle_rad = 0.1745;    ///< ... or this rotation (10 deg) ...
-  double keyframe_max_interval_s = 2.0;  ///< ... or this time (0 = off), so standing still is anchored.
+  double keyframe_distance_m = 1.0;    ///< New keyframe after this travel since the last one ...
+  double keyframe_angle_rad = 0.1745;  ///< ... or this rotation (10 deg) ...
+  double keyframe_max_interval_s =
+      2.0;  ///< ... or this time (0 = off), so standing still is anchored.
   /// Per-frame covariance = ICP Hessian inverse * residual variance + diag(floor^2). The floors
   /// are the odometry's measured error per scan; looser ones let the joint graph's object factors
   /// push the ego around (figures: eval/BENCHMARKS.md, "Figures moved from core comments").

@@ -52,7 +52,9 @@ struct IcpResult {
   /// Covariance of the estimate, right perturbation in the ego frame: Ad(T^-1) s^2 H^-1 Ad(T^-1)^T
   /// with s^2 the weighted residual variance per residual dimension. Zero unless registered.
   Matrix6d covariance_ego = Matrix6d::Zero();
-  bool registered() const { return status == IcpStatus::kConverged || status == IcpStatus::kMaxIterations; }
+  bool registered() const {
+    return status == IcpStatus::kConverged || status == IcpStatus::kMaxIterations;
+  }
 };
 
 /// `T_world_ego_prior`: the pose the motion prior pulls toward (nullptr: T_world_ego_init).

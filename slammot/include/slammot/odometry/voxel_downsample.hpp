@@ -15,10 +15,11 @@ class VoxelDownsampler {
  public:
   /// Writes to `kept` (cleared first) the entries of `candidates` (indices into `points`) that are
   /// the first of their voxel of edge `voxel_m`, in input order.
-  void select(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& candidates, double voxel_m,
-              std::vector<int>* kept);
+  void select(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& candidates,
+              double voxel_m, std::vector<int>* kept);
   /// Same on all of `points`, returning the kept points.
-  std::vector<Eigen::Vector3f> downsample(const std::vector<Eigen::Vector3f>& points, double voxel_m);
+  std::vector<Eigen::Vector3f> downsample(const std::vector<Eigen::Vector3f>& points,
+                                          double voxel_m);
 
  private:
   VoxelIndexTable table_{1 << 15};

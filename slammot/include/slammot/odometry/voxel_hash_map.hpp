@@ -57,9 +57,9 @@ class VoxelHashMap {
 
   /// Plane of the voxel containing `query` (any shape), or nullptr when that voxel is empty.
   const VoxelPlane* planeAt(const Eigen::Vector3f& query) const {
-    const std::int32_t block =
-        table_.find(packVoxelKey(voxelCoord(query.x(), inv_voxel_), voxelCoord(query.y(), inv_voxel_),
-                                 voxelCoord(query.z(), inv_voxel_)));
+    const std::int32_t block = table_.find(packVoxelKey(voxelCoord(query.x(), inv_voxel_),
+                                                        voxelCoord(query.y(), inv_voxel_),
+                                                        voxelCoord(query.z(), inv_voxel_)));
     return block == VoxelIndexTable::kAbsent ? nullptr : &planes_[static_cast<std::size_t>(block)];
   }
 
@@ -81,7 +81,8 @@ class VoxelHashMap {
   };
   std::int32_t allocateBlock(std::uint64_t key, const Eigen::Vector3f& anchor);
   void refit(std::size_t block);
-  void accumulate(std::size_t block, const Eigen::Vector3f& sum_rel, const Eigen::Matrix3f& outer_rel, int n);
+  void accumulate(std::size_t block, const Eigen::Vector3f& sum_rel,
+                  const Eigen::Matrix3f& outer_rel, int n);
 
   float voxel_m_;
   float inv_voxel_;

@@ -19,7 +19,9 @@ inline std::uint64_t packVoxelKey(int ix, int iy, int iz) {
 }
 
 /// Voxel coordinate of a scalar coordinate `c` for voxels of edge 1 / inv_voxel.
-inline int voxelCoord(float c, float inv_voxel) { return static_cast<int>(std::floor(c * inv_voxel)); }
+inline int voxelCoord(float c, float inv_voxel) {
+  return static_cast<int>(std::floor(c * inv_voxel));
+}
 
 class VoxelIndexTable {
  public:
@@ -37,7 +39,8 @@ class VoxelIndexTable {
       i = (i + 1) & mask_;
     }
   }
-  /// Inserts (key, value) when the key is new and returns `value`; otherwise returns the stored one.
+  /// Inserts (key, value) when the key is new and returns `value`; otherwise returns the stored
+  /// one.
   std::int32_t findOrInsert(std::uint64_t key, std::int32_t value, bool* inserted) {
     // Load factor at most 1/2 keeps probe chains short.
     if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());

@@ -50,7 +50,8 @@ class SlamMot {
   /// `T_world_ego_override` the scan is not registered and the given pose is used (held constant
   /// in the joint graph): tracking-only replay, e.g. KITTI without scans. Empty scans and frames
   /// without detections still give a result.
-  SlamMotFrameResult process(const Frame& frame, const Eigen::Isometry3d* T_world_ego_override = nullptr);
+  SlamMotFrameResult process(const Frame& frame,
+                             const Eigen::Isometry3d* T_world_ego_override = nullptr);
 
   /// Offline full-batch smoothed ego poses, one per frame: joint methods with
   /// joint.keep_history_for_batch only (empty otherwise).

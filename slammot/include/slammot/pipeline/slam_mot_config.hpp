@@ -35,10 +35,10 @@ struct SlamMotConfig {
   // Dynamic-point removal before registration (the paper's X vs X* rows). Overrides
   // odometry.remove_dynamic.
   bool remove_dynamic_points = true;
-  bool dynamic_boxes_from_tracks = true;      ///< The last tracks, predicted into this scan.
-  bool dynamic_boxes_from_detections = true;  ///< This frame's detections.
+  bool dynamic_boxes_from_tracks = true;          ///< The last tracks, predicted into this scan.
+  bool dynamic_boxes_from_detections = true;      ///< This frame's detections.
   double dynamic_min_detection_confidence = 0.3;  ///< Detections below do not remove points.
-  double dynamic_track_min_speed_mps = 0.0;   ///< Slower tracks keep their points (0: all tracks).
+  double dynamic_track_min_speed_mps = 0.0;  ///< Slower tracks keep their points (0: all tracks).
 };
 
 /// Each method's documented defaults (tracker = trackerConfigFor of its tracker variant;

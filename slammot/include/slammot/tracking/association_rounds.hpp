@@ -39,6 +39,7 @@ struct AssociationRoundsResult {
 
 /// Up to max(1, max_association_rounds) rounds of build, solve, window.resolveAssociations().
 AssociationRoundsResult runAssociationRounds(ObjectWindow& window, int solver_max_iterations,
-                                             int max_association_rounds, const AssociationRoundHooks& hooks);
+                                             int max_association_rounds,
+                                             const AssociationRoundHooks& hooks);
 
 }  // namespace slammot

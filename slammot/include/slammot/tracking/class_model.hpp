@@ -15,7 +15,7 @@ struct DetectionNoiseConfig {
 
 /// Process noise of the CTRV model as random walks: variances grow linearly with the step dt.
 struct CtrvNoiseConfig {
-  double sigma_xy_m_per_sqrt_s = 0.5;      ///< Position model error (lateral slip, mismatch).
+  double sigma_xy_m_per_sqrt_s = 0.5;  ///< Position model error (lateral slip, mismatch).
   double sigma_z_m_per_sqrt_s = 0.2;
   double sigma_yaw_rad_per_sqrt_s = 0.15;
   /// Speed random walk (longitudinal acceleration). SUMO cars brake at up to 4.5 m/s^2 for a red
@@ -41,21 +41,21 @@ struct ClassModel {
   double prediction_gate_max_sigma_m = 0.5;
   double prediction_gate_accel_along_mps2 = 1.0;   ///< a_sigma along the heading [m/s^2].
   double prediction_gate_accel_across_mps2 = 0.5;  ///< a_sigma across the heading [m/s^2].
-  double birth_min_confidence = 0.5;      ///< Unmatched detections at or above start a track.
-  int confirm_hits = 3;                   ///< Hits before a track is reported.
+  double birth_min_confidence = 0.5;  ///< Unmatched detections at or above start a track.
+  int confirm_hits = 3;               ///< Hits before a track is reported.
   /// A confirmed track is reported only while the mean c_det of its hits is at least this: a
   /// real detector's false positives repeat in place for several frames, with lower scores than
   /// true objects. The track lives on unreported, so a true object whose first detections were
   /// weak keeps its identity when they grow stronger.
   double report_min_mean_confidence = 0.0;
-  int tentative_max_missed_frames = 0;    ///< An unconfirmed track dies after more misses than this.
-  int max_missed_frames = 12;             ///< N: a confirmed track dies after more misses than this.
+  int tentative_max_missed_frames = 0;  ///< An unconfirmed track dies after more misses than this.
+  int max_missed_frames = 12;           ///< N: a confirmed track dies after more misses than this.
   /// A confirmed track is reported (as a box in the output) while it has at most this many
   /// consecutive misses. It keeps predicting, and can be re-associated with its identity, for
   /// up to max_missed_frames; only the reporting stops (reporting the whole coast made every
   /// ended track N false positives). AB3DMOT reports up to max_age - 1 = 1 predicted frame.
   int max_reported_misses = 2;
-  double birth_max_speed_mps = 40.0;      ///< Two-point initialisation: gate of the second hit.
+  double birth_max_speed_mps = 40.0;  ///< Two-point initialisation: gate of the second hit.
   /// Two confirmed tracks of the class whose BEV boxes overlap at least this much follow one
   /// object and are merged (duplicate_tracks.hpp); 0 = off (cars, and fg3dmot and ab3dmot as
   /// published).

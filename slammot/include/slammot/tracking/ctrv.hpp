@@ -8,8 +8,8 @@
 // Written with S and C so omega -> 0 is a smooth limit (S -> 1, C -> 0: constant velocity); the
 // series are used below |th| < 1e-4 where the closed forms lose precision.
 
-#include <Eigen/Core>
 #include <ceres/jet.h>
+#include <Eigen/Core>
 
 #include "slammot/tracking/object_state.hpp"
 #include "slammot/tracking/tracker_config.hpp"

@@ -23,8 +23,8 @@ namespace slammot {
 struct WindowFrame {
   int frame_index = 0;
   double stamp_s = 0.0;
-  double* ego_block = nullptr;          ///< double[7] T_world_ego (ego_pose_block.hpp); not owned.
-  std::vector<Detection> detections;    ///< In the ego block's frame.
+  double* ego_block = nullptr;        ///< double[7] T_world_ego (ego_pose_block.hpp); not owned.
+  std::vector<Detection> detections;  ///< In the ego block's frame.
 };
 
 /// Joint graph only: tracks slower than `below_speed_mps` see the ego through constant copies of

@@ -37,15 +37,16 @@ GateSigmaCaps gateSigmaCaps(const ClassModel& model, double tau_s);
 
 /// P_pred of (x, y, z, yaw) in the world frame for a coast of tau_s at speed_mps and heading
 /// yaw_rad; the along- and cross-track sigmas capped.
-Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s, double speed_mps,
-                                         double yaw_rad, const GateSigmaCaps& caps);
+Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s,
+                                         double speed_mps, double yaw_rad,
+                                         const GateSigmaCaps& caps);
 
 /// P_prior of the track at its current (predicted) state, world frame, horizontal sigmas capped.
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track);
 
 /// Sigma_j of a detection (ego frame of ego_block, double[7]) rotated into the world frame.
-Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config, const Detection& detection_ego,
-                                         const double* ego_block);
+Eigen::Matrix4d detectionCovarianceWorld(const TrackerConfig& config,
+                                         const Detection& detection_ego, const double* ego_block);
 
 /// A spatial pre-gate that changes no association (a flood of detections costs a distance each,
 /// not a 4x4 solve): Eq. 7' admits a detection only when c_gate e^T S^-1 e < chi2 (the

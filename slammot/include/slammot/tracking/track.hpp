@@ -25,8 +25,8 @@ struct Track {
   int id = -1;
   ObjectClass cls = ObjectClass::kCar;
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< length, width, height (smoothed).
-  double c_pre = 1.0;        ///< Prediction confidence after the last committed frame (Eq. 7).
-  double c_hat = 1.0;        ///< Eq. 1 value carried into the current frame.
+  double c_pre = 1.0;  ///< Prediction confidence after the last committed frame (Eq. 7).
+  double c_hat = 1.0;  ///< Eq. 1 value carried into the current frame.
   double last_det_confidence = 0.0;
   double last_det_raw_score = 0.0;   ///< Detector's own score of the last associated detection.
   double last_update_stamp_s = 0.0;  ///< Stamp of the last frame with an associated detection.
@@ -34,10 +34,10 @@ struct Track {
   double last_update_speed_mps = 0.0;                    ///< The track's speed then.
   /// Covariance of (x, y, z, yaw), world frame, after the last update (prediction_gate.hpp).
   Eigen::Matrix4d P_post_world = Eigen::Matrix4d::Identity();
-  int hits = 0;              ///< Frames with an associated detection.
-  double confidence_sum = 0.0;       ///< Sum of c_det over those frames.
-  double raw_score_sum = 0.0;        ///< Sum of the detector's raw scores over those frames.
-  int misses = 0;            ///< Consecutive frames without one.
+  int hits = 0;                 ///< Frames with an associated detection.
+  double confidence_sum = 0.0;  ///< Sum of c_det over those frames.
+  double raw_score_sum = 0.0;   ///< Sum of the detector's raw scores over those frames.
+  int misses = 0;               ///< Consecutive frames without one.
   int age_frames = 0;
   bool confirmed = false;
   bool velocity_initialised = false;  ///< Second hit seen (two-point initialisation).

@@ -27,37 +27,38 @@ std::string_view toString(TrackerMethod method);
 /// github.com/xinshuoweng/AB3DMOT configs/KITTI.yml max_age 2, min_hits 3; Kalman P, Q, R as in
 /// AB3DMOT_libs/kalman_filter.py).
 struct Ab3dmotConfig {
-  int min_hits = 3;              ///< Hits before a track is reported (all tracks in the first frames).
-  int max_age_frames = 2;        ///< A track is deleted after this many frames without update.
-  double iou_threshold = 0.01;   ///< Minimum 3D IoU of an accepted Hungarian pair.
-  double init_pos_variance = 10.0;      ///< P of (x,y,z,yaw,l,w,h).
-  double init_vel_variance = 10000.0;   ///< P of (vx,vy,vz), per frame^2.
-  double process_pos_variance = 1.0;    ///< Q of (x,y,z,yaw,l,w,h).
-  double process_vel_variance = 0.01;   ///< Q of (vx,vy,vz).
-  double measurement_variance = 1.0;    ///< R, all seven measured components.
+  int min_hits = 3;        ///< Hits before a track is reported (all tracks in the first frames).
+  int max_age_frames = 2;  ///< A track is deleted after this many frames without update.
+  double iou_threshold = 0.01;         ///< Minimum 3D IoU of an accepted Hungarian pair.
+  double init_pos_variance = 10.0;     ///< P of (x,y,z,yaw,l,w,h).
+  double init_vel_variance = 10000.0;  ///< P of (vx,vy,vz), per frame^2.
+  double process_pos_variance = 1.0;   ///< Q of (x,y,z,yaw,l,w,h).
+  double process_vel_variance = 0.01;  ///< Q of (vx,vy,vz).
+  double measurement_variance = 1.0;   ///< R, all seven measured components.
 };
 
 /// Confidences (Eq. 1, 5; docs/method.md): c_pre's filter and the detection covariance from c_det.
 struct ConfidenceConfig {
-  double alpha = 0.03;                  ///< Prediction-confidence filter rate.
-  double beta = 80.0;                   ///< Sigma_j = Gamma (1 - c_det) beta.
-  double min_covariance_scale = 1.0;    ///< Clamp of (1 - c_det) beta: Sigma never below Gamma.
-  double max_covariance_scale = 80.0;   ///< Clamp from above (c_det = 0).
-  bool use_prediction_confidence = true;   ///< c_pre scales the gate (false: c_pre := 1 in Eq. 7).
-  bool use_detection_covariance = true;    ///< Sigma_j from c_det (false: Sigma_j = Gamma).
+  double alpha = 0.03;                    ///< Prediction-confidence filter rate.
+  double beta = 80.0;                     ///< Sigma_j = Gamma (1 - c_det) beta.
+  double min_covariance_scale = 1.0;      ///< Clamp of (1 - c_det) beta: Sigma never below Gamma.
+  double max_covariance_scale = 80.0;     ///< Clamp from above (c_det = 0).
+  bool use_prediction_confidence = true;  ///< c_pre scales the gate (false: c_pre := 1 in Eq. 7).
+  bool use_detection_covariance = true;   ///< Sigma_j from c_det (false: Sigma_j = Gamma).
   bool weight_by_detection_confidence = true;  ///< Mixture weight w_j = c_det (false: w_j = 1).
 };
 
 /// Which detection a track may take (Eq. 7, 7'; prediction_gate.hpp).
 struct GateConfig {
-  double gate_sigma = 6.5;              ///< Association when c_pre ||.||^2 < gate_sigma (Eq. 7).
+  double gate_sigma = 6.5;  ///< Association when c_pre ||.||^2 < gate_sigma (Eq. 7).
   /// Gate on the track's covariance (prediction_gate.hpp, Eq. 7') at the predicted state instead
   /// of Eq. 7's c_pre ||Sigma_j^-1/2 e||^2 < gate_sigma at the solution: far fewer ID switches
   /// on the simulated scenarios (figures: eval/BENCHMARKS.md, "Figures moved from core comments").
   bool gate_with_prediction_covariance = true;
-  double prediction_gate_chi2 = 18.47;        ///< chi^2 of 4 dof at 99.9 % (detector bias is heavy-tailed).
-  double prediction_gate_min_c_pre = 0.5;     ///< c_pre floor in Eq. 7': a ghost's decaying c_pre
-                                              ///< must not widen the gate without bound.
+  double prediction_gate_chi2 =
+      18.47;  ///< chi^2 of 4 dof at 99.9 % (detector bias is heavy-tailed).
+  double prediction_gate_min_c_pre = 0.5;  ///< c_pre floor in Eq. 7': a ghost's decaying c_pre
+                                           ///< must not widen the gate without bound.
   /// A track past max_reported_misses (no longer reported) is revived only by a detection at
   /// least this confident (in the Eq. 7' gate, gate_with_prediction_covariance): the gate that
   /// widens while it coasts must not let clutter keep a lost track alive.
@@ -79,16 +80,16 @@ struct LifecycleConfig {
   /// coast [m/s^2] (0.6 g, a hard stop): a track that re-acquires the next car of a parked row
   /// must not leave at 20 m/s and hop along the row (figures: eval/BENCHMARKS.md).
   double reacquire_max_accel_mps2 = 6.0;
-  double size_smoothing = 0.3;            ///< Weight of a new detection in the box-size average.
-  bool class_aware = true;                ///< Only detections of the track's KITTI class associate.
-  bool correct_yaw_flips = true;          ///< Flip a detection's yaw by pi when it opposes the track.
+  double size_smoothing = 0.3;    ///< Weight of a new detection in the box-size average.
+  bool class_aware = true;        ///< Only detections of the track's KITTI class associate.
+  bool correct_yaw_flips = true;  ///< Flip a detection's yaw by pi when it opposes the track.
 };
 
 /// The fixed-lag factor graph (Sec. III-E, Eq. 11-13).
 struct WindowConfig {
-  int window_frames = 5;                  ///< Object states per track kept; the oldest is fixed.
+  int window_frames = 5;  ///< Object states per track kept; the oldest is fixed.
   int solver_max_iterations = 10;
-  int max_association_rounds = 3;         ///< Re-solves after removing doubly-claimed detections.
+  int max_association_rounds = 3;  ///< Re-solves after removing doubly-claimed detections.
   /// The driver warns when a frame brings more detections than this: association and the solve
   /// grow with the count (a detector run at a very low threshold, a flood of clutter).
   int flood_warning_detections = 500;
