@@ -6,14 +6,7 @@
 
 namespace slammot::driver {
 
-const std::vector<PipelineMethod>& allMethods() {
-  // Table order. The core has no list of its enumerators yet, so this is the one place that
-  // names them; the names themselves come from toString.
-  static const std::vector<PipelineMethod> methods{
-      PipelineMethod::kConf, PipelineMethod::kConfPred, PipelineMethod::kFg3dmot,
-      PipelineMethod::kAb3dmot, PipelineMethod::kSeparate};
-  return methods;
-}
+const std::vector<PipelineMethod>& allMethods() { return allPipelineMethods(); }
 
 std::vector<std::string> methodNames(const std::vector<PipelineMethod>& methods) {
   std::vector<std::string> out;

@@ -3,6 +3,7 @@ target_sources(slammot PRIVATE
   src/odometry/deskew.cpp
   src/odometry/keyframe_tracker.cpp
   src/odometry/lidar_odometry.cpp
+  src/odometry/odometry_config.cpp
   src/odometry/scan_to_map_icp.cpp
   src/odometry/scan_filter.cpp
   src/odometry/static_map.cpp

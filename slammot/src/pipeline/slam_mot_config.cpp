@@ -2,24 +2,46 @@
 
 namespace slammot {
 
+namespace {
+
+// Every pipeline method in table order with the tracker it runs. The names are the trackers'
+// (tracker_config.cpp), but for `separate`, which runs conf on odometry poses.
+struct MethodEntry {
+  PipelineMethod method;
+  TrackerMethod tracker;
+};
+constexpr MethodEntry kMethods[] = {{PipelineMethod::kConf, TrackerMethod::kConf},
+                                    {PipelineMethod::kConfPred, TrackerMethod::kConfPred},
+                                    {PipelineMethod::kFg3dmot, TrackerMethod::kFg3dmot},
+                                    {PipelineMethod::kAb3dmot, TrackerMethod::kAb3dmot},
+                                    {PipelineMethod::kSeparate, TrackerMethod::kConf}};
+constexpr std::string_view kSeparateName = "separate";
+
+const MethodEntry& entryOf(PipelineMethod method) {
+  for (const MethodEntry& e : kMethods)
+    if (e.method == method) return e;
+  return kMethods[0];
+}
+
+}  // namespace
+
+const std::vector<PipelineMethod>& allPipelineMethods() {
+  static const std::vector<PipelineMethod> all = [] {
+    std::vector<PipelineMethod> v;
+    for (const MethodEntry& e : kMethods) v.push_back(e.method);
+    return v;
+  }();
+  return all;
+}
+
 std::optional<PipelineMethod> parsePipelineMethod(std::string_view name) {
-  if (name == "conf") return PipelineMethod::kConf;
-  if (name == "conf-pred") return PipelineMethod::kConfPred;
-  if (name == "fg3dmot") return PipelineMethod::kFg3dmot;
-  if (name == "ab3dmot") return PipelineMethod::kAb3dmot;
-  if (name == "separate") return PipelineMethod::kSeparate;
+  for (const MethodEntry& e : kMethods)
+    if (name == toString(e.method)) return e.method;
   return std::nullopt;
 }
 
 std::string_view toString(PipelineMethod method) {
-  switch (method) {
-    case PipelineMethod::kConf: return "conf";
-    case PipelineMethod::kConfPred: return "conf-pred";
-    case PipelineMethod::kFg3dmot: return "fg3dmot";
-    case PipelineMethod::kAb3dmot: return "ab3dmot";
-    case PipelineMethod::kSeparate: return "separate";
-  }
-  return "conf";
+  return method == PipelineMethod::kSeparate ? kSeparateName : toString(entryOf(method).tracker);
 }
 
 bool usesJointSolve(PipelineMethod method) {
@@ -30,13 +52,7 @@ bool usesJointSolve(PipelineMethod method) {
 SlamMotConfig slamMotConfigFor(PipelineMethod method) {
   SlamMotConfig c;
   c.method = method;
-  switch (method) {
-    case PipelineMethod::kConf: c.tracker = trackerConfigFor(TrackerMethod::kConf); break;
-    case PipelineMethod::kConfPred: c.tracker = trackerConfigFor(TrackerMethod::kConfPred); break;
-    case PipelineMethod::kFg3dmot: c.tracker = trackerConfigFor(TrackerMethod::kFg3dmot); break;
-    case PipelineMethod::kAb3dmot: c.tracker = trackerConfigFor(TrackerMethod::kAb3dmot); break;
-    case PipelineMethod::kSeparate: c.tracker = trackerConfigFor(TrackerMethod::kConf); break;
-  }
+  c.tracker = trackerConfigFor(entryOf(method).tracker);
   return c;
 }
 

@@ -1,24 +1,30 @@
 #include "slammot/tracking/tracker_config.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace slammot {
 
+namespace {
+
+// The one table of tracker names (the pipeline's table builds on it: slam_mot_config.cpp).
+constexpr std::pair<TrackerMethod, std::string_view> kTrackerNames[] = {
+    {TrackerMethod::kConf, "conf"},
+    {TrackerMethod::kConfPred, "conf-pred"},
+    {TrackerMethod::kFg3dmot, "fg3dmot"},
+    {TrackerMethod::kAb3dmot, "ab3dmot"}};
+
+}  // namespace
+
 std::optional<TrackerMethod> parseTrackerMethod(std::string_view name) {
-  if (name == "conf") return TrackerMethod::kConf;
-  if (name == "conf-pred") return TrackerMethod::kConfPred;
-  if (name == "fg3dmot") return TrackerMethod::kFg3dmot;
-  if (name == "ab3dmot") return TrackerMethod::kAb3dmot;
+  for (const auto& [method, method_name] : kTrackerNames)
+    if (name == method_name) return method;
   return std::nullopt;
 }
 
 std::string_view toString(TrackerMethod method) {
-  switch (method) {
-    case TrackerMethod::kConf: return "conf";
-    case TrackerMethod::kConfPred: return "conf-pred";
-    case TrackerMethod::kFg3dmot: return "fg3dmot";
-    case TrackerMethod::kAb3dmot: return "ab3dmot";
-  }
+  for (const auto& [m, name] : kTrackerNames)
+    if (m == method) return name;
   return "conf";
 }
 

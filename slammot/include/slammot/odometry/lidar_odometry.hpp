@@ -21,9 +21,6 @@
 
 namespace slammot {
 
-/// Throws std::invalid_argument naming the first unusable field.
-void validateOdometryConfig(const OdometryConfig& config);
-
 class LidarOdometry {
  public:
   /// `T_world_ego_initial`: the pose given to the first scan (e.g. a known start).

@@ -81,4 +81,7 @@ struct OdometryConfig {
   double output_map_voxel_m = 0.25;  ///< One point per voxel of this edge in the output map.
 };
 
+/// Throws std::invalid_argument naming the first unusable field.
+void validateOdometryConfig(const OdometryConfig& config);
+
 }  // namespace slammot

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "slammot/joint/joint_config.hpp"
 #include "slammot/odometry/odometry_config.hpp"
@@ -20,6 +21,8 @@ enum class PipelineMethod {
   kSeparate,  ///< Odometry, then conf tracking on the odometry poses; no joint solve.
 };
 
+/// Every method, in table order (conf, conf-pred, fg3dmot, ab3dmot, separate).
+const std::vector<PipelineMethod>& allPipelineMethods();
 /// "conf", "conf-pred", "fg3dmot", "ab3dmot", "separate"; nullopt for anything else.
 std::optional<PipelineMethod> parsePipelineMethod(std::string_view name);
 std::string_view toString(PipelineMethod method);
