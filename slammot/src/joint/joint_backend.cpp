@@ -10,6 +10,7 @@
 #include <ceres/solver.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/core/stopwatch.hpp"
 #include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/solve_guard.hpp"
@@ -20,10 +21,6 @@ namespace slammot {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 const TrackerConfig& checkedTracker(const TrackerConfig& c) {
   if (c.method == TrackerMethod::kAb3dmot) {

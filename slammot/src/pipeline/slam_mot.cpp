@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/core/stopwatch.hpp"
 #include "slammot/joint/dynamic_boxes.hpp"
 #include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
@@ -20,10 +21,6 @@ namespace slammot {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 SlamMotConfig prepared(SlamMotConfig c) {
   c.odometry.remove_dynamic = c.remove_dynamic_points;

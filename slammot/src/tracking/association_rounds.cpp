@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "slammot/core/stopwatch.hpp"
+
 namespace slammot {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 }  // namespace
 

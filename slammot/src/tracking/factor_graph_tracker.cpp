@@ -10,16 +10,13 @@
 #include <ceres/solver.h>
 
 #include "slammot/core/se3.hpp"
+#include "slammot/core/stopwatch.hpp"
 #include "slammot/tracking/association_rounds.hpp"
 
 namespace slammot {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 }  // namespace
 
