@@ -109,10 +109,11 @@ struct Killed {
   std::string log;
 };
 
-/// A one-method smoke run into `dir`, sent `signal` once `moment` holds.
-Killed killRun(const fs::path& dir, int frames, int signal, const std::function<bool()>& moment) {
+/// A one-method run of `scenario` into `dir`, sent `signal` once `moment` holds.
+Killed killRun(const fs::path& dir, int frames, int signal, const std::function<bool()>& moment,
+               const std::string& scenario = "smoke") {
   const fs::path log = dir.string() + ".log";
-  const pid_t pid = startCli({"run", "smoke", "--method", "conf", "--frames",
+  const pid_t pid = startCli({"run", scenario, "--method", "conf", "--frames",
                               std::to_string(frames), "--out", dir.string(), "--quiet"},
                              log);
   // Never kill(-1) or a group: a failed start gives no pid to signal.
@@ -138,9 +139,15 @@ void expectRefused(const fs::path& dir, const fs::path& scratch) {
 TEST(Interrupt, SigtermMidRunMarksTheFolderAndLeavesNoTmp) {
   test::TempDir tmp("interrupt");
   const fs::path dir = tmp.path() / "sweep" / "job-0001";  // a sweep job, for `sweep --merge`
-  const Killed k = killRun(dir, 300, SIGTERM, [&] {
-    return fs::exists(dir / driver::kRunFolderMarker) && (std::this_thread::sleep_for(3s), true);
-  });
+  // smoke holds 100 frames and ends within about 4 s, so a signal 3 s in could land after
+  // results.json: 300 frames of intersection-occlusion take several times longer.
+  const Killed k = killRun(
+      dir, 300, SIGTERM,
+      [&] {
+        return fs::exists(dir / driver::kRunFolderMarker) &&
+               (std::this_thread::sleep_for(2s), true);
+      },
+      "intersection-occlusion");
   EXPECT_EQ(k.exit_code, 143) << k.log;
   EXPECT_FALSE(fs::exists(dir / "results.json")) << "stopped too late to be mid-run";
   EXPECT_EQ(k.status.status, "interrupted") << k.log;
