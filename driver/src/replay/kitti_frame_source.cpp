@@ -4,6 +4,7 @@
 
 #include "eval/kitti/point_times.hpp"
 #include "eval/kitti/velodyne.hpp"
+#include "slammot/core/stopwatch.hpp"
 
 namespace slammot::driver {
 namespace {
@@ -27,8 +28,7 @@ class KittiFrameSource : public FrameSource {
         out.frame.points.time_offset_s =
             eval::readPointTimes(in_.point_times[f], out.frame.points.size());
     }
-    out.sim_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.sim_ms = msSince(t0);
     ++next_;
     return true;
   }

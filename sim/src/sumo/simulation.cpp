@@ -7,16 +7,13 @@
 #include "sim/lidar/visibility.hpp"
 #include "slammot/core/angles.hpp"
 #include "slammot/core/se3.hpp"
+#include "slammot/core/stopwatch.hpp"
 
 namespace slammot::sim {
 namespace {
 
 constexpr double kStep_s = 0.1;
 constexpr double kMaxEgoWait_s = 300.0;
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
