@@ -64,6 +64,30 @@ LabelTracks labelsAsTracks(const KittiTrackingSequence& labels, const KittiCalib
   return out;
 }
 
+/// The rows as the devkit reads them back: through the 18-column text.
+KittiTrackingSequence formatAndRead(const KittiTrackingSequence& rows) {
+  std::istringstream in(formatKittiResultRows(rows));
+  KittiTrackingSequence out;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::vector<std::string> cols;
+    for (std::string c; ls >> c;) cols.push_back(c);
+    KittiTrackingRow r;
+    r.frame = std::stoi(cols[0]);
+    r.track_id = std::stoi(cols[1]);
+    r.score = std::stod(cols[17]);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<double> scoresOf(const KittiTrackingSequence& rows, int id) {
+  std::vector<double> out;
+  for (const auto& r : rows)
+    if (r.track_id == id) out.push_back(r.score);
+  return out;
+}
+
 TEST(KittiResultWriter, LabelsThroughTheTrackerOutputPathComeBackAsLabels) {
   SLAMMOT_REQUIRE_KITTI();
   const KittiCalib calib = readKittiCalib(test::kittiDir() / "calib/0000.txt");
@@ -141,6 +165,47 @@ TEST(KittiResultWriter, SkipsTracksBehindTheCameraAndWritesEighteenColumns) {
   EXPECT_EQ(std::filesystem::file_size(dir.path() / "data/0007.txt"), 0u);
   writeKittiResultFile(dir.path() / "data", "0001", rows);
   EXPECT_EQ(test::readText(dir.path() / "data/0001.txt"), text);
+}
+
+/// The devkit's mean of a track as AB3DMOT's evaluator computes it at every threshold: the
+/// scores read back from the file, summed in file order, divided by the count.
+double devkitMean(const std::vector<double>& scores) {
+  double sum = 0.0;
+  for (double v : scores) sum += v;
+  return sum / static_cast<double>(scores.size());
+}
+
+TEST(KittiResultWriter, EveryRowOfATrackCarriesItsMeanScoreWhichSurvivesReaveraging) {
+  KittiTrackingSequence rows;
+  for (int f = 0; f < 271; ++f) {  // one long track with a varying score, one short one
+    KittiTrackingRow r;
+    r.frame = f;
+    r.track_id = 7;
+    r.type = "Car";
+    r.score = 11.0 + 0.9 * std::sin(0.37 * f) + 1e-3 * (f % 13);
+    rows.push_back(r);
+    if (f < 5) {
+      r.track_id = 9;
+      r.score = -0.3 + 0.01 * f;
+      rows.push_back(r);
+    }
+  }
+  KittiTrackingSequence written = rows;
+  useTrackMeanScores(written);
+  std::vector<double> mean7, mean9;
+  for (const auto& r : formatAndRead(written)) (r.track_id == 7 ? mean7 : mean9).push_back(r.score);
+  // One score per track, on the grid, and the devkit's re-averaging gives it back exactly.
+  EXPECT_EQ(*std::min_element(mean7.begin(), mean7.end()),
+            *std::max_element(mean7.begin(), mean7.end()));
+  EXPECT_EQ(std::fmod(mean7.front() / kTrackScoreQuantum, 1.0), 0.0);
+  EXPECT_NEAR(mean7.front(), devkitMean(scoresOf(rows, 7)), 0.5 * kTrackScoreQuantum);
+  EXPECT_NEAR(mean9.front(), devkitMean(scoresOf(rows, 9)), 0.5 * kTrackScoreQuantum);
+  std::vector<double> again(mean7.size(), devkitMean(mean7));
+  EXPECT_EQ(devkitMean(again), mean7.front());
+  // Without the rule the re-averaged mean of this track drifts off its own value: the case the
+  // rule exists for (a threshold equal to the mean then drops the track).
+  const double m1 = devkitMean(scoresOf(formatAndRead(rows), 7));
+  EXPECT_NE(devkitMean(std::vector<double>(mean7.size(), m1)), m1);
 }
 
 }  // namespace

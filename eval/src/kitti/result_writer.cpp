@@ -1,7 +1,10 @@
 #include "eval/kitti/result_writer.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <unordered_map>
+#include <utility>
 
 #include "eval/kitti/calib.hpp"
 #include "eval/run_paths.hpp"
@@ -62,7 +65,22 @@ KittiTrackingSequence tracksToKittiRows(
       rows.push_back(row);
     }
   }
+  if (options.track_mean_score) useTrackMeanScores(rows);
   return rows;
+}
+
+void useTrackMeanScores(KittiTrackingSequence& rows) {
+  std::unordered_map<int, std::pair<double, long>> sum_count;
+  for (const KittiTrackingRow& r : rows) {
+    auto& [sum, count] = sum_count[r.track_id];
+    sum += r.score;
+    ++count;
+  }
+  for (KittiTrackingRow& r : rows) {
+    const auto& [sum, count] = sum_count.at(r.track_id);
+    r.score =
+        std::round(sum / static_cast<double>(count) / kTrackScoreQuantum) * kTrackScoreQuantum;
+  }
 }
 
 std::string formatKittiResultRows(const KittiTrackingSequence& rows) {

@@ -18,6 +18,10 @@ namespace slammot::eval {
 struct ResultWriterOptions {
   ImageSize image;            ///< Image the 2D boxes are clipped to (KITTI image_02: 1242x375).
   double near_plane_m = 0.1;  ///< Boxes are cut at this depth before projection.
+  /// Every row of a track carries the track's mean score (useTrackMeanScores): the devkit ranks
+  /// whole tracks by that mean anyway, and only an exactly representable one survives its
+  /// re-averaging (docs/metrics.md, "Scores in result files"). false: each frame's own score.
+  bool track_mean_score = true;
 };
 
 /// KITTI type written for a class: "Car", "Van", "Truck", "Pedestrian", "Cyclist"; bus -> "Tram",
@@ -33,6 +37,14 @@ KittiTrackingSequence tracksToKittiRows(
     const std::vector<std::vector<TrackOutput>>& tracks_per_frame,
     const std::vector<Eigen::Isometry3d>& T_world_ego, const KittiCalib& calib,
     const ResultWriterOptions& options = {});
+
+/// Grid of the written track scores: a multiple of 1/64 prints exactly with %.6f, and any sum of
+/// up to millions of them is exact in a double, so the devkit's mean of a track is its score.
+inline constexpr double kTrackScoreQuantum = 1.0 / 64.0;
+
+/// Sets every row's score to the mean score of its track id over `rows`, rounded to the nearest
+/// multiple of kTrackScoreQuantum.
+void useTrackMeanScores(KittiTrackingSequence& rows);
 
 /// One 18-column line per row (KITTI precision: %.6f).
 std::string formatKittiResultRows(const KittiTrackingSequence& rows);
