@@ -132,14 +132,17 @@ TEST(TrackReporting, ConfReportsOnlyTracksWhoseMeanConfidenceReachesTheClassThre
     EXPECT_TRUE(isReported(trackerConfigFor(m), o));
 }
 
-TEST(TrackScore, MeanOfTheHitsOrTheLastHitWhicheverIsLarger) {
+TEST(TrackScore, MeanOfTheHitsOrTheLastHitWhicheverIsLargerLessTheMisses) {
   Track t;
   t.hits = 4;
   t.raw_score_sum = 8.0;
   t.last_det_raw_score = 1.0;
-  EXPECT_DOUBLE_EQ(trackScore(t), 2.0);  // one weak frame does not sink a strong track
+  EXPECT_DOUBLE_EQ(trackScore(t, 1.0), 2.0);  // one weak frame does not sink a strong track
   t.last_det_raw_score = 5.0;
-  EXPECT_DOUBLE_EQ(trackScore(t), 5.0);
+  EXPECT_DOUBLE_EQ(trackScore(t, 1.0), 5.0);
+  t.misses = 2;  // coasting: each miss costs drop_per_miss
+  EXPECT_DOUBLE_EQ(trackScore(t, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(trackScore(t, 0.0), 5.0);
 }
 
 TEST(UnknownEgoMotion, WidensEveryClassModelToTheFloorsAndKeepsWiderValues) {

@@ -32,12 +32,12 @@ std::vector<Detection> filterDetections(const TrackerConfig& config,
   return out;
 }
 
-double trackScore(const Track& track) {
+double trackScore(const Track& track, double drop_per_miss) {
   const double mean = track.raw_score_sum / std::max(track.hits, 1);
-  return std::max(mean, track.last_det_raw_score);
+  return std::max(mean, track.last_det_raw_score) - drop_per_miss * track.misses;
 }
 
-TrackOutput toTrackOutput(const Track& track) {
+TrackOutput toTrackOutput(const Track& track, const LifecycleConfig& lifecycle) {
   TrackOutput o;
   o.id = track.id;
   o.cls = track.cls;
@@ -45,7 +45,7 @@ TrackOutput toTrackOutput(const Track& track) {
   o.speed_mps = track.current().velocity[0];
   o.yaw_rate_radps = track.current().velocity[1];
   o.confidence = track.c_pre;
-  o.score = trackScore(track);
+  o.score = trackScore(track, lifecycle.score_drop_per_miss);
   o.updated = track.misses == 0;
   o.age_frames = track.age_frames;
   o.misses = track.misses;
@@ -103,7 +103,7 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
   std::vector<TrackOutput> out;
   for (const Track& t : window_.tracks()) {
     if (!t.confirmed) continue;
-    TrackOutput o = toTrackOutput(t);
+    TrackOutput o = toTrackOutput(t, config_.lifecycle);
     if (isReported(config_, o)) out.push_back(std::move(o));
   }
   timings_.association_ms = msSince(t_start) - timings_.solve_ms;

@@ -98,6 +98,8 @@ void validateTrackerConfig(const TrackerConfig& c) {
           c.lifecycle.reacquire_min_misses);
   requirePositive(c.lifecycle.reacquire_max_accel_mps2, "reacquire_max_accel_mps2");
   requireUnit(c.lifecycle.size_smoothing, "size_smoothing");
+  require(c.lifecycle.score_drop_per_miss >= 0.0, "score_drop_per_miss", ">= 0",
+          c.lifecycle.score_drop_per_miss);
   // Fixed-lag window (Eq. 11-13).
   require(c.window.window_frames >= 2, "window_frames", ">= 2", c.window.window_frames);
   require(c.window.solver_max_iterations >= 1, "solver_max_iterations", ">= 1",

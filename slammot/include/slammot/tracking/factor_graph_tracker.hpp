@@ -23,14 +23,16 @@ std::vector<Detection> filterDetections(const TrackerConfig& config,
                                         const std::vector<Detection>& detections);
 
 /// The score a track's box is written with: the larger of the mean raw detector score over its
-/// hits and the raw score of its last hit. Raw scores keep the detector's ranking (c_det, a sigmoid
-/// of PointRCNN's logits, saturates near 1); the mean ranks a persistent false positive (many
-/// middling scores) below a true object, and the max keeps a box that just became confident.
-/// The devkit's score sweep (sAMOTA) cuts whole tracks instead of fragmenting them.
-double trackScore(const Track& track);
+/// hits and the raw score of its last hit, less `drop_per_miss` for each consecutive miss. Raw
+/// scores keep the detector's ranking (c_det, a sigmoid of PointRCNN's logits, saturates near 1);
+/// the mean ranks a persistent false positive (many middling scores) below a true object, and the
+/// max keeps a box that just became confident. A miss is evidence against the object (a coasted
+/// box is where a lost track most often reports nothing real), so it lowers the score in the
+/// score's own unit. The devkit's score sweep (sAMOTA) cuts whole tracks by their mean score.
+double trackScore(const Track& track, double drop_per_miss);
 
 /// Output record of a track (id, world box, velocity, c_pre, trackScore).
-TrackOutput toTrackOutput(const Track& track);
+TrackOutput toTrackOutput(const Track& track, const LifecycleConfig& lifecycle);
 
 /// Whether a confirmed track's output goes into the reported set: at most the class model's
 /// max_reported_misses consecutive misses (predicted-only boxes beyond are not reported) and a

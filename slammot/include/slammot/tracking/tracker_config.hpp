@@ -80,7 +80,10 @@ struct LifecycleConfig {
   /// coast [m/s^2] (0.6 g, a hard stop): a track that re-acquires the next car of a parked row
   /// must not leave at 20 m/s and hop along the row (figures: eval/BENCHMARKS.md).
   double reacquire_max_accel_mps2 = 6.0;
-  double size_smoothing = 0.3;    ///< Weight of a new detection in the box-size average.
+  double size_smoothing = 0.3;  ///< Weight of a new detection in the box-size average.
+  /// A reported track's score (trackScore) drops by this per consecutive miss [raw score units].
+  /// Chosen on the KITTI training sequences outside val (eval/BENCHMARKS.md, session 7).
+  double score_drop_per_miss = 1.0;
   bool class_aware = true;        ///< Only detections of the track's KITTI class associate.
   bool correct_yaw_flips = true;  ///< Flip a detection's yaw by pi when it opposes the track.
 };
