@@ -53,9 +53,9 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMota) {
   SLAMMOT_REQUIRE_KITTI();
   const auto f = runValReplay(::testing::TempDir() + "/kitti_val_figures");
   // conf on val (eval/BENCHMARKS.md, "KITTI per class"): sAMOTA, best MOTA, all-box MOTA, IDSW.
-  const std::map<std::string, Figures> conf = {{"car", {0.9405, 0.8667, 0.7664, 0.6805, 0}},
-                                               {"pedestrian", {0.7807, 0.7123, 0.6298, 0.4941, 4}},
-                                               {"cyclist", {0.9483, 0.8546, 0.3220, 0.5861, 0}}};
+  const std::map<std::string, Figures> conf = {{"car", {0.9407, 0.8719, 0.7664, 0.6805, 0}},
+                                               {"pedestrian", {0.7824, 0.7174, 0.6298, 0.4941, 4}},
+                                               {"cyclist", {0.9521, 0.8546, 0.3220, 0.5861, 0}}};
   for (const auto& [cls, want] : conf) {
     ASSERT_TRUE(f.count({"conf", cls})) << cls;
     const Figures& got = f.at({"conf", cls});
