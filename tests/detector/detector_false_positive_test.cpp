@@ -150,5 +150,23 @@ TEST(DetectorEmulator, RawScoresSpanEachDetectorsRange) {
   EXPECT_GE(std::min(*lo, fp_lo), -0.85 - 1e-9);
 }
 
+TEST(DetectorEmulator, ConfidenceIsWhatTheReplaysCalibrationMakesOfTheRawScore) {
+  // `slammot kitti` feeds the tracker sigmoid(raw) for logit scores (PointRCNN's files) and the
+  // raw score itself for probabilities: the bench must feed the same detector's boxes the same.
+  for (const auto& name : detectorProfileNames()) {
+    const ScoredStream s = scoredStream(name, 34);
+    const bool logits = detectorProfileByName(name).raw_score_kind == RawScoreKind::kLinear;
+    ASSERT_EQ(s.tp_conf.size(), s.tp_raw.size());
+    for (std::size_t i = 0; i < s.tp_raw.size(); ++i) {
+      const double want = logits ? 1.0 / (1.0 + std::exp(-s.tp_raw[i])) : s.tp_raw[i];
+      ASSERT_NEAR(s.tp_conf[i], want, 1e-12) << name;
+    }
+    for (std::size_t i = 0; i < s.fp_raw.size(); ++i) {
+      const double want = logits ? 1.0 / (1.0 + std::exp(-s.fp_raw[i])) : s.fp_raw[i];
+      ASSERT_NEAR(s.fp_conf[i], want, 1e-12) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace slammot::sim

@@ -33,7 +33,7 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(pointrcnn, 0x263973e76c06effbULL);
+  EXPECT_EQ(pointrcnn, 0x11b41e526a79d4f0ULL);  // c_det = sigmoid(raw) since session 7
   EXPECT_EQ(pvrcnn, 0xc6b7a4fd74bbe589ULL);
 }
 

@@ -184,7 +184,7 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
     d.box_sensor = box;
     d.cls = obj.cls;
     d.raw_score = rawScoreFromLatent(p, s);
-    d.confidence = logistic(s);
+    d.confidence = replayConfidence(p, d.raw_score);
     out.push_back(d);
     last_source_ids_.push_back(obj.id);
 
@@ -193,7 +193,7 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
       dup.box_sensor.center_m.head<2>() += p.duplicate_sigma_m * duplicate_offset;
       const double s_dup = std::max(p.score_floor, s - p.duplicate_score_drop);
       dup.raw_score = rawScoreFromLatent(p, s_dup);
-      dup.confidence = logistic(s_dup);
+      dup.confidence = replayConfidence(p, dup.raw_score);
       out.push_back(dup);
       last_source_ids_.push_back(obj.id);
     }

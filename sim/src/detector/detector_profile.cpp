@@ -167,6 +167,11 @@ double rawScoreFromLatent(const DetectorProfile& p, double latent_logit) {
   return p.raw_score_kind == RawScoreKind::kSigmoid ? 1.0 / (1.0 + std::exp(-linear)) : linear;
 }
 
+double replayConfidence(const DetectorProfile& p, double raw_score) {
+  if (p.raw_score_kind == RawScoreKind::kSigmoid) return std::clamp(raw_score, 0.0, 1.0);
+  return 1.0 / (1.0 + std::exp(-raw_score));
+}
+
 double confidenceFromRawScore(const DetectorProfile& p, double raw_score) {
   double linear = raw_score;
   if (p.raw_score_kind == RawScoreKind::kSigmoid) {

@@ -125,7 +125,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     d.box_sensor = b;
     const double s = p.score_floor + excess(rng);
     d.raw_score = rawScoreFromLatent(p, s);
-    d.confidence = logistic(s);
+    d.confidence = replayConfidence(p, d.raw_score);
     out.push_back(d);
   }
   return out;

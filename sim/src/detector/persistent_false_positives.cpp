@@ -172,7 +172,7 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     d.cls = ph.cls;
     d.box_sensor = bs;
     d.raw_score = rawScoreFromLatent(p, s);
-    d.confidence = logistic(s);
+    d.confidence = replayConfidence(p, d.raw_score);
     out.push_back(d);
     phantom_ids.push_back(ph.id);
   }

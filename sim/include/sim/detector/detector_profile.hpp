@@ -121,5 +121,10 @@ std::vector<std::string> detectorClassProfileNames();
 /// Latent score logit -> the detector's raw score, and back to the calibrated confidence in [0, 1].
 double rawScoreFromLatent(const DetectorProfile& profile, double latent_logit);
 double confidenceFromRawScore(const DetectorProfile& profile, double raw_score);
+/// The c_det the tracker gets for a raw score: what `slammot kitti`'s automatic score
+/// calibration makes of this detector's raw scores (logits, kLinear: the sigmoid of the raw score;
+/// probabilities, kSigmoid: the raw score itself). So a simulated run and a replay of the same
+/// detector's files feed the tracker the same confidence for the same raw score.
+double replayConfidence(const DetectorProfile& profile, double raw_score);
 
 }  // namespace slammot::sim
