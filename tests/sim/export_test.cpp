@@ -45,7 +45,8 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
       eval::posesOfMountedSensor(eval::readKittiPoses(out / "poses" / "0003.txt"), T_rect_velo);
   ASSERT_EQ(velo_poses.size(), 12u);
   std::map<std::pair<int, int>, eval::KittiTrackingRow> by_key;
-  for (const auto& row : labels) by_key[{row.frame, row.track_id}] = row;
+  for (const auto& row : labels)
+    if (row.type != "DontCare") by_key[{row.frame, row.track_id}] = row;
 
   // The same run again (deterministic), compared with what was read back.
   sim::SimulatedRun run(sim::loadScenario("smoke"));
@@ -64,7 +65,9 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
     EXPECT_EQ(scan.xyz_m, f.frame.points.xyz_m);
     for (const GroundTruthObject& o : f.gt.objects) {
       auto it = by_key.find({k, o.id});
-      ASSERT_EQ(it != by_key.end(), o.points_on_object > 0) << o.name << " frame " << k;
+      const double range_m = transformBox(f.gt.T_world_ego.inverse(), o.box_world).center_m.head<2>().norm();
+      const bool scored = o.points_on_object >= 5 && range_m <= 80.0;  // smoke's evaluation block
+      ASSERT_EQ(it != by_key.end(), scored) << o.name << " frame " << k;
       if (it == by_key.end()) continue;
       const eval::KittiTrackingRow& row = it->second;
       KittiCameraBox cam;

@@ -1,10 +1,12 @@
 #include "driver/export/kitti_export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "driver/run/eval_settings.hpp"
 #include "driver/run/run_folder.hpp"
 #include "driver/run/stop_signal.hpp"
 #include "driver/run/yaml_overrides.hpp"
@@ -96,8 +98,12 @@ eval::KittiCalib syntheticKittiCalib() {
   return c;
 }
 
-// Labels and results spell classes the same way; one table for both.
-std::string kittiTypeName(ObjectClass cls) { return eval::kittiResultType(cls); }
+// Labels and results spell classes the same way, but for the bus: KITTI has no bus class (its
+// Tram is a rail vehicle), and its Truck class holds the long road vehicles a bus is, so a car
+// detection on a bus is, as on a KITTI truck, neither a match nor a false positive.
+std::string kittiTypeName(ObjectClass cls) {
+  return cls == ObjectClass::kBus ? "Truck" : eval::kittiResultType(cls);
+}
 
 eval::KittiTrackingRow kittiLabelRow(const GroundTruthObject& o,
                                      const Eigen::Isometry3d& T_world_velo,
@@ -141,8 +147,34 @@ struct SequenceBuffers {
       "parked,x_m,y_m,z_m,length_m,width_m,height_m,yaw_rad\n";
 };
 
+/// KITTI's DontCare row of an object: its image box only, every 3D field at the devkit's "unset".
+eval::KittiTrackingRow dontCareRow(const eval::KittiTrackingRow& label) {
+  eval::KittiTrackingRow row;
+  row.frame = label.frame;
+  row.type = "DontCare";
+  row.truncated = -1;
+  row.occluded = -1;
+  row.bbox_2d = label.bbox_2d;
+  return row;
+}
+
+/// KITTI's annotators labelled the objects the laser scanner saw well enough to place a box and
+/// marked the rest (too far, too few points) DontCare; the export draws that line where the
+/// scenario's own evaluation does (`evaluation: min_points_on_object, max_range_m`), so a
+/// detector compared on these labels is compared on the objects KITTI would hold.
+void addLabel(SequenceBuffers& b, const GroundTruthObject& o, const Eigen::Isometry3d& T_world_velo,
+              const eval::KittiCalib& calib, int k, const EvalSettings& eval) {
+  if (o.points_on_object <= 0) return;
+  const eval::KittiTrackingRow row = kittiLabelRow(o, T_world_velo, calib, k);
+  const double range_m = transformBox(T_world_velo.inverse(), o.box_world).center_m.head<2>().norm();
+  if (!o.ignored && o.points_on_object >= eval.min_points_on_object && range_m <= eval.max_range_m)
+    b.labels.push_back(row);
+  else if (row.truncated < 2)
+    b.labels.push_back(dontCareRow(row));
+}
+
 void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::KittiCalib& calib,
-                    int k) {
+                    int k, const EvalSettings& eval) {
   b.T_world_velo.push_back(f.gt.T_world_ego);
   b.stamps_s.push_back(f.frame.stamp_s);
   for (const GroundTruthObject& o : f.gt.objects) {
@@ -154,7 +186,7 @@ void addGroundTruth(SequenceBuffers& b, const sim::SimFrame& f, const eval::Kitt
         o.box_world.center_m.x(), o.box_world.center_m.y(), o.box_world.center_m.z(),
         o.box_world.length_m, o.box_world.width_m, o.box_world.height_m, o.box_world.yaw_rad);
     b.sim_gt += line;
-    if (o.points_on_object > 0) b.labels.push_back(kittiLabelRow(o, f.gt.T_world_ego, calib, k));
+    addLabel(b, o, f.gt.T_world_ego, calib, k, eval);
   }
 }
 
@@ -214,6 +246,8 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
   if (options.seed) scenario.seed = *options.seed;
   // The emulator as `slammot run` drives it (SimFrameSource): same config, same seeded draws.
   sim::DetectorEmulator detector(exportDetector(options, file));
+  const EvalSettings eval_settings =
+      evalSettingsFromNode(fileBlock(file.yaml, "evaluation").node, file.scenario.file.string());
   const fs::path root = options.out_dir;
   RunFolder folder(root, false, "export", FolderClaim::kAsIs);
   const fs::path scans = root / "velodyne" / options.sequence;
@@ -236,14 +270,16 @@ ExportSummary exportKittiDataset(const ExportOptions& options, std::ostream& log
       eval::writePointTimes(times_dir / (frameName(k) + ".bin"), f.frame.points.time_offset_s);
     buffers.detections.push_back(detector.detect(f.frame, f.gt));
     summary.detections += static_cast<int>(buffers.detections.back().size());
-    addGroundTruth(buffers, f, calib, k);
+    addGroundTruth(buffers, f, calib, k, eval_settings);
     ++summary.frames;
     if (summary.frames % 50 == 0) log << "export: " << summary.frames << " frames\n";
   }
   if (summary.frames == 0)
     throw std::runtime_error("export: " + scenario.name + " produced no frames");
   writeSequence(root, options.sequence, buffers, calib);
-  summary.label_rows = static_cast<int>(buffers.labels.size());
+  summary.label_rows = static_cast<int>(
+      std::count_if(buffers.labels.begin(), buffers.labels.end(),
+                    [](const eval::KittiTrackingRow& r) { return r.type != "DontCare"; }));
   log << "export: " << scenario.name << " -> " << root.string() << " (sequence " << options.sequence
       << ", " << summary.frames << " frames, " << summary.label_rows << " label rows, "
       << summary.detections << " detections)\n";

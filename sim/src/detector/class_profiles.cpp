@@ -14,8 +14,7 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.name = "pointrcnn-pedestrian";
   p.recall_max = 0.90;             // M: recall 0.875 at 0-15 m, 0.883 unoccluded
   p.points_at_half_recall = 35.0;  // M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
-  p.occlusion_recall_drop = 0.4;   // M: recall 0.883 (occluded 0) vs 0.456 (occluded 2), the
-                                   // rest of the drop from the points occlusion removes
+  p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
   p.center_sigma_across_m = 0.05;  // M: 0.059 / 0.066 / 0.102 m
   p.center_sigma_across_per_m = 0.0012;
   p.center_sigma_along_m = 0.05;  // M: 0.056 / 0.064 / 0.076 m
@@ -26,10 +25,12 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.length_sigma_per_m = 0.0;
   p.width_sigma_m = 0.27;    // M: 0.124 m at width 0.76 m (scale 0.46)
   p.height_sigma_m = 0.076;  // M: 0.087 m at height 1.76 m (scale 1.15)
-  p.yaw_sigma_rad = 0.19;    // M: 0.209 rad (a person's heading is ill-defined)
-  p.yaw_sigma_per_m = 0.001;
-  p.yaw_flip_rate = 0.04;     // M: 4.0 %
-  p.center_error_corr = 0.7;  // as the car detector (not measured per class)
+  p.yaw_sigma_rad = 0.13;  // F: flips folded (a person's heading is ill-defined)
+  p.yaw_sigma_per_m = 0.0;
+  p.yaw_flip_rate = 0.05;      // F
+  p.occlusion_sigma_gain = 0.0;  // the sigmas are fitted over all pedestrians, occluded ones too
+  p.center_error_corr = 0.75;  // F: between the along- (0.85) and across-ray lag-1
+  p.yaw_error_corr = 0.53;     // F
   p.score_offset = 1.2;       // with gain and noise: TP raw 5/50/95 % 1.4/4.7/6.6 (M)
   p.score_iou_gain = 4.0;
   p.score_noise_sigma = 0.55;
@@ -37,7 +38,8 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.raw_score_scale = 2.0;        // the car detector's scale
   p.raw_score_offset = 2.683133;  // AB3DMOT get_threshold(): PointRCNN Pedestrian
   p.score_floor = -1.765;         // M: raw floor -0.847 = 2 s + 2.683
-  p.fp_rate_per_frame = 2.25;     // M: unmatched per frame (camera field of view)
+  p.fp_rate_per_frame = 1.33;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.78;  // M: 1.56 raw / scale 2
   p.fp_on_clutter_fraction = 0.8;
   return p;
@@ -48,7 +50,7 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.name = "pointrcnn-cyclist";
   p.recall_max = 0.97;             // M: recall 0.979 unoccluded, 0.959 overall
   p.points_at_half_recall = 12.0;  // M: recall 0.93 at 30-45 m (larger than a pedestrian)
-  p.occlusion_recall_drop = 0.45;  // M: recall 0.979 (occluded 0) vs 0.681 (occluded 2)
+  p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
   p.center_sigma_across_m = 0.04;  // M: 0.043 / 0.042 / 0.051 m
   p.center_sigma_across_per_m = 0.0003;
   p.center_sigma_along_m = 0.04;  // M: 0.045 / 0.056 / 0.075 m
@@ -59,10 +61,12 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.length_sigma_per_m = 0.0;
   p.width_sigma_m = 0.23;    // M: 0.101 m at width 0.71 m (scale 0.43)
   p.height_sigma_m = 0.072;  // M: 0.083 m at height 1.76 m (scale 1.15)
-  p.yaw_sigma_rad = 0.05;    // M: 0.056 rad
+  p.yaw_sigma_rad = 0.055;  // F: flips folded
   p.yaw_sigma_per_m = 0.0003;
-  p.yaw_flip_rate = 0.0015;  // M: 0.15 %
-  p.center_error_corr = 0.7;
+  p.yaw_flip_rate = 0.003;       // F
+  p.occlusion_sigma_gain = 0.0;  // the sigmas are fitted over all cyclists, occluded ones too
+  p.center_error_corr = 0.55;    // F: between the along- (0.65) and across-ray lag-1
+  p.yaw_error_corr = 0.42;       // F
   p.score_offset = 0.9;  // with gain and noise: TP raw 5/50/95 % 2.1/6.7/9.8 (M)
   p.score_iou_gain = 5.0;
   p.score_noise_sigma = 0.7;
@@ -70,7 +74,8 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.raw_score_scale = 2.0;
   p.raw_score_offset = 3.645319;  // AB3DMOT get_threshold(): PointRCNN Cyclist
   p.score_floor = -2.246;         // M: raw floor -0.847 = 2 s + 3.645
-  p.fp_rate_per_frame = 1.2;      // M
+  p.fp_rate_per_frame = 0.49;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.79;  // M: 1.585 raw / scale 2
   p.fp_on_clutter_fraction = 0.8;
   return p;

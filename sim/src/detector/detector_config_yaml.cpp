@@ -202,6 +202,13 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
     }
   }
   if (cfg.profile.fp_rate_per_frame < 0.0) fail(where, "fp_rate_per_frame", "must be >= 0");
+  const auto checkFov = [&](const DetectorProfile& p, const std::string& key) {
+    if (!(p.fp_rate_fov_deg > 0.0 && p.fp_rate_fov_deg <= 360.0))
+      fail(where, key + ".fp_rate_fov_deg", "must be in (0, 360]");
+  };
+  checkFov(cfg.profile, "profile");
+  if (cfg.pedestrian_profile) checkFov(*cfg.pedestrian_profile, "pedestrian_profile");
+  if (cfg.cyclist_profile) checkFov(*cfg.cyclist_profile, "cyclist_profile");
   if (const YAML::Node pfp = root["persistent_false_positives"])
     detail::applyPersistentFpYaml(pfp, cfg, where);
   return cfg;

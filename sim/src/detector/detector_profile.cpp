@@ -28,30 +28,39 @@ DetectorProfile pvrcnnProfile() { return DetectorProfile{}; }
 DetectorProfile pointrcnnProfile() {
   DetectorProfile p;
   p.name = "pointrcnn";
-  p.recall_max = 0.95;
+  // Recall, sigmas and correlations: F = fitted to the `slammot fidelity` rows of PointRCNN on
+  // the train-minus-val sequences (eval/kitti/seqmap.train-minus-val; eval/BENCHMARKS.md).
+  p.recall_max = 1.0;  // F: recall of near cars, with the config's random_miss_rate
   p.points_at_half_recall = 8.0;
-  p.center_sigma_across_m = 0.055;  // M: fit of the across-ray sigmas above
-  p.center_sigma_across_per_m = 0.0011;
-  p.center_sigma_along_m = 0.04;  // M: fit of the along-ray sigmas above
-  p.center_sigma_along_per_m = 0.0042;
+  p.occlusion_recall_drop = 0.1;  // F: recall by KITTI occlusion class
+  // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor.
+  p.occlusion_sigma_gain = 0.0;
+  p.center_sigma_across_m = 0.021;  // F: least squares over the four range bins
+  p.center_sigma_across_per_m = 0.0016;
+  p.center_sigma_along_m = 0.041;  // F: same fit
+  p.center_sigma_along_per_m = 0.0026;
   p.center_sigma_z_m = 0.055;  // M: 0.064 .. 0.113 m
   p.center_sigma_z_per_m = 0.001;
-  p.length_sigma_m = 0.19;  // M: 0.22 .. 0.38 m
-  p.length_sigma_per_m = 0.003;
-  p.width_sigma_m = 0.10;    // M: 0.10 m at every range
-  p.height_sigma_m = 0.075;  // M: 0.073 .. 0.114 m
-  p.yaw_sigma_rad = 0.015;   // M: 0.021 .. 0.054 rad
-  p.yaw_sigma_per_m = 0.0007;
-  p.yaw_flip_rate = 0.018;    // M
-  p.center_error_corr = 0.7;  // M
-  p.score_offset = 2.7;       // with gain and noise: TP raw 5/50/95 % 2.4/8.5/13.3 and
-  p.score_iou_gain = 8.0;     // Spearman 0.61 on the synthetic stream (M: 2.4/8.9/13.3,
-  p.score_noise_sigma = 1.1;  // 0.63)
+  p.length_sigma_m = 0.228;  // F: no range trend fitted (one marginal row)
+  p.length_sigma_per_m = 0.0;
+  p.width_sigma_m = 0.070;   // F
+  p.height_sigma_m = 0.071;  // F
+  p.yaw_sigma_rad = 0.024;   // F: flips folded
+  p.yaw_sigma_per_m = 0.0;
+  p.yaw_flip_rate = 0.033;    // F
+  p.yaw_error_corr = 0.17;    // F: lag-1 autocorrelation of the small yaw error
+  p.center_error_corr = 0.6;  // F: one coefficient between the along- and across-ray lag-1
+  p.score_offset = 2.0;       // F, with the gains and noise: TP raw score quantiles
+  p.score_iou_gain = 8.0;     // and Spearman(score, IoU)
+  p.score_noise_sigma = 1.3;
   p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
   p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
   p.raw_score_offset = 3.240738;   // AB3DMOT operating point
-  p.fp_rate_per_frame = 2.8;       // M (camera field of view only)
+  // F: false positives in the camera's view; drawn over the sweep at x 360 / 80, like the
+  // phantoms' birth rates below (measured in the same view).
+  p.fp_rate_per_frame = 2.54;
+  p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
   // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",
@@ -133,6 +142,7 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"raw_score_scale", &P::raw_score_scale},
       {"raw_score_offset", &P::raw_score_offset},
       {"fp_rate_per_frame", &P::fp_rate_per_frame},
+      {"fp_rate_fov_deg", &P::fp_rate_fov_deg},
       {"fp_on_clutter_fraction", &P::fp_on_clutter_fraction},
       {"fp_score_mean_excess", &P::fp_score_mean_excess},
       {"fp_min_range_m", &P::fp_min_range_m},

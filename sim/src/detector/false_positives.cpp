@@ -37,6 +37,10 @@ Box3 plausibleSize(ObjectClass cls, std::mt19937_64& rng) {
 
 }  // namespace
 
+double sweepRate(const DetectorProfile& p, double rate_in_fov) {
+  return p.fp_rate_fov_deg >= 360.0 ? rate_in_fov : rate_in_fov * 360.0 / p.fp_rate_fov_deg;
+}
+
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m) {
   if (gt.point_hit_id.size() != frame.points.size()) return fallback_z_m;
   double sum = 0.0;
@@ -66,7 +70,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
                                           std::mt19937_64& rng) {
   std::vector<Detection> out;
   if (p.fp_rate_per_frame <= 0.0) return out;
-  std::poisson_distribution<int> count_dist(p.fp_rate_per_frame);
+  std::poisson_distribution<int> count_dist(sweepRate(p, p.fp_rate_per_frame));
   const int count = count_dist(rng);
   if (count == 0) return out;
 

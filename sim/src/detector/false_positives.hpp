@@ -11,6 +11,9 @@
 
 namespace slammot::sim::detail {
 
+/// A false-positive rate counted in the profile's `fp_rate_fov_deg` as a rate per 360-degree sweep.
+double sweepRate(const DetectorProfile& p, double rate_in_fov);
+
 /// Mean z of ground returns within 30 m (sensor frame), the height false positives stand on;
 /// `fallback_z_m` when the frame has none.
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m);
@@ -20,7 +23,7 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
 /// A box there matches no ground truth.
 void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& box);
 
-/// Poisson(p.fp_rate_per_frame) boxes of class `cls` and its size, with low scores, a share
+/// Poisson(sweepRate(p, p.fp_rate_per_frame)) boxes of class `cls` and its size, with low scores, a share
 /// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
 /// the next slot of a parked row; the rest anywhere in the fp range annulus. `boxes_sensor`
 /// holds the sensor-frame box of each gt object (index-aligned with gt.objects); `config` gives

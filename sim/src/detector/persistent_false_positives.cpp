@@ -147,7 +147,7 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
       {ObjectClass::kCyclist, &pfp.cyclist}};
   for (const auto& [cls, params] : classes) {
     if (params->birth_rate_per_frame <= 0.0) continue;
-    std::poisson_distribution<int> births(params->birth_rate_per_frame);
+    std::poisson_distribution<int> births(detail::sweepRate(p, params->birth_rate_per_frame));
     for (int k = births(rng_); k > 0; --k) birth(cls, *params, clutter, frame, gt, ground_z);
   }
 

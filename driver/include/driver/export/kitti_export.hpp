@@ -8,8 +8,11 @@
 //   <out>/detections/<Class>/<seq>.txt       the detector emulator's output, AB3DMOT layout
 //   <out>/times/<seq>.txt                    frame stamps [s]
 //   <out>/evaluate_tracking.seqmap           the sequence and its frame count
-// Labels hold every object the LiDAR hit at least once in that frame; objects outside the
-// camera image get truncated = 2 and a zero 2D box (camera evaluators ignore them).
+// Labels hold every object the scenario's evaluation scores in that frame (at least
+// `min_points_on_object` LiDAR returns, within `max_range_m`); one the LiDAR hit but the
+// evaluation ignores is a DontCare row (its image box only), as KITTI's annotators marked the
+// objects too far from the scanner. Objects outside the camera image get truncated = 2 and a zero
+// 2D box (camera evaluators ignore them).
 
 #include <cstdint>
 #include <filesystem>
@@ -44,7 +47,7 @@ struct ExportSummary {
 /// KITTI tracking sequence 0000. Exactly orthonormal, so poses convert without loss.
 eval::KittiCalib syntheticKittiCalib();
 
-/// KITTI type name of a class (bus -> "Tram", two-wheelers -> "Cyclist", unknown -> "Misc").
+/// KITTI label type of a class (bus -> "Truck", two-wheelers -> "Cyclist", unknown -> "Misc").
 std::string kittiTypeName(ObjectClass cls);
 
 /// One label row of a ground-truth object seen from the LiDAR pose T_world_velo.

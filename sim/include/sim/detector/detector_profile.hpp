@@ -90,6 +90,10 @@ struct DetectorProfile {
 
   // --- False positives and duplicates.
   double fp_rate_per_frame = 1.5;       ///< Poisson mean of false positives per frame.
+  /// Horizontal field of view [deg] fp_rate_per_frame and the phantoms' birth rates are counted
+  /// in: a real detector measured in a camera's view fires on clutter all around once it sees
+  /// 360 degrees, so the emulator draws rate x 360 / fov per sweep.
+  double fp_rate_fov_deg = 360.0;
   double fp_on_clutter_fraction = 0.8;  ///< Share placed on buildings/obstacles/parked rows.
   double fp_score_mean_excess = 0.9;    ///< FP s = score_floor + Exponential(mean), logit units.
   double fp_min_range_m = 3.0;
