@@ -13,10 +13,11 @@ DetectorProfile pointrcnnPedestrianProfile() {
   DetectorProfile p;
   p.name = "pointrcnn-pedestrian";
   p.recall_max = 0.90;             // M: recall 0.875 at 0-15 m, 0.883 unoccluded
-  p.points_at_half_recall = 35.0;  // M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
+  p.points_at_half_recall = 35.0;
+  p.max_range_m = 70.0;  // PointRCNN's point-cloud scope, 0-70.4 m ahead (as the car detector)  // M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
   p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
-  p.center_sigma_across_m = 0.05;  // M: 0.059 / 0.066 / 0.102 m
-  p.center_sigma_across_per_m = 0.0012;
+  p.center_sigma_across_m = 0.045;  // F: no clear range trend in the three bins
+  p.center_sigma_across_per_m = 0.0003;
   p.center_sigma_along_m = 0.05;  // M: 0.056 / 0.064 / 0.076 m
   p.center_sigma_along_per_m = 0.0007;
   p.center_sigma_z_m = 0.05;  // M: 0.056 / 0.061 / 0.097 m
@@ -29,6 +30,7 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.yaw_sigma_per_m = 0.0;
   p.yaw_flip_rate = 0.05;      // F
   p.occlusion_sigma_gain = 0.0;  // the sigmas are fitted over all pedestrians, occluded ones too
+  p.occlusion_bias_fraction = 0.25;  // as the car detector
   p.center_error_corr = 0.75;  // F: between the along- (0.85) and across-ray lag-1
   p.yaw_error_corr = 0.53;     // F
   p.score_offset = 1.2;       // with gain and noise: TP raw 5/50/95 % 1.4/4.7/6.6 (M)
@@ -49,7 +51,9 @@ DetectorProfile pointrcnnCyclistProfile() {
   DetectorProfile p;
   p.name = "pointrcnn-cyclist";
   p.recall_max = 0.97;             // M: recall 0.979 unoccluded, 0.959 overall
-  p.points_at_half_recall = 12.0;  // M: recall 0.93 at 30-45 m (larger than a pedestrian)
+  p.points_at_half_recall = 12.0;
+  p.max_range_m = 70.0;  // PointRCNN's point-cloud scope, 0-70.4 m ahead (as the car detector)
+  p.fp_max_range_m = 70.0;  // M: recall 0.93 at 30-45 m (larger than a pedestrian)
   p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
   p.center_sigma_across_m = 0.04;  // M: 0.043 / 0.042 / 0.051 m
   p.center_sigma_across_per_m = 0.0003;

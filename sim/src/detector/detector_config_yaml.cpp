@@ -163,6 +163,7 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
 
   // The profile first, so that shortcuts and overrides apply on top of it whatever the key order.
   if (const YAML::Node prof = root["profile"]) cfg.profile = profileOf(prof, where, "profile");
+  cfg.persistent_fp_enabled = cfg.profile.persistent_fp.enabled;
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;

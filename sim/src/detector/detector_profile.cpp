@@ -31,10 +31,15 @@ DetectorProfile pointrcnnProfile() {
   // Recall, sigmas and correlations: F = fitted to the `slammot fidelity` rows of PointRCNN on
   // the train-minus-val sequences (eval/kitti/seqmap.train-minus-val; eval/BENCHMARKS.md).
   p.recall_max = 1.0;  // F: recall of near cars, with the config's random_miss_rate
-  p.points_at_half_recall = 8.0;
+  p.points_at_half_recall = 5.0;  // F: recall of occluded cars (the fewest points)
+  // PointRCNN's KITTI models see the points 0-70.4 m ahead (PC_AREA_SCOPE; its boxes end there):
+  // that scope turned into a range about the sensor, for true and false detections alike.
+  p.max_range_m = 70.0;
+  p.fp_max_range_m = 70.0;
   p.occlusion_recall_drop = 0.1;  // F: recall by KITTI occlusion class
   // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor.
   p.occlusion_sigma_gain = 0.0;
+  p.occlusion_bias_fraction = 0.25;  // F: across-ray sigma and lag-1 of occluded parked rows
   p.center_sigma_across_m = 0.021;  // F: least squares over the four range bins
   p.center_sigma_across_per_m = 0.0016;
   p.center_sigma_along_m = 0.041;  // F: same fit
@@ -51,16 +56,22 @@ DetectorProfile pointrcnnProfile() {
   p.yaw_error_corr = 0.17;    // F: lag-1 autocorrelation of the small yaw error
   p.center_error_corr = 0.6;  // F: one coefficient between the along- and across-ray lag-1
   p.score_offset = 2.0;       // F, with the gains and noise: TP raw score quantiles
-  p.score_iou_gain = 8.0;     // and Spearman(score, IoU)
-  p.score_noise_sigma = 1.3;
+  p.score_iou_gain = 12.0;    // and Spearman(score, IoU)
+  p.score_noise_sigma = 1.1;
+  p.score_points_gain = 1.0;        // F: few-point cars score low (the TP score p05),
+  p.score_points_saturation = 1.0;  // dense ones no higher than before
   p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
   p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
   p.raw_score_offset = 3.240738;   // AB3DMOT operating point
-  // F: false positives in the camera's view; drawn over the sweep at x 360 / 80, like the
-  // phantoms' birth rates below (measured in the same view).
-  p.fp_rate_per_frame = 2.54;
+  // False positives in the camera's view, drawn over the sweep at x 360 / 80 (the phantoms' birth
+  // rates below too, measured in the same view). PointRCNN's false positives recur on the same
+  // clutter, so the profile has the persistent phantoms on, and the i.i.d. rate is the single-frame
+  // chains only (docs/detector-false-positives.md): with the phantoms off, set 2.54 (F: every
+  // false positive in view) to keep the total.
+  p.fp_rate_per_frame = 1.38;
   p.fp_rate_fov_deg = 80.0;
+  p.persistent_fp.enabled = true;
   p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
   // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",

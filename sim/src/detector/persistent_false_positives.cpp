@@ -147,6 +147,10 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
       {ObjectClass::kCyclist, &pfp.cyclist}};
   for (const auto& [cls, params] : classes) {
     if (params->birth_rate_per_frame <= 0.0) continue;
+    // A phantom pedestrian or cyclist is that class's detector's false positive: none without it.
+    if ((cls == ObjectClass::kPedestrian && !config.pedestrian_profile) ||
+        (cls == ObjectClass::kCyclist && !config.cyclist_profile))
+      continue;
     std::poisson_distribution<int> births(detail::sweepRate(p, params->birth_rate_per_frame));
     for (int k = births(rng_); k > 0; --k) birth(cls, *params, clutter, frame, gt, ground_z);
   }
@@ -167,7 +171,11 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     --ph.frames_left;
     if (range_m < p.fp_min_range_m || range_m > p.fp_max_range_m) continue;
     if (!anchorInView(ph, config, clutter, gt)) continue;
-    const double s = p.score_floor + std::max(0.0, ph.score_level + params.score_sigma * js);
+    // Below the detector's output threshold this frame: not written, as a real box there is not
+    // (a clamp to the floor would pile those frames' scores onto it).
+    const double excess = ph.score_level + params.score_sigma * js;
+    if (excess < 0.0) continue;
+    const double s = p.score_floor + excess;
     Detection d;
     d.cls = ph.cls;
     d.box_sensor = bs;

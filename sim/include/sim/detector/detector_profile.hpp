@@ -35,6 +35,9 @@ struct PersistentFpParams {
   PersistentFpClass cyclist{0.07, 2.0, 2.4, 0.07, 0.72, 0.29, 0.2, 5.5};
   double anchor_radius_m = 1.5;  ///< A wall anchor is in view while this close to its return ...
   int anchor_min_points = 3;  ///< ... lie at least this many wall returns (parked: points on it).
+  /// What DetectorConfig::persistent_fp_enabled starts at for a config of this profile (a
+  /// scenario's `persistent_false_positives: {enabled: ...}` decides over it).
+  bool enabled = false;
 };
 
 struct DetectorProfile {
@@ -102,7 +105,7 @@ struct DetectorProfile {
   double duplicate_score_drop = 2.0;  ///< Logit units below the original's score.
   double duplicate_sigma_m = 0.4;     ///< Extra centre offset of the duplicate.
 
-  // --- Persistent false positives (off unless DetectorConfig::persistent_fp_enabled).
+  // --- Persistent false positives (used while DetectorConfig::persistent_fp_enabled).
   PersistentFpParams persistent_fp;
 };
 
