@@ -8,9 +8,9 @@
 name: pointrcnn-pedestrian
 recall_max: 0.90  # M: recall 0.875 at 0-15 m, 0.883 unoccluded
 points_at_half_recall: 35.0  # M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
-occlusion_recall_drop: 0.4  # M: recall 0.883 (occluded 0) vs 0.456 (occluded 2), the rest of the drop from the points occlusion removes
-center_sigma_across_m: 0.05  # M: 0.059 / 0.066 / 0.102 m
-center_sigma_across_per_m: 0.0012
+occlusion_recall_drop: 0.0  # the points occlusion removes carry the drop (no second one)
+center_sigma_across_m: 0.045  # F: fitted to `slammot fidelity` rows, PointRCNN train-minus-val (no clear range trend)
+center_sigma_across_per_m: 0.0003
 center_sigma_along_m: 0.05  # M: 0.056 / 0.064 / 0.076 m
 center_sigma_along_per_m: 0.0007
 center_sigma_z_m: 0.05  # M: 0.056 / 0.061 / 0.097 m
@@ -19,10 +19,10 @@ length_sigma_m: 0.60  # M: 0.144 m at length 0.93 m (scale 0.24)
 length_sigma_per_m: 0.0
 width_sigma_m: 0.27  # M: 0.124 m at width 0.76 m (scale 0.46)
 height_sigma_m: 0.076  # M: 0.087 m at height 1.76 m (scale 1.15)
-yaw_sigma_rad: 0.19  # M: 0.209 rad (a person's heading is ill-defined)
-yaw_sigma_per_m: 0.001
-yaw_flip_rate: 0.04  # M: 4.0 %
-center_error_corr: 0.7  # as the car detector (not measured per class)
+yaw_sigma_rad: 0.13  # F: flips folded
+yaw_sigma_per_m: 0.0
+yaw_flip_rate: 0.05  # F
+center_error_corr: 0.75  # F
 score_offset: 1.2  # with gain and noise: TP raw 5/50/95 % 1.4/4.7/6.6 (M)
 score_iou_gain: 4.0
 score_noise_sigma: 0.55
@@ -30,6 +30,11 @@ raw_score_kind: linear
 raw_score_scale: 2.0  # the car detector's scale
 raw_score_offset: 2.683133  # AB3DMOT get_threshold(): PointRCNN Pedestrian
 score_floor: -1.765  # M: raw floor -0.847 = 2 s + 2.683
-fp_rate_per_frame: 2.25  # M: unmatched per frame (camera field of view)
+fp_rate_per_frame: 1.33  # F: in the camera view
+fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
+yaw_error_corr: 0.53  # F
+occlusion_bias_fraction: 0.25  # as the car detector
+occlusion_sigma_gain: 0.0  # the sigmas are fitted over all pedestrians
+max_range_m: 70.0  # PointRCNN's point-cloud scope
 fp_score_mean_excess: 0.78  # M: 1.56 raw / scale 2
 fp_on_clutter_fraction: 0.8

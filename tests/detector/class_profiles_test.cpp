@@ -74,8 +74,12 @@ TEST(ClassProfiles, ClassFalsePositivesComeOnTopOfTheUnchangedCarStream) {
       }
     }
   }
-  EXPECT_NEAR(pedestrian_fps / double(frames), with.pedestrian_profile->fp_rate_per_frame, 0.3);
-  EXPECT_NEAR(cyclist_fps / double(frames), with.cyclist_profile->fp_rate_per_frame, 0.2);
+  // The class rates are counted in the camera's view and drawn over the whole sweep.
+  const auto perSweep = [](const DetectorProfile& p) {
+    return p.fp_rate_per_frame * 360.0 / p.fp_rate_fov_deg;
+  };
+  EXPECT_NEAR(pedestrian_fps / double(frames), perSweep(*with.pedestrian_profile), 0.6);
+  EXPECT_NEAR(cyclist_fps / double(frames), perSweep(*with.cyclist_profile), 0.4);
 }
 
 }  // namespace

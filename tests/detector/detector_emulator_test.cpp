@@ -85,7 +85,7 @@ TEST(DetectorEmulator, RecallRisesWithPointsAndMatchesTheCurvePerBin) {
 }
 
 TEST(DetectorEmulator, RecallFallsWithOcclusionAtEqualPoints) {
-  DetectorConfig cfg = configFor("pointrcnn", 2);
+  DetectorConfig cfg = configFor("pvrcnn", 2);  // an occlusion term on top of the points
   cfg.profile.fp_rate_per_frame = 0.0;
   DetectorEmulator emu(cfg);
   int id = 0, seen_open = 0, seen_hidden = 0;

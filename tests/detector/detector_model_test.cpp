@@ -49,13 +49,16 @@ TEST(DetectorModel, SigmasGrowWithRangeAndOcclusionAlongExceedsAcross) {
     const CenterSigmas hidden = centerSigmas(p, 10.0, 0.2);
     EXPECT_GT(far.along_m, near.along_m);
     EXPECT_GT(far.across_m, near.across_m);
-    EXPECT_GT(hidden.across_m, near.across_m);
+    // pointrcnn's sigmas are fitted over every car, occluded ones too (no occlusion gain).
+    if (p.occlusion_sigma_gain > 0.0) {
+      EXPECT_GT(hidden.across_m, near.across_m) << name;
+    }
     EXPECT_GT(near.along_m, near.across_m) << name;
     EXPECT_GT(far.along_m, 1.5 * far.across_m) << name;
     const SizeSigmas s = sizeSigmas(p, 20.0, 1.0, 3.88, 1.63, 1.53);
     EXPECT_GT(s.length_m, s.width_m) << name;
     EXPECT_GT(s.length_m, s.height_m) << name;
-    EXPECT_GT(yawSigma(p, 50.0, 1.0), yawSigma(p, 10.0, 1.0));
+    EXPECT_GE(yawSigma(p, 50.0, 1.0), yawSigma(p, 10.0, 1.0)) << name;
   }
 }
 

@@ -29,11 +29,12 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 }
 
 // Golden hashes of the emulator's output on this scene, recorded with the code before the
-// persistent component existed (commit 5c93d77): disabled must keep every bit.
+// persistent component existed (commit 5c93d77): disabled must keep every bit. The pointrcnn
+// value was recorded again (phantoms off) when its profile was refitted to the fidelity rows.
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(pointrcnn, 0x263973e76c06effbULL);
+  EXPECT_EQ(pointrcnn, 0xa06b19420b44b2c7ULL);
   EXPECT_EQ(pvrcnn, 0xc6b7a4fd74bbe589ULL);
 }
 
@@ -92,8 +93,10 @@ std::map<int, std::vector<int>> phantomFrames(
 TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
   DetectorConfig cfg = ghostConfig(17);
   cfg.profile.fp_rate_per_frame = 0.0;
+  cfg.profile.fp_rate_fov_deg = 360.0;  // births counted per sweep
   // Lifetime 2 + Geometric: mean 1 extra frame (p = 1/2), or 8 (p = 1/9) for a quarter of them.
-  cfg.profile.persistent_fp.car = {0.2, 2.0, 3.0, 0.1, 1.0, 0.3, 0.25, 10.0};
+  // No score noise: a frame whose score dips below the output floor is not written (a hole).
+  cfg.profile.persistent_fp.car = {0.2, 2.0, 3.0, 0.1, 1.0, 0.0, 0.25, 10.0};
   cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
   cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
   DetectorEmulator emu(cfg);
