@@ -35,6 +35,7 @@ fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.42  # F
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all cyclists
 fp_max_range_m: 70.0
-max_range_m: 70.0  # PointRCNN's point-cloud scope
+scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
+scope_half_width_m: 40.0
 fp_score_mean_excess: 0.79  # M: 1.585 raw / scale 2
 fp_on_clutter_fraction: 0.8

@@ -52,6 +52,8 @@ TEST(ClassProfiles, ClassFalsePositivesComeOnTopOfTheUnchangedCarStream) {
   DetectorConfig with = base;
   with.pedestrian_profile = detectorProfileByName("pointrcnn-pedestrian");
   with.cyclist_profile = detectorProfileByName("pointrcnn-cyclist");
+  for (DetectorProfile* p : {&*with.pedestrian_profile, &*with.cyclist_profile})
+    p->scope_half_width_m = 0.0;  // the whole fp annulus, so the count is the drawn rate
   DetectorEmulator a(base), b(with);
   int pedestrian_fps = 0, cyclist_fps = 0, frames = 300;
   for (int f = 0; f < frames; ++f) {

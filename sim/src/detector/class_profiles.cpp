@@ -13,8 +13,9 @@ DetectorProfile pointrcnnPedestrianProfile() {
   DetectorProfile p;
   p.name = "pointrcnn-pedestrian";
   p.recall_max = 0.90;             // M: recall 0.875 at 0-15 m, 0.883 unoccluded
-  p.points_at_half_recall = 35.0;
-  p.max_range_m = 70.0;  // PointRCNN's point-cloud scope, 0-70.4 m ahead (as the car detector)  // M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
+  p.points_at_half_recall = 35.0;  // M: recall 0.72 / 0.40 at 15-30 / 30-45 m (few points)
+  p.scope_half_length_m = 70.4;    // PointRCNN's point-cloud scope (as the car detector)
+  p.scope_half_width_m = 40.0;
   p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
   p.center_sigma_across_m = 0.045;  // F: no clear range trend in the three bins
   p.center_sigma_across_per_m = 0.0003;
@@ -51,9 +52,10 @@ DetectorProfile pointrcnnCyclistProfile() {
   DetectorProfile p;
   p.name = "pointrcnn-cyclist";
   p.recall_max = 0.97;             // M: recall 0.979 unoccluded, 0.959 overall
-  p.points_at_half_recall = 12.0;
-  p.max_range_m = 70.0;  // PointRCNN's point-cloud scope, 0-70.4 m ahead (as the car detector)
-  p.fp_max_range_m = 70.0;  // M: recall 0.93 at 30-45 m (larger than a pedestrian)
+  p.points_at_half_recall = 12.0;  // M: recall 0.93 at 30-45 m (larger than a pedestrian)
+  p.scope_half_length_m = 70.4;    // PointRCNN's point-cloud scope (as the car detector)
+  p.scope_half_width_m = 40.0;
+  p.fp_max_range_m = 70.0;
   p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
   p.center_sigma_across_m = 0.04;  // M: 0.043 / 0.042 / 0.051 m
   p.center_sigma_across_per_m = 0.0003;

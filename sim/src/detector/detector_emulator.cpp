@@ -134,7 +134,7 @@ std::vector<Detection> DetectorEmulator::detect(const Frame& frame, const Ground
     const double range_m = gt_box.center_m.head<2>().norm();
     const double vf = std::clamp(obj.visible_fraction, 0.0, 1.0);
     const double p_det = detectionProbability(p, obj.points_on_object, vf, range_m);
-    const bool seen = standardNormalCdf(st.detect_latent) < p_det;
+    const bool seen = standardNormalCdf(st.detect_latent) < p_det && inScope(p, gt_box.center_m);
     if (!seen || st.random_miss_off || inForcedGap(obj.id, gt.index)) continue;
 
     // Centre error in ray coordinates (docs/simulation.md): larger along the ray than across it.

@@ -21,6 +21,11 @@ double sizeScale(double size_m, double ref_m) { return std::clamp(size_m / ref_m
 
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
+bool inScope(const DetectorProfile& p, const Eigen::Vector3d& c) {
+  return (p.scope_half_length_m <= 0.0 || std::abs(c.x()) <= p.scope_half_length_m) &&
+         (p.scope_half_width_m <= 0.0 || std::abs(c.y()) <= p.scope_half_width_m);
+}
+
 double standardNormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
 std::uint64_t mixSeed(std::uint64_t x) {
@@ -63,9 +68,9 @@ double yawSigma(const DetectorProfile& p, double range_m, double visible_fractio
 }
 
 double latentScoreMean(const DetectorProfile& p, double iou_with_gt, int points_on_object) {
+  const double ref = p.score_points_ref > 0.0 ? p.score_points_ref : p.points_at_half_recall;
   const double log_ratio = std::min(
-      std::log(std::max(points_on_object, 0) + 1.0) - std::log(p.points_at_half_recall + 1.0),
-      p.score_points_saturation);
+      std::log(std::max(points_on_object, 0) + 1.0) - std::log(ref + 1.0), p.score_points_saturation);
   return p.score_offset + p.score_iou_gain * (iou_with_gt - p.score_iou_ref) +
          p.score_points_gain * log_ratio;
 }

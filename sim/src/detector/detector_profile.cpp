@@ -31,15 +31,17 @@ DetectorProfile pointrcnnProfile() {
   // Recall, sigmas and correlations: F = fitted to the `slammot fidelity` rows of PointRCNN on
   // the train-minus-val sequences (eval/kitti/seqmap.train-minus-val; eval/BENCHMARKS.md).
   p.recall_max = 1.0;  // F: recall of near cars, with the config's random_miss_rate
-  p.points_at_half_recall = 5.0;  // F: recall of occluded cars (the fewest points)
-  // PointRCNN's KITTI models see the points 0-70.4 m ahead (PC_AREA_SCOPE; its boxes end there):
-  // that scope turned into a range about the sensor, for true and false detections alike.
-  p.max_range_m = 70.0;
-  p.fp_max_range_m = 70.0;
-  p.occlusion_recall_drop = 0.1;  // F: recall by KITTI occlusion class
-  // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor.
+  p.points_at_half_recall = 3.0;  // F: recall of occluded cars (the fewest points)
+  // PointRCNN's KITTI models see the points 0-70.4 m ahead and 40 m to either side
+  // (PC_AREA_SCOPE; its boxes end there), mirrored behind the sensor for the 360-degree sweep.
+  p.scope_half_length_m = 70.4;
+  p.scope_half_width_m = 40.0;
+  p.fp_max_range_m = 70.0;  // F: false positives' range
+  p.occlusion_recall_drop = 0.0;  // the points occlusion removes carry the drop (no second one)
+  // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor, and
+  // no extra pull toward the visible faces either.
   p.occlusion_sigma_gain = 0.0;
-  p.occlusion_bias_fraction = 0.25;  // F: across-ray sigma and lag-1 of occluded parked rows
+  p.occlusion_bias_fraction = 0.0;
   p.center_sigma_across_m = 0.021;  // F: least squares over the four range bins
   p.center_sigma_across_per_m = 0.0016;
   p.center_sigma_along_m = 0.041;  // F: same fit
@@ -54,12 +56,13 @@ DetectorProfile pointrcnnProfile() {
   p.yaw_sigma_per_m = 0.0;
   p.yaw_flip_rate = 0.033;    // F
   p.yaw_error_corr = 0.17;    // F: lag-1 autocorrelation of the small yaw error
-  p.center_error_corr = 0.6;  // F: one coefficient between the along- and across-ray lag-1
-  p.score_offset = 2.0;       // F, with the gains and noise: TP raw score quantiles
+  p.center_error_corr = 0.65;  // F: one coefficient between the along- and across-ray lag-1
+  p.score_offset = 2.3;       // F, with the gains and noise: TP raw score quantiles
   p.score_iou_gain = 12.0;    // and Spearman(score, IoU)
   p.score_noise_sigma = 1.1;
-  p.score_points_gain = 1.0;        // F: few-point cars score low (the TP score p05),
-  p.score_points_saturation = 1.0;  // dense ones no higher than before
+  p.score_points_gain = 0.7;         // F: cars with fewer points than a confident detection's
+  p.score_points_ref = 30.0;         // score low (the TP score p05)
+  p.score_points_saturation = 1.0;
   p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
   p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
@@ -122,6 +125,8 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"occlusion_recall_drop", &P::occlusion_recall_drop},
       {"detection_latent_corr", &P::detection_latent_corr},
       {"max_range_m", &P::max_range_m},
+      {"scope_half_length_m", &P::scope_half_length_m},
+      {"scope_half_width_m", &P::scope_half_width_m},
       {"center_sigma_across_m", &P::center_sigma_across_m},
       {"center_sigma_across_per_m", &P::center_sigma_across_per_m},
       {"center_sigma_along_m", &P::center_sigma_along_m},
@@ -147,6 +152,7 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"score_iou_ref", &P::score_iou_ref},
       {"score_points_gain", &P::score_points_gain},
       {"score_points_saturation", &P::score_points_saturation},
+      {"score_points_ref", &P::score_points_ref},
       {"score_noise_sigma", &P::score_noise_sigma},
       {"score_noise_corr", &P::score_noise_corr},
       {"score_floor", &P::score_floor},

@@ -128,6 +128,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     }
     d.box_sensor = b;
     const double s = p.score_floor + excess(rng);
+    if (!inScope(p, b.center_m)) continue;  // after every draw: the stream stays aligned
     d.raw_score = rawScoreFromLatent(p, s);
     d.confidence = logistic(s);
     out.push_back(d);

@@ -170,6 +170,7 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     const double range_m = bs.center_m.head<2>().norm();
     --ph.frames_left;
     if (range_m < p.fp_min_range_m || range_m > p.fp_max_range_m) continue;
+    if (!inScope(p, bs.center_m)) continue;
     if (!anchorInView(ph, config, clutter, gt)) continue;
     // Below the detector's output threshold this frame: not written, as a real box there is not
     // (a clamp to the floor would pile those frames' scores onto it).

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include <Eigen/Core>
+
 #include "sim/detector/detector_profile.hpp"
 
 namespace slammot::sim {
@@ -46,6 +48,9 @@ struct OnOffMarkov {
 OnOffMarkov onOffMarkov(double off_rate, double mean_off_run_frames);
 
 double logistic(double x);
+
+/// Whether a sensor-frame centre lies inside the profile's point-cloud scope (always without one).
+bool inScope(const DetectorProfile& profile, const Eigen::Vector3d& center_sensor);
 double standardNormalCdf(double x);
 /// Splitmix64 finaliser: decorrelates per-object seeds built as seed ^ f(id).
 std::uint64_t mixSeed(std::uint64_t x);

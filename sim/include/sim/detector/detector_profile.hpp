@@ -51,6 +51,11 @@ struct DetectorProfile {
   double occlusion_recall_drop = 0.25;  ///< occ(vf) = 1 - drop (1 - visible_fraction).
   double detection_latent_corr = 0.6;   ///< Frame-to-frame correlation of the point-driven draw.
   double max_range_m = 100.0;           ///< Objects farther (horizontal range) are never detected.
+  /// The detector's point-cloud box in the sensor frame, |x| <= half length and |y| <= half width
+  /// (a KITTI model's PC_AREA_SCOPE, mirrored behind the sensor): nothing outside it is detected,
+  /// false positives included. 0: no box.
+  double scope_half_length_m = 0.0;
+  double scope_half_width_m = 0.0;
 
   // --- Centre noise, 1-sigma, in the sensor frame; sigma = base + per_m * range, times occlusion
   // gain.
@@ -84,6 +89,9 @@ struct DetectorProfile {
   double score_iou_ref = 0.8;
   double score_points_gain = 0.5;        ///< Per unit of log point ratio.
   double score_points_saturation = 2.0;  ///< Log point ratio above which evidence adds nothing.
+  /// Points the log ratio is taken against; 0: points_at_half_recall (a detector can find a car
+  /// long before it is sure of it, so the two may differ).
+  double score_points_ref = 0.0;
   double score_noise_sigma = 1.0;        ///< Logit units.
   double score_noise_corr = 0.5;         ///< AR(1) coefficient per frame of the score noise.
   double score_floor = -2.197;  ///< Output threshold of the detector, logit units (TPs clamp).
