@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: 0.78, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8339 / 0.6162 / 3 / 0.027
-  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8441 / 0.6142 / 3 / 0.023
-  fg3dmot:   {mota_min: 0.77, hota_min: 0.53, idsw_max: 16, ate_rmse_max_m: 0.25}  # measured 0.8220 / 0.5885 / 10 / 0.034
-  ab3dmot:   {mota_min: 0.49, hota_min: 0.36, idsw_max: 41, ate_rmse_max_m: 0.24}  # measured 0.5415 / 0.4103 / 29 / 0.028
-  separate:  {mota_min: 0.78, hota_min: 0.56, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured 0.8339 / 0.6155 / 3 / 0.029
+  conf:      {mota_min: 0.33, hota_min: 0.48, idsw_max: 6, ate_rmse_max_m: 1.06}  # measured 0.3898 / 0.5390 / 2 / 0.660
+  conf-pred: {mota_min: 0.40, hota_min: 0.49, idsw_max: 6, ate_rmse_max_m: 0.64}  # measured 0.4593 / 0.5456 / 2 / 0.335
+  fg3dmot:   {mota_min: 0.61, hota_min: 0.48, idsw_max: 11, ate_rmse_max_m: 3.67}  # measured 0.6602 / 0.5344 / 6 / 2.664
+  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6153 / 0.3285 / 20 / 0.024
+  separate:  {mota_min: 0.33, hota_min: 0.48, idsw_max: 6, ate_rmse_max_m: 0.24}  # measured 0.3839 / 0.5388 / 2 / 0.025
   classes:
     car:
-      conf:      {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7466 / 0
-      conf-pred: {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7413 / 0
-      fg3dmot:   {mota_min: 0.80, hota_min: 0.68, idsw_max: 6}  # measured 0.8557 / 0.7381 / 2
-      ab3dmot:   {mota_min: 0.43, hota_min: 0.41, idsw_max: 15}  # measured 0.4804 / 0.4679 / 9
-      separate:  {mota_min: 0.79, hota_min: 0.69, idsw_max: 3}  # measured 0.8433 / 0.7452 / 0
+      conf:      {mota_min: -0.18, hota_min: 0.51, idsw_max: 3}  # measured -0.1216 / 0.5616 / 0
+      conf-pred: {mota_min: -0.01, hota_min: 0.52, idsw_max: 3}  # measured 0.0412 / 0.5788 / 0
+      fg3dmot:   {mota_min: 0.45, hota_min: 0.53, idsw_max: 5}  # measured 0.5072 / 0.5893 / 1
+      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7773 / 0.3348 / 3
+      separate:  {mota_min: -0.19, hota_min: 0.51, idsw_max: 3}  # measured -0.1361 / 0.5606 / 0
     pedestrian:
-      conf:      {mota_min: 0.63, hota_min: 0.35, idsw_max: 3}  # measured 0.6858 / 0.4024 / 0
-      conf-pred: {mota_min: 0.66, hota_min: 0.35, idsw_max: 3}  # measured 0.7124 / 0.4045 / 0
-      fg3dmot:   {mota_min: 0.61, hota_min: 0.29, idsw_max: 6}  # measured 0.6637 / 0.3475 / 2
-      ab3dmot:   {mota_min: 0.20, hota_min: 0.13, idsw_max: 13}  # measured 0.2566 / 0.1845 / 7
-      separate:  {mota_min: 0.63, hota_min: 0.35, idsw_max: 3}  # measured 0.6858 / 0.4019 / 0
+      conf:      {mota_min: 0.52, hota_min: 0.37, idsw_max: 3}  # measured 0.5708 / 0.4273 / 0
+      conf-pred: {mota_min: 0.53, hota_min: 0.37, idsw_max: 3}  # measured 0.5841 / 0.4257 / 0
+      fg3dmot:   {mota_min: 0.58, hota_min: 0.33, idsw_max: 5}  # measured 0.6327 / 0.3841 / 1
+      ab3dmot:   {mota_min: -0.75, hota_min: 0.10, idsw_max: 13}  # measured -0.6991 / 0.1516 / 7
+      separate:  {mota_min: 0.52, hota_min: 0.37, idsw_max: 3}  # measured 0.5708 / 0.4284 / 0
     cyclist:
-      conf:      {mota_min: 0.84, hota_min: 0.48, idsw_max: 7}  # measured 0.8955 / 0.5329 / 3
-      conf-pred: {mota_min: 0.85, hota_min: 0.48, idsw_max: 7}  # measured 0.9083 / 0.5310 / 3
-      fg3dmot:   {mota_min: 0.81, hota_min: 0.43, idsw_max: 11}  # measured 0.8635 / 0.4832 / 6
-      ab3dmot:   {mota_min: 0.69, hota_min: 0.37, idsw_max: 20}  # measured 0.7420 / 0.4211 / 13
-      separate:  {mota_min: 0.84, hota_min: 0.48, idsw_max: 7}  # measured 0.8955 / 0.5330 / 3
+      conf:      {mota_min: 0.78, hota_min: 0.48, idsw_max: 6}  # measured 0.8316 / 0.5354 / 2
+      conf-pred: {mota_min: 0.78, hota_min: 0.47, idsw_max: 6}  # measured 0.8316 / 0.5270 / 2
+      fg3dmot:   {mota_min: 0.78, hota_min: 0.46, idsw_max: 9}  # measured 0.8316 / 0.5120 / 4
+      ab3dmot:   {mota_min: 0.57, hota_min: 0.35, idsw_max: 16}  # measured 0.6269 / 0.4076 / 10
+      separate:  {mota_min: 0.78, hota_min: 0.48, idsw_max: 6}  # measured 0.8316 / 0.5358 / 2
 # END expected

@@ -22,10 +22,10 @@ height_sigma_m: 0.076  # M: 0.087 m at height 1.76 m (scale 1.15)
 yaw_sigma_rad: 0.13  # F: flips folded
 yaw_sigma_per_m: 0.0
 yaw_flip_rate: 0.05  # F
-center_error_corr: 0.75  # F
-score_offset: 1.2  # with gain and noise: TP raw 5/50/95 % 1.4/4.7/6.6 (M)
-score_iou_gain: 4.0
-score_noise_sigma: 0.55
+center_error_corr: 0.6  # F: between the along- and across-ray lag-1
+score_offset: 0.5  # F with gain and noise: TP raw score quantiles, Spearman(score, IoU)
+score_iou_gain: 2.0  # F
+score_noise_sigma: 0.65  # F
 raw_score_kind: linear
 raw_score_scale: 2.0  # the car detector's scale
 raw_score_offset: 2.683133  # AB3DMOT get_threshold(): PointRCNN Pedestrian

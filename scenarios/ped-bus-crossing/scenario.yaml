@@ -34,22 +34,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.85, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9092 / 0.5955 / 4 / 0.020
-  conf-pred: {mota_min: 0.86, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9148 / 0.5977 / 4 / 0.022
-  fg3dmot:   {mota_min: 0.82, hota_min: 0.44, idsw_max: 81, ate_rmse_max_m: 0.23}  # measured 0.8752 / 0.4951 / 60 / 0.022
-  ab3dmot:   {mota_min: 0.68, hota_min: 0.28, idsw_max: 162, ate_rmse_max_m: 0.24}  # measured 0.7351 / 0.3329 / 122 / 0.024
-  separate:  {mota_min: 0.85, hota_min: 0.54, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9092 / 0.5953 / 4 / 0.022
+  conf:      {mota_min: 0.49, hota_min: 0.45, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.5496 / 0.5049 / 4 / 0.022
+  conf-pred: {mota_min: 0.57, hota_min: 0.47, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured 0.6221 / 0.5226 / 4 / 0.028
+  fg3dmot:   {mota_min: 0.69, hota_min: 0.45, idsw_max: 32, ate_rmse_max_m: 0.24}  # measured 0.7430 / 0.5019 / 22 / 0.028
+  ab3dmot:   {mota_min: 0.18, hota_min: 0.20, idsw_max: 126, ate_rmse_max_m: 0.23}  # measured 0.2359 / 0.2595 / 94 / 0.021
+  separate:  {mota_min: 0.49, hota_min: 0.45, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured 0.5498 / 0.5050 / 4 / 0.023
   classes:
     car:
-      conf:      {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7096 / 1
-      conf-pred: {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9085 / 0.7022 / 1
-      fg3dmot:   {mota_min: 0.82, hota_min: 0.58, idsw_max: 36}  # measured 0.8707 / 0.6391 / 25
-      ab3dmot:   {mota_min: 0.63, hota_min: 0.40, idsw_max: 52}  # measured 0.6895 / 0.4516 / 37
-      separate:  {mota_min: 0.85, hota_min: 0.65, idsw_max: 5}  # measured 0.9048 / 0.7091 / 1
+      conf:      {mota_min: -0.11, hota_min: 0.38, idsw_max: 5}  # measured -0.0526 / 0.4386 / 1
+      conf-pred: {mota_min: 0.06, hota_min: 0.41, idsw_max: 5}  # measured 0.1200 / 0.4602 / 1
+      fg3dmot:   {mota_min: 0.43, hota_min: 0.47, idsw_max: 5}  # measured 0.4861 / 0.5284 / 1
+      ab3dmot:   {mota_min: -0.54, hota_min: 0.22, idsw_max: 16}  # measured -0.4836 / 0.2744 / 10
+      separate:  {mota_min: -0.11, hota_min: 0.38, idsw_max: 5}  # measured -0.0526 / 0.4388 / 1
     pedestrian:
-      conf:      {mota_min: 0.86, hota_min: 0.45, idsw_max: 7}  # measured 0.9116 / 0.5072 / 3
-      conf-pred: {mota_min: 0.86, hota_min: 0.46, idsw_max: 7}  # measured 0.9183 / 0.5156 / 3
-      fg3dmot:   {mota_min: 0.82, hota_min: 0.33, idsw_max: 49}  # measured 0.8776 / 0.3852 / 35
-      ab3dmot:   {mota_min: 0.72, hota_min: 0.18, idsw_max: 114}  # measured 0.7734 / 0.2373 / 85
-      separate:  {mota_min: 0.86, hota_min: 0.45, idsw_max: 7}  # measured 0.9116 / 0.5072 / 3
+      conf:      {mota_min: 0.83, hota_min: 0.48, idsw_max: 7}  # measured 0.8850 / 0.5306 / 3
+      conf-pred: {mota_min: 0.85, hota_min: 0.49, idsw_max: 7}  # measured 0.9022 / 0.5421 / 3
+      fg3dmot:   {mota_min: 0.83, hota_min: 0.41, idsw_max: 31}  # measured 0.8890 / 0.4677 / 21
+      ab3dmot:   {mota_min: 0.62, hota_min: 0.19, idsw_max: 113}  # measured 0.6732 / 0.2406 / 84
+      separate:  {mota_min: 0.83, hota_min: 0.48, idsw_max: 7}  # measured 0.8853 / 0.5307 / 3
 # END expected

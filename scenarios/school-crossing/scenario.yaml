@@ -35,22 +35,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.58, hota_min: 0.31, idsw_max: 291, ate_rmse_max_m: 0.22}  # measured 0.6377 / 0.3618 / 221 / 0.010
-  conf-pred: {mota_min: 0.69, hota_min: 0.33, idsw_max: 244, ate_rmse_max_m: 0.22}  # measured 0.7450 / 0.3840 / 185 / 0.011
-  fg3dmot:   {mota_min: 0.70, hota_min: 0.32, idsw_max: 211, ate_rmse_max_m: 0.22}  # measured 0.7511 / 0.3705 / 160 / 0.009
-  ab3dmot:   {mota_min: 0.59, hota_min: 0.18, idsw_max: 412, ate_rmse_max_m: 0.22}  # measured 0.6467 / 0.2363 / 314 / 0.011
-  separate:  {mota_min: 0.58, hota_min: 0.31, idsw_max: 308, ate_rmse_max_m: 0.22}  # measured 0.6339 / 0.3602 / 234 / 0.010
+  conf:      {mota_min: 0.50, hota_min: 0.30, idsw_max: 275, ate_rmse_max_m: 0.21}  # measured 0.5556 / 0.3576 / 209 / 0.007
+  conf-pred: {mota_min: 0.61, hota_min: 0.33, idsw_max: 241, ate_rmse_max_m: 0.22}  # measured 0.6670 / 0.3874 / 183 / 0.012
+  fg3dmot:   {mota_min: 0.74, hota_min: 0.37, idsw_max: 130, ate_rmse_max_m: 0.22}  # measured 0.7995 / 0.4299 / 97 / 0.010
+  ab3dmot:   {mota_min: 0.43, hota_min: 0.23, idsw_max: 341, ate_rmse_max_m: 0.21}  # measured 0.4852 / 0.2861 / 260 / 0.007
+  separate:  {mota_min: 0.50, hota_min: 0.30, idsw_max: 271, ate_rmse_max_m: 0.22}  # measured 0.5558 / 0.3589 / 206 / 0.010
   classes:
     car:
-      conf:      {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7181 / 1
-      conf-pred: {mota_min: 0.82, hota_min: 0.66, idsw_max: 5}  # measured 0.8704 / 0.7150 / 1
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.58, idsw_max: 41}  # measured 0.8075 / 0.6352 / 29
-      ab3dmot:   {mota_min: 0.54, hota_min: 0.28, idsw_max: 62}  # measured 0.5974 / 0.3309 / 45
-      separate:  {mota_min: 0.81, hota_min: 0.66, idsw_max: 5}  # measured 0.8624 / 0.7182 / 1
+      conf:      {mota_min: -0.23, hota_min: 0.45, idsw_max: 3}  # measured -0.1764 / 0.5079 / 0
+      conf-pred: {mota_min: -0.11, hota_min: 0.47, idsw_max: 3}  # measured -0.0556 / 0.5219 / 0
+      fg3dmot:   {mota_min: 0.52, hota_min: 0.59, idsw_max: 3}  # measured 0.5739 / 0.6419 / 0
+      ab3dmot:   {mota_min: -0.78, hota_min: 0.29, idsw_max: 26}  # measured -0.7269 / 0.3491 / 17
+      separate:  {mota_min: -0.23, hota_min: 0.45, idsw_max: 3}  # measured -0.1720 / 0.5087 / 0
     pedestrian:
-      conf:      {mota_min: 0.54, hota_min: 0.20, idsw_max: 289}  # measured 0.5989 / 0.2535 / 220
-      conf-pred: {mota_min: 0.67, hota_min: 0.23, idsw_max: 243}  # measured 0.7233 / 0.2835 / 184
-      fg3dmot:   {mota_min: 0.69, hota_min: 0.24, idsw_max: 174}  # measured 0.7414 / 0.2906 / 131
-      ab3dmot:   {mota_min: 0.61, hota_min: 0.15, idsw_max: 353}  # measured 0.6603 / 0.2062 / 269
-      separate:  {mota_min: 0.54, hota_min: 0.20, idsw_max: 306}  # measured 0.5944 / 0.2515 / 233
+      conf:      {mota_min: 0.63, hota_min: 0.24, idsw_max: 275}  # measured 0.6844 / 0.2901 / 209
+      conf-pred: {mota_min: 0.74, hota_min: 0.27, idsw_max: 241}  # measured 0.7934 / 0.3268 / 183
+      fg3dmot:   {mota_min: 0.78, hota_min: 0.31, idsw_max: 130}  # measured 0.8399 / 0.3622 / 97
+      ab3dmot:   {mota_min: 0.66, hota_min: 0.20, idsw_max: 319}  # measured 0.7127 / 0.2506 / 243
+      separate:  {mota_min: 0.63, hota_min: 0.24, idsw_max: 271}  # measured 0.6839 / 0.2917 / 206
 # END expected

@@ -180,9 +180,9 @@ std::string yamlError(const std::string& yaml) {
 TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
   EXPECT_FALSE(detectorConfigFromYaml("profile: pvrcnn", "x").persistent_fp_enabled);
   EXPECT_TRUE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
-  EXPECT_FALSE(
-      detectorConfigFromYaml("profile: pointrcnn\npersistent_false_positives: {enabled: false}", "x")
-          .persistent_fp_enabled);
+  EXPECT_FALSE(detectorConfigFromYaml(
+                   "profile: pointrcnn\npersistent_false_positives: {enabled: false}", "x")
+                   .persistent_fp_enabled);
   const DetectorConfig c = detectorConfigFromYaml(
       "profile: pointrcnn\npersistent_false_positives: {enabled: true, anchor_radius_m: 2,\n"
       "  car: {short_mean_lifetime_frames: 5, long_lifetime_fraction: 0.5, birth_rate_per_frame: "

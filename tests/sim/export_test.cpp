@@ -65,7 +65,8 @@ TEST(KittiExport, RoundTripThroughTheProjectReaders) {
     EXPECT_EQ(scan.xyz_m, f.frame.points.xyz_m);
     for (const GroundTruthObject& o : f.gt.objects) {
       auto it = by_key.find({k, o.id});
-      const double range_m = transformBox(f.gt.T_world_ego.inverse(), o.box_world).center_m.head<2>().norm();
+      const double range_m =
+          transformBox(f.gt.T_world_ego.inverse(), o.box_world).center_m.head<2>().norm();
       const bool scored = o.points_on_object >= 5 && range_m <= 80.0;  // smoke's evaluation block
       ASSERT_EQ(it != by_key.end(), scored) << o.name << " frame " << k;
       if (it == by_key.end()) continue;

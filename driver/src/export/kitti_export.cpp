@@ -166,7 +166,8 @@ void addLabel(SequenceBuffers& b, const GroundTruthObject& o, const Eigen::Isome
               const eval::KittiCalib& calib, int k, const EvalSettings& eval) {
   if (o.points_on_object <= 0) return;
   const eval::KittiTrackingRow row = kittiLabelRow(o, T_world_velo, calib, k);
-  const double range_m = transformBox(T_world_velo.inverse(), o.box_world).center_m.head<2>().norm();
+  const double range_m =
+      transformBox(T_world_velo.inverse(), o.box_world).center_m.head<2>().norm();
   if (!o.ignored && o.points_on_object >= eval.min_points_on_object && range_m <= eval.max_range_m)
     b.labels.push_back(row);
   else if (row.truncated < 2)

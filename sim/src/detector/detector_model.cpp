@@ -69,8 +69,9 @@ double yawSigma(const DetectorProfile& p, double range_m, double visible_fractio
 
 double latentScoreMean(const DetectorProfile& p, double iou_with_gt, int points_on_object) {
   const double ref = p.score_points_ref > 0.0 ? p.score_points_ref : p.points_at_half_recall;
-  const double log_ratio = std::min(
-      std::log(std::max(points_on_object, 0) + 1.0) - std::log(ref + 1.0), p.score_points_saturation);
+  const double log_ratio =
+      std::min(std::log(std::max(points_on_object, 0) + 1.0) - std::log(ref + 1.0),
+               p.score_points_saturation);
   return p.score_offset + p.score_iou_gain * (iou_with_gt - p.score_iou_ref) +
          p.score_points_gain * log_ratio;
 }

@@ -30,13 +30,13 @@ DetectorProfile pointrcnnProfile() {
   p.name = "pointrcnn";
   // Recall, sigmas and correlations: F = fitted to the `slammot fidelity` rows of PointRCNN on
   // the train-minus-val sequences (eval/kitti/seqmap.train-minus-val; eval/BENCHMARKS.md).
-  p.recall_max = 1.0;  // F: recall of near cars, with the config's random_miss_rate
+  p.recall_max = 1.0;             // F: recall of near cars, with the config's random_miss_rate
   p.points_at_half_recall = 3.0;  // F: recall of occluded cars (the fewest points)
   // PointRCNN's KITTI models see the points 0-70.4 m ahead and 40 m to either side
   // (PC_AREA_SCOPE; its boxes end there), mirrored behind the sensor for the 360-degree sweep.
   p.scope_half_length_m = 70.4;
   p.scope_half_width_m = 40.0;
-  p.fp_max_range_m = 70.0;  // F: false positives' range
+  p.fp_max_range_m = 70.0;        // F: false positives' range
   p.occlusion_recall_drop = 0.0;  // the points occlusion removes carry the drop (no second one)
   // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor, and
   // no extra pull toward the visible faces either.
@@ -54,19 +54,19 @@ DetectorProfile pointrcnnProfile() {
   p.height_sigma_m = 0.071;  // F
   p.yaw_sigma_rad = 0.024;   // F: flips folded
   p.yaw_sigma_per_m = 0.0;
-  p.yaw_flip_rate = 0.033;    // F
-  p.yaw_error_corr = 0.17;    // F: lag-1 autocorrelation of the small yaw error
+  p.yaw_flip_rate = 0.033;     // F
+  p.yaw_error_corr = 0.17;     // F: lag-1 autocorrelation of the small yaw error
   p.center_error_corr = 0.65;  // F: one coefficient between the along- and across-ray lag-1
-  p.score_offset = 2.3;       // F, with the gains and noise: TP raw score quantiles
-  p.score_iou_gain = 12.0;    // and Spearman(score, IoU)
+  p.score_offset = 2.3;        // F, with the gains and noise: TP raw score quantiles
+  p.score_iou_gain = 12.0;     // and Spearman(score, IoU)
   p.score_noise_sigma = 1.1;
-  p.score_points_gain = 0.7;         // F: cars with fewer points than a confident detection's
-  p.score_points_ref = 30.0;         // score low (the TP score p05)
+  p.score_points_gain = 0.7;  // F: cars with fewer points than a confident detection's
+  p.score_points_ref = 30.0;  // score low (the TP score p05)
   p.score_points_saturation = 1.0;
-  p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
+  p.score_floor = -2.045;  // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
-  p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
-  p.raw_score_offset = 3.240738;   // AB3DMOT operating point
+  p.raw_score_scale = 2.0;        // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
+  p.raw_score_offset = 3.240738;  // AB3DMOT operating point
   // False positives in the camera's view, drawn over the sweep at x 360 / 80 (the phantoms' birth
   // rates below too, measured in the same view). PointRCNN's false positives recur on the same
   // clutter, so the profile has the persistent phantoms on, and the i.i.d. rate is the single-frame

@@ -23,11 +23,11 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
 /// A box there matches no ground truth.
 void placeBesideParked(const Box3& parked, double u_side, double u_gap, Box3& box);
 
-/// Poisson(sweepRate(p, p.fp_rate_per_frame)) boxes of class `cls` and its size, with low scores, a share
-/// `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the wall) or
-/// the next slot of a parked row; the rest anywhere in the fp range annulus. `boxes_sensor`
-/// holds the sensor-frame box of each gt object (index-aligned with gt.objects); `config` gives
-/// the fallback ground height.
+/// Poisson(sweepRate(p, p.fp_rate_per_frame)) boxes of class `cls` and its size, with low scores, a
+/// share `fp_on_clutter_fraction` of them on clutter: building/obstacle returns (straddling the
+/// wall) or the next slot of a parked row; the rest anywhere in the fp range annulus.
+/// `boxes_sensor` holds the sensor-frame box of each gt object (index-aligned with gt.objects);
+/// `config` gives the fallback ground height.
 std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const DetectorProfile& p,
                                           ObjectClass cls, const Frame& frame,
                                           const GroundTruthFrame& gt,

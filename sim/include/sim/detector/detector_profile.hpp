@@ -92,15 +92,15 @@ struct DetectorProfile {
   /// Points the log ratio is taken against; 0: points_at_half_recall (a detector can find a car
   /// long before it is sure of it, so the two may differ).
   double score_points_ref = 0.0;
-  double score_noise_sigma = 1.0;        ///< Logit units.
-  double score_noise_corr = 0.5;         ///< AR(1) coefficient per frame of the score noise.
-  double score_floor = -2.197;  ///< Output threshold of the detector, logit units (TPs clamp).
+  double score_noise_sigma = 1.0;  ///< Logit units.
+  double score_noise_corr = 0.5;   ///< AR(1) coefficient per frame of the score noise.
+  double score_floor = -2.197;     ///< Output threshold of the detector, logit units (TPs clamp).
   RawScoreKind raw_score_kind = RawScoreKind::kSigmoid;
   double raw_score_scale = 1.0;
   double raw_score_offset = 0.0;
 
   // --- False positives and duplicates.
-  double fp_rate_per_frame = 1.5;       ///< Poisson mean of false positives per frame.
+  double fp_rate_per_frame = 1.5;  ///< Poisson mean of false positives per frame.
   /// Horizontal field of view [deg] fp_rate_per_frame and the phantoms' birth rates are counted
   /// in: a real detector measured in a camera's view fires on clutter all around once it sees
   /// 360 degrees, so the emulator draws rate x 360 / fov per sweep.
