@@ -18,7 +18,8 @@ scene:
 # detectors (profiles measured on KITTI val, eval/BENCHMARKS.md), with the persistent phantoms of
 # each class on and the i.i.d. clutter cut to the singletons left once chains of two or more frames
 # are phantoms (chain births minus multi-frame chain births per frame, `scripts/kitti-detector-stats`,
-# train-minus-val: car 1.38, pedestrian 0.75, cyclist 0.31; docs/detector-false-positives.md).
+# train-minus-val: car 1.38, pedestrian 0.75, cyclist 0.31, in the camera view; the profiles draw them
+# x 360 / 80 per sweep; docs/detector-false-positives.md).
 detector:
   profile: pointrcnn
   fp_rate_per_frame: 1.38
