@@ -1,5 +1,5 @@
 // scripts/kitti-detector-error-stats on the shared KITTI data: the per-class profiles
-// (pointrcnn-pedestrian, pointrcnn-cyclist) hold the figures it measures on the val split.
+// (pointrcnn-pedestrian, pointrcnn-cyclist) hold the score figures it measures on the val split.
 
 #include <cstdlib>
 #include <filesystem>
@@ -40,8 +40,8 @@ TEST(KittiDetectorErrorStats, ClassProfilesHoldTheValFigures) {
         {"Cyclist", "pointrcnn-cyclist"}}) {
     const YAML::Node s = errorStats(cls);
     const DetectorProfile p = detectorProfileByName(name);
-    EXPECT_NEAR(p.yaw_flip_rate, s["yaw_flip_rate"].as<double>(), 0.001) << name;
-    EXPECT_NEAR(p.fp_rate_per_frame, s["fp_per_frame"].as<double>(), 0.01) << name;
+    // The flip and false-positive rates are fitted to `slammot fidelity`'s rows on the
+    // train-minus-val split since (tests/fidelity/pointrcnn_rows_test.cpp checks them on val).
     // Raw scores are raw_score_scale * s + raw_score_offset: the floor and the FP excess.
     EXPECT_NEAR(rawScoreFromLatent(p, p.score_floor), s["fp_score_min"].as<double>(), 0.01) << name;
     EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, s["fp_score_mean_excess"].as<double>(),

@@ -23,10 +23,10 @@ namespace fs = std::filesystem;
 
 // Pedestrian rows that still fail on the short VRU runs, and why (eval/BENCHMARKS.md):
 const std::set<std::string> kPedestrianRowsKnownToFail = {
-    "recall_occluded_2",      // the scenarios' occluded pedestrians are far, with few points
-    "fp_chain_length_p99",    // val's pedestrian phantoms outlive train-minus-val's (the fit)
-    "iou_median",             // the scenarios' pedestrians are smaller boxes than KITTI's
-    "sigma_along_45_90",      // a handful of far pedestrians; real side from one sequence
+    "recall_occluded_2",    // the scenarios' occluded pedestrians are far, with few points
+    "fp_chain_length_p99",  // val's pedestrian phantoms outlive train-minus-val's (the fit)
+    "iou_median",           // the scenarios' pedestrians are smaller boxes than KITTI's
+    "sigma_along_45_90",    // a handful of far pedestrians; real side from one sequence
 };
 
 nlohmann::json runFidelity(const std::string& name, const std::vector<std::string>& scenarios,
@@ -66,7 +66,8 @@ std::set<std::string> failingRows(const nlohmann::json& c, std::string* what) {
 
 TEST(PointrcnnFidelity, EveryCarRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
-  const nlohmann::json car = classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car"), "Car");
+  const nlohmann::json car =
+      classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car"), "Car");
   EXPECT_GE(car.at("rows_judged").get<int>(), 30);
   std::string what;
   EXPECT_TRUE(failingRows(car, &what).empty()) << what;
@@ -74,9 +75,8 @@ TEST(PointrcnnFidelity, EveryCarRowPasses) {
 
 TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPassesButTheKnownOnes) {
   SLAMMOT_REQUIRE_KITTI();
-  const nlohmann::json doc =
-      runFidelity("vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"},
-                  "Pedestrian,Cyclist");
+  const nlohmann::json doc = runFidelity(
+      "vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"}, "Pedestrian,Cyclist");
   const nlohmann::json& cyclist = classOf(doc, "Cyclist");
   EXPECT_GE(cyclist.at("rows_judged").get<int>(), 25);
   std::string what;
