@@ -29,11 +29,12 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 }
 
 // Golden hashes of the emulator's output on this scene, recorded with the code before the
-// persistent component existed (commit 5c93d77): disabled must keep every bit.
+// persistent component existed (commit 5c93d77): disabled must keep every bit. The pointrcnn
+// value was recorded again (phantoms off) when its profile was refitted to the fidelity rows.
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(pointrcnn, 0x11b41e526a79d4f0ULL);  // c_det = sigmoid(raw) since session 7
+  EXPECT_EQ(pointrcnn, 0x50371a07a84220f1ULL);  // refitted profile, c_det = sigmoid(raw) (session 7)
   EXPECT_EQ(pvrcnn, 0xc6b7a4fd74bbe589ULL);
 }
 
@@ -92,8 +93,10 @@ std::map<int, std::vector<int>> phantomFrames(
 TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
   DetectorConfig cfg = ghostConfig(17);
   cfg.profile.fp_rate_per_frame = 0.0;
+  cfg.profile.fp_rate_fov_deg = 360.0;  // births counted per sweep
   // Lifetime 2 + Geometric: mean 1 extra frame (p = 1/2), or 8 (p = 1/9) for a quarter of them.
-  cfg.profile.persistent_fp.car = {0.2, 2.0, 3.0, 0.1, 1.0, 0.3, 0.25, 10.0};
+  // No score noise: a frame whose score dips below the output floor is not written (a hole).
+  cfg.profile.persistent_fp.car = {0.2, 2.0, 3.0, 0.1, 1.0, 0.0, 0.25, 10.0};
   cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
   cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
   DetectorEmulator emu(cfg);
@@ -175,7 +178,11 @@ std::string yamlError(const std::string& yaml) {
 }
 
 TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
-  EXPECT_FALSE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
+  EXPECT_FALSE(detectorConfigFromYaml("profile: pvrcnn", "x").persistent_fp_enabled);
+  EXPECT_TRUE(detectorConfigFromYaml("profile: pointrcnn", "x").persistent_fp_enabled);
+  EXPECT_FALSE(detectorConfigFromYaml(
+                   "profile: pointrcnn\npersistent_false_positives: {enabled: false}", "x")
+                   .persistent_fp_enabled);
   const DetectorConfig c = detectorConfigFromYaml(
       "profile: pointrcnn\npersistent_false_positives: {enabled: true, anchor_radius_m: 2,\n"
       "  car: {short_mean_lifetime_frames: 5, long_lifetime_fraction: 0.5, birth_rate_per_frame: "

@@ -163,6 +163,7 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
 
   // The profile first, so that shortcuts and overrides apply on top of it whatever the key order.
   if (const YAML::Node prof = root["profile"]) cfg.profile = profileOf(prof, where, "profile");
+  cfg.persistent_fp_enabled = cfg.profile.persistent_fp.enabled;
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
@@ -202,6 +203,13 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
     }
   }
   if (cfg.profile.fp_rate_per_frame < 0.0) fail(where, "fp_rate_per_frame", "must be >= 0");
+  const auto checkFov = [&](const DetectorProfile& p, const std::string& key) {
+    if (!(p.fp_rate_fov_deg > 0.0 && p.fp_rate_fov_deg <= 360.0))
+      fail(where, key + ".fp_rate_fov_deg", "must be in (0, 360]");
+  };
+  checkFov(cfg.profile, "profile");
+  if (cfg.pedestrian_profile) checkFov(*cfg.pedestrian_profile, "pedestrian_profile");
+  if (cfg.cyclist_profile) checkFov(*cfg.cyclist_profile, "cyclist_profile");
   if (const YAML::Node pfp = root["persistent_false_positives"])
     detail::applyPersistentFpYaml(pfp, cfg, where);
   return cfg;

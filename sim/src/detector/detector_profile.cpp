@@ -28,30 +28,53 @@ DetectorProfile pvrcnnProfile() { return DetectorProfile{}; }
 DetectorProfile pointrcnnProfile() {
   DetectorProfile p;
   p.name = "pointrcnn";
-  p.recall_max = 0.95;
-  p.points_at_half_recall = 8.0;
-  p.center_sigma_across_m = 0.055;  // M: fit of the across-ray sigmas above
-  p.center_sigma_across_per_m = 0.0011;
-  p.center_sigma_along_m = 0.04;  // M: fit of the along-ray sigmas above
-  p.center_sigma_along_per_m = 0.0042;
+  // Recall, sigmas and correlations: F = fitted to the `slammot fidelity` rows of PointRCNN on
+  // the train-minus-val sequences (eval/kitti/seqmap.train-minus-val; eval/BENCHMARKS.md).
+  p.recall_max = 1.0;             // F: recall of near cars, with the config's random_miss_rate
+  p.points_at_half_recall = 3.0;  // F: recall of occluded cars (the fewest points)
+  // PointRCNN's KITTI models see the points 0-70.4 m ahead and 40 m to either side
+  // (PC_AREA_SCOPE; its boxes end there), mirrored behind the sensor for the 360-degree sweep.
+  p.scope_half_length_m = 70.4;
+  p.scope_half_width_m = 40.0;
+  p.fp_max_range_m = 70.0;        // F: false positives' range
+  p.occlusion_recall_drop = 0.0;  // the points occlusion removes carry the drop (no second one)
+  // The sigmas are fitted over all cars, occluded ones included: no second occlusion factor, and
+  // no extra pull toward the visible faces either.
+  p.occlusion_sigma_gain = 0.0;
+  p.occlusion_bias_fraction = 0.0;
+  p.center_sigma_across_m = 0.021;  // F: least squares over the four range bins
+  p.center_sigma_across_per_m = 0.0016;
+  p.center_sigma_along_m = 0.041;  // F: same fit
+  p.center_sigma_along_per_m = 0.0026;
   p.center_sigma_z_m = 0.055;  // M: 0.064 .. 0.113 m
   p.center_sigma_z_per_m = 0.001;
-  p.length_sigma_m = 0.19;  // M: 0.22 .. 0.38 m
-  p.length_sigma_per_m = 0.003;
-  p.width_sigma_m = 0.10;    // M: 0.10 m at every range
-  p.height_sigma_m = 0.075;  // M: 0.073 .. 0.114 m
-  p.yaw_sigma_rad = 0.015;   // M: 0.021 .. 0.054 rad
-  p.yaw_sigma_per_m = 0.0007;
-  p.yaw_flip_rate = 0.018;    // M
-  p.center_error_corr = 0.7;  // M
-  p.score_offset = 2.7;       // with gain and noise: TP raw 5/50/95 % 2.4/8.5/13.3 and
-  p.score_iou_gain = 8.0;     // Spearman 0.61 on the synthetic stream (M: 2.4/8.9/13.3,
-  p.score_noise_sigma = 1.1;  // 0.63)
-  p.score_floor = -2.045;     // M: raw floor -0.85 = 2 s + 3.24
+  p.length_sigma_m = 0.228;  // F: no range trend fitted (one marginal row)
+  p.length_sigma_per_m = 0.0;
+  p.width_sigma_m = 0.070;   // F
+  p.height_sigma_m = 0.071;  // F
+  p.yaw_sigma_rad = 0.024;   // F: flips folded
+  p.yaw_sigma_per_m = 0.0;
+  p.yaw_flip_rate = 0.033;     // F
+  p.yaw_error_corr = 0.17;     // F: lag-1 autocorrelation of the small yaw error
+  p.center_error_corr = 0.65;  // F: one coefficient between the along- and across-ray lag-1
+  p.score_offset = 2.3;        // F, with the gains and noise: TP raw score quantiles
+  p.score_iou_gain = 12.0;     // and Spearman(score, IoU)
+  p.score_noise_sigma = 1.1;
+  p.score_points_gain = 0.7;  // F: cars with fewer points than a confident detection's
+  p.score_points_ref = 30.0;  // score low (the TP score p05)
+  p.score_points_saturation = 1.0;
+  p.score_floor = -2.045;  // M: raw floor -0.85 = 2 s + 3.24
   p.raw_score_kind = RawScoreKind::kLinear;
-  p.raw_score_scale = 2.0;         // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
-  p.raw_score_offset = 3.240738;   // AB3DMOT operating point
-  p.fp_rate_per_frame = 2.8;       // M (camera field of view only)
+  p.raw_score_scale = 2.0;        // M: spreads TPs to the measured 2.4 .. 13.3 (5-95 %)
+  p.raw_score_offset = 3.240738;  // AB3DMOT operating point
+  // False positives in the camera's view, drawn over the sweep at x 360 / 80 (the phantoms' birth
+  // rates below too, measured in the same view). PointRCNN's false positives recur on the same
+  // clutter, so the profile has the persistent phantoms on, and the i.i.d. rate is the single-frame
+  // chains only (docs/detector-false-positives.md): with the phantoms off, set 2.54 (F: every
+  // false positive in view) to keep the total.
+  p.fp_rate_per_frame = 1.38;
+  p.fp_rate_fov_deg = 80.0;
+  p.persistent_fp.enabled = true;
   p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
   // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",
@@ -102,6 +125,8 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"occlusion_recall_drop", &P::occlusion_recall_drop},
       {"detection_latent_corr", &P::detection_latent_corr},
       {"max_range_m", &P::max_range_m},
+      {"scope_half_length_m", &P::scope_half_length_m},
+      {"scope_half_width_m", &P::scope_half_width_m},
       {"center_sigma_across_m", &P::center_sigma_across_m},
       {"center_sigma_across_per_m", &P::center_sigma_across_per_m},
       {"center_sigma_along_m", &P::center_sigma_along_m},
@@ -127,12 +152,14 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"score_iou_ref", &P::score_iou_ref},
       {"score_points_gain", &P::score_points_gain},
       {"score_points_saturation", &P::score_points_saturation},
+      {"score_points_ref", &P::score_points_ref},
       {"score_noise_sigma", &P::score_noise_sigma},
       {"score_noise_corr", &P::score_noise_corr},
       {"score_floor", &P::score_floor},
       {"raw_score_scale", &P::raw_score_scale},
       {"raw_score_offset", &P::raw_score_offset},
       {"fp_rate_per_frame", &P::fp_rate_per_frame},
+      {"fp_rate_fov_deg", &P::fp_rate_fov_deg},
       {"fp_on_clutter_fraction", &P::fp_on_clutter_fraction},
       {"fp_score_mean_excess", &P::fp_score_mean_excess},
       {"fp_min_range_m", &P::fp_min_range_m},

@@ -35,6 +35,9 @@ struct PersistentFpParams {
   PersistentFpClass cyclist{0.07, 2.0, 2.4, 0.07, 0.72, 0.29, 0.2, 5.5};
   double anchor_radius_m = 1.5;  ///< A wall anchor is in view while this close to its return ...
   int anchor_min_points = 3;  ///< ... lie at least this many wall returns (parked: points on it).
+  /// What DetectorConfig::persistent_fp_enabled starts at for a config of this profile (a
+  /// scenario's `persistent_false_positives: {enabled: ...}` decides over it).
+  bool enabled = false;
 };
 
 struct DetectorProfile {
@@ -48,6 +51,11 @@ struct DetectorProfile {
   double occlusion_recall_drop = 0.25;  ///< occ(vf) = 1 - drop (1 - visible_fraction).
   double detection_latent_corr = 0.6;   ///< Frame-to-frame correlation of the point-driven draw.
   double max_range_m = 100.0;           ///< Objects farther (horizontal range) are never detected.
+  /// The detector's point-cloud box in the sensor frame, |x| <= half length and |y| <= half width
+  /// (a KITTI model's PC_AREA_SCOPE, mirrored behind the sensor): nothing outside it is detected,
+  /// false positives included. 0: no box.
+  double scope_half_length_m = 0.0;
+  double scope_half_width_m = 0.0;
 
   // --- Centre noise, 1-sigma, in the sensor frame; sigma = base + per_m * range, times occlusion
   // gain.
@@ -81,15 +89,22 @@ struct DetectorProfile {
   double score_iou_ref = 0.8;
   double score_points_gain = 0.5;        ///< Per unit of log point ratio.
   double score_points_saturation = 2.0;  ///< Log point ratio above which evidence adds nothing.
-  double score_noise_sigma = 1.0;        ///< Logit units.
-  double score_noise_corr = 0.5;         ///< AR(1) coefficient per frame of the score noise.
-  double score_floor = -2.197;  ///< Output threshold of the detector, logit units (TPs clamp).
+  /// Points the log ratio is taken against; 0: points_at_half_recall (a detector can find a car
+  /// long before it is sure of it, so the two may differ).
+  double score_points_ref = 0.0;
+  double score_noise_sigma = 1.0;  ///< Logit units.
+  double score_noise_corr = 0.5;   ///< AR(1) coefficient per frame of the score noise.
+  double score_floor = -2.197;     ///< Output threshold of the detector, logit units (TPs clamp).
   RawScoreKind raw_score_kind = RawScoreKind::kSigmoid;
   double raw_score_scale = 1.0;
   double raw_score_offset = 0.0;
 
   // --- False positives and duplicates.
-  double fp_rate_per_frame = 1.5;       ///< Poisson mean of false positives per frame.
+  double fp_rate_per_frame = 1.5;  ///< Poisson mean of false positives per frame.
+  /// Horizontal field of view [deg] fp_rate_per_frame and the phantoms' birth rates are counted
+  /// in: a real detector measured in a camera's view fires on clutter all around once it sees
+  /// 360 degrees, so the emulator draws rate x 360 / fov per sweep.
+  double fp_rate_fov_deg = 360.0;
   double fp_on_clutter_fraction = 0.8;  ///< Share placed on buildings/obstacles/parked rows.
   double fp_score_mean_excess = 0.9;    ///< FP s = score_floor + Exponential(mean), logit units.
   double fp_min_range_m = 3.0;
@@ -98,7 +113,7 @@ struct DetectorProfile {
   double duplicate_score_drop = 2.0;  ///< Logit units below the original's score.
   double duplicate_sigma_m = 0.4;     ///< Extra centre offset of the duplicate.
 
-  // --- Persistent false positives (off unless DetectorConfig::persistent_fp_enabled).
+  // --- Persistent false positives (used while DetectorConfig::persistent_fp_enabled).
   PersistentFpParams persistent_fp;
 };
 
