@@ -27,7 +27,9 @@ detector:
   pedestrian_profile: {base: pointrcnn-pedestrian, fp_rate_per_frame: 0.75}
   cyclist_profile: {base: pointrcnn-cyclist, fp_rate_per_frame: 0.31}
   persistent_false_positives: {enabled: true}
-tracker: {beta: 20, report_min_mean_confidence: 0}
+# The tracker runs with its own defaults, as on the KITTI replay (beta 80, report rule 0.7): the
+# emulator hands it c_det = sigmoid(raw) for PointRCNN's logits, the confidence the replay gives
+# the same raw score (docs/simulation.md, "Scores"), so nothing is re-tuned for the bench.
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)

@@ -14,14 +14,9 @@ scene:
   buildings:
     polygons: {file: roundabout.poly.xml, type: building}
 detector: {profile: pointrcnn}
-# beta of Sigma_j = Gamma (1 - c_det) beta: the paper's 80 suits its detector on KITTI, and beta
-# "can vary depending on the detector and the dataset" (Sec. III-D); the emulator's confidences
-# (median 0.93 on true positives) want 20 (scenarios/studies/beta.yaml, eval/BENCHMARKS.md).
-# report_min_mean_confidence 0: the emulator gives true but occluded parked cars mean c_det
-# below 0.7, which PointRCNN's true tracks on KITTI never have (eval/BENCHMARKS.md, session 4):
-# with the KITTI rule parked-street conf MOTA (150 frames) falls 0.83 -> 0.72. A bench-fidelity gap, not a
-# tracker setting to tune; until the emulator's scores follow PointRCNN's, the rule stays off here.
-tracker: {beta: 20, report_min_mean_confidence: 0}
+# The tracker runs with its own defaults, as on the KITTI replay (beta 80, report rule 0.7): the
+# emulator hands it c_det = sigmoid(raw) for PointRCNN's logits, the confidence the replay gives
+# the same raw score (docs/simulation.md, "Scores"), so nothing is re-tuned for the bench.
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
