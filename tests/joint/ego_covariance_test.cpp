@@ -63,10 +63,13 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
                                      jc.prior_sigma_rotation_rad),
           nullptr, poses[0]->data());
     } else {
-      const Matrix6d S = poseSqrtInformation(
-          f.odometry.covariance_prevkf_kf, jc.min_odometry_sigma_translation_m,
-          jc.min_odometry_sigma_rotation_rad, jc.fallback_odometry_sigma_translation_m,
-          jc.fallback_odometry_sigma_rotation_rad);
+      Matrix6d floored = f.odometry.covariance_prevkf_kf;  // the window's per-axis floors
+      floored(3, 3) += jc.min_odometry_sigma_roll_pitch_rad * jc.min_odometry_sigma_roll_pitch_rad;
+      floored(4, 4) += jc.min_odometry_sigma_roll_pitch_rad * jc.min_odometry_sigma_roll_pitch_rad;
+      floored(5, 5) += jc.min_odometry_sigma_yaw_rad * jc.min_odometry_sigma_yaw_rad;
+      const Matrix6d S = poseSqrtInformation(floored, jc.min_odometry_sigma_translation_m, 0.0,
+                                             jc.fallback_odometry_sigma_translation_m,
+                                             jc.fallback_odometry_sigma_rotation_rad);
       problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr,
                                poses[k - 1]->data(), poses[k]->data());
     }

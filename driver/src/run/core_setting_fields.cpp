@@ -153,7 +153,8 @@ const Table<JointConfig>& jointFields() {
                           SLAMMOT_FIELD(S, prior_sigma_translation_m),
                           SLAMMOT_FIELD(S, prior_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, min_odometry_sigma_translation_m),
-                          SLAMMOT_FIELD(S, min_odometry_sigma_rotation_rad),
+                          SLAMMOT_FIELD(S, min_odometry_sigma_yaw_rad),
+                          SLAMMOT_FIELD(S, min_odometry_sigma_roll_pitch_rad),
                           SLAMMOT_FIELD(S, fallback_odometry_sigma_translation_m),
                           SLAMMOT_FIELD(S, fallback_odometry_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, solver_max_iterations),
@@ -161,6 +162,7 @@ const Table<JointConfig>& jointFields() {
                           SLAMMOT_FIELD(S, max_ego_correction_rad),
                           SLAMMOT_FIELD(S, max_cost_increase_ratio),
                           SLAMMOT_FIELD(S, covariance_every_n_keyframes),
+                          SLAMMOT_FIELD(S, propagate_anchor_covariance),
                           SLAMMOT_FIELD(S, keep_history_for_batch),
                           SLAMMOT_FIELD(S, batch_max_iterations)};
   return t;

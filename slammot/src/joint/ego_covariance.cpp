@@ -1,5 +1,6 @@
 #include "slammot/joint/ego_covariance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -41,36 +42,47 @@ std::vector<double*> activeBlocks(ceres::Problem& problem) {
 }  // namespace
 
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block) {
-  if (!problem.HasParameterBlock(ego_block) || problem.IsParameterBlockConstant(ego_block))
-    return std::nullopt;
+  return egoBlockCovariances(problem, {ego_block}).front();
+}
+
+std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem,
+                                                         const std::vector<const double*>& blocks) {
+  std::vector<std::optional<Matrix6d>> out(blocks.size());
   // P = [(J^T J)^-1]_ego with J the tangent-space Jacobian at the solution. ceres::Covariance
   // computes the same but orders its columns by parameter-block address, which made the NEES
   // change in its last bits between identical runs; here the columns keep the problem's order.
   ceres::Problem::EvaluateOptions options;
-  int ego_column = -1, columns = 0;
+  std::vector<int> column(blocks.size(), -1);
+  int columns = 0;
   for (double* block : activeBlocks(problem)) {
-    if (block == ego_block) ego_column = columns;
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+      if (block == blocks[k]) column[k] = columns;
     options.parameter_blocks.push_back(block);
     columns += problem.ParameterBlockTangentSize(block);
   }
+  const int wanted =
+      static_cast<int>(std::count_if(column.begin(), column.end(), [](int c) { return c >= 0; }));
   ceres::CRSMatrix crs;
-  if (ego_column < 0 || !problem.Evaluate(options, nullptr, nullptr, nullptr, &crs))
-    return std::nullopt;
+  if (wanted == 0 || !problem.Evaluate(options, nullptr, nullptr, nullptr, &crs)) return out;
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> J(
       crs.num_rows, crs.num_cols, static_cast<Eigen::Index>(crs.values.size()), crs.rows.data(),
       crs.cols.data(), crs.values.data());
   const Eigen::SparseMatrix<double> H = (J.transpose() * J).pruned();
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
-  if (ldlt.info() != Eigen::Success) return std::nullopt;
+  if (ldlt.info() != Eigen::Success) return out;
   const Eigen::VectorXd D = ldlt.vectorD();
   // Rank deficient where ceres' QR would say so (its min_reciprocal_condition_number, 1e-14).
-  if (D.minCoeff() <= 1e-14 * D.maxCoeff()) return std::nullopt;
-  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(columns, 6);
-  E.block<6, 6>(ego_column, 0).setIdentity();
+  if (D.minCoeff() <= 1e-14 * D.maxCoeff()) return out;
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(columns, 6 * static_cast<Eigen::Index>(blocks.size()));
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+    if (column[k] >= 0) E.block<6, 6>(column[k], 6 * static_cast<Eigen::Index>(k)).setIdentity();
   const Eigen::MatrixXd X = ldlt.solve(E);
-  const Matrix6d P = X.block<6, 6>(ego_column, 0);
-  if (!P.allFinite()) return std::nullopt;
-  return Matrix6d(0.5 * (P + P.transpose()));
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    if (column[k] < 0) continue;
+    const Matrix6d P = X.block<6, 6>(column[k], 6 * static_cast<Eigen::Index>(k));
+    if (P.allFinite()) out[k] = Matrix6d(0.5 * (P + P.transpose()));
+  }
+  return out;
 }
 
 double egoNees(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_true,

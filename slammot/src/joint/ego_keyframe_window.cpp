@@ -17,9 +17,16 @@ EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframe
     : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
 
 Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
-  return poseSqrtInformation(
-      covariance, config_.min_odometry_sigma_translation_m, config_.min_odometry_sigma_rotation_rad,
-      config_.fallback_odometry_sigma_translation_m, config_.fallback_odometry_sigma_rotation_rad);
+  // Rotation floors per axis (the factor's error is in the keyframe's frame: x, y, z axes).
+  Matrix6d floored = covariance;
+  const double rp2 =
+      config_.min_odometry_sigma_roll_pitch_rad * config_.min_odometry_sigma_roll_pitch_rad;
+  floored(3, 3) += rp2;
+  floored(4, 4) += rp2;
+  floored(5, 5) += config_.min_odometry_sigma_yaw_rad * config_.min_odometry_sigma_yaw_rad;
+  return poseSqrtInformation(floored, config_.min_odometry_sigma_translation_m, 0.0,
+                             config_.fallback_odometry_sigma_translation_m,
+                             config_.fallback_odometry_sigma_rotation_rad);
 }
 
 Matrix6d EgoKeyframeWindow::fallbackSqrtInformation() const {
@@ -128,6 +135,23 @@ double* EgoKeyframeWindow::heldCopy(const double* block) {
   return nullptr;
 }
 
+Matrix6d EgoKeyframeWindow::marginalCovariance(const double* block,
+                                               const Matrix6d& conditional) const {
+  if (!frontHeld() || !keyframes_.front().covariance) return conditional;
+  const EgoKeyframe& anchor = keyframes_.front();
+  const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(block) -
+                            Eigen::Map<const Eigen::Vector3d>(anchor.pose.data());
+  Matrix6d A = Matrix6d::Identity();
+  A.topRightCorner<3, 3>() << 0.0, d.z(), -d.y(), -d.z(), 0.0, d.x(), d.y(), -d.x(), 0.0;
+  return conditional + A * (*anchor.covariance) * A.transpose();
+}
+
+void EgoKeyframeWindow::setCovariance(const double* block, const Matrix6d& marginal) {
+  for (EgoKeyframe& kf : keyframes_) {
+    if (kf.pose.data() == block) kf.covariance = marginal;
+  }
+}
+
 void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, bool held_copies) {
   for (std::size_t i = 0; i < keyframes_.size(); ++i) {
     EgoKeyframe& kf = keyframes_[i];
@@ -197,6 +221,10 @@ void EgoKeyframeWindow::prune(const std::deque<WindowFrame>& frames,
     if (dropped != nullptr) dropped->push_back(keyframes_.front());
     if (config_.marginalize_ego_keyframes) {
       marginalizeFront();
+    } else if (keyframes_.size() > 1 && !keyframes_[1].covariance && keyframes_[0].covariance) {
+      // The next anchor was never solved for (rejected solves): at least the old anchor's
+      // uncertainty, carried rigidly (its own odometry step is left out, a lower bound).
+      keyframes_[1].covariance = marginalCovariance(keyframes_[1].pose.data(), Matrix6d::Zero());
     }
     keyframes_.pop_front();
   }

@@ -113,8 +113,9 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
                            [this](const double* block) { return ego_.heldCopy(block); }};
-  const bool want_covariance =
-      anchor.new_keyframe && covarianceDue(config_, anchor.keyframe_serial);
+  // The anchor's covariance is carried from keyframe to keyframe, so it is solved for on every
+  // keyframe once any is reported (the next anchor's, and the newest's).
+  const bool want_covariance = anchor.new_keyframe && config_.covariance_every_n_keyframes > 0;
   const AssociationRoundHooks hooks{
       [&](ceres::Problem& problem) {
         ego_.addToProblem(problem, hold_ego, decouple);
@@ -133,14 +134,33 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
         return RoundVerdict::kRedo;
       },
       [&](ceres::Problem& problem) {
-        if (want_covariance && !hold_ego)
-          out.ego_covariance = egoBlockCovariance(problem, anchor.block);
+        if (want_covariance && !hold_ego) updateCovariances(problem, anchor, out);
       }};
   const AssociationRoundsResult rounds =
       runAssociationRounds(objects_, config_.solver_max_iterations,
                            tracker_config_.window.max_association_rounds, hooks);
   out.solve_ms = rounds.solve_ms;
   out.solve_rounds = rounds.solve_rounds;
+}
+
+void JointBackend::updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor,
+                                     JointStepResult& out) {
+  const auto& kfs = ego_.keyframes();
+  // The second oldest keyframe becomes the anchor when the window slides.
+  const double* next_anchor = kfs.size() > 1 ? kfs[1].pose.data() : anchor.block;
+  const auto conditional = egoBlockCovariances(problem, {next_anchor, anchor.block});
+  std::optional<Matrix6d> marginal[2];
+  for (int k = 0; k < 2; ++k) {
+    if (!conditional[k]) continue;
+    const double* block = k == 0 ? next_anchor : anchor.block;
+    marginal[k] = config_.propagate_anchor_covariance
+                      ? ego_.marginalCovariance(block, *conditional[k])
+                      : *conditional[k];
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (marginal[k]) ego_.setCovariance(k == 0 ? next_anchor : anchor.block, *marginal[k]);
+  }
+  if (covarianceDue(config_, anchor.keyframe_serial)) out.ego_covariance = marginal[1];
 }
 
 JointStepResult JointBackend::run(const EgoAnchor& anchor,

@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include <ceres/problem.h>
 #include <Eigen/Geometry>
@@ -25,6 +26,9 @@ namespace slammot {
 /// Covariance (6x6, the block's tangent) of an ego pose block of a solved problem; nullopt when
 /// the block is constant or the problem is rank deficient there.
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block);
+/// The same for several blocks from one factorisation (one entry per block, in order).
+std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem,
+                                                         const std::vector<const double*>& blocks);
 
 /// e^T P^-1 e of the header; NaN when P is not positive definite.
 double egoNees(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_true,

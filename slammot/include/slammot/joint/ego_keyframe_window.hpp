@@ -41,6 +41,8 @@ struct EgoKeyframe {
   Matrix6d sqrt_information = Matrix6d::Identity();
   /// Constant copy of `pose` for factors that must not move the ego (EgoDecoupling).
   EgoPoseBlock held_copy{};
+  /// Marginal covariance of `pose` (block tangent) from its latest covariance solve, if any.
+  std::optional<Matrix6d> covariance;
 };
 
 /// Where a frame's detections live: the keyframe block and the frame relative to it.
@@ -77,6 +79,17 @@ class EgoKeyframeWindow {
   const std::deque<EgoKeyframe>& keyframes() const { return keyframes_; }
   bool empty() const { return keyframes_.empty(); }
   const EgoKeyframe& latest() const { return keyframes_.back(); }
+  /// The marginal covariance of a free keyframe from the one the solve gives, which is conditional
+  /// on the held anchor (the oldest keyframe, fixed at its estimate):
+  ///   P = P_cond + A P_anchor A^T,  A = [I  -[t_kf - t_anchor]x ; 0  I].
+  /// Every world-frame state of the window (ego and objects) was placed through the ego chain up
+  /// to the anchor, so the anchor's error is, to first order, a rigid world-frame error shared by
+  /// the whole window; A carries such an error (translation rho, left rotation phi) from the
+  /// anchor's tangent to the keyframe's: e_kf = e_anchor + (phi x (t_kf - t_anchor), 0).
+  /// P_anchor is 0 when the oldest keyframe is free (gauge prior or marginal prior in the graph).
+  Matrix6d marginalCovariance(const double* block, const Matrix6d& conditional) const;
+  /// Records the marginal covariance of a keyframe of the window (no-op for other blocks).
+  void setCovariance(const double* block, const Matrix6d& marginal);
   /// The marginal prior on the oldest keyframe (marginalize_ego_keyframes), if any.
   const std::optional<MarginalPrior>& marginalPrior() const { return marginal_prior_; }
 

@@ -78,6 +78,9 @@ class JointBackend {
   /// The joint solve with its association rounds and fallbacks (run's second step).
   void solve(const EgoAnchor& anchor, JointStepResult& out);
   void checkStamp(double stamp_s) const;
+  /// On a keyframe: the solved covariances of the newest and the next anchor keyframe, made
+  /// marginal (EgoKeyframeWindow::marginalCovariance) and kept; the newest's is reported when due.
+  void updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor, JointStepResult& out);
 
   TrackerConfig tracker_config_;
   JointConfig config_;

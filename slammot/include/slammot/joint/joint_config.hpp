@@ -27,7 +27,9 @@ struct JointConfig {
   /// Floors added to the odometry covariance so an over-confident (or zero) covariance never
   /// makes the graph stiff or singular.
   double min_odometry_sigma_translation_m = 2e-3;
-  double min_odometry_sigma_rotation_rad = 2e-4;
+  /// Rotation floors per keyframe axis: yaw (about the keyframe's z axis) and roll / pitch.
+  double min_odometry_sigma_yaw_rad = 2e-4;
+  double min_odometry_sigma_roll_pitch_rad = 2e-4;
   /// Covariance used when the odometry gives no usable one (non-finite, not SPD).
   double fallback_odometry_sigma_translation_m = 0.5;
   double fallback_odometry_sigma_rotation_rad = 0.05;
@@ -45,6 +47,10 @@ struct JointConfig {
   /// Every this many keyframes the solver's covariance of the newest keyframe is reported
   /// (JointStepResult::ego_covariance, for the NEES in results.json). 0: never.
   int covariance_every_n_keyframes = 10;
+  /// The reported covariance adds the held anchor's own uncertainty, carried from keyframe to
+  /// keyframe (EgoKeyframeWindow::marginalCovariance); false: conditional on the anchor, i.e. only
+  /// the window's information (over-confident: the anchor is not known exactly).
+  bool propagate_anchor_covariance = true;
 
   // --- offline full-batch smoothing ---
   /// Keep every keyframe, odometry factor, object state and association for smoothedTrajectory().
