@@ -64,12 +64,15 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
           nullptr, poses[0]->data());
     } else {
       Matrix6d floored = f.odometry.covariance_prevkf_kf;  // the window's per-axis floors
-      floored(3, 3) += jc.min_odometry_sigma_roll_pitch_rad * jc.min_odometry_sigma_roll_pitch_rad;
-      floored(4, 4) += jc.min_odometry_sigma_roll_pitch_rad * jc.min_odometry_sigma_roll_pitch_rad;
+      floored(0, 0) += jc.min_odometry_sigma_forward_m * jc.min_odometry_sigma_forward_m;
+      floored(1, 1) += jc.min_odometry_sigma_lateral_m * jc.min_odometry_sigma_lateral_m;
+      floored(2, 2) += jc.min_odometry_sigma_vertical_m * jc.min_odometry_sigma_vertical_m;
+      floored(3, 3) += jc.min_odometry_sigma_roll_rad * jc.min_odometry_sigma_roll_rad;
+      floored(4, 4) += jc.min_odometry_sigma_pitch_rad * jc.min_odometry_sigma_pitch_rad;
       floored(5, 5) += jc.min_odometry_sigma_yaw_rad * jc.min_odometry_sigma_yaw_rad;
-      const Matrix6d S = poseSqrtInformation(floored, jc.min_odometry_sigma_translation_m, 0.0,
-                                             jc.fallback_odometry_sigma_translation_m,
-                                             jc.fallback_odometry_sigma_rotation_rad);
+      const Matrix6d S =
+          poseSqrtInformation(floored, 0.0, 0.0, jc.fallback_odometry_sigma_translation_m,
+                              jc.fallback_odometry_sigma_rotation_rad);
       problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr,
                                poses[k - 1]->data(), poses[k]->data());
     }
@@ -118,8 +121,22 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
   ASSERT_TRUE(chain_last.has_value());
   EXPECT_LT((*chain_last - batch).norm(), 1e-6 * batch.norm());
   jc.marginalize_ego_keyframes = false;
+  jc.propagate_anchor_covariance = false;
   const Matrix6d held = lastWindowCovariance(seq, jc);
   EXPECT_LT(held.trace(), 0.5 * batch.trace());  // the anchor was treated as exact
+}
+
+// Held anchor, its own covariance carried keyframe to keyframe (EgoKeyframeWindow::
+// marginalCovariance): on an odometry chain the window-conditional covariance plus the anchor's
+// carried rigidly is the batch marginal, to first order.
+TEST(EgoCovariance, HeldAnchorWithItsCarriedCovarianceEqualsBatch) {
+  const auto seq = egoOnlySequence();
+  JointConfig jc;
+  jc.window_keyframes = 4;
+  jc.covariance_every_n_keyframes = 1;
+  const Matrix6d batch = batchCovariance(seq, jc);
+  const Matrix6d held = lastWindowCovariance(seq, jc);
+  EXPECT_LT((held - batch).norm(), 1e-3 * batch.norm()) << held << "\n\n" << batch;
 }
 
 // ceres::Covariance orders its columns by block address, which made the joint graph's NEES differ

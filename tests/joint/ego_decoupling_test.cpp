@@ -42,6 +42,7 @@ TEST(EgoDecoupling, ParkedCarsDoNotMoveTheEgoWhenDecoupled) {
   s.detection_sigma_m = 0.02;  // two-point initialisation then reads well under 1 m/s
   const auto seq = test::makeJointSequence(s);
   JointConfig jc;
+  jc.decouple_ego_below_speed_mps = 0.0;  // every track informs the ego
   const double coupled = maxDeviationFromOdometry(jc, seq);
   jc.decouple_ego_below_speed_mps = 1.0;
   const double decoupled = maxDeviationFromOdometry(jc, seq);

@@ -17,15 +17,15 @@ EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframe
     : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
 
 Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
-  // Rotation floors per axis (the factor's error is in the keyframe's frame: x, y, z axes).
+  // Floors per axis: the factor's error is in the later keyframe's frame (x forward, z up).
   Matrix6d floored = covariance;
-  const double rp2 =
-      config_.min_odometry_sigma_roll_pitch_rad * config_.min_odometry_sigma_roll_pitch_rad;
-  floored(3, 3) += rp2;
-  floored(4, 4) += rp2;
+  floored(0, 0) += config_.min_odometry_sigma_forward_m * config_.min_odometry_sigma_forward_m;
+  floored(1, 1) += config_.min_odometry_sigma_lateral_m * config_.min_odometry_sigma_lateral_m;
+  floored(2, 2) += config_.min_odometry_sigma_vertical_m * config_.min_odometry_sigma_vertical_m;
+  floored(3, 3) += config_.min_odometry_sigma_roll_rad * config_.min_odometry_sigma_roll_rad;
+  floored(4, 4) += config_.min_odometry_sigma_pitch_rad * config_.min_odometry_sigma_pitch_rad;
   floored(5, 5) += config_.min_odometry_sigma_yaw_rad * config_.min_odometry_sigma_yaw_rad;
-  return poseSqrtInformation(floored, config_.min_odometry_sigma_translation_m, 0.0,
-                             config_.fallback_odometry_sigma_translation_m,
+  return poseSqrtInformation(floored, 0.0, 0.0, config_.fallback_odometry_sigma_translation_m,
                              config_.fallback_odometry_sigma_rotation_rad);
 }
 
@@ -141,8 +141,11 @@ Matrix6d EgoKeyframeWindow::marginalCovariance(const double* block,
   const EgoKeyframe& anchor = keyframes_.front();
   const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(block) -
                             Eigen::Map<const Eigen::Vector3d>(anchor.pose.data());
+  // The tangent's rotation part is Ceres' quaternion delta, half the rotation vector: phi = 2
+  // delta.
   Matrix6d A = Matrix6d::Identity();
   A.topRightCorner<3, 3>() << 0.0, d.z(), -d.y(), -d.z(), 0.0, d.x(), d.y(), -d.x(), 0.0;
+  A.topRightCorner<3, 3>() *= 2.0;
   return conditional + A * (*anchor.covariance) * A.transpose();
 }
 

@@ -23,9 +23,12 @@ void validateJointConfig(const JointConfig& c) {
   }
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
   requirePositive(c.prior_sigma_rotation_rad, "prior_sigma_rotation_rad");
-  requirePositive(c.min_odometry_sigma_translation_m, "min_odometry_sigma_translation_m");
+  requirePositive(c.min_odometry_sigma_forward_m, "min_odometry_sigma_forward_m");
+  requirePositive(c.min_odometry_sigma_lateral_m, "min_odometry_sigma_lateral_m");
+  requirePositive(c.min_odometry_sigma_vertical_m, "min_odometry_sigma_vertical_m");
+  requirePositive(c.min_odometry_sigma_roll_rad, "min_odometry_sigma_roll_rad");
+  requirePositive(c.min_odometry_sigma_pitch_rad, "min_odometry_sigma_pitch_rad");
   requirePositive(c.min_odometry_sigma_yaw_rad, "min_odometry_sigma_yaw_rad");
-  requirePositive(c.min_odometry_sigma_roll_pitch_rad, "min_odometry_sigma_roll_pitch_rad");
   requirePositive(c.fallback_odometry_sigma_translation_m, "fallback_odometry_sigma_translation_m");
   requirePositive(c.fallback_odometry_sigma_rotation_rad, "fallback_odometry_sigma_rotation_rad");
   if (c.solver_max_iterations < 1)

@@ -81,11 +81,12 @@ class EgoKeyframeWindow {
   const EgoKeyframe& latest() const { return keyframes_.back(); }
   /// The marginal covariance of a free keyframe from the one the solve gives, which is conditional
   /// on the held anchor (the oldest keyframe, fixed at its estimate):
-  ///   P = P_cond + A P_anchor A^T,  A = [I  -[t_kf - t_anchor]x ; 0  I].
+  ///   P = P_cond + A P_anchor A^T,  A = [I  -2 [t_kf - t_anchor]x ; 0  I].
   /// Every world-frame state of the window (ego and objects) was placed through the ego chain up
   /// to the anchor, so the anchor's error is, to first order, a rigid world-frame error shared by
   /// the whole window; A carries such an error (translation rho, left rotation phi) from the
-  /// anchor's tangent to the keyframe's: e_kf = e_anchor + (phi x (t_kf - t_anchor), 0).
+  /// anchor's tangent to the keyframe's: e_kf = e_anchor + (phi x (t_kf - t_anchor), 0), with
+  /// phi = 2 delta (the tangent's rotation is Ceres' quaternion delta, half the angle).
   /// P_anchor is 0 when the oldest keyframe is free (gauge prior or marginal prior in the graph).
   Matrix6d marginalCovariance(const double* block, const Matrix6d& conditional) const;
   /// Records the marginal covariance of a keyframe of the window (no-op for other blocks).

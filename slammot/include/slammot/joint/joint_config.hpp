@@ -17,19 +17,25 @@ struct JointConfig {
 
   /// Object tracks slower than this (m/s) do not inform the ego: their perception factors see
   /// constant copies of the ego poses (EgoDecoupling, object_window.hpp). 0: every track does.
-  double decouple_ego_below_speed_mps = 0.0;
+  double decouple_ego_below_speed_mps = 1.0;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;
   double prior_sigma_rotation_rad = 1e-4;
 
   // --- odometry factor (Eq. 9) ---
-  /// Floors added to the odometry covariance so an over-confident (or zero) covariance never
-  /// makes the graph stiff or singular.
-  double min_odometry_sigma_translation_m = 2e-3;
-  /// Rotation floors per keyframe axis: yaw (about the keyframe's z axis) and roll / pitch.
+  /// Floors added to the odometry covariance of each keyframe step, per axis of the keyframe
+  /// frame (x forward, y left, z up), so an over-confident (or zero) covariance never makes the
+  /// graph stiff or singular; the odometry's own covariance (ICP Hessian plus
+  /// odometry.covariance_floor_* per scan) comes on top. Vertical and pitch are set from the
+  /// odometry's measured error between consecutive keyframes on the bench suite (docs/method.md,
+  /// "Odometry factor noise"): the ground plane pins them far better than the horizontal axes.
+  double min_odometry_sigma_forward_m = 2e-3;
+  double min_odometry_sigma_lateral_m = 2e-3;
+  double min_odometry_sigma_vertical_m = 6e-4;
+  double min_odometry_sigma_roll_rad = 2e-4;
+  double min_odometry_sigma_pitch_rad = 5e-5;
   double min_odometry_sigma_yaw_rad = 2e-4;
-  double min_odometry_sigma_roll_pitch_rad = 2e-4;
   /// Covariance used when the odometry gives no usable one (non-finite, not SPD).
   double fallback_odometry_sigma_translation_m = 0.5;
   double fallback_odometry_sigma_rotation_rad = 0.05;
