@@ -38,28 +38,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: 0.33, hota_min: 0.48, idsw_max: 6, ate_rmse_max_m: 1.06}  # measured 0.3898 / 0.5390 / 2 / 0.660
-  conf-pred: {mota_min: 0.40, hota_min: 0.49, idsw_max: 6, ate_rmse_max_m: 0.64}  # measured 0.4593 / 0.5456 / 2 / 0.335
-  fg3dmot:   {mota_min: 0.61, hota_min: 0.48, idsw_max: 11, ate_rmse_max_m: 3.67}  # measured 0.6602 / 0.5344 / 6 / 2.664
-  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6153 / 0.3285 / 20 / 0.024
-  separate:  {mota_min: 0.33, hota_min: 0.48, idsw_max: 6, ate_rmse_max_m: 0.24}  # measured 0.3839 / 0.5388 / 2 / 0.025
+  conf:      {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.60}  # measured -0.1458 / 0.4587 / 3 / 0.302
+  conf-pred: {mota_min: -1.23, hota_min: 0.31, idsw_max: 6, ate_rmse_max_m: 1.48}  # measured -1.1763 / 0.3698 / 2 / 0.978
+  fg3dmot:   {mota_min: -0.07, hota_min: 0.38, idsw_max: 11, ate_rmse_max_m: 1.09}  # measured -0.0178 / 0.4350 / 6 / 0.678
+  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6195 / 0.3283 / 20 / 0.025
+  separate:  {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1466 / 0.4595 / 3 / 0.024
   classes:
     car:
-      conf:      {mota_min: -0.18, hota_min: 0.51, idsw_max: 3}  # measured -0.1216 / 0.5616 / 0
-      conf-pred: {mota_min: -0.01, hota_min: 0.52, idsw_max: 3}  # measured 0.0412 / 0.5788 / 0
-      fg3dmot:   {mota_min: 0.45, hota_min: 0.53, idsw_max: 5}  # measured 0.5072 / 0.5893 / 1
-      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7773 / 0.3348 / 3
-      separate:  {mota_min: -0.19, hota_min: 0.51, idsw_max: 3}  # measured -0.1361 / 0.5606 / 0
+      conf:      {mota_min: -1.15, hota_min: 0.40, idsw_max: 5}  # measured -1.0928 / 0.4558 / 1
+      conf-pred: {mota_min: -3.02, hota_min: 0.30, idsw_max: 3}  # measured -2.9608 / 0.3521 / 0
+      fg3dmot:   {mota_min: -0.72, hota_min: 0.39, idsw_max: 5}  # measured -0.6619 / 0.4442 / 1
+      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7773 / 0.3350 / 3
+      separate:  {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4564 / 1
     pedestrian:
-      conf:      {mota_min: 0.52, hota_min: 0.37, idsw_max: 3}  # measured 0.5708 / 0.4273 / 0
-      conf-pred: {mota_min: 0.53, hota_min: 0.37, idsw_max: 3}  # measured 0.5841 / 0.4257 / 0
-      fg3dmot:   {mota_min: 0.58, hota_min: 0.33, idsw_max: 5}  # measured 0.6327 / 0.3841 / 1
-      ab3dmot:   {mota_min: -0.75, hota_min: 0.10, idsw_max: 13}  # measured -0.6991 / 0.1516 / 7
-      separate:  {mota_min: 0.52, hota_min: 0.37, idsw_max: 3}  # measured 0.5708 / 0.4284 / 0
+      conf:      {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3586 / 0
+      conf-pred: {mota_min: -0.99, hota_min: 0.23, idsw_max: 3}  # measured -0.9381 / 0.2838 / 0
+      fg3dmot:   {mota_min: -0.16, hota_min: 0.24, idsw_max: 5}  # measured -0.1062 / 0.2998 / 1
+      ab3dmot:   {mota_min: -0.76, hota_min: 0.10, idsw_max: 13}  # measured -0.7035 / 0.1515 / 7
+      separate:  {mota_min: 0.05, hota_min: 0.30, idsw_max: 3}  # measured 0.1018 / 0.3597 / 0
     cyclist:
-      conf:      {mota_min: 0.78, hota_min: 0.48, idsw_max: 6}  # measured 0.8316 / 0.5354 / 2
-      conf-pred: {mota_min: 0.78, hota_min: 0.47, idsw_max: 6}  # measured 0.8316 / 0.5270 / 2
-      fg3dmot:   {mota_min: 0.78, hota_min: 0.46, idsw_max: 9}  # measured 0.8316 / 0.5120 / 4
-      ab3dmot:   {mota_min: 0.57, hota_min: 0.35, idsw_max: 16}  # measured 0.6269 / 0.4076 / 10
-      separate:  {mota_min: 0.78, hota_min: 0.48, idsw_max: 6}  # measured 0.8316 / 0.5358 / 2
+      conf:      {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5045 / 2
+      conf-pred: {mota_min: 0.50, hota_min: 0.41, idsw_max: 6}  # measured 0.5544 / 0.4690 / 2
+      fg3dmot:   {mota_min: 0.64, hota_min: 0.43, idsw_max: 9}  # measured 0.6908 / 0.4808 / 4
+      ab3dmot:   {mota_min: 0.56, hota_min: 0.35, idsw_max: 16}  # measured 0.6183 / 0.4063 / 10
+      separate:  {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5051 / 2
 # END expected

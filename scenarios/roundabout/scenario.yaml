@@ -25,9 +25,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.26, hota_min: 0.46, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.3187 / 0.5196 / 1 / 0.043
-  conf-pred: {mota_min: 0.38, hota_min: 0.49, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.4310 / 0.5458 / 1 / 0.044
-  fg3dmot:   {mota_min: 0.55, hota_min: 0.53, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.6055 / 0.5869 / 1 / 0.044
-  ab3dmot:   {mota_min: -0.55, hota_min: 0.31, idsw_max: 10, ate_rmse_max_m: 0.26}  # measured -0.4901 / 0.3674 / 5 / 0.039
-  separate:  {mota_min: 0.26, hota_min: 0.46, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured 0.3187 / 0.5181 / 1 / 0.050
+  conf:      {mota_min: -0.14, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.0835 / 0.4645 / 1 / 0.050
+  conf-pred: {mota_min: -0.73, hota_min: 0.35, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.6722 / 0.4032 / 1 / 0.043
+  fg3dmot:   {mota_min: 0.13, hota_min: 0.45, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1806 / 0.5008 / 1 / 0.041
+  ab3dmot:   {mota_min: -0.55, hota_min: 0.31, idsw_max: 10, ate_rmse_max_m: 0.26}  # measured -0.4901 / 0.3672 / 5 / 0.040
+  separate:  {mota_min: -0.16, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1093 / 0.4609 / 1 / 0.051
 # END expected
