@@ -34,7 +34,8 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(pointrcnn, 0x50371a07a84220f1ULL);  // refitted profile, c_det = sigmoid(raw) (session 7)
+  EXPECT_EQ(pointrcnn,
+            0x50371a07a84220f1ULL);  // refitted profile, c_det = sigmoid(raw) (session 7)
   EXPECT_EQ(pvrcnn, 0xc6b7a4fd74bbe589ULL);
 }
 
