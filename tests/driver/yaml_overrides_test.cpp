@@ -86,6 +86,14 @@ TEST(EvalSettings, ParsesKnownKeysAndRejectsOthers) {
     EXPECT_NE(std::string(e.what()).find("scen.yaml"), std::string::npos);
   }
   EXPECT_THROW(evalSettingsFromYaml("iou_threshold: 2\n", "x"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(evalSettingsFromYaml("", "x").view_fov_deg, 360.0);
+  EXPECT_DOUBLE_EQ(evalSettingsFromYaml("view_fov_deg: 80\n", "x").view_fov_deg, 80.0);
+  try {
+    evalSettingsFromYaml("view_fov_deg: 0\n", "scen.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("evaluation.view_fov_deg"), std::string::npos);
+  }
 }
 
 TEST(MethodNames, SelectionSyntax) {

@@ -35,8 +35,9 @@ EvalSettings evalSettingsFromNode(const YAML::Node& root, const std::string& whe
   if (!root || root.IsNull()) return s;
   if (!root.IsMap()) throw std::invalid_argument(where + ": key 'evaluation' is not a mapping");
   static const std::set<std::string> known{
-      "iou_threshold", "similarity",       "max_center_distance_m", "min_points_on_object",
-      "max_range_m",   "max_recovery_gap", "detected_iou",          "min_points"};
+      "iou_threshold",        "similarity",  "max_center_distance_m",
+      "min_points_on_object", "max_range_m", "max_recovery_gap",
+      "detected_iou",         "min_points",  "view_fov_deg"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!known.count(key))
@@ -65,10 +66,13 @@ EvalSettings evalSettingsFromNode(const YAML::Node& root, const std::string& whe
     s.min_points_on_object = get<int>(root, "min_points_on_object", where);
   if (root["min_points"]) s.min_points_on_object = get<int>(root, "min_points", where);
   if (root["max_range_m"]) s.max_range_m = get<double>(root, "max_range_m", where);
+  if (root["view_fov_deg"]) s.view_fov_deg = get<double>(root, "view_fov_deg", where);
   if (root["max_recovery_gap"]) s.max_recovery_gap = get<int>(root, "max_recovery_gap", where);
   if (root["detected_iou"]) s.detected_iou = get<double>(root, "detected_iou", where);
   if (!(s.iou_threshold > 0.0 && s.iou_threshold <= 1.0))
     throw std::invalid_argument(where + ": key 'evaluation.iou_threshold' must be in (0, 1]");
+  if (!(s.view_fov_deg > 0.0 && s.view_fov_deg <= 360.0))
+    throw std::invalid_argument(where + ": key 'evaluation.view_fov_deg' must be in (0, 360]");
   if (s.max_recovery_gap < 1)
     throw std::invalid_argument(where + ": key 'evaluation.max_recovery_gap' must be >= 1");
   return s;

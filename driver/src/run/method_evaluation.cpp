@@ -18,9 +18,18 @@
 namespace slammot::driver {
 namespace {
 
+/// Outside the scored range or field of view (a box there is ignored / ignorable).
+bool outsideScoredView(const Box3& box_sensor, const EvalSettings& s) {
+  const Eigen::Vector3d& c = box_sensor.center_m;
+  if (c.head<2>().norm() > s.max_range_m) return true;
+  if (s.view_fov_deg >= 360.0) return false;
+  constexpr double kDegPerRad = 57.29577951308232;
+  return std::atan2(std::abs(c.y()), c.x()) * kDegPerRad > 0.5 * s.view_fov_deg;
+}
+
 bool gtIgnored(const GroundTruthObject& o, const Box3& box_sensor, const EvalSettings& s) {
   return o.ignored || o.points_on_object < s.min_points_on_object ||
-         box_sensor.center_m.head<2>().norm() > s.max_range_m;
+         outsideScoredView(box_sensor, s);
 }
 
 /// The GT ids the detector reported per frame: from the source's ids when it gave them, else by
@@ -75,8 +84,7 @@ eval::MotSequence motSequence(const RunRecord& run, const MethodRecord& m, const
     for (const auto& t : m.tracks[f]) {
       if (!inClass(t.cls, only)) continue;
       const Box3 b = transformBox(T_ego_est, t.box_world);
-      seq.frames[f].tracks.push_back(
-          {t.id, b, t.score, b.center_m.head<2>().norm() > s.max_range_m});
+      seq.frames[f].tracks.push_back({t.id, b, t.score, outsideScoredView(b, s)});
     }
   }
   eval::computeSimilarities(seq, s.similarity);

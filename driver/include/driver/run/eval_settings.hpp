@@ -2,7 +2,7 @@
 // How a run is scored: a scenario's `evaluation:` YAML block (docs/metrics.md), turned into a
 // struct at the edge. Keys (all optional): iou_threshold, similarity (iou3d | iou_bev |
 // center_distance), max_center_distance_m, min_points_on_object (alias min_points), max_range_m,
-// max_recovery_gap, detected_iou.
+// view_fov_deg, max_recovery_gap, detected_iou.
 
 #include <string>
 
@@ -19,7 +19,10 @@ struct EvalSettings {
   eval::SimilarityConfig similarity;  ///< 3D IoU by default.
   int min_points_on_object = 5;       ///< GT objects with fewer LiDAR points are ignored.
   double max_range_m = 80.0;          ///< GT objects farther from the ego are ignored.
-  int max_recovery_gap = 20;          ///< ID recovery reported for gaps k = 1..this.
+  /// Horizontal field scored, centred on the ego's heading [deg]: GT objects outside are ignored
+  /// and tracker boxes outside are ignorable. 360 scores all round; 80 is KITTI's camera view.
+  double view_fov_deg = 360.0;
+  int max_recovery_gap = 20;  ///< ID recovery reported for gaps k = 1..this.
   /// BEV IoU for "this GT object was detected" when the source does not say which object each
   /// detection came from (replayed streams).
   double detected_iou = 0.1;
