@@ -17,6 +17,7 @@
 #include "slammot/factors/odometry_factor.hpp"
 #include "slammot/factors/pose_error.hpp"
 #include "slammot/joint/ego_covariance.hpp"
+#include "slammot/joint/ego_keyframe_window.hpp"
 #include "slammot/joint/joint_backend.hpp"
 #include "synthetic_joint_sequence.hpp"
 
@@ -63,16 +64,9 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
                                      jc.prior_sigma_rotation_rad),
           nullptr, poses[0]->data());
     } else {
-      Matrix6d floored = f.odometry.covariance_prevkf_kf;  // the window's per-axis floors
-      floored(0, 0) += jc.min_odometry_sigma_forward_m * jc.min_odometry_sigma_forward_m;
-      floored(1, 1) += jc.min_odometry_sigma_lateral_m * jc.min_odometry_sigma_lateral_m;
-      floored(2, 2) += jc.min_odometry_sigma_vertical_m * jc.min_odometry_sigma_vertical_m;
-      floored(3, 3) += jc.min_odometry_sigma_roll_rad * jc.min_odometry_sigma_roll_rad;
-      floored(4, 4) += jc.min_odometry_sigma_pitch_rad * jc.min_odometry_sigma_pitch_rad;
-      floored(5, 5) += jc.min_odometry_sigma_yaw_rad * jc.min_odometry_sigma_yaw_rad;
-      const Matrix6d S =
-          poseSqrtInformation(floored, 0.0, 0.0, jc.fallback_odometry_sigma_translation_m,
-                              jc.fallback_odometry_sigma_rotation_rad);
+      const Matrix6d S = poseSqrtInformation(
+          flooredOdometryCovariance(f.odometry.covariance_prevkf_kf, jc), 0.0, 0.0,
+          jc.fallback_odometry_sigma_translation_m, jc.fallback_odometry_sigma_rotation_rad);
       problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr,
                                poses[k - 1]->data(), poses[k]->data());
     }

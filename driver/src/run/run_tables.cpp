@@ -36,6 +36,16 @@ class Row {
     }
     return *this;
   }
+  /// x, y, z, length, width, height, yaw of a box.
+  Row& box(const Box3& b) {
+    return d(b.center_m.x())
+        .d(b.center_m.y())
+        .d(b.center_m.z())
+        .d(b.length_m)
+        .d(b.width_m)
+        .d(b.height_m)
+        .d(b.yaw_rad);
+  }
 
  private:
   void sep() {
@@ -135,13 +145,7 @@ std::string tracksCsv(const RunRecord& run) {
             .d(run.stream.gt[f].stamp_s)
             .i(t.id)
             .s(std::string(toString(t.cls)))
-            .d(b.center_m.x())
-            .d(b.center_m.y())
-            .d(b.center_m.z())
-            .d(b.length_m)
-            .d(b.width_m)
-            .d(b.height_m)
-            .d(b.yaw_rad)
+            .box(b)
             .d(t.speed_mps)
             .d(t.confidence)
             .i(t.updated ? 1 : 0);
@@ -168,13 +172,7 @@ std::string gtObjectsCsv(const RunRecord& run, const RunEvaluation& eval) {
           .d(gt.stamp_s)
           .i(o.id)
           .s(std::string(toString(o.cls)))
-          .d(b.center_m.x())
-          .d(b.center_m.y())
-          .d(b.center_m.z())
-          .d(b.length_m)
-          .d(b.width_m)
-          .d(b.height_m)
-          .d(b.yaw_rad)
+          .box(b)
           .i(o.points_on_object)
           .d(o.visible_fraction)
           .i(det ? 1 : 0)

@@ -16,16 +16,18 @@ namespace slammot {
 EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframes)
     : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
 
-Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
-  // Floors per axis: the factor's error is in the later keyframe's frame (x forward, z up).
+Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig& c) {
+  const double sigma[6] = {c.min_odometry_sigma_forward_m,  c.min_odometry_sigma_lateral_m,
+                           c.min_odometry_sigma_vertical_m, c.min_odometry_sigma_roll_rad,
+                           c.min_odometry_sigma_pitch_rad,  c.min_odometry_sigma_yaw_rad};
   Matrix6d floored = covariance;
-  floored(0, 0) += config_.min_odometry_sigma_forward_m * config_.min_odometry_sigma_forward_m;
-  floored(1, 1) += config_.min_odometry_sigma_lateral_m * config_.min_odometry_sigma_lateral_m;
-  floored(2, 2) += config_.min_odometry_sigma_vertical_m * config_.min_odometry_sigma_vertical_m;
-  floored(3, 3) += config_.min_odometry_sigma_roll_rad * config_.min_odometry_sigma_roll_rad;
-  floored(4, 4) += config_.min_odometry_sigma_pitch_rad * config_.min_odometry_sigma_pitch_rad;
-  floored(5, 5) += config_.min_odometry_sigma_yaw_rad * config_.min_odometry_sigma_yaw_rad;
-  return poseSqrtInformation(floored, 0.0, 0.0, config_.fallback_odometry_sigma_translation_m,
+  for (int i = 0; i < 6; ++i) floored(i, i) += sigma[i] * sigma[i];
+  return floored;
+}
+
+Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
+  return poseSqrtInformation(flooredOdometryCovariance(covariance, config_), 0.0, 0.0,
+                             config_.fallback_odometry_sigma_translation_m,
                              config_.fallback_odometry_sigma_rotation_rad);
 }
 

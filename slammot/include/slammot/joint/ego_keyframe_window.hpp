@@ -26,6 +26,10 @@
 
 namespace slammot {
 
+/// An odometry factor's covariance with the per-axis floors of `config` added to its diagonal
+/// (the factor's error is in the later keyframe's frame: x forward, z up).
+Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig& config);
+
 struct EgoKeyframe {
   EgoPoseBlock pose{};  ///< Estimated T_world_kf (the joint graph's world).
   Eigen::Isometry3d T_odom_kf = Eigen::Isometry3d::Identity();  ///< The odometry's own pose of it.
