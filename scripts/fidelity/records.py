@@ -65,6 +65,7 @@ SCHEMA = {
     "pair": ("unit", "score", "iou", "range", "along", "across", "dh", "dw", "dl", "yaw", "flip"),
     "frame": ("unit", "fp"),
     "fp": ("unit", "recur"),
+    "fp_range": ("unit", "range"),
     "chain": ("unit", "length"),
     "lag": ("unit", "along0", "along1", "across0", "across1", "yaw0", "yaw1"),
 }
@@ -138,6 +139,7 @@ def _frame(side, cls, seq, fr, labels, dets, pose, pts, t, points_only, fp_world
         fp = not len(near) or np.hypot(near[:, 0] - d[4], near[:, 1] - d[6]).min() > radius
         t.add("det", unit=unit, score=d[0], tp=float(j in matched), fp=float(fp))
         if fp:
+            t.add("fp_range", unit=unit, range=math.hypot(d[4], d[6]))
             pw = pose[:, :3] @ d[4:7] + pose[:, 3]
             world.append((pw[0], pw[2]))
     fp_world.append(np.array(world).reshape(-1, 2))

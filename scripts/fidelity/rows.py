@@ -88,6 +88,10 @@ def _rows():
         ("fp_per_frame", "false positives per frame", "frame", lambda t: _mean(_col(t, "frame", "fp"))),
         ("fp_next_frame_recurrence", "FP next-frame recurrence", "fp", lambda t: _mean(_col(t, "fp", "recur"))),
     ]
+    # Where the false positives lie: a near one stays in view and in scope for its whole life.
+    for q in (0.25, 0.5, 0.75):
+        rows.append((f"fp_range_p{int(q * 100)}", f"FP range p{int(q * 100)} (m)", "fp_range",
+                     lambda t, q=q: _quantile(_col(t, "fp_range", "range"), q)))
     for q in (0.5, 0.75, 0.95, 0.99):
         rows.append((f"fp_chain_length_p{int(q * 100)}", f"FP chain length p{int(q * 100)} (frames)", "chain",
                      lambda t, q=q: _quantile(_col(t, "chain", "length"), q)))

@@ -70,8 +70,12 @@ TEST(DetectorEmulator, FalsePositivesSitMostlyOnClutterWithCarSizes) {
   }
   ASSERT_GT(fps, 700);
   EXPECT_GT(static_cast<double>(on_wall + in_row) / fps, 0.7);  // configured 0.8
-  EXPECT_GT(in_row, 0.25 * fps);  // chosen per return: wall and parked car have as many
-  EXPECT_GT(on_wall, 0.25 * fps);
+  // Chosen with a weight r^2 per return (per square metre of clutter): the wall's returns (x = 25,
+  // |y| <= 20 m, mean r^2 758) outweigh the parked car's as many returns (r^2 145) 5.2 to 1; picked
+  // per return they would split 1 to 1.
+  const double ratio = static_cast<double>(in_row) / std::max(on_wall, 1);
+  EXPECT_NEAR(ratio, 145.4 / 758.0, 0.06);
+  EXPECT_GT(in_row, 0.08 * fps);
 }
 
 // Shared stream for the score tests: objects over a spread of ranges, points and occlusion.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 #include "sim/detector/detector_model.hpp"
 #include "slammot/core/angles.hpp"
@@ -36,6 +37,24 @@ Box3 plausibleSize(ObjectClass cls, std::mt19937_64& rng) {
 }
 
 }  // namespace
+
+ClutterPicker::ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates)
+    : candidates_(std::move(candidates)) {
+  cumulative_.reserve(candidates_.size());
+  double sum = 0.0;
+  for (std::size_t i : candidates_) {
+    const Eigen::Vector3f& q = frame.points.xyz_m[i];
+    sum += static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y();
+    cumulative_.push_back(sum);
+  }
+}
+
+std::size_t ClutterPicker::pick(double u) const {
+  const double target = u * cumulative_.back();
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), target);
+  const auto k = static_cast<std::size_t>(it - cumulative_.begin());
+  return candidates_[std::min(k, candidates_.size() - 1)];
+}
 
 double sweepRate(const DetectorProfile& p, double rate_in_fov) {
   return p.fp_rate_fov_deg >= 360.0 ? rate_in_fov : rate_in_fov * 360.0 / p.fp_rate_fov_deg;
@@ -93,6 +112,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     }
   }
   const double ground_z = groundZ(frame, gt, config.ground_z_sensor_m);
+  const ClutterPicker picker(frame, std::move(clutter));
 
   std::uniform_real_distribution<double> u01;
   std::exponential_distribution<double> excess(1.0 / std::max(p.fp_score_mean_excess, 1e-6));
@@ -104,9 +124,8 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     const double u_pick = u01(rng);
     const double u_a = u01(rng);
     const double u_b = u01(rng);
-    if (!clutter.empty() && u_place < p.fp_on_clutter_fraction) {
-      const std::size_t i =
-          clutter[std::min(clutter.size() - 1, static_cast<std::size_t>(u_pick * clutter.size()))];
+    if (!picker.empty() && u_place < p.fp_on_clutter_fraction) {
+      const std::size_t i = picker.pick(u_pick);
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       const std::int32_t id = gt.point_hit_id[i];
       if (id >= 0) {

@@ -18,6 +18,23 @@ double sweepRate(const DetectorProfile& p, double rate_in_fov);
 /// `fallback_z_m` when the frame has none.
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m);
 
+/// Picks clutter returns with a weight of r^2 (range from the sensor), i.e. as likely on each
+/// square metre of clutter seen: LiDAR returns crowd near the sensor (density ~ 1 / r^2), and
+/// picking them uniformly put the emulated false positives at a median 12-22 m where PointRCNN's
+/// lie at 45 m (eval/BENCHMARKS.md, "False positives where the detector puts them").
+class ClutterPicker {
+ public:
+  ClutterPicker() = default;
+  ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates);
+  bool empty() const { return candidates_.empty(); }
+  /// The candidate (a point index) for u in [0, 1).
+  std::size_t pick(double u) const;
+
+ private:
+  std::vector<std::size_t> candidates_;
+  std::vector<double> cumulative_;  ///< running sum of the candidates' r^2
+};
+
 /// `box` moved to the next slot of the parked row of `parked`: one car length plus a gap of
 /// 0.3 + 1.2 u_gap m ahead of it (u_side >= 0.5) or behind, on its ground, with its heading.
 /// A box there matches no ground truth.

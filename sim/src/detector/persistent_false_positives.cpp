@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
+#include <utility>
 
 #include "false_positives.hpp"
 #include "sim/detector/detector_model.hpp"
@@ -47,7 +48,7 @@ const GroundTruthObject* findObject(const GroundTruthFrame& gt, int id) {
 /// This frame's static clutter: birth candidates (wall or parked-car returns in the fp range) and,
 /// for the visibility test, every wall return in world coordinates.
 struct PersistentFalsePositives::Clutter {
-  std::vector<std::size_t> candidates;
+  detail::ClutterPicker candidates;
   std::vector<Eigen::Vector3d> wall_world;
 };
 
@@ -70,8 +71,7 @@ void PersistentFalsePositives::birth(ObjectClass cls, const PersistentFpClass& p
   ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(rng_);
   ph.score_level = level(rng_);
   if (clutter.candidates.empty()) return;
-  const std::size_t i = clutter.candidates[std::min(
-      clutter.candidates.size() - 1, static_cast<std::size_t>(u_pick * clutter.candidates.size()))];
+  const std::size_t i = clutter.candidates.pick(u_pick);
   ph.id = next_id_++;
   ph.cls = cls;
   ph.anchor_object = gt.point_hit_id[i];
@@ -114,6 +114,7 @@ bool PersistentFalsePositives::anchorInView(const Phantom& ph, const DetectorCon
 PersistentFalsePositives::Clutter PersistentFalsePositives::collectClutter(
     const DetectorProfile& p, const Frame& frame, const GroundTruthFrame& gt) {
   Clutter clutter;
+  std::vector<std::size_t> picks;
   if (gt.point_hit_id.size() == frame.points.size()) {
     std::unordered_set<int> parked;
     for (const GroundTruthObject& o : gt.objects) {
@@ -128,9 +129,10 @@ PersistentFalsePositives::Clutter PersistentFalsePositives::collectClutter(
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       if (wall) clutter.wall_world.push_back(gt.T_world_ego * q);
       const double r2 = q.head<2>().squaredNorm();
-      if (r2 >= r_min2 && r2 <= r_max2) clutter.candidates.push_back(i);
+      if (r2 >= r_min2 && r2 <= r_max2) picks.push_back(i);
     }
   }
+  clutter.candidates = detail::ClutterPicker(frame, std::move(picks));
   return clutter;
 }
 
