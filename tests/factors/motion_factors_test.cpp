@@ -43,6 +43,25 @@ TEST(CtrvMotionFactor, GradientMatchesNumericIncludingZeroTurnRate) {
   }
 }
 
+TEST(CtrvMotionFactor, ConstantVelocityReadingMovesAlongVxVyWhateverTheHeading) {
+  std::unique_ptr<ceres::CostFunction> f(
+      CtrvMotionFactor::Create(0.1, Eigen::Matrix4d::Identity(), /*constant_velocity=*/true));
+  double prev[4] = {1.0, 2.0, 0.5, 0.3};
+  double vel[2] = {-3.0, 8.0};  // sideways and backwards relative to the heading 0.3
+  double curr[4] = {0.7, 2.8, 0.5, 0.3};
+  const double* params[] = {prev, vel, curr};
+  double r[4];
+  ASSERT_TRUE(f->Evaluate(params, r, nullptr));
+  for (double v : r) EXPECT_NEAR(v, 0.0, 1e-12);
+  ceres::NumericDiffOptions opts;
+  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
+  ceres::GradientChecker checker(f.get(), no_manifolds, opts);
+  curr[0] += 0.2;
+  curr[3] += 0.1;
+  ceres::GradientChecker::ProbeResults results;
+  EXPECT_TRUE(checker.Probe(params, 1e-6, &results)) << results.error_log;
+}
+
 TEST(ConstantVelocityFactor, ResidualAndGradient) {
   const Eigen::Matrix2d sqrt_info = Eigen::Vector2d(2.0, 5.0).asDiagonal();
   std::unique_ptr<ceres::CostFunction> f(ConstantVelocityFactor::Create(sqrt_info));

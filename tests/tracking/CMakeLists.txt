@@ -2,6 +2,7 @@ slammot_add_test(NAME test_tracking
   SOURCES
     ab3dmot_test.cpp
     confidence_test.cpp
+    constant_velocity_test.cpp
     ctrv_test.cpp
     duplicate_tracks_test.cpp
     curved_motion_test.cpp

@@ -47,7 +47,8 @@ const Table<ClassModel>& classModelFields() {
                           SLAMMOT_FIELD(S, max_missed_frames),
                           SLAMMOT_FIELD(S, max_reported_misses),
                           SLAMMOT_FIELD(S, birth_max_speed_mps),
-                          SLAMMOT_FIELD(S, duplicate_min_bev_iou)};
+                          SLAMMOT_FIELD(S, duplicate_min_bev_iou),
+                          SLAMMOT_FIELD(S, constant_velocity_motion)};
   return t;
 }
 
@@ -97,7 +98,8 @@ const Table<UnknownEgoConfig>& unknownEgoFields() {
   static const Table<S> t{
       Field<S>{"unknown_ego_sigma_xy_m_per_sqrt_s", &S::sigma_xy_m_per_sqrt_s},
       Field<S>{"unknown_ego_gate_max_sigma_m", &S::gate_max_sigma_m},
-      Field<S>{"unknown_ego_gate_accel_across_mps2", &S::gate_accel_across_mps2}};
+      Field<S>{"unknown_ego_gate_accel_across_mps2", &S::gate_accel_across_mps2},
+      Field<S>{"unknown_ego_constant_velocity_motion", &S::constant_velocity_motion}};
   return t;
 }
 

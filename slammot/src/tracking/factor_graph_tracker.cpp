@@ -12,6 +12,7 @@
 #include "slammot/core/se3.hpp"
 #include "slammot/core/stopwatch.hpp"
 #include "slammot/tracking/association_rounds.hpp"
+#include "slammot/tracking/ctrv.hpp"
 
 namespace slammot {
 namespace {
@@ -37,15 +38,16 @@ double trackScore(const Track& track, double drop_per_miss) {
   return std::max(mean, track.last_det_raw_score) - drop_per_miss * track.misses;
 }
 
-TrackOutput toTrackOutput(const Track& track, const LifecycleConfig& lifecycle) {
+TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config) {
+  const bool constant_velocity = config.model(track.cls).constant_velocity_motion;
   TrackOutput o;
   o.id = track.id;
   o.cls = track.cls;
   o.box_world = track.boxWorld();
-  o.speed_mps = track.current().velocity[0];
-  o.yaw_rate_radps = track.current().velocity[1];
+  o.speed_mps = speedAlongHeading(track.state(), constant_velocity);
+  o.yaw_rate_radps = constant_velocity ? 0.0 : track.current().velocity[1];
   o.confidence = track.c_pre;
-  o.score = trackScore(track, lifecycle.score_drop_per_miss);
+  o.score = trackScore(track, config.lifecycle.score_drop_per_miss);
   o.updated = track.misses == 0;
   o.age_frames = track.age_frames;
   o.misses = track.misses;
@@ -103,7 +105,7 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
   std::vector<TrackOutput> out;
   for (const Track& t : window_.tracks()) {
     if (!t.confirmed) continue;
-    TrackOutput o = toTrackOutput(t, config_.lifecycle);
+    TrackOutput o = toTrackOutput(t, config_);
     if (isReported(config_, o)) out.push_back(std::move(o));
   }
   timings_.association_ms = msSince(t_start) - timings_.solve_ms;

@@ -62,7 +62,8 @@ void ObjectWindow::beginFrame(int frame_index, double stamp_s,
   while (static_cast<int>(frames_.size()) > config_.window.window_frames) frames_.pop_front();
   for (Track& t : tracks_) {
     const ObjectNode& last = t.current();
-    const CtrvState predicted = predictCtrv(t.state(), stamp_s - last.stamp_s);
+    const CtrvState predicted = predictMotion(t.state(), stamp_s - last.stamp_s,
+                                              config_.model(t.cls).constant_velocity_motion);
     t.nodes.push_back({frame_index, stamp_s, predicted.pose, predicted.velocity, -1});
     while (static_cast<int>(t.nodes.size()) > config_.window.window_frames) t.nodes.pop_front();
     t.c_hat = predictConfidence(t.c_pre, config_.confidence.alpha);  // Eq. 1
@@ -151,8 +152,9 @@ int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti,
   int blocks = 0;
   Track& t = tracks_[ti];
   if (!t.velocity_initialised || t.nodes.size() < 2) return blocks;
+  const bool cv = config_.model(t.cls).constant_velocity_motion;
   const bool held_ego =
-      decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
+      decoupling != nullptr && horizontalSpeed(t.state(), cv) < decoupling->below_speed_mps;
   auto egoFor = [&](double* block) {
     double* held = held_ego ? decoupling->held_block(block) : nullptr;
     return held != nullptr ? held : block;
@@ -169,9 +171,9 @@ int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti,
     ObjectNode& p = t.nodes[i - 1];
     const double dt = n.stamp_s - p.stamp_s;
     const CtrvNoiseConfig& q = config_.model(t.cls).process_noise;
-    problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt)),
+    problem.AddResidualBlock(CtrvMotionFactor::Create(dt, ctrvMotionSqrtInformation(q, dt), cv),
                              nullptr, p.pose.data(), p.velocity.data(), n.pose.data());  // Eq. 11
-    problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt)),
+    problem.AddResidualBlock(ConstantVelocityFactor::Create(velocitySqrtInformation(q, dt, cv)),
                              nullptr, p.velocity.data(), n.velocity.data());  // Eq. 12
     blocks += 2;
     const bool is_current = (i + 1 == t.nodes.size()) && n.frame_index == current.frame_index;

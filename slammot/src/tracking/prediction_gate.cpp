@@ -61,13 +61,30 @@ Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double ta
   return P;
 }
 
+Eigen::Matrix4d cvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s,
+                                       const GateSigmaCaps& caps) {
+  const double tau = std::max(tau_s, 0.0);
+  const double q_xy = noise.sigma_xy_m_per_sqrt_s * noise.sigma_xy_m_per_sqrt_s;
+  const double q_v = noise.sigma_v_mps_per_sqrt_s * noise.sigma_v_mps_per_sqrt_s;
+  const double cap = std::max(caps.along_m, caps.across_m);
+  const double horizontal = std::min(q_xy * tau + q_v * tau * tau * tau / 3.0, cap * cap);
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = P(1, 1) = horizontal;
+  P(2, 2) = noise.sigma_z_m_per_sqrt_s * noise.sigma_z_m_per_sqrt_s * tau;
+  P(3, 3) = noise.sigma_yaw_rad_per_sqrt_s * noise.sigma_yaw_rad_per_sqrt_s * tau;
+  return P;
+}
+
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track) {
   const ObjectNode& n = track.current();
   const double tau_s = n.stamp_s - track.last_update_stamp_s;
   const ClassModel& model = config.model(track.cls);
   const GateSigmaCaps caps = gateSigmaCaps(model, tau_s);
-  Eigen::Matrix4d P = track.P_post_world + ctrvPredictionCovariance(model.process_noise, tau_s,
-                                                                    n.velocity[0], n.pose[3], caps);
+  Eigen::Matrix4d P =
+      track.P_post_world +
+      (model.constant_velocity_motion
+           ? cvPredictionCovariance(model.process_noise, tau_s, caps)
+           : ctrvPredictionCovariance(model.process_noise, tau_s, n.velocity[0], n.pose[3], caps));
   const double max_sigma_m = std::max(caps.along_m, caps.across_m);
   capHorizontal(P, max_sigma_m * max_sigma_m);
   return P;

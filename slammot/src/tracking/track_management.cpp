@@ -41,7 +41,9 @@ void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int
   const Eigen::Vector2d heading(std::cos(z[3]), std::sin(z[3]));
   const double forward = chord.dot(heading) >= 0.0 ? 1.0 : -1.0;
   n.pose = z;
-  if (tau_s > 0.0) {
+  if (tau_s > 0.0 && config.model(t.cls).constant_velocity_motion) {
+    n.velocity = {chord.x() / tau_s, chord.y() / tau_s};  // the chord's mean velocity
+  } else if (tau_s > 0.0) {
     // The chord gives the mean speed over the coast; a constant acceleration from the speed at the
     // last update ends at twice the mean less that speed (exact for a car braking to a light),
     // not reversing a car that drove forward.
@@ -64,7 +66,8 @@ void reseat(const TrackerConfig& config, Track& t, const WindowFrame& frame, int
 void absorbDetection(const TrackerConfig& config, Track& t, const WindowFrame& frame, int j) {
   const Detection& d = frame.detections[j];
   t.last_update_pose = detectionPoseWorld(config, frame, j, t.current().pose[3]);
-  t.last_update_speed_mps = t.current().velocity[0];
+  t.last_update_speed_mps =
+      speedAlongHeading(t.state(), config.model(t.cls).constant_velocity_motion);
   t.P_post_world = fusedCovariance(trackPriorCovariance(config, t),
                                    detectionCovarianceWorld(config, d, frame.ego_block));
   t.c_pre = matchedConfidence(t.c_hat, d.confidence, config.confidence.alpha);  // Eq. 7
@@ -111,7 +114,8 @@ void TrackManager::step(ObjectWindow& window) {
     if (t.nodes.size() >= 2) {  // unmatched: the motion model alone decides the current state
       const ObjectNode& prev = t.nodes[t.nodes.size() - 2];
       const CtrvState p =
-          predictCtrv({prev.pose, prev.velocity}, t.current().stamp_s - prev.stamp_s);
+          predictMotion({prev.pose, prev.velocity}, t.current().stamp_s - prev.stamp_s,
+                        config_.model(t.cls).constant_velocity_motion);
       t.current().pose = p.pose;
       t.current().velocity = p.velocity;
     }
@@ -172,14 +176,18 @@ void TrackManager::initialiseSecondHits(ObjectWindow& window, std::vector<char>&
     const double dt = second.stamp_s - first.stamp_s;
     const Eigen::Vector2d step(b.center_m.x() - first.pose[0], b.center_m.y() - first.pose[1]);
     double v = step.dot(Eigen::Vector2d(std::cos(first.pose[3]), std::sin(first.pose[3]))) / dt;
-    if (v < 0.0 && step.norm() / dt > 1.0) {  // the box heading was backwards: cars drive forward
+    const bool cv = config_.model(t.cls).constant_velocity_motion;
+    if (!cv && v < 0.0 && step.norm() / dt > 1.0) {  // box heading backwards: cars drive forward
       first.pose[3] = wrapAngle(first.pose[3] + M_PI);
       yaw = wrapAngle(yaw + M_PI);
       v = -v;
     }
     second.pose = {b.center_m.x(), b.center_m.y(), b.center_m.z(), yaw};
-    first.velocity = {v, 0.0};
-    second.velocity = {v, 0.0};
+    const ObjectVelocityBlock velocity = cv ? ObjectVelocityBlock{step.x() / dt, step.y() / dt}
+                                            // free of the box heading
+                                            : ObjectVelocityBlock{v, 0.0};
+    first.velocity = velocity;
+    second.velocity = velocity;
     t.velocity_initialised = true;
     absorbDetection(config_, t, frame, j);
   }

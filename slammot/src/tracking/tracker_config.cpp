@@ -83,6 +83,7 @@ TrackerConfig withUnknownEgoMotion(TrackerConfig c) {
         std::max(m->prediction_gate_max_sigma_m, c.unknown_ego.gate_max_sigma_m);
     m->prediction_gate_accel_across_mps2 =
         std::max(m->prediction_gate_accel_across_mps2, c.unknown_ego.gate_accel_across_mps2);
+    if (c.unknown_ego.constant_velocity_motion) m->constant_velocity_motion = true;
   }
   return c;
 }

@@ -60,6 +60,9 @@ struct ClassModel {
   /// object and are merged (duplicate_tracks.hpp); 0 = off (cars, and fg3dmot and ab3dmot as
   /// published).
   double duplicate_min_bev_iou = 0.5;
+  /// The velocity block read as a holonomic constant velocity (vx, vy; ctrv.hpp cvPropagate)
+  /// instead of CTRV's (v along the heading, omega): motion free of the box heading.
+  bool constant_velocity_motion = false;
 };
 
 struct ClassModels {

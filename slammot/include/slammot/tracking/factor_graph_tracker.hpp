@@ -32,7 +32,7 @@ std::vector<Detection> filterDetections(const TrackerConfig& config,
 double trackScore(const Track& track, double drop_per_miss);
 
 /// Output record of a track (id, world box, velocity, c_pre, trackScore).
-TrackOutput toTrackOutput(const Track& track, const LifecycleConfig& lifecycle);
+TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config);
 
 /// Whether a confirmed track's output goes into the reported set: at most the class model's
 /// max_reported_misses consecutive misses (predicted-only boxes beyond are not reported) and a

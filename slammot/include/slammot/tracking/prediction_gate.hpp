@@ -41,6 +41,11 @@ Eigen::Matrix4d ctrvPredictionCovariance(const CtrvNoiseConfig& noise, double ta
                                          double speed_mps, double yaw_rad,
                                          const GateSigmaCaps& caps);
 
+/// The same under the constant-velocity model: an isotropic horizontal position error from the
+/// position and the (vx, vy) random walks, capped by the larger cap; yaw by its random walk alone.
+Eigen::Matrix4d cvPredictionCovariance(const CtrvNoiseConfig& noise, double tau_s,
+                                       const GateSigmaCaps& caps);
+
 /// P_prior of the track at its current (predicted) state, world frame, horizontal sigmas capped.
 Eigen::Matrix4d trackPriorCovariance(const TrackerConfig& config, const Track& track);
 

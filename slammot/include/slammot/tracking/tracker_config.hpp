@@ -100,12 +100,17 @@ struct WindowConfig {
 
 /// A stream without ego poses (sensor frame): the ego's own motion shows as object motion that
 /// CTRV cannot explain (a turn swings every object sideways, braking shifts it along the ray).
-/// withUnknownEgoMotion() raises every class model's position noise and gate caps to these. YAML
+/// withUnknownEgoMotion() raises every class model's position noise and gate caps to these and
+/// switches it to constant velocity. YAML
 /// keys: tracker.unknown_ego_<field>.
 struct UnknownEgoConfig {
   double sigma_xy_m_per_sqrt_s = 1.5;
   double gate_max_sigma_m = 0.8;
   double gate_accel_across_mps2 = 2.0;
+  /// Every class on the holonomic constant-velocity model: a static object's apparent motion
+  /// (minus the ego's) does not follow its box heading (chosen on the tuning split:
+  /// eval/BENCHMARKS.md, "Sensor frame: constant velocity").
+  bool constant_velocity_motion = true;
 };
 
 struct TrackerConfig {
@@ -128,7 +133,8 @@ struct TrackerConfig {
 TrackerConfig trackerConfigFor(TrackerMethod method);
 
 /// `config` for a stream whose ego poses are unknown (identity): each class model's position
-/// process noise and gate caps at least the unknown_ego values.
+/// process noise and gate caps at least the unknown_ego values, and constant velocity if it says
+/// so.
 TrackerConfig withUnknownEgoMotion(TrackerConfig config);
 
 /// Throws std::invalid_argument naming the first unusable field (tracker_config_validation.cpp).
