@@ -114,21 +114,26 @@ TEST(LidarScanner, EgoMotionDistortsExactlyAsTheSweepTimeImplies) {
   compensating.motion_compensated = true;
   LidarScanner(compensating).scan(scene, Eigen::Isometry3d::Identity(), T1, 1, compensated);
   ASSERT_GT(moving.points.size(), 10000u);
-  const int R = scanner.config().rings();
+  ASSERT_EQ(moving.points.size(), compensated.points.size());  // same rays, same noise
+  const int R = scanner.config().rings(), N = scanner.config().azimuth_steps;
   int compared = 0;
-  for (std::size_t k = 0; k < moving.ray_hit.size(); ++k) {
+  for (std::size_t j = 0; j < moving.points.size(); ++j) {
+    // The point's ray: column from its firing time, ring from the cloud.
+    const double t = moving.points.time_offset_s[j];
+    const int c = static_cast<int>(std::lround(t / scanner.config().sweepPeriod_s() * N));
+    const int r = moving.points.ring[j];
+    const std::size_t k = static_cast<std::size_t>(c) * R + static_cast<std::size_t>(r);
     // Near 120 m the moving sensor reaches a little more of the wall; compare rays both hit.
     if (moving.ray_hit[k] != kHitObstacle || still.ray_hit[k] != kHitObstacle) continue;
-    const int c = static_cast<int>(k) / R, r = static_cast<int>(k) % R;
-    const double t = scanner.columnTime_s(c);
+    ASSERT_EQ(compensated.points.ring[j], r);
     const Eigen::Vector3d d = scanner.direction(c, r);
     // The column fires from x = v t: the wall is v t nearer along x.
     EXPECT_NEAR(still.ray_range_m[k], 30.0 / d.x(), 2e-3);
     EXPECT_NEAR(moving.ray_range_m[k], (30.0 - v * t) / d.x(), 2e-3);
     // Raw points are in the sensor frame at firing time: the wall is v t nearer.
-    EXPECT_NEAR(moving.ray_point[k].x(), 30.0 - v * t, 2e-3);
+    EXPECT_NEAR(moving.points.xyz_m[j].x(), 30.0 - v * t, 2e-3);
     // Motion-compensated into the sweep-start frame the wall stays where it is.
-    EXPECT_NEAR(compensated.ray_point[k].x(), 30.0, 2e-3);
+    EXPECT_NEAR(compensated.points.xyz_m[j].x(), 30.0, 2e-3);
     ++compared;
   }
   EXPECT_GT(compared, 10000);

@@ -6,26 +6,17 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
+#include "lidar_cast.hpp"
 #include "ray_noise.hpp"
-#include "scene_impl.hpp"
-#include "slammot/core/ground_truth.hpp"
 
 namespace slammot::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Diffuse reflectivity per surface kind (dimensionless, [0, 1]).
-float reflectivity(std::int32_t code) {
-  switch (code) {
-    case kHitGround: return 0.25f;
-    case kHitBuilding: return 0.45f;
-    case kHitObstacle: return 0.5f;
-    default: return 0.6f;  // vehicle paint, glass averaged
-  }
-}
+constexpr std::size_t kPacket = 16;  // rays per rtcIntersect16 call
 
 }  // namespace
 
@@ -43,6 +34,11 @@ LidarScanner::LidarScanner(LidarConfig config) : config_(std::move(config)) {
   for (double e : config_.elevation_deg) {
     cos_el_.push_back(static_cast<float>(std::cos(e * kPi / 180.0)));
     sin_el_.push_back(static_cast<float>(std::sin(e * kPi / 180.0)));
+  }
+  // Padded to whole packets with the last beam, so packet filling needs no bounds test.
+  while (cos_el_.size() % kPacket != 0) {
+    cos_el_.push_back(cos_el_.back());
+    sin_el_.push_back(sin_el_.back());
   }
   for (int c = 0; c < config_.azimuth_steps; ++c) {
     cos_az_.push_back(static_cast<float>(std::cos(columnAzimuth_rad(c))));
@@ -63,12 +59,6 @@ Eigen::Vector3d LidarScanner::direction(int column, int ring) const {
   return Eigen::Vector3d(cos_el_[r] * cos_az_[c], cos_el_[r] * sin_az_[c], sin_el_[r]);
 }
 
-/// What shading an object hit needs, per object, computed once per scan: the box's size (instance
-/// normals come in unit-box space) and its heading.
-struct ObjectNormalFrame {
-  float length_m, width_m, height_m, cos_yaw, sin_yaw;
-};
-
 namespace {
 
 std::vector<ObjectNormalFrame> objectNormalFrames(const std::vector<SceneObject>& objects) {
@@ -82,50 +72,17 @@ std::vector<ObjectNormalFrame> objectNormalFrames(const std::vector<SceneObject>
   return frames;
 }
 
-/// The 16 rays of one packet: beams r0 .. r0 + 15 of a column fired from `o` along R_c d.
-void fillPacket(RTCRayHit16& rh, int* valid, int r0, int R, const Eigen::Matrix3f& R_c,
-                const Eigen::Vector3f& o, float cos_az, float sin_az, const float* cos_el,
-                const float* sin_el, const LidarConfig& config, double s) {
-  for (int i = 0; i < 16; ++i) {
-    const int r = r0 + i;
-    valid[i] = r < R ? -1 : 0;
-    const auto rr = static_cast<std::size_t>(std::min(r, R - 1));
-    const Eigen::Vector3f d =
-        R_c * Eigen::Vector3f(cos_el[rr] * cos_az, cos_el[rr] * sin_az, sin_el[rr]);
-    rh.ray.org_x[i] = o.x();
-    rh.ray.org_y[i] = o.y();
-    rh.ray.org_z[i] = o.z();
-    rh.ray.dir_x[i] = d.x();
-    rh.ray.dir_y[i] = d.y();
-    rh.ray.dir_z[i] = d.z();
-    rh.ray.tnear[i] = static_cast<float>(config.min_range_m);
-    rh.ray.tfar[i] = static_cast<float>(config.max_range_m);
-    rh.ray.time[i] = static_cast<float>(s);
-    rh.ray.mask[i] = ~0u;
-    rh.ray.id[i] = static_cast<unsigned>(r);
-    rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+/// A sink over `pc` and `hit_id`, grown (never shrunk: the buffers live across scans) to `rays`.
+ReturnSink sinkOver(PointCloud& pc, std::vector<std::int32_t>& hit_id, std::size_t rays) {
+  if (pc.xyz_m.size() < rays) {
+    pc.xyz_m.resize(rays);
+    pc.intensity.resize(rays);
+    pc.time_offset_s.resize(rays);
+    pc.ring.resize(rays);
+    hit_id.resize(rays);
   }
-}
-
-/// Intensity of a return: reflectivity, incidence and atmospheric attenuation.
-float returnIntensity(const RTCRayHit16& rh, int i, std::int32_t code, int obj,
-                      const std::vector<ObjectNormalFrame>& frames, float range,
-                      const LidarConfig& config) {
-  Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
-  if (obj >= 0) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
-    const ObjectNormalFrame& f = frames[static_cast<std::size_t>(obj)];
-    const Eigen::Vector3f ns(n.x() / f.length_m, n.y() / f.width_m, n.z() / f.height_m);
-    n = Eigen::Vector3f(f.cos_yaw * ns.x() - f.sin_yaw * ns.y(),
-                        f.sin_yaw * ns.x() + f.cos_yaw * ns.y(), ns.z());
-  }
-  const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-  const float n_norm = n.norm();
-  const float cos_inc = n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
-  return std::clamp(reflectivity(code) * cos_inc *
-                        std::exp(-static_cast<float>(config.atmosphere_attenuation_per_m) * range),
-                    0.0f, 1.0f);
+  return {pc.xyz_m.data(), pc.intensity.data(), pc.time_offset_s.data(),
+          pc.ring.data(),  hit_id.data(),       0};
 }
 
 }  // namespace
@@ -135,82 +92,41 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
                         ScanResult& out) const {
   const int R = config_.rings(), N = config_.azimuth_steps;
   const std::size_t n_rays = static_cast<std::size_t>(R) * static_cast<std::size_t>(N);
-  out.ray_hit.assign(n_rays, kHitNothing);
-  out.ray_range_m.assign(n_rays, static_cast<float>(config_.max_range_m));
+  out.ray_hit.resize(n_rays);  // every entry is written by the cast
+  out.ray_range_m.resize(n_rays);
   out.T_world_sensor_column.resize(static_cast<std::size_t>(N));
-  out.ray_point.resize(n_rays);
-  out.ray_intensity.resize(n_rays);
-  out.ray_kept.assign(n_rays, 0);
-  std::vector<int> kept_in_column(static_cast<std::size_t>(N), 0);
-  const std::vector<ObjectNormalFrame> frames = objectNormalFrames(scene.objects());
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, N, 32),
-      [&](const tbb::blocked_range<int>& cols) {
-        for (int c = cols.begin(); c != cols.end(); ++c)
-          kept_in_column[static_cast<std::size_t>(c)] =
-              castColumn(scene, frames, c, T_world_sensor_start, T_world_sensor_end, seed, out);
-      },
-      tbb::static_partitioner());
-  compactReturns(kept_in_column, out);
+  ScanConstants k;
+  k.scene = &scene.impl();
+  k.frames = objectNormalFrames(scene.objects());
+  k.T_world_sensor_start = T_world_sensor_start;
+  k.T_world_sensor_end = T_world_sensor_end;
+  k.T_start_world = T_world_sensor_start.inverse();
+  k.noise_key = gaussianKey(seed);
+  k.drop_key = uniformKey(seed, 3);
+  k.tnear = static_cast<float>(config_.min_range_m);
+  k.tfar = static_cast<float>(config_.max_range_m);
+  k.attenuation_per_m = static_cast<float>(config_.atmosphere_attenuation_per_m);
+  // One contiguous block of columns per thread; part 0 writes straight into the output, the
+  // others into their own buffers, appended in column order afterwards (the cloud keeps ray order).
+  const int parts = std::clamp(tbb::this_task_arena::max_concurrency(), 1, N);
+  out.part_points.resize(static_cast<std::size_t>(parts));
+  out.part_hit_id.resize(static_cast<std::size_t>(parts));
+  std::vector<std::size_t> kept(static_cast<std::size_t>(parts), 0);
+  tbb::parallel_for(0, parts, [&](int p) {
+    const int c0 = N * p / parts, c1 = N * (p + 1) / parts;
+    const auto pp = static_cast<std::size_t>(p);
+    ReturnSink sink = sinkOver(p == 0 ? out.points : out.part_points[pp],
+                               p == 0 ? out.hit_id : out.part_hit_id[pp],
+                               static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
+    for (int c = c0; c < c1; ++c) castColumn(k, c, sink, out);
+    kept[pp] = sink.n;
+  });
+  joinParts(kept, out);
 }
 
-int LidarScanner::castColumn(const Scene& scene, const std::vector<ObjectNormalFrame>& frames,
-                             int c, const Eigen::Isometry3d& T_world_sensor_start,
-                             const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
-                             ScanResult& out) const {
-  const Scene::Impl& m = scene.impl();
-  const int R = config_.rings(), N = config_.azimuth_steps;
-  const auto cs = static_cast<std::size_t>(c);
-  const double s = static_cast<double>(c) / N;
-  const Eigen::Isometry3d T_c = interpolatePose(T_world_sensor_start, T_world_sensor_end, s);
-  out.T_world_sensor_column[cs] = T_c;
-  // Returns go to the sweep-start frame (motion compensated) or to the column's own frame.
-  const Eigen::Isometry3d T_out_world =
-      config_.motion_compensated ? T_world_sensor_start.inverse() : T_c.inverse();
-  const Eigen::Matrix3f R_c = T_c.linear().cast<float>();
-  const Eigen::Vector3f o = T_c.translation().cast<float>();
-  alignas(64) RTCRayHit16 rh;
-  alignas(64) int valid[16];
-  RTCIntersectContext ctx;
-  int kept = 0;
-  for (int r0 = 0; r0 < R; r0 += 16) {
-    fillPacket(rh, valid, r0, R, R_c, o, cos_az_[cs], sin_az_[cs], cos_el_.data(), sin_el_.data(),
-               config_, s);
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect16(valid, m.top, &ctx, &rh);
-    for (int i = 0; i < 16 && r0 + i < R; ++i) {
-      const std::size_t k = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
-      const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);
-      if (code == kHitNothing) continue;
-      const float range = rh.ray.tfar[i];
-      out.ray_hit[k] = code;
-      out.ray_range_m[k] = range;
-      const float intensity =
-          returnIntensity(rh, i, code, m.objectIndex(rh.hit.instID[0][i]), frames, range, config_);
-      const double noisy = range + config_.range_noise_sigma_m * hashGaussian(seed, k);
-      double p_drop = config_.dropout_probability;
-      if (intensity < config_.weak_intensity_limit)
-        p_drop +=
-            config_.weak_dropout_probability * (1.0 - intensity / config_.weak_intensity_limit);
-      if (noisy < config_.min_range_m || hashUniform(seed, k, 3) < p_drop) continue;
-      const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-      const Eigen::Vector3d p_world = T_c.translation() + noisy * d.cast<double>();
-      out.ray_point[k] = (T_out_world * p_world).cast<float>();
-      out.ray_intensity[k] = intensity;
-      out.ray_kept[k] = 1;
-      ++kept;
-    }
-  }
-  return kept;
-}
-
-void LidarScanner::compactReturns(const std::vector<int>& kept_in_column, ScanResult& out) const {
-  const int R = config_.rings(), N = config_.azimuth_steps;
-  // Column c's returns start at first[c]: the cloud keeps ray order, filled column-parallel.
-  std::vector<std::size_t> first(static_cast<std::size_t>(N) + 1, 0);
-  for (std::size_t c = 0; c < kept_in_column.size(); ++c)
-    first[c + 1] = first[c] + static_cast<std::size_t>(kept_in_column[c]);
+void LidarScanner::joinParts(const std::vector<std::size_t>& kept, ScanResult& out) const {
+  std::vector<std::size_t> first(kept.size() + 1, 0);
+  for (std::size_t p = 0; p < kept.size(); ++p) first[p + 1] = first[p] + kept[p];
   PointCloud& pc = out.points;
   const std::size_t n = first.back();
   pc.xyz_m.resize(n);
@@ -218,22 +134,21 @@ void LidarScanner::compactReturns(const std::vector<int>& kept_in_column, ScanRe
   pc.time_offset_s.resize(n);
   pc.ring.resize(n);
   out.hit_id.resize(n);
-  tbb::parallel_for(tbb::blocked_range<int>(0, N, 64), [&](const tbb::blocked_range<int>& cols) {
-    for (int c = cols.begin(); c != cols.end(); ++c) {
-      std::size_t j = first[static_cast<std::size_t>(c)];
-      const auto time = static_cast<float>(columnTime_s(c));
-      for (int r = 0; r < R; ++r) {
-        const std::size_t k =
-            static_cast<std::size_t>(c) * static_cast<std::size_t>(R) + static_cast<std::size_t>(r);
-        if (!out.ray_kept[k]) continue;
-        pc.xyz_m[j] = out.ray_point[k];
-        pc.intensity[j] = out.ray_intensity[k];
-        pc.time_offset_s[j] = time;
-        pc.ring[j] = static_cast<std::uint16_t>(r);
-        out.hit_id[j] = out.ray_hit[k];
-        ++j;
-      }
-    }
+  tbb::parallel_for(std::size_t{1}, kept.size(), [&](std::size_t p) {
+    const PointCloud& src = out.part_points[p];
+    const auto* hit = out.part_hit_id[p].data();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept[p], 8192),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        const std::size_t a = r.begin(), b = r.end(), to = first[p] + a;
+                        std::copy(src.xyz_m.begin() + a, src.xyz_m.begin() + b,
+                                  pc.xyz_m.begin() + to);
+                        std::copy(src.intensity.begin() + a, src.intensity.begin() + b,
+                                  pc.intensity.begin() + to);
+                        std::copy(src.time_offset_s.begin() + a, src.time_offset_s.begin() + b,
+                                  pc.time_offset_s.begin() + to);
+                        std::copy(src.ring.begin() + a, src.ring.begin() + b, pc.ring.begin() + to);
+                        std::copy(hit + a, hit + b, out.hit_id.begin() + to);
+                      });
   });
 }
 

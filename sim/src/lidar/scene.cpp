@@ -79,18 +79,6 @@ InstanceTransform unitBoxTransform(const Box3& b) {
           static_cast<float>(b.center_m.z())};
 }
 
-std::int32_t Scene::Impl::hitCode(unsigned inst_id, unsigned geom_id) const {
-  if (geom_id == RTC_INVALID_GEOMETRY_ID) return kHitNothing;
-  if (inst_id == static_instance) return static_geom_hit.at(geom_id);
-  const int index = objectIndex(inst_id);
-  return index >= 0 ? object_id[static_cast<std::size_t>(index)] : kHitNothing;
-}
-
-int Scene::Impl::objectIndex(unsigned inst_id) const {
-  if (inst_id == RTC_INVALID_GEOMETRY_ID || inst_id >= instance_object.size()) return -1;
-  return instance_object[inst_id];
-}
-
 Scene::Scene(const StaticWorld& world) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.device = rtcNewDevice(nullptr);

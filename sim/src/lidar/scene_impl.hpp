@@ -8,6 +8,7 @@
 #include <embree3/rtcore.h>
 
 #include "sim/lidar/scene.hpp"
+#include "slammot/core/ground_truth.hpp"
 
 namespace slammot::sim {
 
@@ -28,10 +29,18 @@ struct Scene::Impl {
   std::vector<std::int32_t> object_id;        ///< Per object index: GroundTruthObject id.
   std::vector<double> object_yaw_rad;         ///< Per object index, at sweep start (normals).
 
-  /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing.
-  std::int32_t hitCode(unsigned inst_id, unsigned geom_id) const;
+  /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing. Inline: called per ray.
+  std::int32_t hitCode(unsigned inst_id, unsigned geom_id) const {
+    if (geom_id == RTC_INVALID_GEOMETRY_ID) return kHitNothing;
+    if (inst_id == static_instance) return static_geom_hit[geom_id];  // static geomIDs all mapped
+    const int index = objectIndex(inst_id);
+    return index >= 0 ? object_id[static_cast<std::size_t>(index)] : kHitNothing;
+  }
   /// Object index of a hit (-1 for static geometry or nothing).
-  int objectIndex(unsigned inst_id) const;
+  int objectIndex(unsigned inst_id) const {
+    if (inst_id == RTC_INVALID_GEOMETRY_ID || inst_id >= instance_object.size()) return -1;
+    return instance_object[inst_id];
+  }
 };
 
 /// Throws std::runtime_error with Embree's last error when one is pending.

@@ -15,7 +15,8 @@
 
 namespace slammot::sim {
 
-struct ObjectNormalFrame;  // lidar_scanner.cpp: per-object shading data of one scan
+struct ScanConstants;  // lidar_cast.hpp: what the column cast shares within one scan
+struct ReturnSink;     // lidar_cast.hpp: where a part of the sweep writes its kept returns
 
 /// One scan: the emitted points plus the per-ray record the visibility pass re-uses.
 struct ScanResult {
@@ -26,10 +27,10 @@ struct ScanResult {
   std::vector<float> ray_range_m;     ///< Distance to that hit (max range when none).
   /// Per column: sensor pose at the column's firing time (world frame).
   std::vector<Eigen::Isometry3d> T_world_sensor_column;
-  /// Per ray, after noise and drop-out (scratch of the cast, reused between scans).
-  std::vector<Eigen::Vector3f> ray_point;  ///< Sensor frame at sweep start.
-  std::vector<float> ray_intensity;
-  std::vector<std::uint8_t> ray_kept;  ///< 1 when the return survived drop-out.
+  /// Scratch of the cast, reused between scans: the kept returns of parts 1.. of the sweep (part 0
+  /// writes straight into points and hit_id).
+  std::vector<PointCloud> part_points;
+  std::vector<std::vector<std::int32_t>> part_hit_id;
 };
 
 class LidarScanner {
@@ -51,13 +52,10 @@ class LidarScanner {
             const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed, ScanResult& out) const;
 
  private:
-  /// Casts, shades and records column `c`'s rays; returns how many returns it kept.
-  int castColumn(const Scene& scene, const std::vector<ObjectNormalFrame>& frames, int c,
-                 const Eigen::Isometry3d& T_world_sensor_start,
-                 const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed,
-                 ScanResult& out) const;
-  /// The kept returns, in ray order, into out.points and out.hit_id.
-  void compactReturns(const std::vector<int>& kept_in_column, ScanResult& out) const;
+  /// Casts, shades and records column `c`'s rays (out.ray_*), appends its kept returns to `sink`.
+  void castColumn(const ScanConstants& k, int c, ReturnSink& sink, ScanResult& out) const;
+  /// Appends the `kept` returns of parts 1.. to part 0's in out.points and out.hit_id.
+  void joinParts(const std::vector<std::size_t>& kept, ScanResult& out) const;
 
   LidarConfig config_;
   std::vector<float> cos_el_, sin_el_, cos_az_, sin_az_;

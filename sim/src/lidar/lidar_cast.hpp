@@ -1,0 +1,40 @@
+#pragma once
+// What LidarScanner's column cast shares within one scan (private to sim/src/lidar).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "scene_impl.hpp"
+
+namespace slammot::sim {
+
+/// What shading an object hit needs, per object, computed once per scan: the box's size (instance
+/// normals come in unit-box space) and its heading.
+struct ObjectNormalFrame {
+  float length_m, width_m, height_m, cos_yaw, sin_yaw;
+};
+
+/// Per-scan constants, hoisted out of the per-ray loop.
+struct ScanConstants {
+  const Scene::Impl* scene = nullptr;
+  std::vector<ObjectNormalFrame> frames;  ///< Per object index.
+  Eigen::Isometry3d T_world_sensor_start, T_world_sensor_end, T_start_world;
+  std::uint64_t noise_key = 0, drop_key = 0;  ///< gaussianKey / uniformKey of the seed.
+  float tnear = 0, tfar = 0, attenuation_per_m = 0;
+};
+
+/// Where one part of the sweep writes its kept returns, in ray order: raw arrays of at least the
+/// part's ray count, so the per-ray loop neither grows vectors nor writes rays it drops.
+struct ReturnSink {
+  Eigen::Vector3f* xyz_m = nullptr;
+  float* intensity = nullptr;
+  float* time_offset_s = nullptr;
+  std::uint16_t* ring = nullptr;
+  std::int32_t* hit_id = nullptr;
+  std::size_t n = 0;
+};
+
+}  // namespace slammot::sim
