@@ -20,12 +20,12 @@ float reflectivity(std::int32_t code) {
   }
 }
 
-/// The 16 rays of one packet: beams r0 .. r0 + 15 of a column fired from `o` along R_c d. The
-/// elevation tables are padded to a multiple of 16 (lanes past the last ring are invalid).
-void fillPacket(RTCRayHit16& rh, int* valid, int r0, int R, const Eigen::Matrix3f& R_c,
+/// The rays of one packet: beams r0 .. r0 + kPacket - 1 of a column fired from `o` along R_c d.
+/// The elevation tables are padded to whole packets (lanes past the last ring are invalid).
+void fillPacket(RayHitPacket& rh, int* valid, int r0, int R, const Eigen::Matrix3f& R_c,
                 const Eigen::Vector3f& o, float cos_az, float sin_az, const float* cos_el,
                 const float* sin_el, const ScanConstants& k, float time) {
-  for (int i = 0; i < 16; ++i) {
+  for (int i = 0; i < kPacket; ++i) {
     const int r = r0 + i;
     valid[i] = r < R ? -1 : 0;
     const Eigen::Vector3f d =
@@ -48,7 +48,7 @@ void fillPacket(RTCRayHit16& rh, int* valid, int r0, int R, const Eigen::Matrix3
 }
 
 /// Intensity of a return: reflectivity, incidence and atmospheric attenuation.
-float returnIntensity(const RTCRayHit16& rh, int i, std::int32_t code, int obj,
+float returnIntensity(const RayHitPacket& rh, int i, std::int32_t code, int obj,
                       const ScanConstants& k, float range) {
   Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
   if (obj >= 0) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
@@ -80,16 +80,16 @@ void LidarScanner::castColumn(const ScanConstants& k, int c, ReturnSink& sink,
   const Eigen::Matrix3f R_c = T_c.linear().cast<float>();
   const Eigen::Vector3f o = T_c.translation().cast<float>();
   const auto time = static_cast<float>(columnTime_s(c));
-  alignas(64) RTCRayHit16 rh;
-  alignas(64) int valid[16];
+  alignas(64) RayHitPacket rh;
+  alignas(64) int valid[kPacket];
   RTCIntersectContext ctx;
-  for (int r0 = 0; r0 < R; r0 += 16) {
+  for (int r0 = 0; r0 < R; r0 += kPacket) {
     fillPacket(rh, valid, r0, R, R_c, o, cos_az_[cs], sin_az_[cs], cos_el_.data(), sin_el_.data(),
                k, static_cast<float>(s));
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect16(valid, m.top, &ctx, &rh);
-    for (int i = 0; i < 16 && r0 + i < R; ++i) {
+    rtcIntersect8(valid, m.top, &ctx, &rh);
+    for (int i = 0; i < kPacket && r0 + i < R; ++i) {
       const std::size_t ray = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
       const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);
       out.ray_hit[ray] = code;

@@ -11,6 +11,12 @@
 
 namespace slammot::sim {
 
+/// Rays per Embree packet: 8, AVX2's native width. On AVX2 (no AVX-512) Embree serves
+/// rtcIntersect16 through its stream filter, which repacks the rays into two packets of 8 with the
+/// same kernels, so rtcIntersect8 gives the same hits (bit-identical scans) without the repacking.
+constexpr int kPacket = 8;
+using RayHitPacket = RTCRayHit8;
+
 /// What shading an object hit needs, per object, computed once per scan: the box's size (instance
 /// normals come in unit-box space) and its heading.
 struct ObjectNormalFrame {

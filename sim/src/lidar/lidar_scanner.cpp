@@ -16,8 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-constexpr std::size_t kPacket = 16;  // rays per rtcIntersect16 call
-
 }  // namespace
 
 Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& T0, const Eigen::Isometry3d& T1,
@@ -36,7 +34,7 @@ LidarScanner::LidarScanner(LidarConfig config) : config_(std::move(config)) {
     sin_el_.push_back(static_cast<float>(std::sin(e * kPi / 180.0)));
   }
   // Padded to whole packets with the last beam, so packet filling needs no bounds test.
-  while (cos_el_.size() % kPacket != 0) {
+  while (cos_el_.size() % static_cast<std::size_t>(kPacket) != 0) {
     cos_el_.push_back(cos_el_.back());
     sin_el_.push_back(sin_el_.back());
   }
