@@ -70,15 +70,19 @@ std::vector<ObjectNormalFrame> objectNormalFrames(const std::vector<SceneObject>
   return frames;
 }
 
-/// A sink over `pc` and `hit_id`, grown (never shrunk: the buffers live across scans) to `rays`.
+template <class T>
+void growTo(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+
+/// A sink over `pc` and `hit_id`, each array grown (never shrunk: the buffers live across scans,
+/// and a caller may have emptied some) to `rays`.
 ReturnSink sinkOver(PointCloud& pc, std::vector<std::int32_t>& hit_id, std::size_t rays) {
-  if (pc.xyz_m.size() < rays) {
-    pc.xyz_m.resize(rays);
-    pc.intensity.resize(rays);
-    pc.time_offset_s.resize(rays);
-    pc.ring.resize(rays);
-    hit_id.resize(rays);
-  }
+  growTo(pc.xyz_m, rays);
+  growTo(pc.intensity, rays);
+  growTo(pc.time_offset_s, rays);
+  growTo(pc.ring, rays);
+  growTo(hit_id, rays);
   return {pc.xyz_m.data(), pc.intensity.data(), pc.time_offset_s.data(),
           pc.ring.data(),  hit_id.data(),       0};
 }
