@@ -43,7 +43,7 @@ def standard_errors(tables, rows, replicates=REPLICATES, seed=SEED):
     draws = {key: [] for key, *_ in rows}
     for _ in range(replicates):
         rep = rs.replicate(rng)
-        for key, _, _, fn in rows:
+        for key, _, _, fn, _ in rows:
             v = fn(rep)
             if np.isfinite(v):
                 draws[key].append(v)
@@ -55,15 +55,17 @@ def z_for(rows_with_data):
     return statistics.NormalDist().inv_cdf(1.0 - FAMILY_ALPHA / (2.0 * m))
 
 
-def verdicts(values_real, se_real, values_emu, se_emu):
-    """{key: (tolerance, verdict)} with verdict pass | fail | no data."""
+def verdicts(values_real, se_real, values_emu, se_emu, too_few=frozenset()):
+    """{key: (tolerance, verdict)} with verdict pass | fail | no data | too few (a value on both
+    sides, but from fewer than rows.MIN_UNITS bootstrap units on one: not judged, not counted in z)."""
     keys = list(values_real)
-    ok = [k for k in keys if all(np.isfinite(x[k]) for x in (values_real, values_emu, se_real, se_emu))]
+    has = {k for k in keys if all(np.isfinite(x[k]) for x in (values_real, values_emu, se_real, se_emu))}
+    ok = [k for k in keys if k in has and k not in too_few]
     z = z_for(len(ok))
     out = {}
     for k in keys:
         if k not in ok:
-            out[k] = (float("nan"), "no data")
+            out[k] = (float("nan"), "too few" if k in has else "no data")
             continue
         tol = z * float(np.hypot(se_real[k], se_emu[k]))
         out[k] = (tol, "pass" if abs(values_emu[k] - values_real[k]) <= tol else "fail")

@@ -4,15 +4,16 @@ verdict and basis (measured, or an assumption for profiles not fitted to the rea
 import numpy as np
 
 from fidelity import bootstrap, records
-from fidelity.rows import ROWS
+from fidelity.rows import MIN_UNITS, ROWS, units_of
 
 
 def _measure(side, cls):
     tables = records.build(side, cls)
-    values = {key: fn(tables) for key, _, _, fn in ROWS}
+    values = {key: fn(tables) for key, _, _, fn, _ in ROWS}
     se = bootstrap.standard_errors(tables, ROWS)
     counts = {name: int(len(tab.get("unit", []))) for name, tab in tables.items()}
-    return values, se, counts
+    units = {row[0]: units_of(tables, row) for row in ROWS}
+    return values, se, counts, units
 
 
 def _num(x, nd=4):
@@ -21,17 +22,19 @@ def _num(x, nd=4):
 
 def compare_class(real, emu, cls, measured):
     """measured: the emulator profile was fitted to the real side's detector, so verdicts count."""
-    vr, ser, cr = _measure(real, cls)
-    ve, see, ce = _measure(emu, cls)
-    verdict, z = bootstrap.verdicts(vr, ser, ve, see)
+    vr, ser, cr, ur = _measure(real, cls)
+    ve, see, ce, ue = _measure(emu, cls)
+    too_few = {k for k in vr if min(ur[k], ue[k]) < MIN_UNITS}
+    verdict, z = bootstrap.verdicts(vr, ser, ve, see, too_few)
     no_emu = ce["gt"] == 0 and ce["det"] == 0
     rows = []
-    for key, label, table, _ in ROWS:
+    for key, label, table, _, _ in ROWS:
         tol, v = verdict[key]
         if no_emu:
             v = "no data"
         rows.append({"key": key, "label": label, "table": table, "real": _num(vr[key]), "real_se": _num(ser[key]),
                      "emulator": _num(ve[key]), "emulator_se": _num(see[key]), "tolerance": _num(tol),
+                     "units": {"real": ur[key], "emulator": ue[key]},
                      "verdict": v, "basis": "measured" if measured else "assumption"})
     judged = [r for r in rows if r["verdict"] in ("pass", "fail")]
     return {

@@ -6,6 +6,10 @@ import numpy as np
 RANGE_BINS = ((0, 15), (15, 30), (30, 45), (45, 90))
 POINT_BINS = ((1, 9), (10, 49), (50, 199), (200, None))
 MIN_RECORDS = 5  # fewer records in a row's selection: no value (NaN), "no data"
+# Fewer bootstrap units (sequences or blocks) holding a row's records on a side: "too few", not
+# judged. The bootstrap measures the spread between units, and records from one unit have none
+# (standard error 0 by construction, whatever the value's real uncertainty).
+MIN_UNITS = 2
 
 
 def _mean(values):
@@ -48,75 +52,90 @@ def pearson(a, b):
     return float(np.corrcoef(a, b)[0, 1])
 
 
-def _gt(t, sel=None):
+def _all(t, table):
+    return np.ones(len(t[table]["unit"]), bool)
+
+
+def _gt_mask(t, sel=None):
     g = t["gt"]
     keep = ~g["points_only"].astype(bool)
-    return g["hit"][keep & sel(g)] if sel else g["hit"][keep]
+    return keep & sel(g) if sel else keep
 
 
-def _points(t, lo, hi):
-    g = t["gt"]
-    n = g["points"]
-    sel = (n >= lo) & (n <= (hi if hi is not None else np.inf))
-    return g["hit"][sel]
+def _points_mask(t, lo, hi):
+    n = t["gt"]["points"]
+    return (n >= lo) & (n <= (hi if hi is not None else np.inf))
 
 
-def _pair_range(t, col, lo, hi):
-    p = t["pair"]
-    sel = (p["range"] >= lo) & (p["range"] < hi)
-    return p[col][sel]
+def _range_mask(t, lo, hi):
+    r = t["pair"]["range"]
+    return (r >= lo) & (r < hi)
 
 
-def _col(t, table, col, where=None):
-    d = t[table]
-    return d[col][d[where] > 0] if where else d[col]
+def _flag_mask(t, table, where):
+    return t[table][where] > 0
+
+
+def _row(key, label, table, stat, cols, mask=None):
+    """A row: stat over the columns `cols` of `table`, restricted to `mask(t)` (default: all its
+    records). The mask also names the records, and so the bootstrap units, the value rests on."""
+    mask = mask or (lambda t: _all(t, table))
+
+    def value(t):
+        m = mask(t)
+        return stat(*(t[table][c][m] for c in cols))
+
+    return key, label, table, value, mask
 
 
 def _rows():
-    rows = [("recall", "recall (all ground truth in view)", "gt", lambda t: _mean(_gt(t)))]
+    rows = [_row("recall", "recall (all ground truth in view)", "gt", _mean, ["hit"], _gt_mask)]
     for lo, hi in RANGE_BINS:
-        rows.append((f"recall_range_{lo}_{hi}", f"recall, range {lo}-{hi} m", "gt",
-                     lambda t, lo=lo, hi=hi: _mean(_gt(t, lambda g: (g["range"] >= lo) & (g["range"] < hi)))))
+        rows.append(_row(f"recall_range_{lo}_{hi}", f"recall, range {lo}-{hi} m", "gt", _mean, ["hit"],
+                         lambda t, lo=lo, hi=hi: _gt_mask(t, lambda g: (g["range"] >= lo) & (g["range"] < hi))))
     for occ in (0, 1, 2):
-        rows.append((f"recall_occluded_{occ}", f"recall, occluded {occ}", "gt",
-                     lambda t, occ=occ: _mean(_gt(t, lambda g: g["occluded"] == occ))))
+        rows.append(_row(f"recall_occluded_{occ}", f"recall, occluded {occ}", "gt", _mean, ["hit"],
+                         lambda t, occ=occ: _gt_mask(t, lambda g: g["occluded"] == occ)))
     for lo, hi in POINT_BINS:
         name = f"{lo}-{hi}" if hi else f">={lo}"
-        rows.append((f"recall_points_{lo}_{hi or 'inf'}", f"recall, {name} points in box (frames with scans)",
-                     "gt", lambda t, lo=lo, hi=hi: _mean(_points(t, lo, hi))))
+        rows.append(_row(f"recall_points_{lo}_{hi or 'inf'}", f"recall, {name} points in box (frames with scans)",
+                         "gt", _mean, ["hit"], lambda t, lo=lo, hi=hi: _points_mask(t, lo, hi)))
     rows += [
-        ("fp_per_frame", "false positives per frame", "frame", lambda t: _mean(_col(t, "frame", "fp"))),
-        ("fp_next_frame_recurrence", "FP next-frame recurrence", "fp", lambda t: _mean(_col(t, "fp", "recur"))),
+        _row("fp_per_frame", "false positives per frame", "frame", _mean, ["fp"]),
+        _row("fp_next_frame_recurrence", "FP next-frame recurrence", "fp", _mean, ["recur"]),
     ]
     for q in (0.5, 0.75, 0.95, 0.99):
-        rows.append((f"fp_chain_length_p{int(q * 100)}", f"FP chain length p{int(q * 100)} (frames)", "chain",
-                     lambda t, q=q: _quantile(_col(t, "chain", "length"), q)))
-    rows.append(("fp_chain_length_mean", "FP chain length mean (frames)", "chain",
-                 lambda t: _mean(_col(t, "chain", "length"))))
+        rows.append(_row(f"fp_chain_length_p{int(q * 100)}", f"FP chain length p{int(q * 100)} (frames)", "chain",
+                         lambda v, q=q: _quantile(v, q), ["length"]))
+    rows.append(_row("fp_chain_length_mean", "FP chain length mean (frames)", "chain", _mean, ["length"]))
     for who, flag in (("TP", "tp"), ("FP", "fp")):
         for q in (0.05, 0.5, 0.95):
-            rows.append((f"{flag}_score_p{int(q * 100):02d}", f"{who} score p{int(q * 100):02d} (raw)", "det",
-                         lambda t, q=q, flag=flag: _quantile(_col(t, "det", "score", flag), q)))
+            rows.append(_row(f"{flag}_score_p{int(q * 100):02d}", f"{who} score p{int(q * 100):02d} (raw)", "det",
+                             lambda v, q=q: _quantile(v, q), ["score"], lambda t, flag=flag: _flag_mask(t, "det", flag)))
     rows += [
-        ("spearman_score_iou", "Spearman(score, 3D IoU), matched", "pair",
-         lambda t: spearman(_col(t, "pair", "score"), _col(t, "pair", "iou"))),
-        ("iou_median", "3D IoU median, matched", "pair", lambda t: _quantile(_col(t, "pair", "iou"), 0.5)),
+        _row("spearman_score_iou", "Spearman(score, 3D IoU), matched", "pair", spearman, ["score", "iou"]),
+        _row("iou_median", "3D IoU median, matched", "pair", lambda v: _quantile(v, 0.5), ["iou"]),
     ]
     for axis in ("along", "across"):
         for lo, hi in RANGE_BINS:
-            rows.append((f"sigma_{axis}_{lo}_{hi}", f"centre sigma {axis} the ray, {lo}-{hi} m (m)", "pair",
-                         lambda t, axis=axis, lo=lo, hi=hi: robust_sigma(_pair_range(t, axis, lo, hi))))
+            rows.append(_row(f"sigma_{axis}_{lo}_{hi}", f"centre sigma {axis} the ray, {lo}-{hi} m (m)", "pair",
+                             robust_sigma, [axis], lambda t, lo=lo, hi=hi: _range_mask(t, lo, hi)))
     for col, name in (("dl", "length"), ("dw", "width"), ("dh", "height")):
-        rows.append((f"sigma_{name}", f"{name} error sigma (m)", "pair",
-                     lambda t, col=col: robust_sigma(_col(t, "pair", col))))
+        rows.append(_row(f"sigma_{name}", f"{name} error sigma (m)", "pair", robust_sigma, [col]))
     rows += [
-        ("sigma_yaw", "yaw error sigma, flips folded (rad)", "pair", lambda t: robust_sigma(_col(t, "pair", "yaw"))),
-        ("yaw_flip_rate", "yaw flip rate (error beyond 90 deg)", "pair", lambda t: _mean(_col(t, "pair", "flip"))),
+        _row("sigma_yaw", "yaw error sigma, flips folded (rad)", "pair", robust_sigma, ["yaw"]),
+        _row("yaw_flip_rate", "yaw flip rate (error beyond 90 deg)", "pair", _mean, ["flip"]),
     ]
     for col, name in (("along", "along-ray"), ("across", "across-ray"), ("yaw", "yaw")):
-        rows.append((f"lag1_{col}", f"lag-1 autocorrelation, {name} error", "lag",
-                     lambda t, col=col: pearson(_col(t, "lag", col + "0"), _col(t, "lag", col + "1"))))
+        rows.append(_row(f"lag1_{col}", f"lag-1 autocorrelation, {name} error", "lag", pearson,
+                         [col + "0", col + "1"]))
     return rows
 
 
-ROWS = _rows()  # (key, label, table, statistic)
+def units_of(t, row):
+    """How many bootstrap units the row's records come from."""
+    _, _, table, _, mask = row
+    return len(set(t[table]["unit"][mask(t)].tolist()))
+
+
+ROWS = _rows()  # (key, label, table, value, mask)

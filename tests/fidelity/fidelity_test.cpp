@@ -68,9 +68,9 @@ TEST(Fidelity, TableAndJsonHaveEveryClassRowAndAComputedVerdict) {
     int judged = 0;
     for (const auto& r : c["rows"]) {
       const std::string v = r["verdict"];
-      ASSERT_TRUE(v == "pass" || v == "fail" || v == "no data") << r.dump();
+      ASSERT_TRUE(v == "pass" || v == "fail" || v == "no data" || v == "too few") << r.dump();
       EXPECT_NE(table.find("| " + r["label"].get<std::string>() + " |"), std::string::npos);
-      if (v == "no data") continue;
+      if (v == "no data" || v == "too few") continue;
       ++judged;
       const double d = std::abs(r["emulator"].get<double>() - r["real"].get<double>());
       EXPECT_EQ(v == "pass", d <= r["tolerance"].get<double>()) << r.dump();
