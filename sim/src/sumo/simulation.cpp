@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "../lidar/ray_noise.hpp"
+#include "person_extent.hpp"
 #include "sim/lidar/visibility.hpp"
 #include "slammot/core/angles.hpp"
 #include "slammot/core/se3.hpp"
@@ -71,22 +72,29 @@ bool SimulatedRun::next(SimFrame& out) {
     ObjectClass cls;
     double speed_mps, yaw_rate_radps;
     bool parked;
+    Box3 label;  ///< The ground-truth box at sweep start (a person's: wider than its body).
   };
   std::vector<SceneObject> objects;
   std::vector<Meta> meta;
   for (const ParkedVehicle& p : scenario_.parked) {
     objects.push_back({objectId(p.name), p.box_world, p.box_world});
-    meta.push_back({p.name, p.cls, 0.0, 0.0, true});
+    meta.push_back({p.name, p.cls, 0.0, 0.0, true, p.box_world});
   }
   std::size_t j = 0;  // both snapshots are sorted by id
   for (const VehicleState& v : prev_.others) {
     while (j < cur.others.size() && cur.others[j].sumo_id < v.sumo_id) ++j;
-    const Box3 box0 = sumoToBox(v.pose);
+    Box3 box0 = sumoToBox(v.pose), label = box0;
     const bool moved_on = j < cur.others.size() && cur.others[j].sumo_id == v.sumo_id;
-    const Box3 box1 = moved_on ? sumoToBox(cur.others[j].pose) : box0;
+    Box3 box1 = moved_on ? sumoToBox(cur.others[j].pose) : box0;
+    if (v.cls == ObjectClass::kPedestrian) {  // the body is cast, the annotator's box labelled
+      const PersonBoxes b0 = personBoxes(box0, v.sumo_id, scenario_.seed);
+      box0 = b0.body;
+      label = b0.label;
+      box1 = personBoxes(box1, v.sumo_id, scenario_.seed).body;
+    }
     objects.push_back({objectId(v.sumo_id), box0, box1});
-    meta.push_back(
-        {v.sumo_id, v.cls, v.speed_mps, angleDiff(box1.yaw_rad, box0.yaw_rad) / kStep_s, v.parked});
+    meta.push_back({v.sumo_id, v.cls, v.speed_mps, angleDiff(box1.yaw_rad, box0.yaw_rad) / kStep_s,
+                    v.parked, label});
   }
   scene_.setObjects(objects);
   out.timings.scene_ms = msSince(t);
@@ -108,7 +116,7 @@ bool SimulatedRun::next(SimFrame& out) {
   gt.stamp_s = prev_.time_s;
   gt.T_world_ego = T_world_lidar0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Box3& box = objects[i].box_start_world;
+    const Box3& box = meta[i].label;
     if ((box.center_m - T_world_lidar0.translation()).norm() > sensor.max_range_m) continue;
     GroundTruthObject o;
     o.id = objects[i].id;
