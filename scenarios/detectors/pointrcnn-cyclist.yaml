@@ -30,7 +30,7 @@ raw_score_kind: linear
 raw_score_scale: 2.0
 raw_score_offset: 3.645319  # AB3DMOT get_threshold(): PointRCNN Cyclist
 score_floor: -2.246  # M: raw floor -0.847 = 2 s + 3.645
-fp_rate_per_frame: 0.49  # F: in the camera view
+fp_rate_per_frame: 0.67  # F: in the camera view
 fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.42  # F
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all cyclists

@@ -30,7 +30,7 @@ raw_score_kind: linear
 raw_score_scale: 2.0  # the car detector's scale
 raw_score_offset: 2.683133  # AB3DMOT get_threshold(): PointRCNN Pedestrian
 score_floor: -1.765  # M: raw floor -0.847 = 2 s + 2.683
-fp_rate_per_frame: 1.33  # F: in the camera view
+fp_rate_per_frame: 1.36  # F: in the camera view
 fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.53  # F
 occlusion_bias_fraction: 0.25  # as the car detector

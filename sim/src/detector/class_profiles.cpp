@@ -41,7 +41,7 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.raw_score_scale = 2.0;        // the car detector's scale
   p.raw_score_offset = 2.683133;  // AB3DMOT get_threshold(): PointRCNN Pedestrian
   p.score_floor = -1.765;         // M: raw floor -0.847 = 2 s + 2.683
-  p.fp_rate_per_frame = 1.33;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_per_frame = 1.36;     // F: in the camera's view, drawn x 360 / 80 over the sweep
   p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.78;  // M: 1.56 raw / scale 2
   p.fp_on_clutter_fraction = 0.8;
@@ -80,7 +80,7 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.raw_score_scale = 2.0;
   p.raw_score_offset = 3.645319;  // AB3DMOT get_threshold(): PointRCNN Cyclist
   p.score_floor = -2.246;         // M: raw floor -0.847 = 2 s + 3.645
-  p.fp_rate_per_frame = 0.49;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_per_frame = 0.67;     // F: in the camera's view, drawn x 360 / 80 over the sweep
   p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.79;  // M: 1.585 raw / scale 2
   p.fp_on_clutter_fraction = 0.8;

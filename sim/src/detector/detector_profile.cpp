@@ -76,12 +76,14 @@ DetectorProfile pointrcnnProfile() {
   p.fp_rate_fov_deg = 80.0;
   p.persistent_fp.enabled = true;
   p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
-  // Persistent false positives, measured by `scripts/kitti-detector-stats` (train-minus-val
-  // seqmap, world frame): births = chains >= 2 born per frame, lifetimes = "lifetime fit",
-  // jitter = "from median step", score = chained mean excess and sd within, raw / scale 2.
+  // Persistent false positives, measured by `scripts/kitti-detector-stats` (world frame): births
+  // = chains >= 2 born per frame, lifetimes = "lifetime fit", jitter = "from median step", score
+  // = chained mean excess and sd within, raw / scale 2. Cars: train-minus-val seqmap; pedestrians
+  // and cyclists: all 21 training sequences, since their chains differ between train-minus-val
+  // and val beyond the sampling error (docs/fidelity.md, "Fit sets").
   p.persistent_fp.car = {0.348, 2.0, 2.56, 0.127, 1.007, 0.382, 0.201, 7.706};
-  p.persistent_fp.pedestrian = {0.185, 2.0, 2.701, 0.049, 0.629, 0.259, 0.082, 9.952};
-  p.persistent_fp.cyclist = {0.066, 2.0, 2.396, 0.071, 0.723, 0.293, 0.199, 5.506};
+  p.persistent_fp.pedestrian = {0.268, 2.0, 2.652, 0.047, 0.722, 0.276, 0.226, 7.575};
+  p.persistent_fp.cyclist = {0.129, 2.0, 2.492, 0.073, 0.819, 0.332, 0.226, 5.705};
   return p;
 }
 
