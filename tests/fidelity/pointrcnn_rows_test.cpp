@@ -1,7 +1,7 @@
 // Issue 20 item 4: `slammot fidelity --profile pointrcnn` on short runs against PointRCNN's KITTI
-// val detections (the shared data; skipped without it). Every car and cyclist row with data
-// passes; every pedestrian row does but the ones listed below with their cause. The whole suite
-// and the whole VRU scenarios are in eval/BENCHMARKS.md ("Detector fidelity"). The old
+// val detections (the shared data; skipped without it). Every judged car, pedestrian and cyclist
+// row passes (rows whose records come from one bootstrap unit on a side are "too few"). The whole
+// suite and the whole VRU scenarios are in eval/BENCHMARKS.md ("Detector fidelity"). The old
 // false-positive rate (2.8 a sweep, no phantoms) fails its rows, so the test can fail.
 
 #include <fstream>
@@ -20,14 +20,6 @@ namespace slammot::driver {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Pedestrian rows that still fail on the short VRU runs, and why (eval/BENCHMARKS.md):
-const std::set<std::string> kPedestrianRowsKnownToFail = {
-    "recall_occluded_2",    // the scenarios' occluded pedestrians are far, with few points
-    "fp_chain_length_p99",  // val's pedestrian phantoms outlive train-minus-val's (the fit)
-    "iou_median",           // the scenarios' pedestrians are smaller boxes than KITTI's
-    "sigma_along_45_90",    // a handful of far pedestrians; real side from one sequence
-};
 
 nlohmann::json runFidelity(const std::string& name, const std::vector<std::string>& scenarios,
                            const std::string& classes, const std::vector<std::string>& sets = {}) {
@@ -73,7 +65,7 @@ TEST(PointrcnnFidelity, EveryCarRowPasses) {
   EXPECT_TRUE(failingRows(car, &what).empty()) << what;
 }
 
-TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPassesButTheKnownOnes) {
+TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
   const nlohmann::json doc = runFidelity(
       "vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"}, "Pedestrian,Cyclist");
@@ -84,8 +76,7 @@ TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPassesButTheKnownOnes) {
   const nlohmann::json& pedestrian = classOf(doc, "Pedestrian");
   EXPECT_GE(pedestrian.at("rows_judged").get<int>(), 30);
   what.clear();
-  for (const std::string& key : failingRows(pedestrian, &what))
-    EXPECT_EQ(kPedestrianRowsKnownToFail.count(key), 1u) << key << " fails:" << what;
+  EXPECT_TRUE(failingRows(pedestrian, &what).empty()) << what;
 }
 
 TEST(PointrcnnFidelity, TheOldFalsePositiveRateFailsItsRows) {
