@@ -38,28 +38,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.60}  # measured -0.1458 / 0.4587 / 3 / 0.302
-  conf-pred: {mota_min: -1.23, hota_min: 0.31, idsw_max: 6, ate_rmse_max_m: 1.48}  # measured -1.1763 / 0.3698 / 2 / 0.978
-  fg3dmot:   {mota_min: -0.07, hota_min: 0.38, idsw_max: 11, ate_rmse_max_m: 1.09}  # measured -0.0178 / 0.4350 / 6 / 0.678
-  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6195 / 0.3283 / 20 / 0.025
-  separate:  {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1466 / 0.4595 / 3 / 0.024
+  conf:      {mota_min: -0.48, hota_min: 0.38, idsw_max: 9, ate_rmse_max_m: 5.64}  # measured -0.4288 / 0.4345 / 4 / 4.185
+  conf-pred: {mota_min: -1.71, hota_min: 0.29, idsw_max: 7, ate_rmse_max_m: 4.02}  # measured -1.6585 / 0.3497 / 3 / 2.937
+  fg3dmot:   {mota_min: -0.34, hota_min: 0.36, idsw_max: 13, ate_rmse_max_m: 0.98}  # measured -0.2873 / 0.4105 / 7 / 0.596
+  ab3dmot:   {mota_min: -1.01, hota_min: 0.25, idsw_max: 29, ate_rmse_max_m: 0.23}  # measured -0.9585 / 0.3091 / 20 / 0.022
+  separate:  {mota_min: -0.48, hota_min: 0.38, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.4212 / 0.4354 / 4 / 0.025
   classes:
     car:
-      conf:      {mota_min: -1.15, hota_min: 0.40, idsw_max: 5}  # measured -1.0928 / 0.4558 / 1
-      conf-pred: {mota_min: -3.02, hota_min: 0.30, idsw_max: 3}  # measured -2.9608 / 0.3521 / 0
-      fg3dmot:   {mota_min: -0.72, hota_min: 0.39, idsw_max: 5}  # measured -0.6619 / 0.4442 / 1
-      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7773 / 0.3350 / 3
-      separate:  {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4564 / 1
+      conf:      {mota_min: -1.03, hota_min: 0.41, idsw_max: 5}  # measured -0.9711 / 0.4669 / 1
+      conf-pred: {mota_min: -2.54, hota_min: 0.32, idsw_max: 5}  # measured -2.4845 / 0.3755 / 1
+      fg3dmot:   {mota_min: -0.42, hota_min: 0.42, idsw_max: 6}  # measured -0.3649 / 0.4730 / 2
+      ab3dmot:   {mota_min: -1.63, hota_min: 0.29, idsw_max: 7}  # measured -1.5794 / 0.3445 / 3
+      separate:  {mota_min: -1.00, hota_min: 0.41, idsw_max: 5}  # measured -0.9402 / 0.4694 / 1
     pedestrian:
-      conf:      {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3586 / 0
-      conf-pred: {mota_min: -0.99, hota_min: 0.23, idsw_max: 3}  # measured -0.9381 / 0.2838 / 0
-      fg3dmot:   {mota_min: -0.16, hota_min: 0.24, idsw_max: 5}  # measured -0.1062 / 0.2998 / 1
-      ab3dmot:   {mota_min: -0.76, hota_min: 0.10, idsw_max: 13}  # measured -0.7035 / 0.1515 / 7
-      separate:  {mota_min: 0.05, hota_min: 0.30, idsw_max: 3}  # measured 0.1018 / 0.3597 / 0
+      conf:      {mota_min: -1.38, hota_min: 0.23, idsw_max: 5}  # measured -1.3230 / 0.2876 / 1
+      conf-pred: {mota_min: -3.80, hota_min: 0.16, idsw_max: 3}  # measured -3.7478 / 0.2155 / 0
+      fg3dmot:   {mota_min: -1.86, hota_min: 0.18, idsw_max: 5}  # measured -1.8053 / 0.2321 / 1
+      ab3dmot:   {mota_min: -2.44, hota_min: 0.07, idsw_max: 13}  # measured -2.3805 / 0.1269 / 7
+      separate:  {mota_min: -1.40, hota_min: 0.23, idsw_max: 5}  # measured -1.3496 / 0.2870 / 1
     cyclist:
-      conf:      {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5045 / 2
-      conf-pred: {mota_min: 0.50, hota_min: 0.41, idsw_max: 6}  # measured 0.5544 / 0.4690 / 2
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.43, idsw_max: 9}  # measured 0.6908 / 0.4808 / 4
-      ab3dmot:   {mota_min: 0.56, hota_min: 0.35, idsw_max: 16}  # measured 0.6183 / 0.4063 / 10
-      separate:  {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5051 / 2
+      conf:      {mota_min: 0.51, hota_min: 0.42, idsw_max: 6}  # measured 0.5629 / 0.4750 / 2
+      conf-pred: {mota_min: 0.15, hota_min: 0.37, idsw_max: 6}  # measured 0.2026 / 0.4202 / 2
+      fg3dmot:   {mota_min: 0.47, hota_min: 0.40, idsw_max: 9}  # measured 0.5245 / 0.4506 / 4
+      ab3dmot:   {mota_min: 0.31, hota_min: 0.32, idsw_max: 16}  # measured 0.3689 / 0.3703 / 10
+      separate:  {mota_min: 0.51, hota_min: 0.42, idsw_max: 6}  # measured 0.5629 / 0.4752 / 2
 # END expected

@@ -37,22 +37,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.40, hota_min: 0.43, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured 0.4559 / 0.4891 / 5 / 0.024
-  conf-pred: {mota_min: -0.17, hota_min: 0.36, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured -0.1152 / 0.4133 / 5 / 0.016
-  fg3dmot:   {mota_min: 0.45, hota_min: 0.40, idsw_max: 35, ate_rmse_max_m: 0.23}  # measured 0.5056 / 0.4574 / 24 / 0.020
-  ab3dmot:   {mota_min: 0.18, hota_min: 0.20, idsw_max: 126, ate_rmse_max_m: 0.23}  # measured 0.2355 / 0.2594 / 94 / 0.020
-  separate:  {mota_min: 0.43, hota_min: 0.44, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4814 / 0.4935 / 5 / 0.021
+  conf:      {mota_min: 0.34, hota_min: 0.44, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.3928 / 0.4982 / 5 / 0.022
+  conf-pred: {mota_min: -0.43, hota_min: 0.35, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.3743 / 0.4043 / 5 / 0.029
+  fg3dmot:   {mota_min: 0.34, hota_min: 0.40, idsw_max: 36, ate_rmse_max_m: 0.23}  # measured 0.4000 / 0.4575 / 25 / 0.020
+  ab3dmot:   {mota_min: 0.06, hota_min: 0.20, idsw_max: 123, ate_rmse_max_m: 0.23}  # measured 0.1108 / 0.2581 / 92 / 0.021
+  separate:  {mota_min: 0.32, hota_min: 0.44, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.3740 / 0.4950 / 5 / 0.021
   classes:
     car:
-      conf:      {mota_min: -0.25, hota_min: 0.36, idsw_max: 5}  # measured -0.1905 / 0.4199 / 1
-      conf-pred: {mota_min: -1.35, hota_min: 0.28, idsw_max: 5}  # measured -1.2950 / 0.3313 / 1
-      fg3dmot:   {mota_min: -0.03, hota_min: 0.39, idsw_max: 5}  # measured 0.0204 / 0.4456 / 1
-      ab3dmot:   {mota_min: -0.54, hota_min: 0.22, idsw_max: 16}  # measured -0.4836 / 0.2744 / 10
-      separate:  {mota_min: -0.17, hota_min: 0.37, idsw_max: 5}  # measured -0.1181 / 0.4286 / 1
+      conf:      {mota_min: -0.23, hota_min: 0.37, idsw_max: 5}  # measured -0.1704 / 0.4218 / 1
+      conf-pred: {mota_min: -1.53, hota_min: 0.27, idsw_max: 5}  # measured -1.4741 / 0.3213 / 1
+      fg3dmot:   {mota_min: -0.01, hota_min: 0.39, idsw_max: 5}  # measured 0.0438 / 0.4486 / 1
+      ab3dmot:   {mota_min: -0.53, hota_min: 0.22, idsw_max: 16}  # measured -0.4772 / 0.2745 / 10
+      separate:  {mota_min: -0.28, hota_min: 0.36, idsw_max: 5}  # measured -0.2210 / 0.4161 / 1
     pedestrian:
-      conf:      {mota_min: 0.79, hota_min: 0.47, idsw_max: 9}  # measured 0.8473 / 0.5243 / 4
-      conf-pred: {mota_min: 0.56, hota_min: 0.42, idsw_max: 9}  # measured 0.6174 / 0.4768 / 4
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.40, idsw_max: 33}  # measured 0.8020 / 0.4511 / 23
-      ab3dmot:   {mota_min: 0.62, hota_min: 0.19, idsw_max: 113}  # measured 0.6732 / 0.2405 / 84
-      separate:  {mota_min: 0.79, hota_min: 0.47, idsw_max: 9}  # measured 0.8473 / 0.5243 / 4
+      conf:      {mota_min: 0.71, hota_min: 0.49, idsw_max: 9}  # measured 0.7686 / 0.5453 / 4
+      conf-pred: {mota_min: 0.29, hota_min: 0.41, idsw_max: 9}  # measured 0.3431 / 0.4680 / 4
+      fg3dmot:   {mota_min: 0.60, hota_min: 0.40, idsw_max: 35}  # measured 0.6519 / 0.4570 / 24
+      ab3dmot:   {mota_min: 0.46, hota_min: 0.19, idsw_max: 110}  # measured 0.5133 / 0.2449 / 82
+      separate:  {mota_min: 0.71, hota_min: 0.49, idsw_max: 9}  # measured 0.7672 / 0.5450 / 4
 # END expected

@@ -38,22 +38,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.56, hota_min: 0.34, idsw_max: 195, ate_rmse_max_m: 0.22}  # measured 0.6121 / 0.3927 / 147 / 0.009
-  conf-pred: {mota_min: 0.27, hota_min: 0.30, idsw_max: 198, ate_rmse_max_m: 0.22}  # measured 0.3203 / 0.3537 / 150 / 0.011
-  fg3dmot:   {mota_min: 0.63, hota_min: 0.36, idsw_max: 136, ate_rmse_max_m: 0.22}  # measured 0.6821 / 0.4103 / 102 / 0.014
-  ab3dmot:   {mota_min: 0.43, hota_min: 0.23, idsw_max: 341, ate_rmse_max_m: 0.22}  # measured 0.4850 / 0.2861 / 260 / 0.008
-  separate:  {mota_min: 0.55, hota_min: 0.34, idsw_max: 189, ate_rmse_max_m: 0.22}  # measured 0.6024 / 0.3919 / 143 / 0.009
+  conf:      {mota_min: 0.53, hota_min: 0.34, idsw_max: 211, ate_rmse_max_m: 0.22}  # measured 0.5887 / 0.3939 / 160 / 0.014
+  conf-pred: {mota_min: 0.17, hota_min: 0.30, idsw_max: 222, ate_rmse_max_m: 0.23}  # measured 0.2266 / 0.3598 / 168 / 0.016
+  fg3dmot:   {mota_min: 0.60, hota_min: 0.38, idsw_max: 131, ate_rmse_max_m: 0.22}  # measured 0.6503 / 0.4311 / 98 / 0.012
+  ab3dmot:   {mota_min: 0.39, hota_min: 0.24, idsw_max: 336, ate_rmse_max_m: 0.22}  # measured 0.4439 / 0.2938 / 256 / 0.008
+  separate:  {mota_min: 0.54, hota_min: 0.35, idsw_max: 195, ate_rmse_max_m: 0.22}  # measured 0.5948 / 0.4057 / 147 / 0.010
   classes:
     car:
-      conf:      {mota_min: -0.34, hota_min: 0.44, idsw_max: 3}  # measured -0.2884 / 0.4920 / 0
-      conf-pred: {mota_min: -1.74, hota_min: 0.33, idsw_max: 3}  # measured -1.6852 / 0.3810 / 0
-      fg3dmot:   {mota_min: -0.04, hota_min: 0.48, idsw_max: 3}  # measured 0.0139 / 0.5317 / 0
-      ab3dmot:   {mota_min: -0.78, hota_min: 0.29, idsw_max: 26}  # measured -0.7269 / 0.3491 / 17
-      separate:  {mota_min: -0.43, hota_min: 0.43, idsw_max: 3}  # measured -0.3734 / 0.4824 / 0
+      conf:      {mota_min: -0.22, hota_min: 0.45, idsw_max: 3}  # measured -0.1646 / 0.5069 / 0
+      conf-pred: {mota_min: -1.79, hota_min: 0.32, idsw_max: 3}  # measured -1.7349 / 0.3780 / 0
+      fg3dmot:   {mota_min: 0.02, hota_min: 0.49, idsw_max: 3}  # measured 0.0736 / 0.5407 / 0
+      ab3dmot:   {mota_min: -0.73, hota_min: 0.30, idsw_max: 26}  # measured -0.6737 / 0.3509 / 17
+      separate:  {mota_min: -0.29, hota_min: 0.44, idsw_max: 3}  # measured -0.2374 / 0.4979 / 0
     pedestrian:
-      conf:      {mota_min: 0.73, hota_min: 0.29, idsw_max: 195}  # measured 0.7803 / 0.3437 / 147
-      conf-pred: {mota_min: 0.65, hota_min: 0.27, idsw_max: 198}  # measured 0.7046 / 0.3292 / 150
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.30, idsw_max: 136}  # measured 0.8096 / 0.3586 / 102
-      ab3dmot:   {mota_min: 0.66, hota_min: 0.20, idsw_max: 319}  # measured 0.7127 / 0.2506 / 243
-      separate:  {mota_min: 0.73, hota_min: 0.29, idsw_max: 189}  # measured 0.7835 / 0.3450 / 143
+      conf:      {mota_min: 0.69, hota_min: 0.29, idsw_max: 211}  # measured 0.7463 / 0.3489 / 160
+      conf-pred: {mota_min: 0.59, hota_min: 0.29, idsw_max: 222}  # measured 0.6406 / 0.3485 / 168
+      fg3dmot:   {mota_min: 0.72, hota_min: 0.34, idsw_max: 131}  # measured 0.7723 / 0.3911 / 98
+      ab3dmot:   {mota_min: 0.62, hota_min: 0.21, idsw_max: 314}  # measured 0.6706 / 0.2667 / 239
+      separate:  {mota_min: 0.72, hota_min: 0.31, idsw_max: 195}  # measured 0.7709 / 0.3677 / 147
 # END expected

@@ -1,10 +1,12 @@
 // scripts/kitti-detector-stats on the shared KITTI data: it reproduces the val figures issue 20
 // quotes (measured independently), and the pointrcnn profile's phantoms hold what it measures on
-// the tuning split.
+// their fit sets: cars on the tuning split, pedestrians and cyclists on all 21 training sequences
+// (docs/fidelity.md, "Fit sets").
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -47,17 +49,19 @@ TEST(KittiDetectorStats, ReproducesTheValCarFiguresOfIssue20) {
   EXPECT_EQ(car["chain_length_max"].as<int>(), 68);
 }
 
-TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheTuningSplitFigures) {
+TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheirFitSetFigures) {
   SLAMMOT_REQUIRE_KITTI();
   const DetectorProfile p = detectorProfileByName("pointrcnn");
-  const YAML::Node doc =
+  const YAML::Node tuning =
       runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
-  const std::pair<const char*, const PersistentFpClass*> classes[] = {
-      {"Car", &p.persistent_fp.car},
-      {"Pedestrian", &p.persistent_fp.pedestrian},
-      {"Cyclist", &p.persistent_fp.cyclist}};
-  for (const auto& [name, c] : classes) {
-    const YAML::Node s = classOf(doc, name);
+  const YAML::Node all =
+      runStats((test::kittiDir() / "seqmaps" / "evaluate_tracking.seqmap.training").string());
+  const std::tuple<const char*, const PersistentFpClass*, const YAML::Node*> classes[] = {
+      {"Car", &p.persistent_fp.car, &tuning},
+      {"Pedestrian", &p.persistent_fp.pedestrian, &all},
+      {"Cyclist", &p.persistent_fp.cyclist, &all}};
+  for (const auto& [name, c, doc] : classes) {
+    const YAML::Node s = classOf(*doc, name);
     EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3)
         << name;
     const YAML::Node fit = s["lifetime_fit"];
