@@ -5,8 +5,8 @@ slammot_add_test(NAME test_fidelity
   LIBS slammot_driver
   LABELS integration)
 
-# Issue 20 item 4: every pointrcnn row passes on short runs of the suite and VRU scenarios
-# (the pedestrian rows still failing are listed in the test); skips without the shared data.
+# Issue 20 item 4: every judged pointrcnn row passes on short runs of two suite scenarios (cars)
+# and on the whole VRU scenarios (pedestrians, cyclists); skips without the shared data.
 slammot_add_test(NAME test_fidelity_pointrcnn
   SOURCES pointrcnn_rows_test.cpp
   LIBS slammot_driver

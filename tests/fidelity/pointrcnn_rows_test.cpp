@@ -1,7 +1,8 @@
-// Issue 20 item 4: `slammot fidelity --profile pointrcnn` on short runs against PointRCNN's KITTI
-// val detections (the shared data; skipped without it). Every judged car, pedestrian and cyclist
-// row passes (rows whose records come from one bootstrap unit on a side are "too few"). The whole
-// suite and the whole VRU scenarios are in eval/BENCHMARKS.md ("Detector fidelity"). The old
+// Issue 20 item 4: `slammot fidelity --profile pointrcnn` against PointRCNN's KITTI val detections
+// (the shared data; skipped without it), on 150 frames of two suite scenarios (cars) and on the
+// whole VRU scenarios (pedestrians, cyclists). Every judged row passes (rows whose records come
+// from one bootstrap unit on a side are "too few"). The whole suite is in eval/BENCHMARKS.md
+// ("Detector fidelity"). The old
 // false-positive rate (2.8 a sweep, no phantoms) fails its rows, so the test can fail.
 
 #include <fstream>
@@ -21,13 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// frames: per scenario, 0 the whole scenario.
 nlohmann::json runFidelity(const std::string& name, const std::vector<std::string>& scenarios,
-                           const std::string& classes, const std::vector<std::string>& sets = {}) {
+                           const std::string& classes, int frames,
+                           const std::vector<std::string>& sets = {}) {
   FidelityOptions o;
   o.kitti_root = test::kittiDir();
   o.profile = "pointrcnn";
   o.scenarios = scenarios;
-  o.frames = 150;
+  o.frames = frames;
   o.classes = classes;
   o.detector_sets = sets;
   o.out_dir = fs::temp_directory_path() / ("slammot-pointrcnn-rows-" + name);
@@ -59,7 +62,7 @@ std::set<std::string> failingRows(const nlohmann::json& c, std::string* what) {
 TEST(PointrcnnFidelity, EveryCarRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
   const nlohmann::json car =
-      classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car"), "Car");
+      classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car", 150), "Car");
   EXPECT_GE(car.at("rows_judged").get<int>(), 30);
   std::string what;
   EXPECT_TRUE(failingRows(car, &what).empty()) << what;
@@ -67,8 +70,11 @@ TEST(PointrcnnFidelity, EveryCarRowPasses) {
 
 TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
-  const nlohmann::json doc = runFidelity(
-      "vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"}, "Pedestrian,Cyclist");
+  // The whole scenarios (1080 frames): 150 frames each hold too few occluded pedestrians and
+  // long false-positive chains for the recall-occluded-2 and chain-p99 rows.
+  const nlohmann::json doc =
+      runFidelity("vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"},
+                  "Pedestrian,Cyclist", 0);
   const nlohmann::json& cyclist = classOf(doc, "Cyclist");
   EXPECT_GE(cyclist.at("rows_judged").get<int>(), 25);
   std::string what;
@@ -83,7 +89,7 @@ TEST(PointrcnnFidelity, TheOldFalsePositiveRateFailsItsRows) {
   SLAMMOT_REQUIRE_KITTI();
   // 2.8 a frame as measured in the camera's view, drawn per 360-degree sweep, no phantoms.
   const nlohmann::json car = classOf(
-      runFidelity("old-fp", {"roundabout", "dense-grid"}, "Car",
+      runFidelity("old-fp", {"roundabout", "dense-grid"}, "Car", 150,
                   {"detector.fp_rate_per_frame=2.8", "detector.overrides.fp_rate_fov_deg=360",
                    "detector.persistent_false_positives.enabled=false"}),
       "Car");
