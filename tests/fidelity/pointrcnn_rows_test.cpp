@@ -1,7 +1,8 @@
-// Issue 20 item 4: `slammot fidelity --profile pointrcnn` on short runs against PointRCNN's KITTI
-// val detections (the shared data; skipped without it). Every car and cyclist row with data
-// passes; every pedestrian row does but the ones listed below with their cause. The whole suite
-// and the whole VRU scenarios are in eval/BENCHMARKS.md ("Detector fidelity"). The old
+// Issue 20 item 4: `slammot fidelity --profile pointrcnn` against PointRCNN's KITTI val detections
+// (the shared data; skipped without it), on 150 frames of two suite scenarios (cars) and on the
+// whole VRU scenarios (pedestrians, cyclists). Every judged row passes (rows whose records come
+// from one bootstrap unit on a side are "too few"). The whole suite is in eval/BENCHMARKS.md
+// ("Detector fidelity"). The old
 // false-positive rate (2.8 a sweep, no phantoms) fails its rows, so the test can fail.
 
 #include <fstream>
@@ -21,21 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Pedestrian rows that still fail on the short VRU runs, and why (eval/BENCHMARKS.md):
-const std::set<std::string> kPedestrianRowsKnownToFail = {
-    "recall_occluded_2",    // the scenarios' occluded pedestrians are far, with few points
-    "fp_chain_length_p99",  // val's pedestrian phantoms outlive train-minus-val's (the fit)
-    "iou_median",           // the scenarios' pedestrians are smaller boxes than KITTI's
-    "sigma_along_45_90",    // a handful of far pedestrians; real side from one sequence
-};
-
+/// frames: per scenario, 0 the whole scenario.
 nlohmann::json runFidelity(const std::string& name, const std::vector<std::string>& scenarios,
-                           const std::string& classes, const std::vector<std::string>& sets = {}) {
+                           const std::string& classes, int frames,
+                           const std::vector<std::string>& sets = {}) {
   FidelityOptions o;
   o.kitti_root = test::kittiDir();
   o.profile = "pointrcnn";
   o.scenarios = scenarios;
-  o.frames = 150;
+  o.frames = frames;
   o.classes = classes;
   o.detector_sets = sets;
   o.out_dir = fs::temp_directory_path() / ("slammot-pointrcnn-rows-" + name);
@@ -67,16 +62,19 @@ std::set<std::string> failingRows(const nlohmann::json& c, std::string* what) {
 TEST(PointrcnnFidelity, EveryCarRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
   const nlohmann::json car =
-      classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car"), "Car");
+      classOf(runFidelity("car", {"roundabout", "dense-grid"}, "Car", 150), "Car");
   EXPECT_GE(car.at("rows_judged").get<int>(), 30);
   std::string what;
   EXPECT_TRUE(failingRows(car, &what).empty()) << what;
 }
 
-TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPassesButTheKnownOnes) {
+TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPasses) {
   SLAMMOT_REQUIRE_KITTI();
-  const nlohmann::json doc = runFidelity(
-      "vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"}, "Pedestrian,Cyclist");
+  // The whole scenarios (1080 frames): 150 frames each hold too few occluded pedestrians and
+  // long false-positive chains for the recall-occluded-2 and chain-p99 rows.
+  const nlohmann::json doc =
+      runFidelity("vru", {"school-crossing", "cyclist-truck-turn", "ped-bus-crossing"},
+                  "Pedestrian,Cyclist", 0);
   const nlohmann::json& cyclist = classOf(doc, "Cyclist");
   EXPECT_GE(cyclist.at("rows_judged").get<int>(), 25);
   std::string what;
@@ -84,15 +82,14 @@ TEST(PointrcnnFidelity, EveryCyclistAndPedestrianRowPassesButTheKnownOnes) {
   const nlohmann::json& pedestrian = classOf(doc, "Pedestrian");
   EXPECT_GE(pedestrian.at("rows_judged").get<int>(), 30);
   what.clear();
-  for (const std::string& key : failingRows(pedestrian, &what))
-    EXPECT_EQ(kPedestrianRowsKnownToFail.count(key), 1u) << key << " fails:" << what;
+  EXPECT_TRUE(failingRows(pedestrian, &what).empty()) << what;
 }
 
 TEST(PointrcnnFidelity, TheOldFalsePositiveRateFailsItsRows) {
   SLAMMOT_REQUIRE_KITTI();
   // 2.8 a frame as measured in the camera's view, drawn per 360-degree sweep, no phantoms.
   const nlohmann::json car = classOf(
-      runFidelity("old-fp", {"roundabout", "dense-grid"}, "Car",
+      runFidelity("old-fp", {"roundabout", "dense-grid"}, "Car", 150,
                   {"detector.fp_rate_per_frame=2.8", "detector.overrides.fp_rate_fov_deg=360",
                    "detector.persistent_false_positives.enabled=false"}),
       "Car");
