@@ -48,6 +48,7 @@ raw_score_scale: 1.0  # raw = confidence
 raw_score_offset: 0.0
 fp_rate_per_frame: 1.5  # below PointRCNN's measured 2.77 (assumption)
 fp_on_clutter_fraction: 0.8  # share on building/obstacle returns or parked rows (simulation-stack.md 4: mostly on clutter)
+fp_clutter_range_exponent: 2.0  # clutter picked with weight r^2: per square metre of clutter seen (docs/detector-false-positives.md)
 fp_score_mean_excess: 0.9  # [logit] like PointRCNN's measured 0.915
 fp_min_range_m: 3.0  # [m]
 fp_max_range_m: 60.0  # [m]

@@ -106,8 +106,8 @@ def _rows():
     ]
     # Where the false positives lie: a near one stays in view and in scope for its whole life.
     for q in (0.25, 0.5, 0.75):
-        rows.append((f"fp_range_p{int(q * 100)}", f"FP range p{int(q * 100)} (m)", "fp_range",
-                     lambda t, q=q: _quantile(_col(t, "fp_range", "range"), q)))
+        rows.append(_row(f"fp_range_p{int(q * 100)}", f"FP range p{int(q * 100)} (m)", "fp_range",
+                         lambda v, q=q: _quantile(v, q), ["range"]))
     for q in (0.5, 0.75, 0.95, 0.99):
         rows.append(_row(f"fp_chain_length_p{int(q * 100)}", f"FP chain length p{int(q * 100)} (frames)", "chain",
                          lambda v, q=q: _quantile(v, q), ["length"]))

@@ -46,11 +46,16 @@ TEST(DetectorEmulator, FalsePositiveCountIsPoissonAtTheConfiguredRate) {
   }
 }
 
-TEST(DetectorEmulator, FalsePositivesSitMostlyOnClutterWithCarSizes) {
+struct ClutterSplit {
+  int fps = 0, on_wall = 0, in_row = 0;
+};
+
+ClutterSplit clutterSplit(double range_exponent) {
   DetectorConfig cfg = configFor("pvrcnn", 4);
   cfg.profile.fp_rate_per_frame = 3.0;
+  cfg.profile.fp_clutter_range_exponent = range_exponent;
   DetectorEmulator emu(cfg);
-  int fps = 0, on_wall = 0, in_row = 0;
+  ClutterSplit c;
   for (int f = 0; f < 300; ++f) {
     const ClutterScene s = clutterScene(f);
     const auto dets = emu.detect(s.frame, s.gt);
@@ -58,24 +63,30 @@ TEST(DetectorEmulator, FalsePositivesSitMostlyOnClutterWithCarSizes) {
     for (std::size_t i = 0; i < dets.size(); ++i) {
       if (emu.lastSourceIds()[i] != -1) continue;
       const Box3& b = dets[i].box_sensor;
-      ++fps;
+      ++c.fps;
       EXPECT_GE(b.length_m, 2.8);
       EXPECT_LE(b.length_m, 5.5);
       EXPECT_GE(b.width_m, 1.3);
       EXPECT_LE(b.width_m, 2.1);
       EXPECT_NEAR(b.center_m.z() - 0.5 * b.height_m, -1.73, 0.05);  // stands on the ground
-      on_wall += std::abs(b.center_m.x() - 25.0) < 1.2 && std::abs(b.center_m.y()) < 21.0;
-      in_row += (b.center_m - parked.center_m).norm() < 6.0 && iou3d(b, parked) == 0.0;
+      c.on_wall += std::abs(b.center_m.x() - 25.0) < 1.2 && std::abs(b.center_m.y()) < 21.0;
+      c.in_row += (b.center_m - parked.center_m).norm() < 6.0 && iou3d(b, parked) == 0.0;
     }
   }
-  ASSERT_GT(fps, 700);
-  EXPECT_GT(static_cast<double>(on_wall + in_row) / fps, 0.7);  // configured 0.8
-  // Chosen with a weight r^2 per return (per square metre of clutter): the wall's returns (x = 25,
-  // |y| <= 20 m, mean r^2 758) outweigh the parked car's as many returns (r^2 145) 5.2 to 1; picked
-  // per return they would split 1 to 1.
-  const double ratio = static_cast<double>(in_row) / std::max(on_wall, 1);
-  EXPECT_NEAR(ratio, 145.4 / 758.0, 0.06);
-  EXPECT_GT(in_row, 0.08 * fps);
+  return c;
+}
+
+TEST(DetectorEmulator, FalsePositivesSitMostlyOnClutterWithCarSizes) {
+  // The wall's returns (x = 25, |y| <= 20 m, mean r^2 758) and the parked car's (r^2 145) are as
+  // many. Picked with weight r^2 (per square metre of clutter) the wall takes 5.2 times the
+  // parked row's share; with weight r^0 (per return) they split evenly.
+  const ClutterSplit area = clutterSplit(2.0);
+  ASSERT_GT(area.fps, 700);
+  EXPECT_GT(static_cast<double>(area.on_wall + area.in_row) / area.fps, 0.7);  // configured 0.8
+  EXPECT_NEAR(static_cast<double>(area.in_row) / std::max(area.on_wall, 1), 145.4 / 758.0, 0.06);
+  EXPECT_GT(area.in_row, 0.08 * area.fps);
+  const ClutterSplit per_return = clutterSplit(0.0);
+  EXPECT_NEAR(static_cast<double>(per_return.in_row) / std::max(per_return.on_wall, 1), 1.0, 0.2);
 }
 
 // Shared stream for the score tests: objects over a spread of ranges, points and occlusion.

@@ -54,7 +54,8 @@ SlideRun slideSideways(bool constant_velocity) {
       r.ids.insert(o.id);
       r.last_speed_mps = std::abs(o.speed_mps);
       const double yaw_err = std::abs(angleDiff(o.box_world.yaw_rad, 0.0));
-      EXPECT_LT(std::min(yaw_err, M_PI - yaw_err), 0.15) << "frame " << k;  // a box flipped by pi is the same box
+      EXPECT_LT(std::min(yaw_err, M_PI - yaw_err), 0.15)
+          << "frame " << k;  // a box flipped by pi is the same box
     }
   }
   r.mean_error_m = sum / std::max(r.reported, 1);

@@ -45,6 +45,9 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.78;  // M: 1.56 raw / scale 2
   p.fp_on_clutter_fraction = 0.8;
+  // F: PointRCNN's pedestrian false positives lie nearer than its car ones (median 27 m on all of
+  // training against 45 m): the exponent of 0, 1, 1.5, 2 closest to its range quantiles.
+  p.fp_clutter_range_exponent = 1.0;
   return p;
 }
 

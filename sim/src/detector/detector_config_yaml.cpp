@@ -206,6 +206,8 @@ DetectorConfig detectorConfigFromNode(const YAML::Node& root, const std::string&
   const auto checkFov = [&](const DetectorProfile& p, const std::string& key) {
     if (!(p.fp_rate_fov_deg > 0.0 && p.fp_rate_fov_deg <= 360.0))
       fail(where, key + ".fp_rate_fov_deg", "must be in (0, 360]");
+    if (!(p.fp_clutter_range_exponent >= 0.0 && p.fp_clutter_range_exponent <= 4.0))
+      fail(where, key + ".fp_clutter_range_exponent", "must be in [0, 4]");
   };
   checkFov(cfg.profile, "profile");
   if (cfg.pedestrian_profile) checkFov(*cfg.pedestrian_profile, "pedestrian_profile");

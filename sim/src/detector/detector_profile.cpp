@@ -163,6 +163,7 @@ const std::vector<DetectorProfileField>& detectorProfileFields() {
       {"fp_rate_per_frame", &P::fp_rate_per_frame},
       {"fp_rate_fov_deg", &P::fp_rate_fov_deg},
       {"fp_on_clutter_fraction", &P::fp_on_clutter_fraction},
+      {"fp_clutter_range_exponent", &P::fp_clutter_range_exponent},
       {"fp_score_mean_excess", &P::fp_score_mean_excess},
       {"fp_min_range_m", &P::fp_min_range_m},
       {"fp_max_range_m", &P::fp_max_range_m},

@@ -40,19 +40,32 @@ Box3 plausibleSize(ObjectClass cls, std::mt19937_64& rng) {
 
 ClutterPicker::ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates)
     : candidates_(std::move(candidates)) {
-  cumulative_.reserve(candidates_.size());
-  double sum = 0.0;
+  range2_.reserve(candidates_.size());
   for (std::size_t i : candidates_) {
     const Eigen::Vector3f& q = frame.points.xyz_m[i];
-    sum += static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y();
-    cumulative_.push_back(sum);
+    range2_.push_back(static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y());
   }
 }
 
-std::size_t ClutterPicker::pick(double u) const {
-  const double target = u * cumulative_.back();
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), target);
-  const auto k = static_cast<std::size_t>(it - cumulative_.begin());
+const std::vector<double>& ClutterPicker::cumulative(double exponent) const {
+  for (const auto& [k, sums] : cumulative_) {
+    if (k == exponent) return sums;
+  }
+  std::vector<double> sums;
+  sums.reserve(range2_.size());
+  double sum = 0.0;
+  for (double r2 : range2_) {
+    sum += exponent == 2.0 ? r2 : std::pow(r2, 0.5 * exponent);
+    sums.push_back(sum);
+  }
+  cumulative_.emplace_back(exponent, std::move(sums));
+  return cumulative_.back().second;
+}
+
+std::size_t ClutterPicker::pick(double u, double exponent) const {
+  const std::vector<double>& sums = cumulative(exponent);
+  const auto it = std::upper_bound(sums.begin(), sums.end(), u * sums.back());
+  const auto k = static_cast<std::size_t>(it - sums.begin());
   return candidates_[std::min(k, candidates_.size() - 1)];
 }
 
@@ -125,7 +138,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
     const double u_a = u01(rng);
     const double u_b = u01(rng);
     if (!picker.empty() && u_place < p.fp_on_clutter_fraction) {
-      const std::size_t i = picker.pick(u_pick);
+      const std::size_t i = picker.pick(u_pick, p.fp_clutter_range_exponent);
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       const std::int32_t id = gt.point_hit_id[i];
       if (id >= 0) {

@@ -2,6 +2,7 @@
 // False positives of the detector emulator (internal to sim/src/detector).
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "sim/detector/detector_config.hpp"
@@ -18,21 +19,26 @@ double sweepRate(const DetectorProfile& p, double rate_in_fov);
 /// `fallback_z_m` when the frame has none.
 double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z_m);
 
-/// Picks clutter returns with a weight of r^2 (range from the sensor), i.e. as likely on each
-/// square metre of clutter seen: LiDAR returns crowd near the sensor (density ~ 1 / r^2), and
-/// picking them uniformly put the emulated false positives at a median 12-22 m where PointRCNN's
-/// lie at 45 m (eval/BENCHMARKS.md, "False positives where the detector puts them").
+/// Picks clutter returns with a weight r^k (r: the return's horizontal range, k: the profile's
+/// `fp_clutter_range_exponent`). k = 2 makes every square metre of clutter seen as likely: LiDAR
+/// returns crowd near the sensor (density ~ 1 / r^2), and picking them uniformly (k = 0) put the
+/// emulated car false positives at a median 12-22 m where PointRCNN's lie at 45 m; its pedestrian
+/// detector's lie nearer (eval/BENCHMARKS.md, "False positives where the detector puts them").
 class ClutterPicker {
  public:
   ClutterPicker() = default;
   ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates);
   bool empty() const { return candidates_.empty(); }
-  /// The candidate (a point index) for u in [0, 1).
-  std::size_t pick(double u) const;
+  /// The candidate (a point index) for u in [0, 1) under the weight r^exponent.
+  std::size_t pick(double u, double exponent) const;
 
  private:
+  const std::vector<double>& cumulative(double exponent) const;
+
   std::vector<std::size_t> candidates_;
-  std::vector<double> cumulative_;  ///< running sum of the candidates' r^2
+  std::vector<double> range2_;  ///< r^2 of each candidate
+  /// Running sums of the weights, per exponent asked for (one or two per frame).
+  mutable std::vector<std::pair<double, std::vector<double>>> cumulative_;
 };
 
 /// `box` moved to the next slot of the parked row of `parked`: one car length plus a gap of

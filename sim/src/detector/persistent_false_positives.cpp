@@ -55,8 +55,9 @@ struct PersistentFalsePositives::Clutter {
 PersistentFalsePositives::PersistentFalsePositives(std::uint64_t seed) : rng_(seed) {}
 
 void PersistentFalsePositives::birth(ObjectClass cls, const PersistentFpClass& params,
-                                     const Clutter& clutter, const Frame& frame,
-                                     const GroundTruthFrame& gt, double ground_z) {
+                                     double range_exponent, const Clutter& clutter,
+                                     const Frame& frame, const GroundTruthFrame& gt,
+                                     double ground_z) {
   std::uniform_real_distribution<double> u01;
   std::normal_distribution<double> n01;
   std::exponential_distribution<double> level(1.0 / params.score_mean_excess);
@@ -71,7 +72,7 @@ void PersistentFalsePositives::birth(ObjectClass cls, const PersistentFpClass& p
   ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(rng_);
   ph.score_level = level(rng_);
   if (clutter.candidates.empty()) return;
-  const std::size_t i = clutter.candidates.pick(u_pick);
+  const std::size_t i = clutter.candidates.pick(u_pick, range_exponent);
   ph.id = next_id_++;
   ph.cls = cls;
   ph.anchor_object = gt.point_hit_id[i];
@@ -153,8 +154,12 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     if ((cls == ObjectClass::kPedestrian && !config.pedestrian_profile) ||
         (cls == ObjectClass::kCyclist && !config.cyclist_profile))
       continue;
+    const DetectorProfile& cp = cls == ObjectClass::kPedestrian ? *config.pedestrian_profile
+                                : cls == ObjectClass::kCyclist  ? *config.cyclist_profile
+                                                                : p;
     std::poisson_distribution<int> births(detail::sweepRate(p, params->birth_rate_per_frame));
-    for (int k = births(rng_); k > 0; --k) birth(cls, *params, clutter, frame, gt, ground_z);
+    for (int k = births(rng_); k > 0; --k)
+      birth(cls, *params, cp.fp_clutter_range_exponent, clutter, frame, gt, ground_z);
   }
 
   // Report the living phantoms whose anchor the sensor sees; every phantom ages either way.

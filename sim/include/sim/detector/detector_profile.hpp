@@ -106,7 +106,10 @@ struct DetectorProfile {
   /// 360 degrees, so the emulator draws rate x 360 / fov per sweep.
   double fp_rate_fov_deg = 360.0;
   double fp_on_clutter_fraction = 0.8;  ///< Share placed on buildings/obstacles/parked rows.
-  double fp_score_mean_excess = 0.9;    ///< FP s = score_floor + Exponential(mean), logit units.
+  /// Clutter returns picked with weight r^k (false_positives.hpp ClutterPicker): 2 = per square
+  /// metre of clutter seen; also where this class's phantoms are born.
+  double fp_clutter_range_exponent = 2.0;
+  double fp_score_mean_excess = 0.9;  ///< FP s = score_floor + Exponential(mean), logit units.
   double fp_min_range_m = 3.0;
   double fp_max_range_m = 60.0;
   double duplicate_rate = 0.0;        ///< Per emitted true detection, chance of a second box.

@@ -41,8 +41,10 @@ class PersistentFalsePositives {
 
   static Clutter collectClutter(const DetectorProfile& p, const Frame& frame,
                                 const GroundTruthFrame& gt);
-  void birth(ObjectClass cls, const PersistentFpClass& params, const Clutter& clutter,
-             const Frame& frame, const GroundTruthFrame& gt, double ground_z);
+  /// One phantom of class `cls` on a clutter return picked with weight r^range_exponent.
+  void birth(ObjectClass cls, const PersistentFpClass& params, double range_exponent,
+             const Clutter& clutter, const Frame& frame, const GroundTruthFrame& gt,
+             double ground_z);
   bool anchorInView(const Phantom& ph, const DetectorConfig& config, const Clutter& clutter,
                     const GroundTruthFrame& gt) const;
 
