@@ -147,6 +147,36 @@ TEST(LidarOdometry, DynamicBoxesKeepTheirPointsOutOfTheMaps) {
   }
 }
 
+// False detections around the sensor can cover the near ground: a box set that would leave out
+// most of the scan is not believed, and the scan is registered with all its points.
+TEST(LidarOdometry, BoxesCoveringMostOfTheScanAreNotBelieved) {
+  const auto scene = test::makeStreetScene(7, 40.0);
+  Box3 around_sensor;  // on the sensor, larger than its range: every return is inside
+  around_sensor.center_m = {0.0, 0.0, 0.0};
+  around_sensor.length_m = 300.0;
+  around_sensor.width_m = 300.0;
+  around_sensor.height_m = 40.0;
+  for (const double max_fraction : {0.5, 1.0}) {
+    OdometryConfig config;
+    config.dynamic_max_removed_fraction = max_fraction;
+    auto pose = [](double t) { return arcPose(t, 10.0, 0.0, 5.0); };
+    LidarOdometry odom(config, pose(0.0));
+    std::mt19937 rng(5);
+    int registered = 0;
+    for (int k = 0; k < 5; ++k) {
+      const PointCloud scan = test::castSweep(scene, pose, 0.1 * k, smallPattern(), rng);
+      const OdometryResult r = odom.registerScan(scan, 0.1 * k, {around_sensor});
+      EXPECT_EQ(r.dynamic_removal_skipped, max_fraction < 1.0) << "frame " << k;
+      registered += r.status == OdometryStatus::kOk ? 1 : 0;
+    }
+    if (max_fraction < 1.0) {
+      EXPECT_EQ(registered, 4);  // every scan after the first
+    } else {
+      EXPECT_EQ(registered, 0);  // the boxes starve the registration
+    }
+  }
+}
+
 // Sweeps taken while moving at 12 m/s and turning at 0.4 rad/s (1.2 m of smear per sweep).
 double driftWhileMoving(bool deskew, int frames) {
   const auto scene = test::makeStreetScene(6, 80.0);

@@ -117,6 +117,7 @@ const Table<OdometryConfig>& odometryFields() {
                           SLAMMOT_FIELD(S, deskew_refinements),
                           SLAMMOT_FIELD(S, deskew_refine_min_change_m),
                           SLAMMOT_FIELD(S, dynamic_box_margin_m),
+                          SLAMMOT_FIELD(S, dynamic_max_removed_fraction),
                           SLAMMOT_FIELD(S, point_to_plane),
                           SLAMMOT_FIELD(S, plane_sample_stride),
                           SLAMMOT_FIELD(S, max_iterations),

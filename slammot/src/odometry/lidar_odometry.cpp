@@ -46,8 +46,15 @@ void LidarOdometry::selectStaticPoints(const PointCloud& scan, const std::vector
                                        OdometryResult* result) {
   selectValidPoints(scan, config_.min_range_m, config_.max_range_m, &valid_idx_);
   if (config_.remove_dynamic && !boxes.empty()) {
-    result->points_dynamic = removePointsInBoxes(
-        scan.xyz_m, BoxSetFilter(boxes, config_.dynamic_box_margin_m), &valid_idx_);
+    kept_idx_ = valid_idx_;
+    const int removed = removePointsInBoxes(
+        scan.xyz_m, BoxSetFilter(boxes, config_.dynamic_box_margin_m), &kept_idx_);
+    if (removed <= config_.dynamic_max_removed_fraction * static_cast<double>(valid_idx_.size())) {
+      valid_idx_.swap(kept_idx_);
+      result->points_dynamic = removed;
+    } else {
+      result->dynamic_removal_skipped = true;
+    }
   }
   downsampler_.select(scan.xyz_m, valid_idx_, config_.frame_voxel_ratio * config_.voxel_size_m,
                       &frame_idx_);

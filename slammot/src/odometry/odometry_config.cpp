@@ -28,6 +28,8 @@ void validateOdometryConfig(const OdometryConfig& c) {
   require(c.deskew_refinements >= 0, "deskew_refinements", "must be >= 0");
   require(c.deskew_refine_min_change_m >= 0.0, "deskew_refine_min_change_m", "must be >= 0");
   require(c.dynamic_box_margin_m >= 0.0, "dynamic_box_margin_m", "must be >= 0");
+  require(c.dynamic_max_removed_fraction >= 0.0 && c.dynamic_max_removed_fraction <= 1.0,
+          "dynamic_max_removed_fraction", "must be in [0, 1]");
   require(c.max_iterations >= 1, "max_iterations", "must be >= 1");
   require(c.convergence_tolerance > 0.0, "convergence_tolerance", "must be > 0");
   require(c.min_correspondences >= 6, "min_correspondences", "must be >= 6");

@@ -92,6 +92,7 @@ class LidarOdometry {
 
   // Per-scan buffers (kept to avoid allocations).
   std::vector<int> valid_idx_;
+  std::vector<int> kept_idx_;  ///< valid_idx_ less the points in dynamic boxes (scratch).
   std::vector<int> frame_idx_;
   std::vector<Eigen::Vector3f> frame_ego_;
   std::vector<Eigen::Vector3f> source_ego_;

@@ -33,6 +33,11 @@ struct OdometryConfig {
   // --- dynamic-point removal (paper's X vs X* rows) ---
   bool remove_dynamic = true;         ///< Leave points inside the given boxes out of ICP and maps.
   double dynamic_box_margin_m = 0.3;  ///< Boxes inflated by this on every side.
+  /// A box set that would leave out more than this fraction of a scan's valid points is not
+  /// believed (false detections around the sensor can cover the near ground) and the scan is
+  /// registered with all its points: ICP's robust kernel copes with the dynamic ones, while a
+  /// starved scan falls back to the prediction (1: never skip).
+  double dynamic_max_removed_fraction = 0.5;
 
   // --- registration (Gauss-Newton, Geman-McClure IRLS) ---
   /// Point-to-plane against planar map voxels (point-to-point elsewhere); false = KISS-ICP's

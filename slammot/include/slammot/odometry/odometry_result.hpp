@@ -24,11 +24,13 @@ struct OdometryResult {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();  ///< At stamp + reference offset.
   bool converged = false;  ///< True for kOk and kFirstScan; otherwise see status.
   OdometryStatus status = OdometryStatus::kEmptyScan;
-  int iterations = 0;        ///< ICP iterations summed over deskew passes.
-  int inliers = 0;           ///< Correspondences in the final ICP iteration.
-  int points_in = 0;         ///< Points of the input cloud.
-  int points_used = 0;       ///< Downsampled static points (the map input).
-  int points_dynamic = 0;    ///< Points dropped as inside a dynamic box (downsampled count).
+  int iterations = 0;      ///< ICP iterations summed over deskew passes.
+  int inliers = 0;         ///< Correspondences in the final ICP iteration.
+  int points_in = 0;       ///< Points of the input cloud.
+  int points_used = 0;     ///< Downsampled static points (the map input).
+  int points_dynamic = 0;  ///< Points dropped as inside a dynamic box (downsampled count).
+  /// The boxes would have left out more than dynamic_max_removed_fraction: none was dropped.
+  bool dynamic_removal_skipped = false;
   double threshold_m = 0.0;  ///< Correspondence distance used.
   double time_ms = 0.0;      ///< Wall time of registerScan.
 
