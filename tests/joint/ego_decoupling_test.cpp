@@ -1,6 +1,6 @@
 // EgoDecoupling (joint.decouple_ego_below_speed_mps): a parked car seen with noise moves the
 // joint ego estimate away from the odometry unless its track is decoupled; moving cars still
-// inform the ego when only slow tracks are decoupled.
+// inform the ego when only slow tracks are decoupled, once their tracks are old enough.
 
 #include <vector>
 
@@ -43,6 +43,7 @@ TEST(EgoDecoupling, ParkedCarsDoNotMoveTheEgoWhenDecoupled) {
   const auto seq = test::makeJointSequence(s);
   JointConfig jc;
   jc.decouple_ego_below_speed_mps = 0.0;  // every track informs the ego
+  jc.couple_ego_min_track_hits = 0;
   const double coupled = maxDeviationFromOdometry(jc, seq);
   jc.decouple_ego_below_speed_mps = 1.0;
   const double decoupled = maxDeviationFromOdometry(jc, seq);
@@ -56,6 +57,21 @@ TEST(EgoDecoupling, MovingCarsStillInformTheEgo) {
   JointConfig jc;
   jc.decouple_ego_below_speed_mps = 1.0;
   EXPECT_GT(maxDeviationFromOdometry(jc, seq), 1e-3);
+}
+
+// joint.couple_ego_min_track_hits: a moving car informs the ego only once its track holds that
+// many associated detections.
+TEST(EgoDecoupling, YoungTracksDoNotMoveTheEgo) {
+  const auto seq =
+      test::makeJointSequence(scenarioWith({{{15.0, 4.0}, 0.0, 12.0}, {{25.0, -4.0}, 0.0, 9.0}}));
+  const std::vector<test::JointSequenceFrame> first(seq.begin(), seq.begin() + 15);
+  JointConfig jc;
+  jc.decouple_ego_below_speed_mps = 1.0;
+  jc.couple_ego_min_track_hits = 0;
+  EXPECT_GT(maxDeviationFromOdometry(jc, first), 1e-3);  // from their second detection on
+  jc.couple_ego_min_track_hits = 20;
+  EXPECT_LT(maxDeviationFromOdometry(jc, first), 1e-6);  // under 20 hits: odometry alone
+  EXPECT_GT(maxDeviationFromOdometry(jc, seq), 1e-3);    // 60 frames: they inform it later
 }
 
 }  // namespace

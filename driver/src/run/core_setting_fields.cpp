@@ -150,6 +150,7 @@ const Table<JointConfig>& jointFields() {
   static const Table<S> t{SLAMMOT_FIELD(S, window_keyframes),
                           SLAMMOT_FIELD(S, marginalize_ego_keyframes),
                           SLAMMOT_FIELD(S, decouple_ego_below_speed_mps),
+                          SLAMMOT_FIELD(S, couple_ego_min_track_hits),
                           SLAMMOT_FIELD(S, prior_sigma_translation_m),
                           SLAMMOT_FIELD(S, prior_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, min_odometry_sigma_yaw_rad),

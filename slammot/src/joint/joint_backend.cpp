@@ -110,8 +110,9 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
   bool hold_ego = false;
-  const bool decouple = config_.decouple_ego_below_speed_mps > 0.0;
-  EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps,
+  const bool decouple =
+      config_.decouple_ego_below_speed_mps > 0.0 || config_.couple_ego_min_track_hits > 0;
+  EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps, config_.couple_ego_min_track_hits,
                            [this](const double* block) { return ego_.heldCopy(block); }};
   // The anchor's covariance is carried from keyframe to keyframe, so it is solved for on every
   // keyframe once any is reported (the next anchor's, and the newest's).

@@ -21,6 +21,8 @@ void validateJointConfig(const JointConfig& c) {
   if (!(c.decouple_ego_below_speed_mps >= 0.0) || !std::isfinite(c.decouple_ego_below_speed_mps)) {
     throw std::invalid_argument("JointConfig.decouple_ego_below_speed_mps must be finite and >= 0");
   }
+  if (c.couple_ego_min_track_hits < 0)
+    throw std::invalid_argument("JointConfig.couple_ego_min_track_hits must be >= 0");
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
   requirePositive(c.prior_sigma_rotation_rad, "prior_sigma_rotation_rad");
   requirePositive(c.min_odometry_sigma_forward_m, "min_odometry_sigma_forward_m");

@@ -152,7 +152,8 @@ int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti,
   Track& t = tracks_[ti];
   if (!t.velocity_initialised || t.nodes.size() < 2) return blocks;
   const bool held_ego =
-      decoupling != nullptr && std::abs(t.current().velocity[0]) < decoupling->below_speed_mps;
+      decoupling != nullptr && (std::abs(t.current().velocity[0]) < decoupling->below_speed_mps ||
+                                t.hits < decoupling->min_track_hits);
   auto egoFor = [&](double* block) {
     double* held = held_ego ? decoupling->held_block(block) : nullptr;
     return held != nullptr ? held : block;

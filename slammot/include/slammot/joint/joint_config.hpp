@@ -18,6 +18,10 @@ struct JointConfig {
   /// Object tracks slower than this (m/s) do not inform the ego: their perception factors see
   /// constant copies of the ego poses (EgoDecoupling, object_window.hpp). 0: every track does.
   double decouple_ego_below_speed_mps = 1.0;
+  /// Nor do tracks with fewer associated detections than this (Track::hits): a track informs the
+  /// ego only once its motion is determined by a long run of detections; chains of false
+  /// detections rarely last that long. 0: no such rule.
+  int couple_ego_min_track_hits = 20;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;

@@ -27,12 +27,15 @@ struct WindowFrame {
   std::vector<Detection> detections;  ///< In the ego block's frame.
 };
 
-/// Joint graph only: tracks slower than `below_speed_mps` see the ego through constant copies of
-/// the ego blocks (`held_block` maps an ego block to its copy, already in the problem), so they
-/// are tracked on the ego estimate but do not move it (a parked car's box centre shifts with the
-/// viewpoint and would pull the ego like a biased landmark).
+/// Joint graph only: tracks slower than `below_speed_mps`, or with fewer than `min_track_hits`
+/// associated detections, see the ego through constant copies of the ego blocks (`held_block`
+/// maps an ego block to its copy, already in the problem), so they are tracked on the ego
+/// estimate but do not move it (a parked car's box centre shifts with the viewpoint and would
+/// pull the ego like a biased landmark; a young track's motion is not yet known, and chains of
+/// false detections are young).
 struct EgoDecoupling {
   double below_speed_mps = 0.0;
+  int min_track_hits = 0;
   std::function<double*(const double* ego_block)> held_block;
 };
 
