@@ -38,28 +38,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.60}  # measured -0.1458 / 0.4587 / 3 / 0.302
-  conf-pred: {mota_min: -1.23, hota_min: 0.31, idsw_max: 6, ate_rmse_max_m: 1.48}  # measured -1.1763 / 0.3698 / 2 / 0.978
-  fg3dmot:   {mota_min: -0.07, hota_min: 0.38, idsw_max: 11, ate_rmse_max_m: 1.09}  # measured -0.0178 / 0.4350 / 6 / 0.678
-  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6195 / 0.3283 / 20 / 0.025
-  separate:  {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1466 / 0.4595 / 3 / 0.024
+  conf:      {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1492 / 0.4593 / 3 / 0.026
+  conf-pred: {mota_min: -1.24, hota_min: 0.32, idsw_max: 6, ate_rmse_max_m: 0.24}  # measured -1.1864 / 0.3762 / 2 / 0.028
+  fg3dmot:   {mota_min: -0.08, hota_min: 0.41, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.0280 / 0.4630 / 5 / 0.026
+  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6178 / 0.3285 / 20 / 0.026
+  separate:  {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1492 / 0.4593 / 3 / 0.025
   classes:
     car:
-      conf:      {mota_min: -1.15, hota_min: 0.40, idsw_max: 5}  # measured -1.0928 / 0.4558 / 1
-      conf-pred: {mota_min: -3.02, hota_min: 0.30, idsw_max: 3}  # measured -2.9608 / 0.3521 / 0
-      fg3dmot:   {mota_min: -0.72, hota_min: 0.39, idsw_max: 5}  # measured -0.6619 / 0.4442 / 1
-      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7773 / 0.3350 / 3
-      separate:  {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4564 / 1
+      conf:      {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4565 / 1
+      conf-pred: {mota_min: -3.03, hota_min: 0.31, idsw_max: 3}  # measured -2.9732 / 0.3611 / 0
+      fg3dmot:   {mota_min: -0.74, hota_min: 0.44, idsw_max: 3}  # measured -0.6866 / 0.4927 / 0
+      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7732 / 0.3353 / 3
+      separate:  {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4566 / 1
     pedestrian:
-      conf:      {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3586 / 0
-      conf-pred: {mota_min: -0.99, hota_min: 0.23, idsw_max: 3}  # measured -0.9381 / 0.2838 / 0
-      fg3dmot:   {mota_min: -0.16, hota_min: 0.24, idsw_max: 5}  # measured -0.1062 / 0.2998 / 1
+      conf:      {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3589 / 0
+      conf-pred: {mota_min: -1.02, hota_min: 0.23, idsw_max: 3}  # measured -0.9646 / 0.2816 / 0
+      fg3dmot:   {mota_min: -0.16, hota_min: 0.24, idsw_max: 5}  # measured -0.1062 / 0.2997 / 1
       ab3dmot:   {mota_min: -0.76, hota_min: 0.10, idsw_max: 13}  # measured -0.7035 / 0.1515 / 7
-      separate:  {mota_min: 0.05, hota_min: 0.30, idsw_max: 3}  # measured 0.1018 / 0.3597 / 0
+      separate:  {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3583 / 0
     cyclist:
-      conf:      {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5045 / 2
-      conf-pred: {mota_min: 0.50, hota_min: 0.41, idsw_max: 6}  # measured 0.5544 / 0.4690 / 2
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.43, idsw_max: 9}  # measured 0.6908 / 0.4808 / 4
+      conf:      {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5052 / 2
+      conf-pred: {mota_min: 0.50, hota_min: 0.42, idsw_max: 6}  # measured 0.5544 / 0.4710 / 2
+      fg3dmot:   {mota_min: 0.64, hota_min: 0.43, idsw_max: 9}  # measured 0.6908 / 0.4811 / 4
       ab3dmot:   {mota_min: 0.56, hota_min: 0.35, idsw_max: 16}  # measured 0.6183 / 0.4063 / 10
-      separate:  {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5051 / 2
+      separate:  {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5050 / 2
 # END expected

@@ -64,7 +64,9 @@ double speedNear(const JointStepResult& r, const JointSequenceFrame& f, std::siz
 TEST(JointBackend, MovingObjectsReduceHeadingDriftAndVelocitiesConverge) {
   const JointScenario s = headingDriftScenario();
   const auto seq = makeJointSequence(s);
-  JointBackend backend(trackerConfigFor(TrackerMethod::kConf), JointConfig{});
+  JointConfig jc;
+  jc.couple_ego_min_track_hits = 0;  // the coupling itself, from each track's second detection
+  JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
   const auto out = run(backend, seq);
   double odom_mean = 0.0, joint_mean = 0.0;
   for (std::size_t k = 0; k < seq.size(); ++k) {
@@ -178,7 +180,8 @@ TEST(JointBackend, RejectedSolveKeepsTheOdometryStateAndLaterFramesGoOn) {
   s.frames = 40;
   const auto seq = makeJointSequence(s);
   JointConfig jc;
-  jc.max_ego_correction_m = 1e-12;  // every solve that moves the ego is vetoed
+  jc.max_ego_correction_m = 1e-12;   // every solve that moves the ego is vetoed
+  jc.couple_ego_min_track_hits = 0;  // tracks move the ego from their second detection
   JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
   const auto out = run(backend, seq);
   int rejected = 0;

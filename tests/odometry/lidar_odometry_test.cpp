@@ -72,6 +72,7 @@ TEST(LidarOdometry, DegenerateScansGivePredictionNeverNaN) {
   };
   OdometryConfig config;
   config.deskew = false;
+  config.dynamic_max_removed_fraction = 1.0;  // a box over everything empties the scan
   LidarOdometry odom(config, arcPose(0.0, 10.0, 0.0));
   // Empty before anything: pose = initial, no keyframe yet.
   const OdometryResult e0 = odom.registerScan(PointCloud{}, -0.1);

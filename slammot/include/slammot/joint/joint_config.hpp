@@ -21,7 +21,7 @@ struct JointConfig {
   /// Nor do tracks with fewer associated detections than this (Track::hits): a track informs the
   /// ego only once its motion is determined by a long run of detections; chains of false
   /// detections rarely last that long. 0: no such rule.
-  int couple_ego_min_track_hits = 20;
+  int couple_ego_min_track_hits = 30;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;
