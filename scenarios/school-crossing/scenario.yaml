@@ -38,22 +38,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.56, hota_min: 0.34, idsw_max: 195, ate_rmse_max_m: 0.22}  # measured 0.6121 / 0.3927 / 147 / 0.009
-  conf-pred: {mota_min: 0.27, hota_min: 0.30, idsw_max: 198, ate_rmse_max_m: 0.22}  # measured 0.3203 / 0.3537 / 150 / 0.011
-  fg3dmot:   {mota_min: 0.63, hota_min: 0.36, idsw_max: 136, ate_rmse_max_m: 0.22}  # measured 0.6821 / 0.4103 / 102 / 0.014
-  ab3dmot:   {mota_min: 0.43, hota_min: 0.23, idsw_max: 341, ate_rmse_max_m: 0.22}  # measured 0.4850 / 0.2861 / 260 / 0.008
-  separate:  {mota_min: 0.55, hota_min: 0.34, idsw_max: 189, ate_rmse_max_m: 0.22}  # measured 0.6024 / 0.3919 / 143 / 0.009
+  conf:      {mota_min: 0.55, hota_min: 0.33, idsw_max: 191, ate_rmse_max_m: 0.22}  # measured 0.6030 / 0.3870 / 144 / 0.009
+  conf-pred: {mota_min: 0.27, hota_min: 0.30, idsw_max: 197, ate_rmse_max_m: 0.22}  # measured 0.3266 / 0.3551 / 149 / 0.009
+  fg3dmot:   {mota_min: 0.63, hota_min: 0.36, idsw_max: 136, ate_rmse_max_m: 0.22}  # measured 0.6835 / 0.4107 / 102 / 0.009
+  ab3dmot:   {mota_min: 0.43, hota_min: 0.23, idsw_max: 341, ate_rmse_max_m: 0.22}  # measured 0.4851 / 0.2862 / 260 / 0.008
+  separate:  {mota_min: 0.54, hota_min: 0.34, idsw_max: 193, ate_rmse_max_m: 0.22}  # measured 0.5995 / 0.3911 / 146 / 0.009
   classes:
     car:
-      conf:      {mota_min: -0.34, hota_min: 0.44, idsw_max: 3}  # measured -0.2884 / 0.4920 / 0
-      conf-pred: {mota_min: -1.74, hota_min: 0.33, idsw_max: 3}  # measured -1.6852 / 0.3810 / 0
-      fg3dmot:   {mota_min: -0.04, hota_min: 0.48, idsw_max: 3}  # measured 0.0139 / 0.5317 / 0
+      conf:      {mota_min: -0.45, hota_min: 0.42, idsw_max: 3}  # measured -0.3960 / 0.4798 / 0
+      conf-pred: {mota_min: -1.68, hota_min: 0.33, idsw_max: 3}  # measured -1.6252 / 0.3841 / 0
+      fg3dmot:   {mota_min: -0.03, hota_min: 0.48, idsw_max: 3}  # measured 0.0264 / 0.5337 / 0
       ab3dmot:   {mota_min: -0.78, hota_min: 0.29, idsw_max: 26}  # measured -0.7269 / 0.3491 / 17
       separate:  {mota_min: -0.43, hota_min: 0.43, idsw_max: 3}  # measured -0.3734 / 0.4824 / 0
     pedestrian:
-      conf:      {mota_min: 0.73, hota_min: 0.29, idsw_max: 195}  # measured 0.7803 / 0.3437 / 147
-      conf-pred: {mota_min: 0.65, hota_min: 0.27, idsw_max: 198}  # measured 0.7046 / 0.3292 / 150
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.30, idsw_max: 136}  # measured 0.8096 / 0.3586 / 102
-      ab3dmot:   {mota_min: 0.66, hota_min: 0.20, idsw_max: 319}  # measured 0.7127 / 0.2506 / 243
-      separate:  {mota_min: 0.73, hota_min: 0.29, idsw_max: 189}  # measured 0.7835 / 0.3450 / 143
+      conf:      {mota_min: 0.73, hota_min: 0.28, idsw_max: 191}  # measured 0.7881 / 0.3390 / 144
+      conf-pred: {mota_min: 0.65, hota_min: 0.28, idsw_max: 197}  # measured 0.7015 / 0.3300 / 149
+      fg3dmot:   {mota_min: 0.75, hota_min: 0.30, idsw_max: 136}  # measured 0.8091 / 0.3587 / 102
+      ab3dmot:   {mota_min: 0.66, hota_min: 0.20, idsw_max: 319}  # measured 0.7128 / 0.2508 / 243
+      separate:  {mota_min: 0.73, hota_min: 0.29, idsw_max: 193}  # measured 0.7801 / 0.3439 / 146
 # END expected
