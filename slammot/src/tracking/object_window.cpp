@@ -154,7 +154,8 @@ int ObjectWindow::addTrackToProblem(ceres::Problem& problem, std::size_t ti,
   if (!t.velocity_initialised || t.nodes.size() < 2) return blocks;
   const bool cv = config_.model(t.cls).constant_velocity_motion;
   const bool held_ego =
-      decoupling != nullptr && horizontalSpeed(t.state(), cv) < decoupling->below_speed_mps;
+      decoupling != nullptr && (horizontalSpeed(t.state(), cv) < decoupling->below_speed_mps ||
+                                t.hits < decoupling->min_track_hits);
   auto egoFor = [&](double* block) {
     double* held = held_ego ? decoupling->held_block(block) : nullptr;
     return held != nullptr ? held : block;
