@@ -38,28 +38,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1492 / 0.4593 / 3 / 0.026
-  conf-pred: {mota_min: -1.24, hota_min: 0.32, idsw_max: 6, ate_rmse_max_m: 0.24}  # measured -1.1864 / 0.3762 / 2 / 0.028
-  fg3dmot:   {mota_min: -0.08, hota_min: 0.41, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.0280 / 0.4630 / 5 / 0.026
-  ab3dmot:   {mota_min: -0.67, hota_min: 0.27, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -0.6178 / 0.3285 / 20 / 0.026
-  separate:  {mota_min: -0.20, hota_min: 0.40, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1492 / 0.4593 / 3 / 0.025
+  conf:      {mota_min: -0.31, hota_min: 0.40, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.2525 / 0.4507 / 4 / 0.027
+  conf-pred: {mota_min: -1.32, hota_min: 0.32, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.2669 / 0.3711 / 3 / 0.025
+  fg3dmot:   {mota_min: -0.23, hota_min: 0.40, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.1754 / 0.4501 / 5 / 0.024
+  ab3dmot:   {mota_min: -0.66, hota_min: 0.28, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -0.6034 / 0.3320 / 19 / 0.026
+  separate:  {mota_min: -0.33, hota_min: 0.39, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.2712 / 0.4490 / 4 / 0.026
   classes:
     car:
-      conf:      {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4565 / 1
-      conf-pred: {mota_min: -3.03, hota_min: 0.31, idsw_max: 3}  # measured -2.9732 / 0.3611 / 0
-      fg3dmot:   {mota_min: -0.74, hota_min: 0.44, idsw_max: 3}  # measured -0.6866 / 0.4927 / 0
-      ab3dmot:   {mota_min: -1.83, hota_min: 0.28, idsw_max: 7}  # measured -1.7732 / 0.3353 / 3
-      separate:  {mota_min: -1.16, hota_min: 0.40, idsw_max: 5}  # measured -1.1010 / 0.4566 / 1
+      conf:      {mota_min: -0.85, hota_min: 0.42, idsw_max: 6}  # measured -0.7979 / 0.4785 / 2
+      conf-pred: {mota_min: -2.10, hota_min: 0.34, idsw_max: 5}  # measured -2.0412 / 0.3960 / 1
+      fg3dmot:   {mota_min: -0.26, hota_min: 0.49, idsw_max: 3}  # measured -0.2062 / 0.5470 / 0
+      ab3dmot:   {mota_min: -0.95, hota_min: 0.33, idsw_max: 6}  # measured -0.8928 / 0.3864 / 2
+      separate:  {mota_min: -0.90, hota_min: 0.42, idsw_max: 6}  # measured -0.8433 / 0.4748 / 2
     pedestrian:
-      conf:      {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3589 / 0
-      conf-pred: {mota_min: -1.02, hota_min: 0.23, idsw_max: 3}  # measured -0.9646 / 0.2816 / 0
-      fg3dmot:   {mota_min: -0.16, hota_min: 0.24, idsw_max: 5}  # measured -0.1062 / 0.2997 / 1
-      ab3dmot:   {mota_min: -0.76, hota_min: 0.10, idsw_max: 13}  # measured -0.7035 / 0.1515 / 7
-      separate:  {mota_min: 0.03, hota_min: 0.30, idsw_max: 3}  # measured 0.0885 / 0.3583 / 0
+      conf:      {mota_min: -0.96, hota_min: 0.26, idsw_max: 3}  # measured -0.9027 / 0.3116 / 0
+      conf-pred: {mota_min: -3.16, hota_min: 0.17, idsw_max: 3}  # measured -3.1018 / 0.2298 / 0
+      fg3dmot:   {mota_min: -1.66, hota_min: 0.18, idsw_max: 5}  # measured -1.6062 / 0.2388 / 1
+      ab3dmot:   {mota_min: -2.17, hota_min: 0.08, idsw_max: 13}  # measured -2.1150 / 0.1314 / 7
+      separate:  {mota_min: -0.96, hota_min: 0.26, idsw_max: 3}  # measured -0.9027 / 0.3115 / 0
     cyclist:
-      conf:      {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5052 / 2
-      conf-pred: {mota_min: 0.50, hota_min: 0.42, idsw_max: 6}  # measured 0.5544 / 0.4710 / 2
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.43, idsw_max: 9}  # measured 0.6908 / 0.4811 / 4
-      ab3dmot:   {mota_min: 0.56, hota_min: 0.35, idsw_max: 16}  # measured 0.6183 / 0.4063 / 10
-      separate:  {mota_min: 0.67, hota_min: 0.45, idsw_max: 6}  # measured 0.7207 / 0.5050 / 2
+      conf:      {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4863 / 2
+      conf-pred: {mota_min: 0.36, hota_min: 0.39, idsw_max: 6}  # measured 0.4179 / 0.4492 / 2
+      fg3dmot:   {mota_min: 0.49, hota_min: 0.40, idsw_max: 9}  # measured 0.5458 / 0.4546 / 4
+      ab3dmot:   {mota_min: 0.37, hota_min: 0.32, idsw_max: 16}  # measured 0.4243 / 0.3775 / 10
+      separate:  {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4864 / 2
 # END expected

@@ -29,14 +29,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 200 frames, measured 2026-12-13 with
+# Regression figures of the first 200 frames, measured 2026-12-17 with
 # `slammot run intersection-occlusion --method all --frames 200` (seed 11) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7536 / 3 / 0.020
-  conf-pred: {mota_min: 0.86, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9195 / 0.7435 / 4 / 0.021
-  fg3dmot:   {mota_min: 0.81, hota_min: 0.62, idsw_max: 28, ate_rmse_max_m: 0.23}  # measured 0.8651 / 0.6759 / 19 / 0.021
-  ab3dmot:   {mota_min: 0.75, hota_min: 0.51, idsw_max: 26, ate_rmse_max_m: 0.23}  # measured 0.8074 / 0.5685 / 17 / 0.020
-  separate:  {mota_min: 0.86, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9184 / 0.7536 / 3 / 0.019
+  conf:      {mota_min: 0.87, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7553 / 3 / 0.020
+  conf-pred: {mota_min: 0.87, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7451 / 4 / 0.021
+  fg3dmot:   {mota_min: 0.81, hota_min: 0.62, idsw_max: 28, ate_rmse_max_m: 0.23}  # measured 0.8651 / 0.6761 / 19 / 0.021
+  ab3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 26, ate_rmse_max_m: 0.23}  # measured 0.8553 / 0.5813 / 17 / 0.020
+  separate:  {mota_min: 0.87, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7551 / 3 / 0.020
 # END expected

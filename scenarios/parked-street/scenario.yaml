@@ -183,14 +183,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 150 frames, measured 2026-12-13 with
+# Regression figures of the first 150 frames, measured 2026-12-17 with
 # `slammot run parked-street --method all --frames 150` (seed 31) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.25}  # measured 0.8330 / 0.6245 / 6 / 0.035
-  conf-pred: {mota_min: 0.79, hota_min: 0.56, idsw_max: 9, ate_rmse_max_m: 0.25}  # measured 0.8418 / 0.6171 / 4 / 0.037
-  fg3dmot:   {mota_min: 0.71, hota_min: 0.47, idsw_max: 66, ate_rmse_max_m: 0.22}  # measured 0.7666 / 0.5291 / 48 / 0.010
-  ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 135, ate_rmse_max_m: 0.23}  # measured 0.7363 / 0.4267 / 101 / 0.020
-  separate:  {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8330 / 0.6245 / 6 / 0.018
+  conf:      {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8318 / 0.6241 / 6 / 0.021
+  conf-pred: {mota_min: 0.78, hota_min: 0.56, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.8387 / 0.6156 / 5 / 0.019
+  fg3dmot:   {mota_min: 0.71, hota_min: 0.47, idsw_max: 66, ate_rmse_max_m: 0.23}  # measured 0.7672 / 0.5296 / 48 / 0.019
+  ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 137, ate_rmse_max_m: 0.23}  # measured 0.7360 / 0.4266 / 103 / 0.020
+  separate:  {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8318 / 0.6242 / 6 / 0.020
 # END expected

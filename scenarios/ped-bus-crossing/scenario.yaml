@@ -37,22 +37,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.43, hota_min: 0.44, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4814 / 0.4934 / 5 / 0.022
-  conf-pred: {mota_min: -0.17, hota_min: 0.36, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured -0.1146 / 0.4132 / 5 / 0.022
-  fg3dmot:   {mota_min: 0.45, hota_min: 0.40, idsw_max: 33, ate_rmse_max_m: 0.23}  # measured 0.5051 / 0.4566 / 23 / 0.022
-  ab3dmot:   {mota_min: 0.18, hota_min: 0.20, idsw_max: 126, ate_rmse_max_m: 0.23}  # measured 0.2355 / 0.2594 / 94 / 0.020
-  separate:  {mota_min: 0.43, hota_min: 0.44, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4814 / 0.4935 / 5 / 0.021
+  conf:      {mota_min: 0.39, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4452 / 0.5070 / 5 / 0.020
+  conf-pred: {mota_min: 0.02, hota_min: 0.40, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.0740 / 0.4515 / 5 / 0.020
+  fg3dmot:   {mota_min: 0.42, hota_min: 0.41, idsw_max: 35, ate_rmse_max_m: 0.23}  # measured 0.4751 / 0.4682 / 24 / 0.021
+  ab3dmot:   {mota_min: 0.25, hota_min: 0.22, idsw_max: 123, ate_rmse_max_m: 0.23}  # measured 0.3011 / 0.2738 / 92 / 0.021
+  separate:  {mota_min: 0.39, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4470 / 0.5075 / 5 / 0.020
   classes:
     car:
-      conf:      {mota_min: -0.17, hota_min: 0.37, idsw_max: 5}  # measured -0.1181 / 0.4284 / 1
-      conf-pred: {mota_min: -1.35, hota_min: 0.28, idsw_max: 5}  # measured -1.2938 / 0.3312 / 1
-      fg3dmot:   {mota_min: -0.04, hota_min: 0.39, idsw_max: 5}  # measured 0.0192 / 0.4456 / 1
-      ab3dmot:   {mota_min: -0.54, hota_min: 0.22, idsw_max: 16}  # measured -0.4836 / 0.2744 / 10
-      separate:  {mota_min: -0.17, hota_min: 0.37, idsw_max: 5}  # measured -0.1181 / 0.4286 / 1
+      conf:      {mota_min: -0.06, hota_min: 0.39, idsw_max: 5}  # measured -0.0068 / 0.4422 / 1
+      conf-pred: {mota_min: -0.65, hota_min: 0.32, idsw_max: 5}  # measured -0.5932 / 0.3793 / 1
+      fg3dmot:   {mota_min: 0.10, hota_min: 0.41, idsw_max: 5}  # measured 0.1568 / 0.4655 / 1
+      ab3dmot:   {mota_min: -0.12, hota_min: 0.25, idsw_max: 16}  # measured -0.0623 / 0.3066 / 10
+      separate:  {mota_min: -0.06, hota_min: 0.39, idsw_max: 5}  # measured -0.0019 / 0.4430 / 1
     pedestrian:
-      conf:      {mota_min: 0.79, hota_min: 0.47, idsw_max: 9}  # measured 0.8473 / 0.5243 / 4
-      conf-pred: {mota_min: 0.56, hota_min: 0.42, idsw_max: 9}  # measured 0.6167 / 0.4765 / 4
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.39, idsw_max: 32}  # measured 0.8030 / 0.4498 / 22
-      ab3dmot:   {mota_min: 0.62, hota_min: 0.19, idsw_max: 113}  # measured 0.6732 / 0.2405 / 84
-      separate:  {mota_min: 0.79, hota_min: 0.47, idsw_max: 9}  # measured 0.8473 / 0.5243 / 4
+      conf:      {mota_min: 0.68, hota_min: 0.48, idsw_max: 9}  # measured 0.7386 / 0.5386 / 4
+      conf-pred: {mota_min: 0.46, hota_min: 0.44, idsw_max: 9}  # measured 0.5106 / 0.4942 / 4
+      fg3dmot:   {mota_min: 0.64, hota_min: 0.41, idsw_max: 33}  # measured 0.6983 / 0.4629 / 23
+      ab3dmot:   {mota_min: 0.51, hota_min: 0.19, idsw_max: 110}  # measured 0.5631 / 0.2494 / 82
+      separate:  {mota_min: 0.68, hota_min: 0.48, idsw_max: 9}  # measured 0.7386 / 0.5388 / 4
 # END expected

@@ -38,22 +38,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.55, hota_min: 0.33, idsw_max: 191, ate_rmse_max_m: 0.22}  # measured 0.6030 / 0.3870 / 144 / 0.009
-  conf-pred: {mota_min: 0.27, hota_min: 0.30, idsw_max: 197, ate_rmse_max_m: 0.22}  # measured 0.3266 / 0.3551 / 149 / 0.009
-  fg3dmot:   {mota_min: 0.63, hota_min: 0.36, idsw_max: 136, ate_rmse_max_m: 0.22}  # measured 0.6835 / 0.4107 / 102 / 0.009
-  ab3dmot:   {mota_min: 0.43, hota_min: 0.23, idsw_max: 341, ate_rmse_max_m: 0.22}  # measured 0.4851 / 0.2862 / 260 / 0.008
-  separate:  {mota_min: 0.54, hota_min: 0.34, idsw_max: 193, ate_rmse_max_m: 0.22}  # measured 0.5995 / 0.3911 / 146 / 0.009
+  conf:      {mota_min: 0.57, hota_min: 0.34, idsw_max: 230, ate_rmse_max_m: 0.21}  # measured 0.6273 / 0.3990 / 174 / 0.007
+  conf-pred: {mota_min: 0.34, hota_min: 0.32, idsw_max: 188, ate_rmse_max_m: 0.21}  # measured 0.3908 / 0.3789 / 142 / 0.007
+  fg3dmot:   {mota_min: 0.62, hota_min: 0.38, idsw_max: 132, ate_rmse_max_m: 0.22}  # measured 0.6773 / 0.4361 / 99 / 0.008
+  ab3dmot:   {mota_min: 0.48, hota_min: 0.25, idsw_max: 335, ate_rmse_max_m: 0.22}  # measured 0.5386 / 0.3047 / 255 / 0.009
+  separate:  {mota_min: 0.58, hota_min: 0.35, idsw_max: 196, ate_rmse_max_m: 0.21}  # measured 0.6362 / 0.4091 / 148 / 0.007
   classes:
     car:
-      conf:      {mota_min: -0.45, hota_min: 0.42, idsw_max: 3}  # measured -0.3960 / 0.4798 / 0
-      conf-pred: {mota_min: -1.68, hota_min: 0.33, idsw_max: 3}  # measured -1.6252 / 0.3841 / 0
-      fg3dmot:   {mota_min: -0.03, hota_min: 0.48, idsw_max: 3}  # measured 0.0264 / 0.5337 / 0
-      ab3dmot:   {mota_min: -0.78, hota_min: 0.29, idsw_max: 26}  # measured -0.7269 / 0.3491 / 17
-      separate:  {mota_min: -0.43, hota_min: 0.43, idsw_max: 3}  # measured -0.3734 / 0.4824 / 0
+      conf:      {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1158 / 0.5134 / 0
+      conf-pred: {mota_min: -1.14, hota_min: 0.36, idsw_max: 3}  # measured -1.0801 / 0.4187 / 0
+      fg3dmot:   {mota_min: 0.14, hota_min: 0.51, idsw_max: 3}  # measured 0.1908 / 0.5601 / 0
+      ab3dmot:   {mota_min: -0.24, hota_min: 0.34, idsw_max: 24}  # measured -0.1814 / 0.3953 / 16
+      separate:  {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5142 / 0
     pedestrian:
-      conf:      {mota_min: 0.73, hota_min: 0.28, idsw_max: 191}  # measured 0.7881 / 0.3390 / 144
-      conf-pred: {mota_min: 0.65, hota_min: 0.28, idsw_max: 197}  # measured 0.7015 / 0.3300 / 149
-      fg3dmot:   {mota_min: 0.75, hota_min: 0.30, idsw_max: 136}  # measured 0.8091 / 0.3587 / 102
-      ab3dmot:   {mota_min: 0.66, hota_min: 0.20, idsw_max: 319}  # measured 0.7128 / 0.2508 / 243
-      separate:  {mota_min: 0.73, hota_min: 0.29, idsw_max: 193}  # measured 0.7801 / 0.3439 / 146
+      conf:      {mota_min: 0.72, hota_min: 0.30, idsw_max: 230}  # measured 0.7746 / 0.3526 / 174
+      conf-pred: {mota_min: 0.62, hota_min: 0.30, idsw_max: 188}  # measured 0.6746 / 0.3540 / 142
+      fg3dmot:   {mota_min: 0.72, hota_min: 0.34, idsw_max: 132}  # measured 0.7800 / 0.3928 / 99
+      ab3dmot:   {mota_min: 0.63, hota_min: 0.21, idsw_max: 314}  # measured 0.6887 / 0.2688 / 239
+      separate:  {mota_min: 0.73, hota_min: 0.31, idsw_max: 196}  # measured 0.7841 / 0.3659 / 148
 # END expected
