@@ -37,6 +37,6 @@ occlusion_sigma_gain: 0.0  # the sigmas are fitted over all cyclists
 fp_max_range_m: 70.0
 scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
 scope_half_width_m: 40.0
-fp_score_mean_excess: 0.79  # M: 1.585 raw / scale 2
+fp_score_mean_excess: 0.54  # M: single-frame chains 1.08 raw / scale 2 (all training)
 fp_on_clutter_fraction: 0.8
 fp_clutter_range_exponent: 2.0  # per square metre of clutter seen

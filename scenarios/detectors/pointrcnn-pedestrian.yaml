@@ -37,6 +37,6 @@ occlusion_bias_fraction: 0.25  # as the car detector
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all pedestrians
 scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
 scope_half_width_m: 40.0
-fp_score_mean_excess: 0.78  # M: 1.56 raw / scale 2
+fp_score_mean_excess: 0.485  # M: single-frame chains 0.969 raw / scale 2 (all training)
 fp_on_clutter_fraction: 0.8
 fp_clutter_range_exponent: 1.0  # clutter picked with weight r^1: its false positives lie nearer than the car detector's (docs/detector-false-positives.md)

@@ -56,7 +56,7 @@ score_points_ref: 30.0  # F: the points that log ratio is taken against
 fp_rate_fov_deg: 80.0  # the rates are counted in the camera view; drawn x 360 / 80 per sweep
 fp_on_clutter_fraction: 0.8  # share on building/obstacle returns or parked rows (simulation-stack.md 4: mostly on clutter)
 fp_clutter_range_exponent: 2.0  # clutter picked with weight r^2: per square metre of clutter seen (docs/detector-false-positives.md)
-fp_score_mean_excess: 0.915  # [logit] M: FP raw - floor ~ Exponential(mean 1.83) -> 1.83 / 2
+fp_score_mean_excess: 0.664  # [logit] M: single-frame chains (the i.i.d. part) raw - floor ~ Exponential(mean 1.328) -> 1.328 / 2
 fp_min_range_m: 3.0  # [m]
 fp_max_range_m: 70.0  # F: false positives' range
 duplicate_rate: 0.0  # second box per true detection (off by default; NMS removes most)

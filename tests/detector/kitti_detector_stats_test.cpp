@@ -79,5 +79,26 @@ TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheirFitSetFigures) {
   }
 }
 
+// The i.i.d. component stands for the single-frame chains alone, which score lower than the
+// chained false positives: its excess is theirs, not that of every false positive.
+TEST(KittiDetectorStats, IidFalsePositivesScoreAsTheSingleFrameChains) {
+  SLAMMOT_REQUIRE_KITTI();
+  const YAML::Node tuning =
+      runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
+  const YAML::Node all =
+      runStats((test::kittiDir() / "seqmaps" / "evaluate_tracking.seqmap.training").string());
+  const std::tuple<const char*, const char*, const YAML::Node*> classes[] = {
+      {"Car", "pointrcnn", &tuning},
+      {"Pedestrian", "pointrcnn-pedestrian", &all},
+      {"Cyclist", "pointrcnn-cyclist", &all}};
+  for (const auto& [name, profile, doc] : classes) {
+    const YAML::Node s = classOf(*doc, name);
+    const DetectorProfile p = detectorProfileByName(profile);
+    const double single = s["single_frame_score_mean_excess"].as<double>();
+    EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, single, 0.01) << name;
+    EXPECT_LT(single, s["fp_score_mean_excess"].as<double>() - 0.3) << name;
+  }
+}
+
 }  // namespace
 }  // namespace slammot::sim

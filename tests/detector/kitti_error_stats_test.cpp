@@ -42,11 +42,9 @@ TEST(KittiDetectorErrorStats, ClassProfilesHoldTheValFigures) {
     const DetectorProfile p = detectorProfileByName(name);
     // The flip and false-positive rates are fitted to `slammot fidelity`'s rows on the
     // train-minus-val split since (tests/fidelity/pointrcnn_rows_test.cpp checks them on val).
-    // Raw scores are raw_score_scale * s + raw_score_offset: the floor and the FP excess.
+    // Raw scores are raw_score_scale * s + raw_score_offset: the floor. (The i.i.d. FP excess is
+    // the single-frame chains': kitti_detector_stats_test.cpp.)
     EXPECT_NEAR(rawScoreFromLatent(p, p.score_floor), s["fp_score_min"].as<double>(), 0.01) << name;
-    EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, s["fp_score_mean_excess"].as<double>(),
-                0.01)
-        << name;
     // Saturated recall near the unoccluded recall.
     EXPECT_NEAR(p.recall_max, s["recall_by_occlusion"]["0"].as<double>(), 0.03) << name;
   }

@@ -31,12 +31,14 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 // Golden hashes of the emulator's output on this scene, recorded with the code before the
 // persistent component existed (commit 5c93d77): disabled must keep every bit. The pointrcnn
 // value was recorded again (phantoms off) when its profile was refitted to the fidelity rows, and
-// both when false positives came to be placed per square metre of clutter (session 8).
+// both when false positives came to be placed per square metre of clutter (session 8), and
+// pointrcnn once more when its i.i.d. scores became those of the single-frame chains.
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(pointrcnn,
-            0xd11501a18ec5d951ULL);  // refitted profile, clutter picked with weight r^2 (session 8)
+  EXPECT_EQ(
+      pointrcnn,
+      0xd67372bdb064a7c0ULL);  // clutter weight r^2, i.i.d. scores of single-frame chains (s8)
   EXPECT_EQ(pvrcnn, 0x3353b2fdb447ad98ULL);
 }
 

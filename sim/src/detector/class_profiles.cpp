@@ -43,7 +43,7 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.score_floor = -1.765;         // M: raw floor -0.847 = 2 s + 2.683
   p.fp_rate_per_frame = 1.36;     // F: in the camera's view, drawn x 360 / 80 over the sweep
   p.fp_rate_fov_deg = 80.0;
-  p.fp_score_mean_excess = 0.78;  // M: 1.56 raw / scale 2
+  p.fp_score_mean_excess = 0.485;  // M: single-frame chains 0.969 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;
   // F: PointRCNN's pedestrian false positives lie nearer than its car ones (median 27 m on all of
   // training against 45 m): the exponent of 0, 1, 1.5, 2 closest to its range quantiles.
@@ -85,7 +85,7 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.score_floor = -2.246;         // M: raw floor -0.847 = 2 s + 3.645
   p.fp_rate_per_frame = 0.67;     // F: in the camera's view, drawn x 360 / 80 over the sweep
   p.fp_rate_fov_deg = 80.0;
-  p.fp_score_mean_excess = 0.79;  // M: 1.585 raw / scale 2
+  p.fp_score_mean_excess = 0.54;  // M: single-frame chains 1.08 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;
   return p;
 }

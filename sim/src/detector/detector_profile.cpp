@@ -75,7 +75,9 @@ DetectorProfile pointrcnnProfile() {
   p.fp_rate_per_frame = 1.38;
   p.fp_rate_fov_deg = 80.0;
   p.persistent_fp.enabled = true;
-  p.fp_score_mean_excess = 0.915;  // M: 1.83 raw / scale 2
+  // M: the single-frame chains' 1.328 raw / scale 2 (train-minus-val): the i.i.d. component stands
+  // for them alone, and they score lower than the chained ones the phantoms carry (2.013 raw).
+  p.fp_score_mean_excess = 0.664;
   // Persistent false positives, measured by `scripts/kitti-detector-stats` (world frame): births
   // = chains >= 2 born per frame, lifetimes = "lifetime fit", jitter = "from median step", score
   // = chained mean excess and sd within, raw / scale 2. Cars: train-minus-val seqmap; pedestrians
