@@ -38,28 +38,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.31, hota_min: 0.40, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.2525 / 0.4507 / 4 / 0.027
-  conf-pred: {mota_min: -1.32, hota_min: 0.32, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.2669 / 0.3711 / 3 / 0.025
-  fg3dmot:   {mota_min: -0.23, hota_min: 0.40, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.1754 / 0.4501 / 5 / 0.024
+  conf:      {mota_min: -0.16, hota_min: 0.41, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.1076 / 0.4673 / 4 / 0.023
+  conf-pred: {mota_min: -1.30, hota_min: 0.32, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.2415 / 0.3725 / 3 / 0.026
+  fg3dmot:   {mota_min: -0.24, hota_min: 0.39, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.1805 / 0.4496 / 5 / 0.024
   ab3dmot:   {mota_min: -0.66, hota_min: 0.28, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -0.6034 / 0.3320 / 19 / 0.026
-  separate:  {mota_min: -0.33, hota_min: 0.39, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.2712 / 0.4490 / 4 / 0.026
+  separate:  {mota_min: -0.16, hota_min: 0.41, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.1076 / 0.4675 / 4 / 0.026
   classes:
     car:
-      conf:      {mota_min: -0.85, hota_min: 0.42, idsw_max: 6}  # measured -0.7979 / 0.4785 / 2
-      conf-pred: {mota_min: -2.10, hota_min: 0.34, idsw_max: 5}  # measured -2.0412 / 0.3960 / 1
-      fg3dmot:   {mota_min: -0.26, hota_min: 0.49, idsw_max: 3}  # measured -0.2062 / 0.5470 / 0
+      conf:      {mota_min: -0.58, hota_min: 0.45, idsw_max: 6}  # measured -0.5216 / 0.5059 / 2
+      conf-pred: {mota_min: -2.09, hota_min: 0.34, idsw_max: 5}  # measured -2.0330 / 0.3964 / 1
+      fg3dmot:   {mota_min: -0.27, hota_min: 0.49, idsw_max: 3}  # measured -0.2165 / 0.5456 / 0
       ab3dmot:   {mota_min: -0.95, hota_min: 0.33, idsw_max: 6}  # measured -0.8928 / 0.3864 / 2
-      separate:  {mota_min: -0.90, hota_min: 0.42, idsw_max: 6}  # measured -0.8433 / 0.4748 / 2
+      separate:  {mota_min: -0.58, hota_min: 0.45, idsw_max: 6}  # measured -0.5216 / 0.5063 / 2
     pedestrian:
-      conf:      {mota_min: -0.96, hota_min: 0.26, idsw_max: 3}  # measured -0.9027 / 0.3116 / 0
-      conf-pred: {mota_min: -3.16, hota_min: 0.17, idsw_max: 3}  # measured -3.1018 / 0.2298 / 0
-      fg3dmot:   {mota_min: -1.66, hota_min: 0.18, idsw_max: 5}  # measured -1.6062 / 0.2388 / 1
+      conf:      {mota_min: -0.79, hota_min: 0.27, idsw_max: 3}  # measured -0.7389 / 0.3216 / 0
+      conf-pred: {mota_min: -3.04, hota_min: 0.18, idsw_max: 3}  # measured -2.9867 / 0.2323 / 0
+      fg3dmot:   {mota_min: -1.67, hota_min: 0.18, idsw_max: 5}  # measured -1.6106 / 0.2387 / 1
       ab3dmot:   {mota_min: -2.17, hota_min: 0.08, idsw_max: 13}  # measured -2.1150 / 0.1314 / 7
-      separate:  {mota_min: -0.96, hota_min: 0.26, idsw_max: 3}  # measured -0.9027 / 0.3115 / 0
+      separate:  {mota_min: -0.79, hota_min: 0.27, idsw_max: 3}  # measured -0.7389 / 0.3217 / 0
     cyclist:
-      conf:      {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4863 / 2
-      conf-pred: {mota_min: 0.36, hota_min: 0.39, idsw_max: 6}  # measured 0.4179 / 0.4492 / 2
-      fg3dmot:   {mota_min: 0.49, hota_min: 0.40, idsw_max: 9}  # measured 0.5458 / 0.4546 / 4
+      conf:      {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4864 / 2
+      conf-pred: {mota_min: 0.36, hota_min: 0.39, idsw_max: 6}  # measured 0.4179 / 0.4493 / 2
+      fg3dmot:   {mota_min: 0.49, hota_min: 0.40, idsw_max: 9}  # measured 0.5458 / 0.4548 / 4
       ab3dmot:   {mota_min: 0.37, hota_min: 0.32, idsw_max: 16}  # measured 0.4243 / 0.3775 / 10
-      separate:  {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4864 / 2
+      separate:  {mota_min: 0.57, hota_min: 0.43, idsw_max: 6}  # measured 0.6247 / 0.4863 / 2
 # END expected

@@ -37,22 +37,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.39, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4452 / 0.5070 / 5 / 0.020
-  conf-pred: {mota_min: 0.02, hota_min: 0.40, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.0740 / 0.4515 / 5 / 0.020
-  fg3dmot:   {mota_min: 0.42, hota_min: 0.41, idsw_max: 35, ate_rmse_max_m: 0.23}  # measured 0.4751 / 0.4682 / 24 / 0.021
+  conf:      {mota_min: 0.44, hota_min: 0.46, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4953 / 0.5161 / 5 / 0.021
+  conf-pred: {mota_min: 0.03, hota_min: 0.40, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.0810 / 0.4523 / 5 / 0.020
+  fg3dmot:   {mota_min: 0.42, hota_min: 0.41, idsw_max: 35, ate_rmse_max_m: 0.23}  # measured 0.4751 / 0.4683 / 24 / 0.020
   ab3dmot:   {mota_min: 0.25, hota_min: 0.22, idsw_max: 123, ate_rmse_max_m: 0.23}  # measured 0.3011 / 0.2738 / 92 / 0.021
-  separate:  {mota_min: 0.39, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4470 / 0.5075 / 5 / 0.020
+  separate:  {mota_min: 0.44, hota_min: 0.46, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4934 / 0.5159 / 5 / 0.020
   classes:
     car:
-      conf:      {mota_min: -0.06, hota_min: 0.39, idsw_max: 5}  # measured -0.0068 / 0.4422 / 1
-      conf-pred: {mota_min: -0.65, hota_min: 0.32, idsw_max: 5}  # measured -0.5932 / 0.3793 / 1
-      fg3dmot:   {mota_min: 0.10, hota_min: 0.41, idsw_max: 5}  # measured 0.1568 / 0.4655 / 1
+      conf:      {mota_min: 0.01, hota_min: 0.40, idsw_max: 5}  # measured 0.0698 / 0.4529 / 1
+      conf-pred: {mota_min: -0.63, hota_min: 0.33, idsw_max: 5}  # measured -0.5796 / 0.3804 / 1
+      fg3dmot:   {mota_min: 0.10, hota_min: 0.41, idsw_max: 5}  # measured 0.1599 / 0.4659 / 1
       ab3dmot:   {mota_min: -0.12, hota_min: 0.25, idsw_max: 16}  # measured -0.0623 / 0.3066 / 10
-      separate:  {mota_min: -0.06, hota_min: 0.39, idsw_max: 5}  # measured -0.0019 / 0.4430 / 1
+      separate:  {mota_min: 0.01, hota_min: 0.40, idsw_max: 5}  # measured 0.0642 / 0.4523 / 1
     pedestrian:
-      conf:      {mota_min: 0.68, hota_min: 0.48, idsw_max: 9}  # measured 0.7386 / 0.5386 / 4
-      conf-pred: {mota_min: 0.46, hota_min: 0.44, idsw_max: 9}  # measured 0.5106 / 0.4942 / 4
-      fg3dmot:   {mota_min: 0.64, hota_min: 0.41, idsw_max: 33}  # measured 0.6983 / 0.4629 / 23
+      conf:      {mota_min: 0.72, hota_min: 0.49, idsw_max: 9}  # measured 0.7743 / 0.5465 / 4
+      conf-pred: {mota_min: 0.46, hota_min: 0.44, idsw_max: 9}  # measured 0.5143 / 0.4947 / 4
+      fg3dmot:   {mota_min: 0.64, hota_min: 0.41, idsw_max: 33}  # measured 0.6966 / 0.4627 / 23
       ab3dmot:   {mota_min: 0.51, hota_min: 0.19, idsw_max: 110}  # measured 0.5631 / 0.2494 / 82
-      separate:  {mota_min: 0.68, hota_min: 0.48, idsw_max: 9}  # measured 0.7386 / 0.5388 / 4
+      separate:  {mota_min: 0.72, hota_min: 0.49, idsw_max: 9}  # measured 0.7743 / 0.5467 / 4
 # END expected

@@ -25,9 +25,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.04, hota_min: 0.43, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.0910 / 0.4868 / 1 / 0.041
-  conf-pred: {mota_min: -0.53, hota_min: 0.37, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.4780 / 0.4211 / 1 / 0.042
-  fg3dmot:   {mota_min: 0.14, hota_min: 0.44, idsw_max: 6, ate_rmse_max_m: 0.26}  # measured 0.1927 / 0.4930 / 2 / 0.043
+  conf:      {mota_min: 0.09, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1457 / 0.4971 / 1 / 0.043
+  conf-pred: {mota_min: -0.52, hota_min: 0.37, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.4659 / 0.4220 / 1 / 0.045
+  fg3dmot:   {mota_min: 0.14, hota_min: 0.45, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1988 / 0.5045 / 1 / 0.039
   ab3dmot:   {mota_min: -0.21, hota_min: 0.34, idsw_max: 10, ate_rmse_max_m: 0.25}  # measured -0.1533 / 0.3995 / 5 / 0.037
-  separate:  {mota_min: 0.04, hota_min: 0.43, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.0910 / 0.4873 / 1 / 0.042
+  separate:  {mota_min: 0.10, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1517 / 0.4967 / 1 / 0.041
 # END expected

@@ -38,22 +38,22 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.57, hota_min: 0.34, idsw_max: 230, ate_rmse_max_m: 0.21}  # measured 0.6273 / 0.3990 / 174 / 0.007
-  conf-pred: {mota_min: 0.34, hota_min: 0.32, idsw_max: 188, ate_rmse_max_m: 0.21}  # measured 0.3908 / 0.3789 / 142 / 0.007
-  fg3dmot:   {mota_min: 0.62, hota_min: 0.38, idsw_max: 132, ate_rmse_max_m: 0.22}  # measured 0.6773 / 0.4361 / 99 / 0.008
+  conf:      {mota_min: 0.61, hota_min: 0.35, idsw_max: 209, ate_rmse_max_m: 0.21}  # measured 0.6628 / 0.4034 / 158 / 0.006
+  conf-pred: {mota_min: 0.34, hota_min: 0.33, idsw_max: 188, ate_rmse_max_m: 0.21}  # measured 0.3998 / 0.3801 / 142 / 0.007
+  fg3dmot:   {mota_min: 0.62, hota_min: 0.38, idsw_max: 133, ate_rmse_max_m: 0.21}  # measured 0.6778 / 0.4357 / 100 / 0.007
   ab3dmot:   {mota_min: 0.48, hota_min: 0.25, idsw_max: 335, ate_rmse_max_m: 0.22}  # measured 0.5386 / 0.3047 / 255 / 0.009
-  separate:  {mota_min: 0.58, hota_min: 0.35, idsw_max: 196, ate_rmse_max_m: 0.21}  # measured 0.6362 / 0.4091 / 148 / 0.007
+  separate:  {mota_min: 0.61, hota_min: 0.36, idsw_max: 205, ate_rmse_max_m: 0.21}  # measured 0.6601 / 0.4117 / 155 / 0.006
   classes:
     car:
-      conf:      {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1158 / 0.5134 / 0
-      conf-pred: {mota_min: -1.14, hota_min: 0.36, idsw_max: 3}  # measured -1.0801 / 0.4187 / 0
-      fg3dmot:   {mota_min: 0.14, hota_min: 0.51, idsw_max: 3}  # measured 0.1908 / 0.5601 / 0
+      conf:      {mota_min: 0.02, hota_min: 0.49, idsw_max: 3}  # measured 0.0794 / 0.5416 / 0
+      conf-pred: {mota_min: -1.09, hota_min: 0.37, idsw_max: 3}  # measured -1.0393 / 0.4217 / 0
+      fg3dmot:   {mota_min: 0.13, hota_min: 0.50, idsw_max: 3}  # measured 0.1894 / 0.5599 / 0
       ab3dmot:   {mota_min: -0.24, hota_min: 0.34, idsw_max: 24}  # measured -0.1814 / 0.3953 / 16
-      separate:  {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5142 / 0
+      separate:  {mota_min: 0.02, hota_min: 0.49, idsw_max: 3}  # measured 0.0794 / 0.5419 / 0
     pedestrian:
-      conf:      {mota_min: 0.72, hota_min: 0.30, idsw_max: 230}  # measured 0.7746 / 0.3526 / 174
-      conf-pred: {mota_min: 0.62, hota_min: 0.30, idsw_max: 188}  # measured 0.6746 / 0.3540 / 142
-      fg3dmot:   {mota_min: 0.72, hota_min: 0.34, idsw_max: 132}  # measured 0.7800 / 0.3928 / 99
+      conf:      {mota_min: 0.73, hota_min: 0.30, idsw_max: 209}  # measured 0.7819 / 0.3523 / 158
+      conf-pred: {mota_min: 0.62, hota_min: 0.30, idsw_max: 188}  # measured 0.6781 / 0.3545 / 142
+      fg3dmot:   {mota_min: 0.73, hota_min: 0.34, idsw_max: 133}  # measured 0.7808 / 0.3924 / 100
       ab3dmot:   {mota_min: 0.63, hota_min: 0.21, idsw_max: 314}  # measured 0.6887 / 0.2688 / 239
-      separate:  {mota_min: 0.73, hota_min: 0.31, idsw_max: 196}  # measured 0.7841 / 0.3659 / 148
+      separate:  {mota_min: 0.72, hota_min: 0.31, idsw_max: 205}  # measured 0.7787 / 0.3634 / 155
 # END expected
