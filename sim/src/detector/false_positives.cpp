@@ -38,15 +38,6 @@ Box3 plausibleSize(ObjectClass cls, std::mt19937_64& rng) {
 
 }  // namespace
 
-ClutterPicker::ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates)
-    : candidates_(std::move(candidates)) {
-  range2_.reserve(candidates_.size());
-  for (std::size_t i : candidates_) {
-    const Eigen::Vector3f& q = frame.points.xyz_m[i];
-    range2_.push_back(static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y());
-  }
-}
-
 const std::vector<double>& ClutterPicker::cumulative(double exponent) const {
   for (const auto& [k, sums] : cumulative_) {
     if (k == exponent) return sums;
@@ -111,7 +102,7 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
   for (std::size_t k = 0; k < gt.objects.size(); ++k) {
     if (gt.objects[k].parked) parked_index[gt.objects[k].id] = k;
   }
-  std::vector<std::size_t> clutter;
+  ClutterPicker picker;
   if (gt.point_hit_id.size() == frame.points.size()) {
     const double r_min2 = p.fp_min_range_m * p.fp_min_range_m;
     const double r_max2 = p.fp_max_range_m * p.fp_max_range_m;
@@ -121,11 +112,10 @@ std::vector<Detection> drawFalsePositives(const DetectorConfig& config, const De
       if (!wall && (id < 0 || parked_index.count(id) == 0)) continue;
       const Eigen::Vector3f& q = frame.points.xyz_m[i];
       const double r2 = static_cast<double>(q.x()) * q.x() + static_cast<double>(q.y()) * q.y();
-      if (r2 >= r_min2 && r2 <= r_max2) clutter.push_back(i);
+      if (r2 >= r_min2 && r2 <= r_max2) picker.add(i, r2);
     }
   }
   const double ground_z = groundZ(frame, gt, config.ground_z_sensor_m);
-  const ClutterPicker picker(frame, std::move(clutter));
 
   std::uniform_real_distribution<double> u01;
   std::exponential_distribution<double> excess(1.0 / std::max(p.fp_score_mean_excess, 1e-6));

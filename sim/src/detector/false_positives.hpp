@@ -27,7 +27,11 @@ double groundZ(const Frame& frame, const GroundTruthFrame& gt, double fallback_z
 class ClutterPicker {
  public:
   ClutterPicker() = default;
-  ClutterPicker(const Frame& frame, std::vector<std::size_t> candidates);
+  /// Point indices with their horizontal range squared, as the caller's range cut computed it.
+  void add(std::size_t point_index, double range2) {
+    candidates_.push_back(point_index);
+    range2_.push_back(range2);
+  }
   bool empty() const { return candidates_.empty(); }
   /// The candidate (a point index) for u in [0, 1) under the weight r^exponent.
   std::size_t pick(double u, double exponent) const;

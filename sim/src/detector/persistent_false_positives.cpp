@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
-#include <utility>
 
 #include "false_positives.hpp"
 #include "sim/detector/detector_model.hpp"
@@ -115,7 +114,6 @@ bool PersistentFalsePositives::anchorInView(const Phantom& ph, const DetectorCon
 PersistentFalsePositives::Clutter PersistentFalsePositives::collectClutter(
     const DetectorProfile& p, const Frame& frame, const GroundTruthFrame& gt) {
   Clutter clutter;
-  std::vector<std::size_t> picks;
   if (gt.point_hit_id.size() == frame.points.size()) {
     std::unordered_set<int> parked;
     for (const GroundTruthObject& o : gt.objects) {
@@ -130,10 +128,9 @@ PersistentFalsePositives::Clutter PersistentFalsePositives::collectClutter(
       const Eigen::Vector3d q = frame.points.xyz_m[i].cast<double>();
       if (wall) clutter.wall_world.push_back(gt.T_world_ego * q);
       const double r2 = q.head<2>().squaredNorm();
-      if (r2 >= r_min2 && r2 <= r_max2) picks.push_back(i);
+      if (r2 >= r_min2 && r2 <= r_max2) clutter.candidates.add(i, r2);
     }
   }
-  clutter.candidates = detail::ClutterPicker(frame, std::move(picks));
   return clutter;
 }
 

@@ -8,10 +8,7 @@
 namespace slammot {
 
 CtrvState predictCtrv(const CtrvState& state, double dt_s) {
-  CtrvState out = state;
-  ctrvPropagate(state.pose.data(), state.velocity.data(), dt_s, out.pose.data());
-  out.pose[3] = wrapAngle(out.pose[3]);
-  return out;
+  return predictMotion(state, dt_s, /*constant_velocity=*/false);
 }
 
 CtrvState predictMotion(const CtrvState& state, double dt_s, bool constant_velocity) {
