@@ -30,13 +30,13 @@ raw_score_kind: linear
 raw_score_scale: 2.0
 raw_score_offset: 3.645319  # AB3DMOT get_threshold(): PointRCNN Cyclist
 score_floor: -2.246  # M: raw floor -0.847 = 2 s + 3.645
-fp_rate_per_frame: 0.67  # F: in the camera view
+fp_rate_per_frame: 0.289  # M: single-box ghosts in the camera view (all training)
 fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.42  # F
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all cyclists
 fp_max_range_m: 70.0
 scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
 scope_half_width_m: 40.0
-fp_score_mean_excess: 0.54  # M: single-frame chains 1.08 raw / scale 2 (all training)
+fp_score_mean_excess: 0.487  # M: single-box ghosts 0.974 raw / scale 2 (all training)
 fp_on_clutter_fraction: 0.8
-fp_clutter_range_exponent: 2.0  # per square metre of clutter seen
+fp_clutter_range_exponent: 2.5  # F: the range quantiles once phantoms live as long as real ghosts

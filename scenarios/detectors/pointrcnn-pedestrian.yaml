@@ -30,13 +30,13 @@ raw_score_kind: linear
 raw_score_scale: 2.0  # the car detector's scale
 raw_score_offset: 2.683133  # AB3DMOT get_threshold(): PointRCNN Pedestrian
 score_floor: -1.765  # M: raw floor -0.847 = 2 s + 2.683
-fp_rate_per_frame: 1.36  # F: in the camera view
+fp_rate_per_frame: 0.496  # M: single-box ghosts in the camera view (all training)
 fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.53  # F
 occlusion_bias_fraction: 0.25  # as the car detector
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all pedestrians
 scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
 scope_half_width_m: 40.0
-fp_score_mean_excess: 0.485  # M: single-frame chains 0.969 raw / scale 2 (all training)
+fp_score_mean_excess: 0.4385  # M: single-box ghosts 0.877 raw / scale 2 (all training)
 fp_on_clutter_fraction: 0.8
 fp_clutter_range_exponent: 1.0  # clutter picked with weight r^1: its false positives lie nearer than the car detector's (docs/detector-false-positives.md)

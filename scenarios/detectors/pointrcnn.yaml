@@ -51,12 +51,12 @@ score_noise_corr: 0.5  # AR(1) per frame of the score noise (assumption)
 score_floor: -2.045  # [logit] M: lowest raw score -0.85 = 2 s + 3.24
 raw_score_scale: 2.0  # M: raw = 2 s + 3.24 spreads TPs like the real files
 raw_score_offset: 3.240738  # AB3DMOT get_threshold(): PointRCNN KITTI Car operating point 3.240738 -> confidence 0.5
-fp_rate_per_frame: 1.38  # single-frame false-positive chains in the camera view (the persistent phantoms, on in this profile, are the rest; 2.54 all of them)
+fp_rate_per_frame: 1.007  # single-box false-positive ghosts in the camera view (the persistent phantoms, on in this profile, are the rest; 2.54 all of them)
 score_points_ref: 30.0  # F: the points that log ratio is taken against
 fp_rate_fov_deg: 80.0  # the rates are counted in the camera view; drawn x 360 / 80 per sweep
 fp_on_clutter_fraction: 0.8  # share on building/obstacle returns or parked rows (simulation-stack.md 4: mostly on clutter)
-fp_clutter_range_exponent: 2.0  # clutter picked with weight r^2: per square metre of clutter seen (docs/detector-false-positives.md)
-fp_score_mean_excess: 0.664  # [logit] M: single-frame chains (the i.i.d. part) raw - floor ~ Exponential(mean 1.328) -> 1.328 / 2
+fp_clutter_range_exponent: 2.25  # clutter picked with weight r^2.25 (2: per square metre of clutter seen; F: the range quantiles with ghost-long phantoms, docs/detector-false-positives.md)
+fp_score_mean_excess: 0.622  # [logit] M: single-box ghosts (the i.i.d. part) raw - floor ~ Exponential(mean 1.244) -> 1.244 / 2
 fp_min_range_m: 3.0  # [m]
 fp_max_range_m: 70.0  # F: false positives' range
 duplicate_rate: 0.0  # second box per true detection (off by default; NMS removes most)

@@ -20,14 +20,14 @@ detector: {profile: pointrcnn}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 150 frames, measured 2026-12-17 with
+# Regression figures of the first 150 frames, measured 2026-12-18 with
 # `slammot run roundabout --method all --frames 150` (seed 41) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.09, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1457 / 0.4971 / 1 / 0.043
-  conf-pred: {mota_min: -0.52, hota_min: 0.37, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.4659 / 0.4220 / 1 / 0.045
-  fg3dmot:   {mota_min: 0.14, hota_min: 0.45, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1988 / 0.5045 / 1 / 0.039
-  ab3dmot:   {mota_min: -0.21, hota_min: 0.34, idsw_max: 10, ate_rmse_max_m: 0.25}  # measured -0.1533 / 0.3995 / 5 / 0.037
-  separate:  {mota_min: 0.10, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1517 / 0.4967 / 1 / 0.041
+  conf:      {mota_min: 0.07, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured 0.1229 / 0.4913 / 1 / 0.049
+  conf-pred: {mota_min: -0.40, hota_min: 0.38, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.3414 / 0.4330 / 1 / 0.045
+  fg3dmot:   {mota_min: 0.11, hota_min: 0.44, idsw_max: 6, ate_rmse_max_m: 0.27}  # measured 0.1624 / 0.4937 / 2 / 0.047
+  ab3dmot:   {mota_min: -0.21, hota_min: 0.34, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.1563 / 0.3977 / 5 / 0.049
+  separate:  {mota_min: 0.07, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1229 / 0.4914 / 1 / 0.046
 # END expected

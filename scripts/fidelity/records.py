@@ -11,6 +11,7 @@ import pathlib
 import numpy as np
 
 from fidelity import geometry as geo
+from fidelity import ghosts as gh
 from fidelity import kitti_root as kr
 
 _STATS = pathlib.Path(__file__).resolve().parent.parent / "kitti-detector-stats"
@@ -67,6 +68,9 @@ SCHEMA = {
     "fp": ("unit", "recur"),
     "fp_range": ("unit", "range"),
     "chain": ("unit", "length"),
+    "ghost": ("unit", "span", "hits"),  # ghost tracks of >= 2 boxes (fidelity/ghosts.py)
+    "ghost_link": ("unit", "gap"),
+    "ghost_frame": ("unit", "singles", "births"),  # per frame: single-box ghosts, ghosts born
     "lag": ("unit", "along0", "along1", "across0", "across1", "yaw0", "yaw1"),
 }
 
@@ -166,6 +170,19 @@ def _chains(side, seq, frames, fp_world, t):
     chains, _, _ = detector_stats.link_chains(fp_world, LINK_M)
     for c in chains:
         t.add("chain", unit=side.unit(seq, frames[c[0][0]]), length=float(len(c)))
+    ghosts = gh.link_ghosts(fp_world, LINK_M)
+    singles, births = np.zeros(len(frames)), np.zeros(len(frames))
+    for g in ghosts:
+        (singles if len(g) == 1 else births)[g[0][0]] += 1
+    for k in range(len(frames)):
+        t.add("ghost_frame", unit=side.unit(seq, frames[k]), singles=singles[k], births=births[k])
+    for g in ghosts:
+        if len(g) < 2:
+            continue
+        unit = side.unit(seq, frames[g[0][0]])
+        t.add("ghost", unit=unit, span=float(gh.span(g)), hits=float(len(g)))
+        for gap in gh.gaps(g):
+            t.add("ghost_link", unit=unit, gap=float(gap))
 
 
 def _lags(side, seq, errors, t):

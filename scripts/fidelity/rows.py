@@ -52,6 +52,13 @@ def pearson(a, b):
     return float(np.corrcoef(a, b)[0, 1])
 
 
+def _interior_hit_rate(span, hits):
+    inner = span >= 3
+    if inner.sum() < MIN_RECORDS:
+        return float("nan")
+    return float((hits[inner] - 2).sum() / (span[inner] - 2).sum())
+
+
 def _all(t, table):
     return np.ones(len(t[table]["unit"]), bool)
 
@@ -112,6 +119,18 @@ def _rows():
         rows.append(_row(f"fp_chain_length_p{int(q * 100)}", f"FP chain length p{int(q * 100)} (frames)", "chain",
                          lambda v, q=q: _quantile(v, q), ["length"]))
     rows.append(_row("fp_chain_length_mean", "FP chain length mean (frames)", "chain", _mean, ["length"]))
+    # Ghosts joined over missed frames: how long a flickering ghost lasts and how often it skips.
+    for q in (0.5, 0.9):
+        rows.append(_row(f"fp_ghost_span_p{int(q * 100)}", f"FP ghost span p{int(q * 100)} (frames, >= 2 boxes)",
+                         "ghost", lambda v, q=q: _quantile(v, q), ["span"]))
+    rows += [
+        _row("fp_ghost_singles_per_frame", "FP single-box ghosts per frame", "ghost_frame", _mean, ["singles"]),
+        _row("fp_ghost_births_per_frame", "FP ghosts of >= 2 boxes born per frame", "ghost_frame", _mean, ["births"]),
+        _row("fp_ghost_span_mean", "FP ghost span mean (frames, >= 2 boxes)", "ghost", _mean, ["span"]),
+        _row("fp_ghost_hit_rate", "FP ghost hit rate inside the span", "ghost", _interior_hit_rate, ["span", "hits"]),
+        _row("fp_ghost_gap_share", "FP ghost links over a missed frame (share)", "ghost_link",
+             lambda g: _mean(g > 0), ["gap"]),
+    ]
     for who, flag in (("TP", "tp"), ("FP", "fp")):
         for q in (0.05, 0.5, 0.95):
             rows.append(_row(f"{flag}_score_p{int(q * 100):02d}", f"{who} score p{int(q * 100):02d} (raw)", "det",

@@ -62,26 +62,36 @@ TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheirFitSetFigures) {
       {"Cyclist", &p.persistent_fp.cyclist, &all}};
   for (const auto& [name, c, doc] : classes) {
     const YAML::Node s = classOf(*doc, name);
-    EXPECT_NEAR(c->birth_rate_per_frame, s["multi_chain_births_per_frame"].as<double>(), 1e-3)
+    // Phantoms are the ghosts of >= 2 boxes (chains joined over missed frames): their score as
+    // measured; lifetimes and hit rate inside the span at least the measured ones (a measured
+    // span is already cut where the ghost left view, and the emulator cuts it again); births at
+    // most the measured ones (more land in view than the sweep's share: the fidelity row judges).
+    EXPECT_LE(c->birth_rate_per_frame, s["ghost_multi_births_per_frame"].as<double>() + 1e-3)
         << name;
-    const YAML::Node fit = s["lifetime_fit"];
+    EXPECT_GE(c->birth_rate_per_frame, 0.7 * s["ghost_multi_births_per_frame"].as<double>())
+        << name;
+    const YAML::Node fit = s["ghost_lifetime_fit"];
     EXPECT_EQ(c->min_lifetime_frames, fit["min"].as<double>()) << name;
-    EXPECT_NEAR(c->short_mean_lifetime_frames, fit["short_mean"].as<double>(), 1e-3) << name;
+    EXPECT_GE(c->short_mean_lifetime_frames, fit["short_mean"].as<double>()) << name;
     EXPECT_NEAR(c->long_lifetime_fraction, fit["long_fraction"].as<double>(), 1e-3) << name;
-    EXPECT_NEAR(c->long_mean_lifetime_frames, fit["long_mean"].as<double>(), 1e-3) << name;
+    EXPECT_GE(c->long_mean_lifetime_frames, fit["long_mean"].as<double>()) << name;
+    const double hit_rate = s["ghost_interior_hit_rate"].as<double>();
+    EXPECT_GE(c->interior_detect_probability, hit_rate) << name;
+    EXPECT_LT(hit_rate, 0.8) << name;  // real ghosts flicker
     EXPECT_NEAR(c->jitter_sigma_m, s["jitter_sigma_from_steps_m"].as<double>(), 1e-3) << name;
     // Raw-score units over the profile's linear raw-score scale give logit units.
     EXPECT_NEAR(c->score_mean_excess,
-                s["chained_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3)
+                s["ghost_multi_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3)
         << name;
-    EXPECT_NEAR(c->score_sigma, s["chained_score_sd_within"].as<double>() / p.raw_score_scale, 1e-3)
+    EXPECT_NEAR(c->score_sigma, s["ghost_multi_score_sd_within"].as<double>() / p.raw_score_scale,
+                1e-3)
         << name;
   }
 }
 
-// The i.i.d. component stands for the single-frame chains alone, which score lower than the
-// chained false positives: its excess is theirs, not that of every false positive.
-TEST(KittiDetectorStats, IidFalsePositivesScoreAsTheSingleFrameChains) {
+// The i.i.d. component stands for the single-box ghosts alone, which score lower than the
+// ghosts of several boxes: its excess is theirs, not that of every false positive.
+TEST(KittiDetectorStats, IidFalsePositivesScoreAsTheSingleBoxGhosts) {
   SLAMMOT_REQUIRE_KITTI();
   const YAML::Node tuning =
       runStats((test::sourceDir() / "eval" / "kitti" / "seqmap.train-minus-val").string());
@@ -94,8 +104,9 @@ TEST(KittiDetectorStats, IidFalsePositivesScoreAsTheSingleFrameChains) {
   for (const auto& [name, profile, doc] : classes) {
     const YAML::Node s = classOf(*doc, name);
     const DetectorProfile p = detectorProfileByName(profile);
-    const double single = s["single_frame_score_mean_excess"].as<double>();
+    const double single = s["ghost_single_score_mean_excess"].as<double>();
     EXPECT_NEAR(p.raw_score_scale * p.fp_score_mean_excess, single, 0.01) << name;
+    EXPECT_NEAR(p.fp_rate_per_frame, s["ghost_single_per_frame"].as<double>(), 1e-3) << name;
     EXPECT_LT(single, s["fp_score_mean_excess"].as<double>() - 0.3) << name;
   }
 }

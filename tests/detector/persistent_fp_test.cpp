@@ -32,13 +32,14 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 // persistent component existed (commit 5c93d77): disabled must keep every bit. The pointrcnn
 // value was recorded again (phantoms off) when its profile was refitted to the fidelity rows, and
 // both when false positives came to be placed per square metre of clutter (session 8), and
-// pointrcnn once more when its i.i.d. scores became those of the single-frame chains.
+// pointrcnn once more when its i.i.d. scores became those of the single-frame chains, and again
+// when its i.i.d. component became the single-box ghosts (rate and score).
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
   EXPECT_EQ(
       pointrcnn,
-      0xd67372bdb064a7c0ULL);  // clutter weight r^2, i.i.d. scores of single-frame chains (s8)
+      0xc2e96f160a2562b5ULL);  // clutter weight r^2.25, i.i.d. = single-box ghosts (s9)
   EXPECT_EQ(pvrcnn, 0x3353b2fdb447ad98ULL);
 }
 
@@ -128,6 +129,31 @@ TEST(PersistentFalsePositives, ChainLengthsFollowTheConfiguredLifetime) {
   EXPECT_EQ(shortest, 2);
 }
 
+// A flickering phantom (interior_detect_probability q) is reported on its first and last frame
+// and on a share q of the frames between: the span keeps the configured lifetime.
+TEST(PersistentFalsePositives, FlickerKeepsTheEndsAndSkipsInteriorFrames) {
+  DetectorConfig cfg = ghostConfig(29);
+  cfg.profile.fp_rate_per_frame = 0.0;
+  cfg.profile.fp_rate_fov_deg = 360.0;
+  cfg.profile.persistent_fp.car = {0.1, 12.0, 12.0, 0.1, 1.0, 0.0, 0.0, 12.0, 0.4};
+  cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
+  cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
+  DetectorEmulator emu(cfg);
+  const int frames = 3000;
+  const auto ghosts = phantomFrames(emu, frames, 0.0);
+  int interior = 0, spans = 0, gapped = 0;
+  for (const auto& [id, fr] : ghosts) {
+    if (fr.front() + 12 > frames) continue;  // still alive when the run ends
+    EXPECT_EQ(fr.back() - fr.front() + 1, 12) << id;  // first and last frame always reported
+    interior += static_cast<int>(fr.size()) - 2;
+    spans += 10;
+    gapped += static_cast<int>(fr.size()) < 12;
+  }
+  ASSERT_GT(spans, 1000);
+  EXPECT_NEAR(static_cast<double>(interior) / spans, 0.4, 0.03);
+  EXPECT_GT(gapped, 0);
+}
+
 TEST(PersistentFalsePositives, PhantomsStayPutInTheWorldAndJitterAsConfigured) {
   DetectorConfig cfg = ghostConfig(23);
   cfg.profile.persistent_fp.car = {0.3, 8.0, 8.0, 0.1, 1.0, 0.3, 0.0, 8.0};
@@ -211,6 +237,8 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
        "'persistent_false_positives.cyclist.birth_rate_per_frame'"},
       {"car: {min_lifetime_frames: 2.5}", "'persistent_false_positives.car.min_lifetime_frames'"},
       {"car: {jitter_sigma_m: abc}", "'persistent_false_positives.car.jitter_sigma_m'"},
+      {"car: {interior_detect_probability: 0}",
+       "'persistent_false_positives.car.interior_detect_probability'"},
       {"enabled: maybe", "'persistent_false_positives.enabled'"},
       {"anchor_radius_m: 0", "'persistent_false_positives.anchor_radius_m'"},
       {"anchor_min_points: 0.5", "'persistent_false_positives.anchor_min_points'"},

@@ -41,9 +41,9 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.raw_score_scale = 2.0;        // the car detector's scale
   p.raw_score_offset = 2.683133;  // AB3DMOT get_threshold(): PointRCNN Pedestrian
   p.score_floor = -1.765;         // M: raw floor -0.847 = 2 s + 2.683
-  p.fp_rate_per_frame = 1.36;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_per_frame = 0.496;  // M: single-box ghosts per frame in the camera's view (all training)
   p.fp_rate_fov_deg = 80.0;
-  p.fp_score_mean_excess = 0.485;  // M: single-frame chains 0.969 raw / scale 2 (all training)
+  p.fp_score_mean_excess = 0.4385;  // M: single-box ghosts 0.877 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;
   // F: PointRCNN's pedestrian false positives lie nearer than its car ones (median 27 m on all of
   // training against 45 m): the exponent of 0, 1, 1.5, 2 closest to its range quantiles.
@@ -83,10 +83,13 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.raw_score_scale = 2.0;
   p.raw_score_offset = 3.645319;  // AB3DMOT get_threshold(): PointRCNN Cyclist
   p.score_floor = -2.246;         // M: raw floor -0.847 = 2 s + 3.645
-  p.fp_rate_per_frame = 0.67;     // F: in the camera's view, drawn x 360 / 80 over the sweep
+  p.fp_rate_per_frame = 0.289;  // M: single-box ghosts per frame in the camera's view (all training)
   p.fp_rate_fov_deg = 80.0;
-  p.fp_score_mean_excess = 0.54;  // M: single-frame chains 1.08 raw / scale 2 (all training)
+  p.fp_score_mean_excess = 0.487;  // M: single-box ghosts 0.974 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;
+  // F: the cyclist false positives' range quantiles (val p50 42.8 m) once phantoms live as long
+  // as real ghosts (2: p50 36.2 m, outside the tolerance)
+  p.fp_clutter_range_exponent = 2.5;
   return p;
 }
 

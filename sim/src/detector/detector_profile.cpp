@@ -69,23 +69,31 @@ DetectorProfile pointrcnnProfile() {
   p.raw_score_offset = 3.240738;  // AB3DMOT operating point
   // False positives in the camera's view, drawn over the sweep at x 360 / 80 (the phantoms' birth
   // rates below too, measured in the same view). PointRCNN's false positives recur on the same
-  // clutter, so the profile has the persistent phantoms on, and the i.i.d. rate is the single-frame
-  // chains only (docs/detector-false-positives.md): with the phantoms off, set 2.54 (F: every
-  // false positive in view) to keep the total.
-  p.fp_rate_per_frame = 1.38;
+  // clutter, flickering, so the profile has the persistent phantoms on, and the i.i.d. rate is the
+  // single-box ghosts only (docs/detector-false-positives.md): with the phantoms off, set 2.54 (F:
+  // every false positive in view) to keep the total.
+  p.fp_rate_per_frame = 1.007;
   p.fp_rate_fov_deg = 80.0;
+  // F: the range quantiles once phantoms live as long as real ghosts (2: p50 38.5 m on the
+  // roundabout and dense-grid, real 45.8 m)
+  p.fp_clutter_range_exponent = 2.25;
   p.persistent_fp.enabled = true;
-  // M: the single-frame chains' 1.328 raw / scale 2 (train-minus-val): the i.i.d. component stands
-  // for them alone, and they score lower than the chained ones the phantoms carry (2.013 raw).
-  p.fp_score_mean_excess = 0.664;
-  // Persistent false positives, measured by `scripts/kitti-detector-stats` (world frame): births
-  // = chains >= 2 born per frame, lifetimes = "lifetime fit", jitter = "from median step", score
-  // = chained mean excess and sd within, raw / scale 2. Cars: train-minus-val seqmap; pedestrians
-  // and cyclists: all 21 training sequences, since their chains differ between train-minus-val
-  // and val beyond the sampling error (docs/fidelity.md, "Fit sets").
-  p.persistent_fp.car = {0.348, 2.0, 2.56, 0.127, 1.007, 0.382, 0.201, 7.706};
-  p.persistent_fp.pedestrian = {0.268, 2.0, 2.652, 0.047, 0.722, 0.276, 0.226, 7.575};
-  p.persistent_fp.cyclist = {0.129, 2.0, 2.492, 0.073, 0.819, 0.332, 0.226, 5.705};
+  // M: the single-box ghosts' 1.244 raw / scale 2 (train-minus-val): they score lower than the
+  // ghosts of several boxes the phantoms carry (1.825 raw).
+  p.fp_score_mean_excess = 0.622;
+  // Persistent false positives from `scripts/kitti-detector-stats`' ghost tracks (world frame,
+  // joined over up to two missed frames). M: jitter = "from median step", score = their mean
+  // excess and sd within, raw / scale 2. F: lifetimes and flicker, above the "ghost span fit" and
+  // "hit rate inside the span" they start from, since a measured span already ends where the
+  // ghost left view and the emulator cuts it there again, and a phantom's frames below the score
+  // floor are gaps too (fidelity rows "FP ghost span", "FP ghost hit rate"); the car births below
+  // the measured 0.37 ghosts of >= 2 boxes per frame, as more land in view than the sweep's share
+  // (row "FP ghosts of >= 2 boxes born per frame"). Cars: train-minus-val seqmap; pedestrians and cyclists: all 21 training
+  // sequences, since their chains differ between train-minus-val and val beyond the sampling error
+  // (docs/fidelity.md, "Fit sets").
+  p.persistent_fp.car = {0.28, 2.0, 4.6, 0.127, 0.9125, 0.3965, 0.193, 18.0, 0.647};
+  p.persistent_fp.pedestrian = {0.24, 2.0, 5.5, 0.047, 0.633, 0.284, 0.214, 24.0, 0.76};
+  p.persistent_fp.cyclist = {0.121, 2.0, 4.6, 0.073, 0.7385, 0.338, 0.282, 16.0, 0.72};
   return p;
 }
 

@@ -162,11 +162,17 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
   // Report the living phantoms whose anchor the sensor sees; every phantom ages either way.
   const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
   std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u01;
   for (Phantom& ph : live_) {
     const PersistentFpClass& params = ph.cls == ObjectClass::kPedestrian ? pfp.pedestrian
                                       : ph.cls == ObjectClass::kCyclist  ? pfp.cyclist
                                                                          : pfp.car;
     const double jx = n01(rng_), jy = n01(rng_), js = n01(rng_);
+    // A profile without flicker draws nothing more, so its stream stays what it was.
+    const bool flickers = params.interior_detect_probability < 1.0;
+    const bool dark = flickers && u01(rng_) >= params.interior_detect_probability;
+    const bool first_or_last = ph.age == 0 || ph.frames_left == 1;
+    ++ph.age;
     Box3 b = ph.box_world;
     b.center_m.x() += params.jitter_sigma_m * jx;
     b.center_m.y() += params.jitter_sigma_m * jy;
@@ -176,6 +182,7 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
     if (range_m < p.fp_min_range_m || range_m > p.fp_max_range_m) continue;
     if (!inScope(p, bs.center_m)) continue;
     if (!anchorInView(ph, config, clutter, gt)) continue;
+    if (dark && !first_or_last) continue;
     // Below the detector's output threshold this frame: not written, as a real box there is not
     // (a clamp to the floor would pile those frames' scores onto it).
     const double excess = ph.score_level + params.score_sigma * js;

@@ -38,6 +38,7 @@ constexpr ClassField kClassFields[] = {
     {"jitter_sigma_m", &PersistentFpClass::jitter_sigma_m},
     {"score_mean_excess", &PersistentFpClass::score_mean_excess},
     {"score_sigma", &PersistentFpClass::score_sigma},
+    {"interior_detect_probability", &PersistentFpClass::interior_detect_probability},
 };
 
 void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string& where,
@@ -55,7 +56,7 @@ void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string&
       fail(where, prefix + "." + key,
            "unknown key (birth_rate_per_frame, min_lifetime_frames, short_mean_lifetime_frames, "
            "long_lifetime_fraction, long_mean_lifetime_frames, jitter_sigma_m, score_mean_excess, "
-           "score_sigma)");
+           "score_sigma, interior_detect_probability)");
     }
   }
 }
@@ -80,6 +81,9 @@ void validateClass(const PersistentFpClass& c, const std::string& where,
   if (c.jitter_sigma_m < 0.0) fail(where, prefix + ".jitter_sigma_m", "must be >= 0");
   if (c.score_mean_excess <= 0.0) fail(where, prefix + ".score_mean_excess", "must be > 0");
   if (c.score_sigma < 0.0) fail(where, prefix + ".score_sigma", "must be >= 0");
+  if (!(c.interior_detect_probability > 0.0 && c.interior_detect_probability <= 1.0)) {
+    fail(where, prefix + ".interior_detect_probability", "must be in (0, 1]");
+  }
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ struct PersistentFpClass {
   double score_sigma = 0.38;       ///< Per-frame score noise about that level, logit units.
   double long_lifetime_fraction = 0.2;     ///< this fraction the long mode's (walls that fire
   double long_mean_lifetime_frames = 7.7;  ///< for seconds, the tail a single mode misses).
+  /// A real ghost flickers: between its first and last report (both kept) a phantom in view is
+  /// reported each frame with this probability (the lifetime being the ghost's span).
+  double interior_detect_probability = 1.0;
 };
 
 /// Per-class phantoms and the test that their clutter anchor is in view.

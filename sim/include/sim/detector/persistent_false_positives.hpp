@@ -1,8 +1,8 @@
 #pragma once
 // Persistent false positives of the detector emulator (issue 20): phantoms born on static clutter
 // the sensor sees (building/obstacle returns, parked rows), fixed in the world, living a
-// min + geometric lifetime (two modes), jittering each frame and reported only while their anchor
-// is in view. Real detectors fire on the same wall or parked row for several frames in a row, which
+// min + geometric lifetime (two modes), jittering each frame, flickering between their first
+// and last frame, and reported only while their anchor is in view. Real detectors fire on the same wall or parked row for several frames in a row, which
 // the i.i.d. clutter of false_positives.cpp never does, so no tracker ever confirms one of those.
 
 #include <cstdint>
@@ -35,6 +35,7 @@ class PersistentFalsePositives {
     Eigen::Vector3d anchor_world{0.0, 0.0, 0.0};  ///< the clutter return it was born on
     Box3 box_world;
     int frames_left = 0;
+    int age = 0;               ///< frames since birth
     double score_level = 0.0;  ///< logit units above the profile's score floor
   };
   struct Clutter;
