@@ -37,9 +37,8 @@ std::uint64_t streamHash(const DetectorConfig& cfg, int frames) {
 TEST(PersistentFalsePositives, DisabledIsBitIdenticalToTheEmulatorBefore) {
   const std::uint64_t pointrcnn = streamHash(configFor("pointrcnn", 11), 60);
   const std::uint64_t pvrcnn = streamHash(configFor("pvrcnn", 3), 60);
-  EXPECT_EQ(
-      pointrcnn,
-      0xc2e96f160a2562b5ULL);  // clutter weight r^2.25, i.i.d. = single-box ghosts (s9)
+  EXPECT_EQ(pointrcnn,
+            0xc2e96f160a2562b5ULL);  // clutter weight r^2.25, i.i.d. = single-box ghosts (s9)
   EXPECT_EQ(pvrcnn, 0x3353b2fdb447ad98ULL);
 }
 
@@ -143,7 +142,7 @@ TEST(PersistentFalsePositives, FlickerKeepsTheEndsAndSkipsInteriorFrames) {
   const auto ghosts = phantomFrames(emu, frames, 0.0);
   int interior = 0, spans = 0, gapped = 0;
   for (const auto& [id, fr] : ghosts) {
-    if (fr.front() + 12 > frames) continue;  // still alive when the run ends
+    if (fr.front() + 12 > frames) continue;           // still alive when the run ends
     EXPECT_EQ(fr.back() - fr.front() + 1, 12) << id;  // first and last frame always reported
     interior += static_cast<int>(fr.size()) - 2;
     spans += 10;

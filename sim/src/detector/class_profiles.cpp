@@ -41,7 +41,8 @@ DetectorProfile pointrcnnPedestrianProfile() {
   p.raw_score_scale = 2.0;        // the car detector's scale
   p.raw_score_offset = 2.683133;  // AB3DMOT get_threshold(): PointRCNN Pedestrian
   p.score_floor = -1.765;         // M: raw floor -0.847 = 2 s + 2.683
-  p.fp_rate_per_frame = 0.496;  // M: single-box ghosts per frame in the camera's view (all training)
+  p.fp_rate_per_frame =
+      0.496;  // M: single-box ghosts per frame in the camera's view (all training)
   p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.4385;  // M: single-box ghosts 0.877 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;
@@ -83,7 +84,8 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.raw_score_scale = 2.0;
   p.raw_score_offset = 3.645319;  // AB3DMOT get_threshold(): PointRCNN Cyclist
   p.score_floor = -2.246;         // M: raw floor -0.847 = 2 s + 3.645
-  p.fp_rate_per_frame = 0.289;  // M: single-box ghosts per frame in the camera's view (all training)
+  p.fp_rate_per_frame =
+      0.289;  // M: single-box ghosts per frame in the camera's view (all training)
   p.fp_rate_fov_deg = 80.0;
   p.fp_score_mean_excess = 0.487;  // M: single-box ghosts 0.974 raw / scale 2 (all training)
   p.fp_on_clutter_fraction = 0.8;

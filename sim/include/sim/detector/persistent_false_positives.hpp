@@ -2,8 +2,9 @@
 // Persistent false positives of the detector emulator (issue 20): phantoms born on static clutter
 // the sensor sees (building/obstacle returns, parked rows), fixed in the world, living a
 // min + geometric lifetime (two modes), jittering each frame, flickering between their first
-// and last frame, and reported only while their anchor is in view. Real detectors fire on the same wall or parked row for several frames in a row, which
-// the i.i.d. clutter of false_positives.cpp never does, so no tracker ever confirms one of those.
+// and last frame, and reported only while their anchor is in view. Real detectors fire on the same
+// wall or parked row for several frames in a row, which the i.i.d. clutter of false_positives.cpp
+// never does, so no tracker ever confirms one of those.
 
 #include <cstdint>
 #include <random>
