@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.21, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1593 / 0.4631 / 3 / 0.024
-  conf-pred: {mota_min: -1.49, hota_min: 0.31, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.4373 / 0.3630 / 3 / 0.027
-  fg3dmot:   {mota_min: -0.79, hota_min: 0.34, idsw_max: 10, ate_rmse_max_m: 0.24}  # measured -0.7381 / 0.3986 / 5 / 0.026
-  ab3dmot:   {mota_min: -1.18, hota_min: 0.24, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -1.1263 / 0.2999 / 20 / 0.025
-  separate:  {mota_min: -0.22, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1602 / 0.4631 / 3 / 0.027
+  conf:      {mota_min: -0.21, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1593 / 0.4659 / 3 / 0.025
+  conf-pred: {mota_min: -1.49, hota_min: 0.31, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.4381 / 0.3644 / 3 / 0.025
+  fg3dmot:   {mota_min: -0.79, hota_min: 0.35, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.7390 / 0.4028 / 4 / 0.023
+  ab3dmot:   {mota_min: -1.18, hota_min: 0.25, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -1.1263 / 0.3018 / 20 / 0.028
+  separate:  {mota_min: -0.21, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1593 / 0.4658 / 3 / 0.027
   classes:
     car:
-      conf:      {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4330 / 0.5188 / 1
-      conf-pred: {mota_min: -1.51, hota_min: 0.38, idsw_max: 5}  # measured -1.4577 / 0.4313 / 1
-      fg3dmot:   {mota_min: -0.52, hota_min: 0.46, idsw_max: 3}  # measured -0.4639 / 0.5152 / 0
+      conf:      {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4330 / 0.5186 / 1
+      conf-pred: {mota_min: -1.51, hota_min: 0.37, idsw_max: 5}  # measured -1.4577 / 0.4298 / 1
+      fg3dmot:   {mota_min: -0.53, hota_min: 0.46, idsw_max: 3}  # measured -0.4742 / 0.5134 / 0
       ab3dmot:   {mota_min: -0.91, hota_min: 0.33, idsw_max: 7}  # measured -0.8598 / 0.3853 / 3
-      separate:  {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4351 / 0.5185 / 1
+      separate:  {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4330 / 0.5185 / 1
     pedestrian:
-      conf:      {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3096 / 0
-      conf-pred: {mota_min: -4.80, hota_min: 0.14, idsw_max: 3}  # measured -4.7434 / 0.1995 / 0
-      fg3dmot:   {mota_min: -3.63, hota_min: 0.13, idsw_max: 5}  # measured -3.5796 / 0.1897 / 1
-      ab3dmot:   {mota_min: -4.33, hota_min: 0.05, idsw_max: 13}  # measured -4.2743 / 0.1046 / 7
-      separate:  {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3093 / 0
+      conf:      {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3095 / 0
+      conf-pred: {mota_min: -4.80, hota_min: 0.14, idsw_max: 3}  # measured -4.7478 / 0.1994 / 0
+      fg3dmot:   {mota_min: -3.63, hota_min: 0.13, idsw_max: 5}  # measured -3.5796 / 0.1898 / 1
+      ab3dmot:   {mota_min: -4.33, hota_min: 0.05, idsw_max: 13}  # measured -4.2743 / 0.1045 / 7
+      separate:  {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3097 / 0
     cyclist:
-      conf:      {mota_min: 0.45, hota_min: 0.41, idsw_max: 6}  # measured 0.5032 / 0.4646 / 2
-      conf-pred: {mota_min: 0.12, hota_min: 0.36, idsw_max: 6}  # measured 0.1770 / 0.4171 / 2
-      fg3dmot:   {mota_min: 0.29, hota_min: 0.37, idsw_max: 9}  # measured 0.3475 / 0.4241 / 4
-      ab3dmot:   {mota_min: 0.06, hota_min: 0.29, idsw_max: 16}  # measured 0.1151 / 0.3421 / 10
-      separate:  {mota_min: 0.45, hota_min: 0.41, idsw_max: 6}  # measured 0.5032 / 0.4650 / 2
+      conf:      {mota_min: 0.45, hota_min: 0.42, idsw_max: 6}  # measured 0.5032 / 0.4768 / 2
+      conf-pred: {mota_min: 0.12, hota_min: 0.37, idsw_max: 6}  # measured 0.1770 / 0.4281 / 2
+      fg3dmot:   {mota_min: 0.30, hota_min: 0.39, idsw_max: 7}  # measured 0.3561 / 0.4451 / 3
+      ab3dmot:   {mota_min: 0.06, hota_min: 0.30, idsw_max: 16}  # measured 0.1151 / 0.3510 / 10
+      separate:  {mota_min: 0.45, hota_min: 0.42, idsw_max: 6}  # measured 0.5032 / 0.4763 / 2
 # END expected

@@ -9,7 +9,7 @@ name: pointrcnn-cyclist
 recall_max: 0.97  # M: recall 0.979 unoccluded, 0.959 overall
 points_at_half_recall: 12.0  # M: recall 0.93 at 30-45 m (larger than a pedestrian)
 occlusion_recall_drop: 0.0  # the points occlusion removes carry the drop (no second one)
-center_sigma_across_m: 0.04  # M: 0.043 / 0.042 / 0.051 m
+center_sigma_across_m: 0.02  # F: the emulated across sigma matches the fidelity rows (all training 0.034 / 0.028 m)
 center_sigma_across_per_m: 0.0003
 center_sigma_along_m: 0.04  # M: 0.045 / 0.056 / 0.075 m
 center_sigma_along_per_m: 0.0009
@@ -34,6 +34,7 @@ fp_rate_per_frame: 0.289  # M: single-box ghosts in the camera view (all trainin
 fp_rate_fov_deg: 80.0  # drawn x 360 / 80 per sweep
 yaw_error_corr: 0.42  # F
 occlusion_sigma_gain: 0.0  # the sigmas are fitted over all cyclists
+occlusion_bias_fraction: 0.25  # as the car and pedestrian detectors
 fp_max_range_m: 70.0
 scope_half_length_m: 70.4  # PointRCNN's point-cloud scope (as the car detector)
 scope_half_width_m: 40.0

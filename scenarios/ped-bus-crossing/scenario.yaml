@@ -34,22 +34,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.38, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4331 / 0.5049 / 5 / 0.017
-  conf-pred: {mota_min: -0.20, hota_min: 0.37, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured -0.1463 / 0.4263 / 5 / 0.016
-  fg3dmot:   {mota_min: 0.10, hota_min: 0.37, idsw_max: 35, ate_rmse_max_m: 0.23}  # measured 0.1518 / 0.4220 / 24 / 0.018
-  ab3dmot:   {mota_min: -0.06, hota_min: 0.19, idsw_max: 123, ate_rmse_max_m: 0.23}  # measured -0.0083 / 0.2495 / 92 / 0.017
-  separate:  {mota_min: 0.38, hota_min: 0.45, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.4331 / 0.5049 / 5 / 0.016
+  conf:      {mota_min: 0.46, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.5192 / 0.5127 / 15 / 0.017
+  conf-pred: {mota_min: -0.05, hota_min: 0.38, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.0044 / 0.4379 / 15 / 0.018
+  fg3dmot:   {mota_min: 0.23, hota_min: 0.39, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.2848 / 0.4410 / 35 / 0.017
+  ab3dmot:   {mota_min: 0.06, hota_min: 0.24, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured 0.1141 / 0.2974 / 108 / 0.017
+  separate:  {mota_min: 0.46, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.5198 / 0.5128 / 15 / 0.017
   classes:
     car:
-      conf:      {mota_min: -0.01, hota_min: 0.39, idsw_max: 5}  # measured 0.0432 / 0.4491 / 1
-      conf-pred: {mota_min: -0.59, hota_min: 0.33, idsw_max: 5}  # measured -0.5340 / 0.3844 / 1
-      fg3dmot:   {mota_min: -0.09, hota_min: 0.38, idsw_max: 5}  # measured -0.0364 / 0.4378 / 1
-      ab3dmot:   {mota_min: -0.27, hota_min: 0.24, idsw_max: 16}  # measured -0.2198 / 0.2932 / 10
-      separate:  {mota_min: -0.01, hota_min: 0.39, idsw_max: 5}  # measured 0.0432 / 0.4492 / 1
+      conf:      {mota_min: -0.01, hota_min: 0.44, idsw_max: 3}  # measured 0.0446 / 0.4965 / 0
+      conf-pred: {mota_min: -0.70, hota_min: 0.36, idsw_max: 3}  # measured -0.6441 / 0.4179 / 0
+      fg3dmot:   {mota_min: -0.08, hota_min: 0.43, idsw_max: 3}  # measured -0.0267 / 0.4857 / 0
+      ab3dmot:   {mota_min: -0.31, hota_min: 0.26, idsw_max: 18}  # measured -0.2541 / 0.3189 / 11
+      separate:  {mota_min: -0.01, hota_min: 0.44, idsw_max: 3}  # measured 0.0468 / 0.4968 / 0
     pedestrian:
-      conf:      {mota_min: 0.66, hota_min: 0.48, idsw_max: 9}  # measured 0.7154 / 0.5337 / 4
-      conf-pred: {mota_min: 0.18, hota_min: 0.40, idsw_max: 9}  # measured 0.2318 / 0.4530 / 4
-      fg3dmot:   {mota_min: 0.31, hota_min: 0.36, idsw_max: 33}  # measured 0.3663 / 0.4118 / 23
-      ab3dmot:   {mota_min: 0.20, hota_min: 0.17, idsw_max: 110}  # measured 0.2509 / 0.2242 / 82
-      separate:  {mota_min: 0.66, hota_min: 0.48, idsw_max: 9}  # measured 0.7154 / 0.5337 / 4
+      conf:      {mota_min: 0.61, hota_min: 0.40, idsw_max: 20}  # measured 0.6627 / 0.4593 / 13
+      conf-pred: {mota_min: 0.10, hota_min: 0.33, idsw_max: 20}  # measured 0.1539 / 0.3871 / 13
+      fg3dmot:   {mota_min: 0.26, hota_min: 0.29, idsw_max: 45}  # measured 0.3189 / 0.3417 / 32
+      ab3dmot:   {mota_min: 0.11, hota_min: 0.16, idsw_max: 118}  # measured 0.1629 / 0.2144 / 88
+      separate:  {mota_min: 0.61, hota_min: 0.40, idsw_max: 20}  # measured 0.6627 / 0.4593 / 13
+    cyclist:
+      conf:      {mota_min: 0.70, hota_min: 0.58, idsw_max: 6}  # measured 0.7531 / 0.6387 / 2
+      conf-pred: {mota_min: 0.41, hota_min: 0.52, idsw_max: 6}  # measured 0.4637 / 0.5747 / 2
+      fg3dmot:   {mota_min: 0.56, hota_min: 0.55, idsw_max: 7}  # measured 0.6183 / 0.6027 / 3
+      ab3dmot:   {mota_min: 0.43, hota_min: 0.39, idsw_max: 15}  # measured 0.4824 / 0.4433 / 9
+      separate:  {mota_min: 0.70, hota_min: 0.58, idsw_max: 6}  # measured 0.7531 / 0.6385 / 2
 # END expected

@@ -35,22 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.54, hota_min: 0.34, idsw_max: 205, ate_rmse_max_m: 0.22}  # measured 0.5983 / 0.3962 / 155 / 0.011
-  conf-pred: {mota_min: 0.23, hota_min: 0.32, idsw_max: 187, ate_rmse_max_m: 0.22}  # measured 0.2869 / 0.3706 / 141 / 0.012
-  fg3dmot:   {mota_min: 0.45, hota_min: 0.35, idsw_max: 132, ate_rmse_max_m: 0.22}  # measured 0.5077 / 0.4097 / 99 / 0.010
-  ab3dmot:   {mota_min: 0.32, hota_min: 0.23, idsw_max: 335, ate_rmse_max_m: 0.22}  # measured 0.3734 / 0.2875 / 255 / 0.012
-  separate:  {mota_min: 0.54, hota_min: 0.34, idsw_max: 211, ate_rmse_max_m: 0.22}  # measured 0.5956 / 0.3979 / 160 / 0.012
+  conf:      {mota_min: 0.55, hota_min: 0.36, idsw_max: 221, ate_rmse_max_m: 0.22}  # measured 0.6030 / 0.4157 / 167 / 0.010
+  conf-pred: {mota_min: 0.28, hota_min: 0.33, idsw_max: 197, ate_rmse_max_m: 0.22}  # measured 0.3340 / 0.3868 / 149 / 0.011
+  fg3dmot:   {mota_min: 0.48, hota_min: 0.37, idsw_max: 150, ate_rmse_max_m: 0.22}  # measured 0.5333 / 0.4237 / 113 / 0.011
+  ab3dmot:   {mota_min: 0.34, hota_min: 0.25, idsw_max: 378, ate_rmse_max_m: 0.22}  # measured 0.3923 / 0.3038 / 288 / 0.011
+  separate:  {mota_min: 0.54, hota_min: 0.36, idsw_max: 222, ate_rmse_max_m: 0.22}  # measured 0.5973 / 0.4130 / 168 / 0.011
   classes:
     car:
-      conf:      {mota_min: -0.12, hota_min: 0.47, idsw_max: 3}  # measured -0.0663 / 0.5200 / 0
-      conf-pred: {mota_min: -0.94, hota_min: 0.38, idsw_max: 3}  # measured -0.8820 / 0.4340 / 0
-      fg3dmot:   {mota_min: -0.11, hota_min: 0.47, idsw_max: 3}  # measured -0.0517 / 0.5222 / 0
-      ab3dmot:   {mota_min: -0.39, hota_min: 0.33, idsw_max: 24}  # measured -0.3314 / 0.3811 / 16
-      separate:  {mota_min: -0.12, hota_min: 0.47, idsw_max: 3}  # measured -0.0655 / 0.5204 / 0
+      conf:      {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5135 / 0
+      conf-pred: {mota_min: -0.89, hota_min: 0.38, idsw_max: 3}  # measured -0.8398 / 0.4368 / 0
+      fg3dmot:   {mota_min: -0.09, hota_min: 0.47, idsw_max: 3}  # measured -0.0364 / 0.5240 / 0
+      ab3dmot:   {mota_min: -0.36, hota_min: 0.35, idsw_max: 18}  # measured -0.3066 / 0.4022 / 11
+      separate:  {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5134 / 0
     pedestrian:
-      conf:      {mota_min: 0.70, hota_min: 0.30, idsw_max: 205}  # measured 0.7512 / 0.3510 / 155
-      conf-pred: {mota_min: 0.51, hota_min: 0.29, idsw_max: 187}  # measured 0.5696 / 0.3452 / 141
-      fg3dmot:   {mota_min: 0.60, hota_min: 0.32, idsw_max: 132}  # measured 0.6598 / 0.3739 / 99
-      ab3dmot:   {mota_min: 0.51, hota_min: 0.20, idsw_max: 314}  # measured 0.5627 / 0.2552 / 239
-      separate:  {mota_min: 0.69, hota_min: 0.30, idsw_max: 211}  # measured 0.7479 / 0.3531 / 160
+      conf:      {mota_min: 0.68, hota_min: 0.29, idsw_max: 217}  # measured 0.7345 / 0.3431 / 164
+      conf-pred: {mota_min: 0.50, hota_min: 0.28, idsw_max: 193}  # measured 0.5505 / 0.3320 / 146
+      fg3dmot:   {mota_min: 0.59, hota_min: 0.31, idsw_max: 144}  # measured 0.6451 / 0.3627 / 108
+      ab3dmot:   {mota_min: 0.47, hota_min: 0.18, idsw_max: 341}  # measured 0.5283 / 0.2391 / 260
+      separate:  {mota_min: 0.67, hota_min: 0.28, idsw_max: 218}  # measured 0.7270 / 0.3390 / 165
+    cyclist:
+      conf:      {mota_min: 0.52, hota_min: 0.50, idsw_max: 7}  # measured 0.5745 / 0.5579 / 3
+      conf-pred: {mota_min: 0.23, hota_min: 0.45, idsw_max: 7}  # measured 0.2846 / 0.5037 / 3
+      fg3dmot:   {mota_min: 0.41, hota_min: 0.47, idsw_max: 10}  # measured 0.4625 / 0.5251 / 5
+      ab3dmot:   {mota_min: 0.26, hota_min: 0.35, idsw_max: 26}  # measured 0.3144 / 0.4036 / 17
+      separate:  {mota_min: 0.52, hota_min: 0.50, idsw_max: 7}  # measured 0.5745 / 0.5580 / 3
 # END expected

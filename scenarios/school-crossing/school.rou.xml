@@ -6,6 +6,7 @@
   <vType id="ego_t" vClass="passenger" length="4.6" width="1.8" height="1.5" maxSpeed="13.89" sigma="0" lcKeepRight="0" lcSpeedGain="0"/>
   <vType id="child" vClass="pedestrian" length="0.35" width="0.45" height="1.3" maxSpeed="1.3" speedDev="0"/>
   <vType id="adult" vClass="pedestrian" length="0.5" width="0.6" height="1.75" maxSpeed="1.4" speedDev="0"/>
+  <vType id="bike" vClass="bicycle" length="1.8" width="0.6" height="1.7" maxSpeed="5.0" speedDev="0" sigma="0"/>
   <route id="west_east" edges="WC CE"/>
   <route id="south_north" edges="SC CN"/>
   <route id="north_south" edges="NC CS"/>
@@ -13,6 +14,10 @@
   <vehicle id="ego" type="ego_t" route="west_east" depart="0" departLane="3" departPos="110" departSpeed="10"/>
   <vehicle id="queue_car" type="car" route="west_east" depart="0" departLane="2" departPos="130" departSpeed="9"/>
   <flow id="northbound" type="car" route="south_north" begin="0" end="40" period="5.0" departLane="2" departPos="60" departSpeed="12"/>
+  <!-- Older pupils cycle east in the bike lane ahead of the ego, beside the queue, and north across
+       the junction in front of it. -->
+  <flow id="cyclists_east" type="bike" route="west_east" begin="0" end="24" period="4.0" departLane="1" departPos="135" departSpeed="4.5"/>
+  <flow id="cyclists_north" type="bike" route="south_north" begin="0" end="30" period="5.0" departLane="1" departPos="110" departSpeed="4.5"/>
   <personFlow id="north_arm" type="adult" begin="0" end="25" period="2.5" departPos="20">
     <walk from="CW" to="CN" arrivalPos="30"/>
   </personFlow>

@@ -7,6 +7,7 @@
 #include "driver/run/run_command.hpp"
 #include "driver/run/yaml_overrides.hpp"
 #include "sim/detector/detector_config.hpp"
+#include "sim/detector/detector_profile.hpp"
 
 namespace slammot::driver {
 namespace {
@@ -40,6 +41,30 @@ TEST(YamlOverrides, SetDottedKeyCreatesMaps) {
   const YAML::Node list = a.node;
   EXPECT_EQ(list["b"].size(), 2u);
   EXPECT_EQ(list["a"].as<int>(), 1);
+}
+
+// A profile the file names extends, with the override on top: before, the map replaced the name
+// and the run quietly used the default profile with one field set.
+TEST(YamlOverrides, KeyUnderANamedProfileExtendsThatProfile) {
+  YamlBlock b = block("profile: pointrcnn\ncyclist_profile: pointrcnn-cyclist\n");
+  setYamlKey(b, "cyclist_profile.occlusion_bias_fraction", "0.25", "--set");
+  const YAML::Node n = YAML::Load(b.recordedText());
+  EXPECT_EQ(n["cyclist_profile"]["base"].as<std::string>(), "pointrcnn-cyclist");
+  EXPECT_DOUBLE_EQ(n["cyclist_profile"]["occlusion_bias_fraction"].as<double>(), 0.25);
+  const sim::DetectorConfig cfg = sim::detectorConfigFromNode(b.node, "test");
+  ASSERT_TRUE(cfg.cyclist_profile.has_value());
+  EXPECT_EQ(cfg.cyclist_profile->scope_half_length_m,
+            sim::detectorProfileByName("pointrcnn-cyclist").scope_half_length_m);
+  EXPECT_EQ(cfg.cyclist_profile->occlusion_bias_fraction, 0.25);
+  // Any other value cannot take a key: an error naming it, not a silent replacement.
+  YamlBlock v = block("seed: 3\n");
+  try {
+    setYamlKey(v, "seed.x", "1", "--set 'detector.seed.x=1'");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'seed'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--set 'detector.seed.x=1'"), std::string::npos);
+  }
 }
 
 TEST(YamlOverrides, BadInputIsNamed) {

@@ -12,12 +12,30 @@
 namespace slammot::driver {
 namespace {
 
+/// Whether `key` names a detector profile, which a file may give by name and an override extend.
+bool isProfileKey(const std::string& key) {
+  return key.size() >= 7 && key.compare(key.size() - 7, 7, "profile") == 0;
+}
+
 // Merges `over` into `base` in place (yaml-cpp nodes share storage: blocks are clones of the file).
-void merge(YAML::Node base, const YAML::Node& over) {
+// A map merged onto a scalar would silently drop what the scalar said: a profile given by name
+// becomes {base: name} first (so `detector.cyclist_profile.x=v` extends the file's profile instead
+// of replacing it with the defaults); any other scalar cannot take a key.
+void merge(YAML::Node base, const YAML::Node& over, const std::string& path) {
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
+    const std::string dotted = path.empty() ? key : path + "." + key;
+    if (kv.second.IsMap() && base[key] && base[key].IsScalar()) {
+      if (!isProfileKey(key))
+        throw std::invalid_argument("key '" + dotted + "' is a value ('" +
+                                    base[key].as<std::string>() +
+                                    "'), not a mapping: it cannot take '" + dotted + ".*'");
+      YAML::Node named(YAML::NodeType::Map);
+      named["base"] = base[key].as<std::string>();
+      base[key] = named;
+    }
     if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      merge(base[key], kv.second);
+      merge(base[key], kv.second, dotted);
     } else {
       base[key] = YAML::Clone(kv.second);
     }
@@ -34,7 +52,11 @@ std::string emit(const YAML::Node& node) {
 void mergeInto(YamlBlock& block, const YAML::Node& over, const std::string& where) {
   if (!block.node || block.node.IsNull()) block.node.reset(YAML::Node(YAML::NodeType::Map));
   if (!block.node.IsMap()) throw std::invalid_argument(where + ": base block is not a mapping");
-  merge(block.node, over);
+  try {
+    merge(block.node, over, "");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
   block.overridden = true;
 }
 

@@ -60,8 +60,10 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.scope_half_length_m = 70.4;    // PointRCNN's point-cloud scope (as the car detector)
   p.scope_half_width_m = 40.0;
   p.fp_max_range_m = 70.0;
-  p.occlusion_recall_drop = 0.0;   // the points occlusion removes carry the drop (no second one)
-  p.center_sigma_across_m = 0.04;  // M: 0.043 / 0.042 / 0.051 m
+  p.occlusion_recall_drop = 0.0;  // the points occlusion removes carry the drop (no second one)
+  // F: the emulated across-ray sigma (fidelity rows, all training: 0.034 / 0.028 m at 0-15 / 15-30
+  // m) comes out above the configured one (occlusion pull, the body's extent), so 0.02 here
+  p.center_sigma_across_m = 0.02;
   p.center_sigma_across_per_m = 0.0003;
   p.center_sigma_along_m = 0.04;  // M: 0.045 / 0.056 / 0.075 m
   p.center_sigma_along_per_m = 0.0009;
@@ -73,11 +75,12 @@ DetectorProfile pointrcnnCyclistProfile() {
   p.height_sigma_m = 0.072;  // M: 0.083 m at height 1.76 m (scale 1.15)
   p.yaw_sigma_rad = 0.055;   // F: flips folded
   p.yaw_sigma_per_m = 0.0003;
-  p.yaw_flip_rate = 0.003;       // F
-  p.occlusion_sigma_gain = 0.0;  // the sigmas are fitted over all cyclists, occluded ones too
-  p.center_error_corr = 0.55;    // F: between the along- (0.65) and across-ray lag-1
-  p.yaw_error_corr = 0.42;       // F
-  p.score_offset = 0.9;          // with gain and noise: TP raw 5/50/95 % 2.1/6.7/9.8 (M)
+  p.yaw_flip_rate = 0.003;           // F
+  p.occlusion_sigma_gain = 0.0;      // the sigmas are fitted over all cyclists, occluded ones too
+  p.occlusion_bias_fraction = 0.25;  // as the car and pedestrian detectors
+  p.center_error_corr = 0.55;        // F: between the along- (0.65) and across-ray lag-1
+  p.yaw_error_corr = 0.42;           // F
+  p.score_offset = 0.9;              // with gain and noise: TP raw 5/50/95 % 2.1/6.7/9.8 (M)
   p.score_iou_gain = 5.0;
   p.score_noise_sigma = 0.7;
   p.raw_score_kind = RawScoreKind::kLinear;
