@@ -1,6 +1,7 @@
 # VRU occlusion (issue 20): pedestrians walk along the sidewalk behind a bus stopped short of a
 # signalised junction and cross in front of it, while the ego waits on red in the lane beside the
-# bus; others cross towards the bus and walk on behind it. North-south traffic passes in front.
+# bus; others cross towards the bus and walk on behind it, and cyclists pass the bus on its kerb
+# side, hidden by it. North-south traffic passes in front.
 name: ped-bus-crossing
 description: Ego waits on red beside a stopped bus; pedestrians walk behind the bus and cross in front of it.
 sumo:

@@ -1,9 +1,10 @@
 # VRU occlusion (issue 20): school run at a signalised junction. The ego waits on red in the left
 # lane beside a queued van and car while a crowd of children and parents walks along the sidewalk
 # behind the queue and crosses in front of it, children crossing the other way meet them on the
-# crossing, and adults cross the north arm; north-south traffic passes in front.
+# crossing, and adults cross the north arm; older pupils cycle in the bike lane beside the queue
+# and north across the junction; north-south traffic passes in front.
 name: school-crossing
-description: Ego waits on red beside a queue; a crowd of children and parents crosses in front of it.
+description: Ego waits on red beside a queue; a crowd of children and parents crosses in front of it, pupils cycle past.
 sumo:
   net: vru.net.xml
   routes: school.rou.xml

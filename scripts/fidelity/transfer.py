@@ -1,6 +1,9 @@
 """Transfer check (issue 20, item 5): per class and metric, rank the four trackers on the bench
-suite (mean over scenarios of `slammot run` results.json) and on a `slammot kitti` replay
-(results.json), and give Kendall's tau-b between the two rankings."""
+suite (the mean over scenarios of `slammot run` results.json, as the issue defines it) and on a
+`slammot kitti` replay (results.json), and give Kendall's tau-b between the two rankings. The
+devkit pools its sequences, so when every run has `clear_counts` the suite is also pooled the same
+way and its tau reported beside (MOTA = 1 - sum(fn + fp + idsw) / sum(num_gt), HOTA the mean
+weighted by each run's scored GT boxes); the verdict stays on the mean."""
 
 import json
 import math
@@ -36,6 +39,36 @@ def sim_value(method, cls, metric):
     else:
         v = method.get(metric) if cls == "car" else None
     return v if _finite(v) else None
+
+
+def sim_counts(method, cls):
+    """(num_gt, fp, fn, idsw) of the class (the all-class entry for a run without classes)."""
+    entry = method.get("classes", {}).get(cls) if "classes" in method else (method if cls == "car" else None)
+    c = (entry or {}).get("clear_counts")
+    if not c or not c.get("num_gt"):
+        return None
+    return c["num_gt"], c["fp"], c["fn"], entry.get("idsw", 0)
+
+
+def _suite_values(sims, cls, metric):
+    """Per tracker, the suite's mean over the runs with the class, and the pooled figure when
+    every such run has its counts (else None); and how many runs were used."""
+    per_run = [[sim_value(ms[t], cls, metric) for t in TRACKERS] for _, ms in sims]
+    counts = [[sim_counts(ms[t], cls) for t in TRACKERS] for _, ms in sims]
+    used = [(v, c) for v, c in zip(per_run, counts) if all(x is not None for x in v)]
+    if not used:
+        return [], None, 0
+    mean = [sum(v[i] for v, _ in used) / len(used) for i in range(len(TRACKERS))]
+    if not all(all(x is not None for x in c) for _, c in used):
+        return mean, None, len(used)
+    pooled = []
+    for i in range(len(TRACKERS)):
+        gt = sum(c[i][0] for _, c in used)
+        if metric == "mota":
+            pooled.append(1.0 - sum(c[i][1] + c[i][2] + c[i][3] for _, c in used) / gt)
+        else:
+            pooled.append(sum(v[i] * c[i][0] for v, c in used) / gt)
+    return mean, pooled, len(used)
 
 
 def kitti_value(method, cls, metric):
@@ -84,18 +117,19 @@ def transfer(sim_paths, kitti_path):
            "goal": GOAL, "entries": []}
     for cls in CLASSES:
         for metric in METRICS:
-            per_run = [[sim_value(ms[t], cls, metric) for t in TRACKERS] for _, ms in sims]
-            used = [v for v in per_run if all(x is not None for x in v)]
+            mean, pooled, n_used = _suite_values(sims, cls, metric)
             real = [kitti_value(kitti[t], cls, metric) for t in TRACKERS]
-            e = {"class": cls, "metric": metric, "scenarios_used": len(used)}
-            if not used or any(x is None for x in real):
+            e = {"class": cls, "metric": metric, "scenarios_used": n_used}
+            if not mean or any(x is None for x in real):
                 e.update({"tau": None, "verdict": "no data"})
             else:
-                mean = [sum(v[i] for v in used) / len(used) for i in range(len(TRACKERS))]
                 tau = kendall_tau_b(mean, real)
                 e.update({"suite_mean": dict(zip(TRACKERS, mean)), "kitti": dict(zip(TRACKERS, real)),
                           "suite_rank": _rank(mean), "kitti_rank": _rank(real), "tau": tau,
                           "verdict": "pass" if tau >= GOAL - 1e-9 else "fail"})
+                if pooled is not None:
+                    e.update({"suite_pooled": dict(zip(TRACKERS, pooled)),
+                              "suite_pooled_rank": _rank(pooled), "tau_pooled": kendall_tau_b(pooled, real)})
             out["entries"].append(e)
     return out
 
@@ -107,13 +141,15 @@ def _rank(values):
 
 def table_text(doc):
     out = [f"Kendall tau-b between tracker rankings, bench suite ({len(doc['suite'])} runs, mean) vs "
-           f"{doc['kitti']}; goal tau >= 2/3", "",
-           "| class | metric | suite ranking (mean) | KITTI ranking | tau | verdict |", "|---|---|---|---|---|---|"]
+           f"{doc['kitti']}; goal tau >= 2/3; tau pooled: the suite pooled as the devkit pools sequences", "",
+           "| class | metric | suite ranking (mean) | KITTI ranking | tau | verdict | tau pooled |",
+           "|---|---|---|---|---|---|---|"]
     for e in doc["entries"]:
         if e["tau"] is None:
-            out.append(f"| {e['class']} | {e['metric']} | - | - | - | no data |")
+            out.append(f"| {e['class']} | {e['metric']} | - | - | - | no data | - |")
             continue
         s = " > ".join(f"{t} {e['suite_mean'][t]:.3f}" for t in e["suite_rank"])
         k = " > ".join(f"{t} {e['kitti'][t]:.3f}" for t in e["kitti_rank"])
-        out.append(f"| {e['class']} | {e['metric']} | {s} | {k} | {e['tau']:.3f} | {e['verdict']} |")
+        tp = f"{e['tau_pooled']:.3f}" if e.get("tau_pooled") is not None else "-"
+        out.append(f"| {e['class']} | {e['metric']} | {s} | {k} | {e['tau']:.3f} | {e['verdict']} | {tp} |")
     return "\n".join(out) + "\n"

@@ -25,6 +25,10 @@ MethodScores sampleScores() {
   s.assa = 0.72;
   s.idsw = 3;
   s.frag = 5;
+  s.num_gt = 100;
+  s.tp = 90;
+  s.fp = 6;
+  s.fn = 10;
   s.recall = 0.9;
   s.precision = 0.95;
   s.id_recovery = {{1, 1.0}, {4, 0.5}};
@@ -47,7 +51,8 @@ TEST(ResultsJson, KeysAreExactlyThoseOfResultsJsonDoc) {
             (std::set<std::string>{"method", "mota", "motp", "hota", "deta", "assa", "idsw", "frag",
                                    "recall", "precision", "id_recovery", "ate_rmse", "ate_mean",
                                    "ego_nees_mean", "ego_nees_samples", "ego_nees_band_low",
-                                   "ego_nees_band_high", "timing_ms"}));
+                                   "ego_nees_band_high", "timing_ms", "clear_counts"}));
+  EXPECT_EQ(keysOf(m.at("clear_counts")), (std::set<std::string>{"num_gt", "tp", "fp", "fn"}));
   EXPECT_EQ(keysOf(m.at("timing_ms")), (std::set<std::string>{"odometry_ms", "association_ms",
                                                               "solve_ms", "core_ms", "sim_ms"}));
   EXPECT_EQ(keysOf(m.at("id_recovery")), (std::set<std::string>{"1", "4"}));
@@ -66,6 +71,9 @@ TEST(ResultsJson, RoundTripsAndWritesNaNAsNull) {
   EXPECT_TRUE(std::isnan(back.methods[0].hota));
   EXPECT_DOUBLE_EQ(back.methods[0].mota, 0.81);
   EXPECT_EQ(back.methods[0].frag, 5);
+  EXPECT_EQ(back.methods[0].num_gt, 100);
+  EXPECT_EQ(back.methods[0].fp, 6);
+  EXPECT_EQ(back.methods[0].fn, 10);
   EXPECT_DOUBLE_EQ(back.methods[0].timing.sim_ms, 9.5);
   EXPECT_EQ(back.methods[0].id_recovery.at(4), 0.5);
   EXPECT_TRUE(std::isnan(back.methods[0].ego_nees_mean));  // no covariances: null, 0 samples

@@ -191,5 +191,50 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
   EXPECT_NE(text.str().find("| car | hota |"), std::string::npos) << text.str();
 }
 
+/// A run's method entry with the CLEAR MOT counts behind its MOTA (fn + fp = errors).
+nlohmann::json countedMethod(const std::string& name, long num_gt, long errors) {
+  nlohmann::json m =
+      simMethod(name, 0.9 - 0.001 * errors, 1.0 - static_cast<double>(errors) / num_gt);
+  m["idsw"] = 0;
+  m["clear_counts"] = {{"num_gt", num_gt}, {"tp", num_gt - errors}, {"fp", 0}, {"fn", errors}};
+  return m;
+}
+
+// The devkit pools its sequences; with the runs' counts the suite is also pooled that way (a
+// 10-box scenario does not weigh as much as a 1000-box one), its tau reported beside the mean's.
+TEST(FidelityTransfer, RunsWithCountsAreAlsoPooledAsTheDevkitPoolsSequences) {
+  const fs::path d = tempDir("transfer-pooled");
+  // Small run: fg3dmot ahead (MOTA .5 vs 0); large run: conf ahead (.9 vs .8). Mean: fg3dmot
+  // .65 > conf .45; pooled: conf .891 > fg3dmot .797.
+  writeResults(d / "small" / "results.json",
+               {countedMethod("conf", 10, 10), countedMethod("conf-pred", 10, 9),
+                countedMethod("fg3dmot", 10, 5), countedMethod("ab3dmot", 10, 8)});
+  writeResults(d / "large" / "results.json",
+               {countedMethod("conf", 1000, 100), countedMethod("conf-pred", 1000, 400),
+                countedMethod("fg3dmot", 1000, 200), countedMethod("ab3dmot", 1000, 300)});
+  writeResults(d / "k" / "results.json",
+               {kittiMethod("conf", .7, .9), kittiMethod("conf-pred", .6, .6),
+                kittiMethod("fg3dmot", .65, .8), kittiMethod("ab3dmot", .62, .7)});
+  FidelityOptions o;
+  o.transfer = true;
+  o.suite_results = {d / "small", d / "large"};
+  o.kitti_results = d / "k";
+  o.out_dir = d / "out";
+  std::ostringstream text, log;
+  ASSERT_EQ(fidelityCommand(o, text, log), 0);
+  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  bool seen = false;
+  for (const auto& e : doc["entries"]) {
+    if (e["class"] != "car" || e["metric"] != "mota") continue;
+    seen = true;
+    EXPECT_NEAR(e["suite_pooled"]["conf"].get<double>(), 1.0 - 110.0 / 1010.0, 1e-12);
+    EXPECT_NEAR(e["suite_pooled"]["fg3dmot"].get<double>(), 1.0 - 205.0 / 1010.0, 1e-12);
+    EXPECT_NEAR(e["tau_pooled"].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(e["suite_mean"]["conf"].get<double>(), 0.45, 1e-12);  // the verdict's basis
+    EXPECT_LT(e["tau"].get<double>(), 1.0);
+  }
+  EXPECT_TRUE(seen);
+}
+
 }  // namespace
 }  // namespace slammot::driver

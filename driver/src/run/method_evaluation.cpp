@@ -165,6 +165,10 @@ MethodScores scoreMethod(const RunContext& ctx, const MethodRecord& m,
   s.motp = clear.motp;
   s.idsw = static_cast<int>(clear.idsw);
   s.frag = static_cast<int>(clear.frag);
+  s.num_gt = clear.num_gt;
+  s.tp = clear.tp;
+  s.fp = clear.fp;
+  s.fn = clear.fn;
   s.recall = clear.recall;
   s.precision = clear.precision;
 

@@ -38,6 +38,14 @@ MethodScores scoresFromJson(const json& m, const std::string& at) {
   s.assa = readNumber(m, "assa", at);
   s.idsw = readInt(m, "idsw", at);
   s.frag = readInt(m, "frag", at);
+  if (m.contains("clear_counts")) {  // absent in results.json written before them
+    const json& c = m.at("clear_counts");
+    const std::string cat = at + ".clear_counts";
+    s.num_gt = readInt(c, "num_gt", cat);
+    s.tp = readInt(c, "tp", cat);
+    s.fp = readInt(c, "fp", cat);
+    s.fn = readInt(c, "fn", cat);
+  }
   s.recall = readNumber(m, "recall", at);
   s.precision = readNumber(m, "precision", at);
   s.ate_rmse = readNumber(m, "ate_rmse", at);
@@ -98,6 +106,7 @@ json toJson(const MethodScores& s) {
          {"assa", number(s.assa)},
          {"idsw", s.idsw},
          {"frag", s.frag},
+         {"clear_counts", {{"num_gt", s.num_gt}, {"tp", s.tp}, {"fp", s.fp}, {"fn", s.fn}}},
          {"recall", number(s.recall)},
          {"precision", number(s.precision)},
          {"id_recovery", recovery},

@@ -30,6 +30,10 @@ struct MethodScores {
   double assa = kNaN;
   int idsw = 0;
   int frag = 0;
+  /// The CLEAR MOT counts behind mota (scored GT boxes, matches, false and missed boxes): what
+  /// pools runs as the KITTI devkit pools sequences (results.json `clear_counts`; 0 when read
+  /// from a results.json written before them).
+  long num_gt = 0, tp = 0, fp = 0, fn = 0;
   double recall = kNaN;
   double precision = kNaN;
   std::map<int, double> id_recovery;    ///< Gap length k (frames) -> recovered fraction.
