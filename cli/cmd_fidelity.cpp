@@ -33,6 +33,8 @@ void setupFidelity(CLI::App& app, int& exit_code) {
   cmd->add_option("--classes", o->classes, "Comma list of Car, Pedestrian, Cyclist")
       ->capture_default_str();
   cmd->add_option("--out", o->out_dir, "Output folder (default runs/fidelity-<profile>)");
+  cmd->add_flag("--keep-scans", o->keep_scans,
+                "Keep the exported scans (OUT/emulator/velodyne*, GBs) after the statistics");
   cmd->add_flag("--transfer", o->transfer, "Kendall tau of tracker rankings, suite vs KITTI");
   cmd->add_option("--suite", o->suite_results, "--transfer: `slammot run` folders or results.json");
   cmd->add_option("--kitti-results", o->kitti_results,

@@ -78,6 +78,11 @@ TEST(Fidelity, TableAndJsonHaveEveryClassRowAndAComputedVerdict) {
     }
     EXPECT_EQ(c["rows_judged"], judged);
   }
+  // The scans are gone once read (GBs for the suite); the rest of the export stays.
+  const fs::path emulator = fs::temp_directory_path() / "slammot-fidelity-test-a" / "emulator";
+  EXPECT_FALSE(fs::exists(emulator / "velodyne"));
+  EXPECT_FALSE(fs::exists(emulator / "velodyne_point_times"));
+  EXPECT_TRUE(fs::exists(emulator / "label_02"));
   const auto& car = doc["classes"][0];
   EXPECT_EQ(car["class"], "Car");
   EXPECT_EQ(car["status"], "ok");

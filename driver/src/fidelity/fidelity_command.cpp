@@ -119,6 +119,9 @@ int statistics(FidelityOptions o, const fs::path& out_dir, std::ostream& out, st
                                 out_dir.string()};
   for (const auto& s : o.scenarios) args.insert(args.end(), {"--scenario", s});
   out << runScript(args, out_dir, "fidelity.log", "fidelity.md");
+  if (!o.keep_scans) {
+    for (const char* scans : {"velodyne", "velodyne_point_times"}) fs::remove_all(emulator / scans);
+  }
   out << "fidelity: wrote " << (out_dir / "fidelity.json").string() << ", report.html\n";
   return 0;
 }

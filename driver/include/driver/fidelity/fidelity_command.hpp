@@ -23,7 +23,10 @@ struct FidelityOptions {
   std::vector<std::string> scenarios;      ///< Empty: the bench suite (fidelitySuite()).
   std::vector<std::string> detector_sets;  ///< detector.KEY=VALUE, applied to every export.
   std::string classes = "Car,Pedestrian,Cyclist";
-  int frames = 0;                 ///< Per scenario (0: whole scenario).
+  int frames = 0;  ///< Per scenario (0: whole scenario).
+  /// Keep the exported scans (<out>/emulator/velodyne*, ~3.5 GB for the suite) after the
+  /// statistics have read them; by default they are removed, the rest of the export kept.
+  bool keep_scans = false;
   std::filesystem::path out_dir;  ///< Empty: runs/fidelity-<profile>.
   bool transfer = false;
   std::vector<std::filesystem::path>
