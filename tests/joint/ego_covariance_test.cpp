@@ -36,8 +36,10 @@ std::vector<test::JointSequenceFrame> egoOnlySequence() {
 /// Covariance of the last keyframe of a batch over every keyframe (prior + odometry factors).
 /// With `shuffled_storage` keyframe k lives at a shuffled slot, so the blocks' addresses do not
 /// follow the order they are added in; with `ceres_covariance` ceres::Covariance computes it.
+/// `calibrated`: the odometry factors weighted by the calibrated covariance (no floors).
 Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const JointConfig& jc,
-                         bool shuffled_storage = false, bool ceres_covariance = false) {
+                         bool shuffled_storage = false, bool ceres_covariance = false,
+                         bool calibrated = false) {
   std::vector<EgoPoseBlock> storage;
   for (const auto& f : seq) {
     if (f.odometry.is_keyframe) storage.push_back(toEgoPoseBlock(f.odometry.T_world_ego));
@@ -65,8 +67,10 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
           nullptr, poses[0]->data());
     } else {
       const Matrix6d S = poseSqrtInformation(
-          flooredOdometryCovariance(f.odometry.covariance_prevkf_kf, jc), 0.0, 0.0,
-          jc.fallback_odometry_sigma_translation_m, jc.fallback_odometry_sigma_rotation_rad);
+          calibrated ? f.odometry.calibrated_covariance_prevkf_kf
+                     : flooredOdometryCovariance(f.odometry.covariance_prevkf_kf, jc),
+          0.0, 0.0, jc.fallback_odometry_sigma_translation_m,
+          jc.fallback_odometry_sigma_rotation_rad);
       problem.AddResidualBlock(OdometryFactor::Create(f.odometry.T_prevkf_kf, S), nullptr,
                                poses[k - 1]->data(), poses[k]->data());
     }
@@ -84,6 +88,14 @@ Matrix6d batchCovariance(const std::vector<test::JointSequenceFrame>& seq, const
   return *egoBlockCovariance(problem, poses.back()->data());
 }
 
+JointConfig unflooredConfig() {
+  JointConfig jc;
+  jc.min_odometry_sigma_forward_m = jc.min_odometry_sigma_lateral_m = 1e-12;
+  jc.min_odometry_sigma_vertical_m = jc.min_odometry_sigma_roll_rad = 1e-12;
+  jc.min_odometry_sigma_pitch_rad = jc.min_odometry_sigma_yaw_rad = 1e-12;
+  return jc;
+}
+
 Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq,
                               const JointConfig& jc) {
   TrackerConfig tc;
@@ -99,7 +111,7 @@ Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq,
 
 TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
   const auto seq = egoOnlySequence();  // 30 keyframes, window 4
-  JointConfig jc;
+  JointConfig jc = unflooredConfig();  // the solve's weights are then the calibrated model's
   jc.window_keyframes = 4;
   jc.covariance_every_n_keyframes = 1;
   jc.marginalize_ego_keyframes = true;
@@ -113,6 +125,16 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
       chain_last = c;
   }
   ASSERT_TRUE(chain_last.has_value());
+  EXPECT_LT((*chain_last - batch).norm(), 1e-6 * batch.norm()) << *chain_last;
+  // The chain is weighted by the calibrated model whatever the joint graph's floors.
+  JointConfig floored = jc;
+  floored.min_odometry_sigma_forward_m = floored.min_odometry_sigma_lateral_m = 0.02;
+  OdometryChainCovariance floored_chain{floored};
+  for (std::size_t k = 0; k < seq.size(); ++k) {
+    const auto c =
+        floored_chain.add(seq[k].odometry, static_cast<int>(k), Eigen::Isometry3d::Identity());
+    if (c) chain_last = c;
+  }
   EXPECT_LT((*chain_last - batch).norm(), 1e-6 * batch.norm());
   jc.marginalize_ego_keyframes = false;
   jc.propagate_anchor_covariance = false;
@@ -123,14 +145,19 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
 // Held anchor, its own covariance carried keyframe to keyframe (EgoKeyframeWindow::
 // marginalCovariance): on an odometry chain the window-conditional covariance plus the anchor's
 // carried rigidly is the batch marginal, to first order.
+// The joint graph weights its odometry by the floored covariance but reports the sandwich under
+// the calibrated model: the same as a batch weighted by the calibrated covariance.
 TEST(EgoCovariance, HeldAnchorWithItsCarriedCovarianceEqualsBatch) {
   const auto seq = egoOnlySequence();
   JointConfig jc;
   jc.window_keyframes = 4;
   jc.covariance_every_n_keyframes = 1;
-  const Matrix6d batch = batchCovariance(seq, jc);
+  jc.min_odometry_sigma_forward_m = jc.min_odometry_sigma_lateral_m = 0.02;  // well above C
+  const Matrix6d batch = batchCovariance(seq, jc, false, false, /*calibrated=*/true);
   const Matrix6d held = lastWindowCovariance(seq, jc);
   EXPECT_LT((held - batch).norm(), 1e-3 * batch.norm()) << held << "\n\n" << batch;
+  const Matrix6d floored = batchCovariance(seq, jc);
+  EXPECT_GT((held - floored).norm(), 0.02 * floored.norm());  // the floors are not reported
 }
 
 // ceres::Covariance orders its columns by block address, which made the joint graph's NEES differ
@@ -145,6 +172,41 @@ TEST(EgoCovariance, SameBitsWhereverTheBlocksLiveAndAgreesWithCeres) {
                                                                                << shuffled;
   const Matrix6d ceres = batchCovariance(seq, jc, false, true);
   EXPECT_LT((forward - ceres).norm(), 1e-9 * ceres.norm()) << forward << "\n\n" << ceres;
+}
+
+// Sandwich: an odometry factor whose whitened residual has covariance s I adds (s - 1) C to the
+// later keyframe's covariance (C the factor's own covariance); S = I changes nothing.
+TEST(EgoCovariance, SandwichScalesTheNoisyFactorsShare) {
+  EgoPoseBlock x0 = toEgoPoseBlock(Eigen::Isometry3d::Identity());
+  EgoPoseBlock x1 = toEgoPoseBlock(poseFromXyzRpy(1.0, 0.2, 0.0, 0.0, 0.0, 0.1));
+  Vector6d sigma;
+  sigma << 0.02, 0.01, 0.005, 0.001, 0.002, 0.003;
+  const Matrix6d C = sigma.cwiseAbs2().asDiagonal();
+  ceres::Problem problem;
+  for (double* x : {x0.data(), x1.data()})
+    problem.AddParameterBlock(x, kEgoPoseSize, makeEgoPoseManifold().release());
+  problem.AddResidualBlock(EgoPosePriorFactor::Create(fromEgoPoseBlock(x0.data()), 0.01, 0.001),
+                           nullptr, x0.data());
+  const Matrix6d L = sigma.cwiseInverse().asDiagonal();
+  const ceres::ResidualBlockId odo = problem.AddResidualBlock(
+      OdometryFactor::Create(fromEgoPoseBlock(x0.data()).inverse() * fromEgoPoseBlock(x1.data()),
+                             L),
+      nullptr, x0.data(), x1.data());
+  const Matrix6d P = *egoBlockCovariances(problem, {x1.data()}).front();
+  const Matrix6d same =
+      *egoBlockCovariances(problem, {x1.data()}, {{odo, Matrix6d::Identity()}}).front();
+  EXPECT_LT((same - P).norm(), 1e-12 * P.norm());
+  const Matrix6d four =
+      *egoBlockCovariances(problem, {x1.data()}, {{odo, 4.0 * Matrix6d::Identity()}}).front();
+  // The factor's error is in the later keyframe's frame; the block's tangent is world-frame
+  // translation and half-angle rotation, rotated by the later keyframe's attitude.
+  const Eigen::Matrix3d R = fromEgoPoseBlock(x1.data()).linear();
+  Matrix6d B = Matrix6d::Zero();
+  B.topLeftCorner<3, 3>() = R;
+  B.bottomRightCorner<3, 3>() = 0.5 * R;
+  const Matrix6d expected = 3.0 * B * C * B.transpose();
+  EXPECT_LT((four - P - expected).norm(), 1e-6 * expected.norm()) << (four - P) << "\n\n"
+                                                                  << expected;
 }
 
 TEST(EgoCovariance, NeesOfErrorsDrawnFromTheCovarianceAveragesSix) {

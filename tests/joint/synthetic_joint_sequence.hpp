@@ -91,12 +91,14 @@ inline std::vector<JointSequenceFrame> makeJointSequence(const JointScenario& s)
       o.keyframe_index = ++keyframe;
       o.T_prevkf_kf = keyframe == 0 ? Eigen::Isometry3d::Identity() : T_odom_kf.inverse() * T_odom;
       o.covariance_prevkf_kf = keyframe == 0 ? Matrix6d::Zero() : cov_kf;
+      o.calibrated_covariance_prevkf_kf = o.covariance_prevkf_kf;  // the model is the truth's
       T_odom_kf = T_odom;
       cov_kf.setZero();
     } else {
       o.keyframe_index = keyframe;
       o.T_kf_ego = T_odom_kf.inverse() * T_odom;
       o.covariance_kf_ego = cov_kf;
+      o.calibrated_covariance_kf_ego = cov_kf;
     }
     for (const ConstantVelocityObject& obj : s.objects) {
       const Box3 truth = obj.boxAt(t);

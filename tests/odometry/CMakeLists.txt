@@ -11,6 +11,7 @@ slammot_add_test(NAME test_odometry
     icp_test.cpp
     keyframe_test.cpp
     lidar_odometry_test.cpp
+    calibrated_covariance_test.cpp
   LIBS slammot slammot_odometry_testsupport)
 
 # Real KITTI scans and a longer synthetic drive (integration).

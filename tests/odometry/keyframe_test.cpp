@@ -23,7 +23,7 @@ TEST(KeyframeTracker, SelectsByDistanceAndChainsRelativePoses) {
   for (int i = 0; i < 20; ++i) {
     const Eigen::Isometry3d T = poseFromXyzRpy(0.3 * i, 0.01 * i * i, 0.0, 0.0, 0.0, 0.02 * i);
     OdometryResult r;
-    kf.addFrame(T, stepCov(), 0.1 * i, true, &r);
+    kf.addFrame(T, stepCov(), stepCov(), 0.1 * i, true, &r);
     if (i == 0) {
       EXPECT_TRUE(r.is_keyframe);
       EXPECT_EQ(r.keyframe_index, 0);
@@ -54,19 +54,19 @@ TEST(KeyframeTracker, SelectsByDistanceAndChainsRelativePoses) {
 TEST(KeyframeTracker, UnregisteredScansNeverBecomeKeyframesAndTimeTriggers) {
   KeyframeTracker kf({1.0, 0.2, 0.5});
   OdometryResult r;
-  kf.addFrame(Eigen::Isometry3d::Identity(), stepCov(), 0.0, false, &r);
+  kf.addFrame(Eigen::Isometry3d::Identity(), stepCov(), stepCov(), 0.0, false, &r);
   EXPECT_FALSE(r.is_keyframe);
   EXPECT_EQ(r.keyframe_index, -1);
-  kf.addFrame(Eigen::Isometry3d::Identity(), stepCov(), 0.1, true, &r);
+  kf.addFrame(Eigen::Isometry3d::Identity(), stepCov(), stepCov(), 0.1, true, &r);
   EXPECT_TRUE(r.is_keyframe);
   EXPECT_EQ(r.keyframe_index, 0);
-  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), 0.2, false, &r);
+  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), stepCov(), 0.2, false, &r);
   EXPECT_FALSE(r.is_keyframe);  // far, but not registered
-  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), 0.3, true, &r);
+  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), stepCov(), 0.3, true, &r);
   EXPECT_TRUE(r.is_keyframe);
-  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), 0.5, true, &r);
+  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), stepCov(), 0.5, true, &r);
   EXPECT_FALSE(r.is_keyframe);
-  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), 0.85, true, &r);
+  kf.addFrame(poseFromXyzRpy(5, 0, 0, 0, 0, 0), stepCov(), stepCov(), 0.85, true, &r);
   EXPECT_TRUE(r.is_keyframe);  // standing still: the time criterion
   EXPECT_EQ(r.keyframe_index, 2);
 }

@@ -142,6 +142,8 @@ const Table<OdometryConfig>& odometryFields() {
                           SLAMMOT_FIELD(S, covariance_floor_rotation_rad),
                           SLAMMOT_FIELD(S, prediction_sigma_translation_m),
                           SLAMMOT_FIELD(S, prediction_sigma_rotation_rad),
+                          SLAMMOT_FIELD(S, calibrated_covariance_scale),
+                          SLAMMOT_FIELD(S, calibrated_rotation_sigma_per_rad),
                           SLAMMOT_FIELD(S, build_output_map),
                           SLAMMOT_FIELD(S, output_map_voxel_m)};
   return t;

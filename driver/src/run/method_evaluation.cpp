@@ -106,15 +106,18 @@ TimingSummary meanTimings(const StreamRecord& stream, const MethodRecord& m) {
   return t;
 }
 
-/// Mean NEES of the method's ego pose at its due keyframes against the ground truth, both in the
-/// method's world (the ground truth brought there by the known-start alignment, as for the ATE).
+/// Mean NEES of the method's ego pose at its due keyframes (frame 0 excepted) against the ground
+/// truth, both in the method's world (the ground truth brought there by the known-start
+/// alignment, as for the ATE).
 void egoNeesScores(const RunRecord& run, const MethodRecord& m, MethodScores* s) {
   if (m.ego_covariances.empty()) return;
   const Eigen::Isometry3d T_method_gt = knownStartAlignment(run, m).inverse();
   double sum = 0.0;
   int n = 0;
   for (const auto& [i, P] : m.ego_covariances) {
-    if (i >= run.stream.gt.size() || i >= m.estimate.size()) continue;
+    // Frame 0 is where the known-start alignment puts the estimate on the ground truth: its error
+    // is zero by construction, not an estimate's, and would pull the mean towards 0.
+    if (i == 0 || i >= run.stream.gt.size() || i >= m.estimate.size()) continue;
     const double nees =
         egoNees(m.estimate[i].T_world_ego, T_method_gt * run.stream.gt[i].T_world_ego, P);
     if (!std::isfinite(nees)) continue;

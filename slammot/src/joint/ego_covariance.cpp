@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -39,6 +40,29 @@ std::vector<double*> activeBlocks(ceres::Problem& problem) {
   return active;
 }
 
+/// sum_b (J_b X)^T (S_b - I) (J_b X) over the noise's residual blocks (rows of J in `order`).
+Eigen::MatrixXd sandwichTerm(
+    const ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& order,
+    const std::vector<ResidualNoise>& noise,
+    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>& J,
+    const Eigen::MatrixXd& X) {
+  Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(X.cols(), X.cols());
+  if (noise.empty()) return extra;
+  std::unordered_map<ceres::ResidualBlockId, Eigen::Index> row;
+  Eigen::Index offset = 0;
+  for (ceres::ResidualBlockId r : order) {
+    row[r] = offset;
+    offset += problem.GetCostFunctionForResidualBlock(r)->num_residuals();
+  }
+  for (const ResidualNoise& n : noise) {
+    const auto it = row.find(n.residual);
+    if (it == row.end()) continue;
+    const Eigen::MatrixXd Y = J.middleRows(it->second, 6) * X;
+    extra += Y.transpose() * (n.S - Matrix6d::Identity()) * Y;
+  }
+  return extra;
+}
+
 }  // namespace
 
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block) {
@@ -46,7 +70,8 @@ std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double
 }
 
 std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem,
-                                                         const std::vector<const double*>& blocks) {
+                                                         const std::vector<const double*>& blocks,
+                                                         const std::vector<ResidualNoise>& noise) {
   std::vector<std::optional<Matrix6d>> out(blocks.size());
   // P = [(J^T J)^-1]_ego with J the tangent-space Jacobian at the solution. ceres::Covariance
   // computes the same but orders its columns by parameter-block address, which made the NEES
@@ -62,6 +87,7 @@ std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem
   }
   const int wanted =
       static_cast<int>(std::count_if(column.begin(), column.end(), [](int c) { return c >= 0; }));
+  problem.GetResidualBlocks(&options.residual_blocks);  // rows in this order (noise rows below)
   ceres::CRSMatrix crs;
   if (wanted == 0 || !problem.Evaluate(options, nullptr, nullptr, nullptr, &crs)) return out;
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> J(
@@ -77,9 +103,11 @@ std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem
   for (std::size_t k = 0; k < blocks.size(); ++k)
     if (column[k] >= 0) E.block<6, 6>(column[k], 6 * static_cast<Eigen::Index>(k)).setIdentity();
   const Eigen::MatrixXd X = ldlt.solve(E);
+  const Eigen::MatrixXd extra = sandwichTerm(problem, options.residual_blocks, noise, J, X);
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     if (column[k] < 0) continue;
-    const Matrix6d P = X.block<6, 6>(column[k], 6 * static_cast<Eigen::Index>(k));
+    const Eigen::Index c = 6 * static_cast<Eigen::Index>(k);
+    const Matrix6d P = X.block<6, 6>(column[k], c) + extra.block<6, 6>(c, c);
     if (P.allFinite()) out[k] = Matrix6d(0.5 * (P + P.transpose()));
   }
   return out;
@@ -113,7 +141,7 @@ bool covarianceDue(const JointConfig& config, int keyframe_serial) {
 }
 
 OdometryChainCovariance::OdometryChainCovariance(const JointConfig& config)
-    : config_(config), window_(chainConfig(config), 2) {}
+    : config_(config), window_(chainConfig(config), 2, /*calibrated_weights=*/true) {}
 
 std::optional<Matrix6d> OdometryChainCovariance::add(
     const OdometryResult& odometry, int frame_index,

@@ -13,8 +13,11 @@
 
 namespace slammot {
 
-EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframes)
-    : config_(config), max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})) {}
+EgoKeyframeWindow::EgoKeyframeWindow(const JointConfig& config, int min_keyframes,
+                                     bool calibrated_weights)
+    : config_(config),
+      max_keyframes_(std::max({config.window_keyframes, min_keyframes, 2})),
+      calibrated_weights_(calibrated_weights) {}
 
 Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig& c) {
   const double sigma[6] = {c.min_odometry_sigma_forward_m,  c.min_odometry_sigma_lateral_m,
@@ -28,6 +31,11 @@ Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig
 Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {
   return poseSqrtInformation(flooredOdometryCovariance(covariance, config_), 0.0, 0.0,
                              config_.fallback_odometry_sigma_translation_m,
+                             config_.fallback_odometry_sigma_rotation_rad);
+}
+
+Matrix6d EgoKeyframeWindow::calibratedSqrtInformation(const Matrix6d& covariance) const {
+  return poseSqrtInformation(covariance, 0.0, 0.0, config_.fallback_odometry_sigma_translation_m,
                              config_.fallback_odometry_sigma_rotation_rad);
 }
 
@@ -92,7 +100,10 @@ EgoAnchor EgoKeyframeWindow::addOdometry(const OdometryResult& odo, int frame_in
     kf.has_odometry = true;
     if (chained && isValidPose(odo.T_prevkf_kf)) {
       kf.T_prevkf_kf = odo.T_prevkf_kf;
-      kf.sqrt_information = sqrtInformation(odo.covariance_prevkf_kf);
+      kf.calibrated_covariance = odo.calibrated_covariance_prevkf_kf;
+      kf.sqrt_information = calibrated_weights_
+                                ? calibratedSqrtInformation(kf.calibrated_covariance)
+                                : sqrtInformation(odo.covariance_prevkf_kf);
     } else {  // chain broken: relative pose from the odometry's absolute poses, loosely weighted
       kf.T_prevkf_kf = prev.T_odom_kf.inverse() * odo.T_world_ego;
       kf.sqrt_information = fallbackSqrtInformation();
@@ -157,7 +168,8 @@ void EgoKeyframeWindow::setCovariance(const double* block, const Matrix6d& margi
   }
 }
 
-void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, bool held_copies) {
+void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, bool held_copies,
+                                     std::vector<ResidualNoise>* noise) {
   for (std::size_t i = 0; i < keyframes_.size(); ++i) {
     EgoKeyframe& kf = keyframes_[i];
     problem.AddParameterBlock(kf.pose.data(), kEgoPoseSize, makeEgoPoseManifold().release());
@@ -176,8 +188,13 @@ void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, boo
           nullptr, kf.pose.data());  // Eq. 13, e_p
     }
     if (kf.has_odometry && i > 0) {
-      problem.AddResidualBlock(OdometryFactor::Create(kf.T_prevkf_kf, kf.sqrt_information), nullptr,
-                               keyframes_[i - 1].pose.data(), kf.pose.data());  // Eq. 9
+      const ceres::ResidualBlockId id = problem.AddResidualBlock(
+          OdometryFactor::Create(kf.T_prevkf_kf, kf.sqrt_information), nullptr,
+          keyframes_[i - 1].pose.data(), kf.pose.data());  // Eq. 9
+      if (noise != nullptr && !calibrated_weights_ && kf.calibrated_covariance.allFinite()) {
+        const Matrix6d& L = kf.sqrt_information;
+        noise->push_back({id, L * kf.calibrated_covariance * L.transpose()});
+      }
     }
   }
   if (marginal_prior_) {

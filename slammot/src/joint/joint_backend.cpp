@@ -117,9 +117,11 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // The anchor's covariance is carried from keyframe to keyframe, so it is solved for on every
   // keyframe once any is reported (the next anchor's, and the newest's).
   const bool want_covariance = anchor.new_keyframe && config_.covariance_every_n_keyframes > 0;
+  std::vector<ResidualNoise> noise;  // the odometry factors' calibrated noise (sandwich)
   const AssociationRoundHooks hooks{
       [&](ceres::Problem& problem) {
-        ego_.addToProblem(problem, hold_ego, decouple);
+        noise.clear();
+        ego_.addToProblem(problem, hold_ego, decouple, &noise);
         // Eq. 10-12, after the ego blocks.
         objects_.addToProblem(problem, decouple ? &decoupling : nullptr);
         return true;
@@ -135,7 +137,7 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
         return RoundVerdict::kRedo;
       },
       [&](ceres::Problem& problem) {
-        if (want_covariance && !hold_ego) updateCovariances(problem, anchor, out);
+        if (want_covariance && !hold_ego) updateCovariances(problem, anchor, noise, out);
       }};
   const AssociationRoundsResult rounds =
       runAssociationRounds(objects_, config_.solver_max_iterations,
@@ -145,11 +147,12 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
 }
 
 void JointBackend::updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor,
+                                     const std::vector<ResidualNoise>& noise,
                                      JointStepResult& out) {
   const auto& kfs = ego_.keyframes();
   // The second oldest keyframe becomes the anchor when the window slides.
   const double* next_anchor = kfs.size() > 1 ? kfs[1].pose.data() : anchor.block;
-  const auto conditional = egoBlockCovariances(problem, {next_anchor, anchor.block});
+  const auto conditional = egoBlockCovariances(problem, {next_anchor, anchor.block}, noise);
   std::optional<Matrix6d> marginal[2];
   for (int k = 0; k < 2; ++k) {
     if (!conditional[k]) continue;

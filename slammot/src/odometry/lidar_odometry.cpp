@@ -118,6 +118,15 @@ Matrix6d LidarOdometry::stepCovariance(const Matrix6d& icp_covariance, bool regi
   return cov;
 }
 
+Matrix6d LidarOdometry::calibratedStepCovariance(const ScanStep& step) const {
+  if (!step.registered) return stepCovariance(step.icp_covariance, false);
+  Matrix6d cov = config_.calibrated_covariance_scale * step.icp_covariance;
+  const double angle = rotationAngle(T_world_prev_.inverse() * step.T_world_ego);
+  const double s = config_.calibrated_rotation_sigma_per_rad * (scans_ > 0 ? angle : 0.0);
+  cov.diagonal().tail<3>().array() += s * s;
+  return cov;
+}
+
 LidarOdometry::ScanStep LidarOdometry::predict(double stamp_s) const {
   // Constant-velocity prediction over the time since the last scan.
   ScanStep step;
@@ -230,8 +239,8 @@ void LidarOdometry::commit(const PointCloud& scan, double stamp_s, const ScanSte
                            OdometryResult* result) {
   const Eigen::Isometry3d& T = step.T_world_ego;
   const bool registered = step.registered;
-  keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered), stamp_s, registered,
-                      result);
+  keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered),
+                      calibratedStepCovariance(step), stamp_s, registered, result);
   if (step.update_map) insertIntoMaps(scan, T, result->is_keyframe);
   if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / step.dt_s;
   twist_measured_ =

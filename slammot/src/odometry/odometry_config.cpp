@@ -47,6 +47,11 @@ void validateOdometryConfig(const OdometryConfig& c) {
   require(c.covariance_floor_rotation_rad > 0.0, "covariance_floor_rotation_rad", "must be > 0");
   require(c.prediction_sigma_translation_m > 0.0, "prediction_sigma_translation_m", "must be > 0");
   require(c.prediction_sigma_rotation_rad > 0.0, "prediction_sigma_rotation_rad", "must be > 0");
+  require(c.calibrated_covariance_scale > 0.0 && std::isfinite(c.calibrated_covariance_scale),
+          "calibrated_covariance_scale", "must be finite and > 0");
+  require(c.calibrated_rotation_sigma_per_rad >= 0.0 &&
+              std::isfinite(c.calibrated_rotation_sigma_per_rad),
+          "calibrated_rotation_sigma_per_rad", "must be finite and >= 0");
   require(c.output_map_voxel_m > 0.0, "output_map_voxel_m", "must be > 0");
   require(c.motion_prior_weight >= 0.0 && std::isfinite(c.motion_prior_weight),
           "motion_prior_weight", "must be >= 0");

@@ -8,7 +8,10 @@
 // 95 % band (Wilson-Hilferty approximation: 2.5 % low at N = 1, < 0.1 % off from N = 100).
 //
 // OdometryChainCovariance gives the same covariance for odometry alone (`separate`): the gauge
-// prior and the odometry factors of a two-keyframe window that marginalises what leaves it.
+// prior and the odometry factors of a two-keyframe window that marginalises what leaves it,
+// weighted by the odometry's calibrated covariance (OdometryConfig::calibrated_*). The joint
+// graph weights its odometry by floors instead (its tuning); its covariance is the sandwich
+// under the calibrated model (egoBlockCovariances with noise), so both report the same model.
 
 #include <optional>
 #include <utility>
@@ -27,8 +30,14 @@ namespace slammot {
 /// the block is constant or the problem is rank deficient there.
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block);
 /// The same for several blocks from one factorisation (one entry per block, in order).
-std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem,
-                                                         const std::vector<const double*>& blocks);
+/// With `noise`, the sandwich covariance of the estimator whose weights are the problem's while
+/// the listed residual blocks' whitened residuals have covariance S (the others I):
+///   P = H^-1 J^T S J H^-1 = H^-1 + sum_b (J_b H^-1)^T (S_b - I) (J_b H^-1),  H = J^T J,
+/// restricted to the blocks' rows and columns. Used when the solve weights the odometry by floors
+/// (the joint graph's tuning) while the odometry's error follows its calibrated model.
+std::vector<std::optional<Matrix6d>> egoBlockCovariances(
+    ceres::Problem& problem, const std::vector<const double*>& blocks,
+    const std::vector<ResidualNoise>& noise = {});
 
 /// e^T P^-1 e of the header; NaN when P is not positive definite.
 double egoNees(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_true,

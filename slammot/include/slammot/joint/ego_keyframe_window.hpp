@@ -12,6 +12,7 @@
 // detections become virtual measurements in that keyframe.
 
 #include <deque>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,12 @@ namespace slammot {
 /// (the factor's error is in the later keyframe's frame: x forward, z up).
 Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig& config);
 
+/// A residual block whose whitened residual has covariance S instead of I.
+struct ResidualNoise {
+  ceres::ResidualBlockId residual = nullptr;
+  Matrix6d S = Matrix6d::Identity();
+};
+
 struct EgoKeyframe {
   EgoPoseBlock pose{};  ///< Estimated T_world_kf (the joint graph's world).
   Eigen::Isometry3d T_odom_kf = Eigen::Isometry3d::Identity();  ///< The odometry's own pose of it.
@@ -43,6 +50,8 @@ struct EgoKeyframe {
   bool has_odometry = false;
   Eigen::Isometry3d T_prevkf_kf = Eigen::Isometry3d::Identity();
   Matrix6d sqrt_information = Matrix6d::Identity();
+  /// The step's covariance under the odometry's calibrated model (NaN: none, the weight is true).
+  Matrix6d calibrated_covariance = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
   /// Constant copy of `pose` for factors that must not move the ego (EgoDecoupling).
   EgoPoseBlock held_copy{};
   /// Marginal covariance of `pose` (block tangent) from its latest covariance solve, if any.
@@ -60,7 +69,9 @@ struct EgoAnchor {
 
 class EgoKeyframeWindow {
  public:
-  explicit EgoKeyframeWindow(const JointConfig& config, int min_keyframes);
+  /// `calibrated_weights`: the odometry factors are weighted by the odometry's calibrated
+  /// covariance alone (no floors): the odometry-only chain of the reported covariance.
+  EgoKeyframeWindow(const JointConfig& config, int min_keyframes, bool calibrated_weights = false);
 
   /// Adds the frame of an odometry result. `T_world_ego_predicted` (this graph's world) is used
   /// when the result is unusable (non-finite pose) or comes before the odometry's first keyframe.
@@ -73,7 +84,11 @@ class EgoKeyframeWindow {
   /// keyframe is constant unless it carries the prior; given poses are always constant.
   /// `hold_all`: every keyframe constant (objects-only fallback solve).
   /// `held_copies`: also adds each keyframe's held_copy, set to its pose, as a constant block.
-  void addToProblem(ceres::Problem& problem, bool hold_all = false, bool held_copies = false);
+  /// `noise`: when given, receives each odometry factor with S = L C L^T, the covariance of its
+  /// whitened residual under the calibrated model (L its sqrt information, C the calibrated
+  /// covariance), for the sandwich covariance (ego_covariance.hpp).
+  void addToProblem(ceres::Problem& problem, bool hold_all = false, bool held_copies = false,
+                    std::vector<ResidualNoise>* noise = nullptr);
   /// The held copy of a keyframe's pose block (nullptr when `block` is no keyframe of the window).
   double* heldCopy(const double* block);
   /// Drops the oldest keyframes beyond the window that no frame of `frames` refers to; appends
@@ -104,6 +119,7 @@ class EgoKeyframeWindow {
   EgoAnchor addPredicted(EgoKeyframe kf, const Eigen::Isometry3d& T_world_ego_predicted);
   Matrix6d sqrtInformation(const Matrix6d& covariance) const;
   Matrix6d fallbackSqrtInformation() const;
+  Matrix6d calibratedSqrtInformation(const Matrix6d& covariance) const;
   /// Folds the oldest keyframe's prior and its odometry factor into marginal_prior_ on the next.
   void marginalizeFront();
   /// The oldest keyframe carries no prior and is held constant (the fixed-lag anchor).
@@ -111,6 +127,7 @@ class EgoKeyframeWindow {
 
   JointConfig config_;
   int max_keyframes_;
+  bool calibrated_weights_ = false;
   std::deque<EgoKeyframe> keyframes_;  ///< Oldest first; references stay valid across push/pop.
   std::optional<MarginalPrior> marginal_prior_;  ///< On keyframes_.front() only.
   bool prior_used_ = false;

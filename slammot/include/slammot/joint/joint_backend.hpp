@@ -80,7 +80,9 @@ class JointBackend {
   void checkStamp(double stamp_s) const;
   /// On a keyframe: the solved covariances of the newest and the next anchor keyframe, made
   /// marginal (EgoKeyframeWindow::marginalCovariance) and kept; the newest's is reported when due.
-  void updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor, JointStepResult& out);
+  /// `noise`: the odometry factors' calibrated noise (the sandwich of egoBlockCovariances).
+  void updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor,
+                         const std::vector<ResidualNoise>& noise, JointStepResult& out);
 
   TrackerConfig tracker_config_;
   JointConfig config_;

@@ -74,6 +74,8 @@ class LidarOdometry {
   void restartMapFromFirstScan(const Vector6d& twist_per_s);
   void insertIntoMaps(const PointCloud& scan, const Eigen::Isometry3d& T_world_ego, bool keyframe);
   Matrix6d stepCovariance(const Matrix6d& icp_covariance, bool registered) const;
+  /// The step's covariance under OdometryConfig::calibrated_* (the prediction's when unregistered).
+  Matrix6d calibratedStepCovariance(const ScanStep& step) const;
 
   OdometryConfig config_;
   VoxelHashMap local_map_;

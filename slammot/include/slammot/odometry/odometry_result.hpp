@@ -43,6 +43,9 @@ struct OdometryResult {
   /// Always: this scan relative to the latest keyframe (for the asynchronous perception factors).
   Eigen::Isometry3d T_kf_ego = Eigen::Isometry3d::Identity();
   Matrix6d covariance_kf_ego = Matrix6d::Zero();
+  /// The same two covariances under the calibrated noise model (OdometryConfig::calibrated_*).
+  Matrix6d calibrated_covariance_prevkf_kf = Matrix6d::Zero();
+  Matrix6d calibrated_covariance_kf_ego = Matrix6d::Zero();
 };
 
 }  // namespace slammot
