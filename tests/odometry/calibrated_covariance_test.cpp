@@ -84,8 +84,8 @@ TEST(CalibratedCovariance, ScaleAndRotationTermLeaveTheWeightsAlone) {
   const OdometryResult r2 = secondScan(s, c);
   ASSERT_TRUE(r1.is_keyframe && r2.is_keyframe);
   EXPECT_GT(r1.calibrated_covariance_prevkf_kf.trace(), 0.0);
-  EXPECT_TRUE(r2.calibrated_covariance_prevkf_kf.isApprox(2.0 * r1.calibrated_covariance_prevkf_kf,
-                                                          1e-9));
+  EXPECT_TRUE(
+      r2.calibrated_covariance_prevkf_kf.isApprox(2.0 * r1.calibrated_covariance_prevkf_kf, 1e-9));
   EXPECT_TRUE(r2.covariance_prevkf_kf == r1.covariance_prevkf_kf);  // the joint graph's weights
   c.calibrated_rotation_sigma_per_rad = 0.01;
   const OdometryResult r3 = secondScan(s, c);
@@ -104,7 +104,7 @@ TEST(CalibratedCovariance, APredictedScanDoesNotStayInTheCalibratedChain) {
   kf.addFrame(poseFromXyzRpy(0.6, 0, 0, 0, 0, 0), loose, loose, 0.1, false, &r);  // predicted
   kf.addFrame(poseFromXyzRpy(1.2, 0, 0, 0, 0, 0), small, small, 0.2, true, &r);
   ASSERT_TRUE(r.is_keyframe);
-  EXPECT_GT(r.covariance_prevkf_kf(0, 0), 0.25);                  // the weights keep it
+  EXPECT_GT(r.covariance_prevkf_kf(0, 0), 0.25);                      // the weights keep it
   EXPECT_NEAR(r.calibrated_covariance_prevkf_kf(0, 0), 1e-6, 1e-12);  // the model does not
 }
 
