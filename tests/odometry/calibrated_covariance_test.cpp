@@ -19,13 +19,6 @@
 namespace slammot {
 namespace {
 
-test::ScanPattern smallPattern() {
-  test::ScanPattern p;
-  p.rings = 32;
-  p.azimuth_steps = 720;
-  return p;
-}
-
 struct TwoScans {
   test::SyntheticScene scene = test::makeStreetScene(3, 60.0);
   Eigen::Isometry3d T_a = poseFromXyzRpy(10.0, 0.3, 1.73, 0.0, 0.0, 0.02);
@@ -34,9 +27,9 @@ struct TwoScans {
   TwoScans() {
     std::mt19937 rng(1);
     a = test::castSweep(
-        scene, [&](double) { return T_a; }, 0.0, smallPattern(), rng);
+        scene, [&](double) { return T_a; }, 0.0, test::smallPattern(), rng);
     b = test::castSweep(
-        scene, [&](double) { return T_b; }, 0.1, smallPattern(), rng);
+        scene, [&](double) { return T_b; }, 0.1, test::smallPattern(), rng);
   }
 };
 

@@ -14,13 +14,7 @@ namespace slammot {
 namespace {
 
 using test::ScanPattern;
-
-ScanPattern smallPattern() {
-  ScanPattern p;
-  p.rings = 32;
-  p.azimuth_steps = 720;
-  return p;
-}
+using test::smallPattern;
 
 PointCloud staticScan(const test::SyntheticScene& scene, const Eigen::Isometry3d& T_world_sensor,
                       unsigned seed) {

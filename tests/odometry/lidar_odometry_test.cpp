@@ -14,13 +14,6 @@
 namespace slammot {
 namespace {
 
-test::ScanPattern smallPattern() {
-  test::ScanPattern p;
-  p.rings = 32;
-  p.azimuth_steps = 720;
-  return p;
-}
-
 /// Sensor on an arc: speed v_mps, yaw rate w_radps, from (x0, 0, 1.73) heading +x.
 Eigen::Isometry3d arcPose(double t, double v_mps, double w_radps, double x0 = 0.0) {
   const double yaw = w_radps * t;
@@ -39,9 +32,9 @@ TEST(LidarOdometry, RecoversKnownMotionBetweenTwoScans) {
   const Eigen::Isometry3d T_b = poseFromXyzRpy(11.2, 0.1, 1.75, 0.005, -0.005, 0.08);
   std::mt19937 rng(1);
   const PointCloud scan_a = test::castSweep(
-      scene, [&](double) { return T_a; }, 0.0, smallPattern(), rng);
+      scene, [&](double) { return T_a; }, 0.0, test::smallPattern(), rng);
   const PointCloud scan_b = test::castSweep(
-      scene, [&](double) { return T_b; }, 0.1, smallPattern(), rng);
+      scene, [&](double) { return T_b; }, 0.1, test::smallPattern(), rng);
   LidarOdometry odom(OdometryConfig{}, T_a);
   const OdometryResult r0 = odom.registerScan(scan_a, 0.0);
   EXPECT_EQ(r0.status, OdometryStatus::kFirstScan);
@@ -68,7 +61,7 @@ TEST(LidarOdometry, DegenerateScansGivePredictionNeverNaN) {
   std::mt19937 rng(2);
   auto scanAt = [&](double t) {
     return test::castSweep(
-        scene, [&](double) { return arcPose(t, 10.0, 0.0); }, t, smallPattern(), rng);
+        scene, [&](double) { return arcPose(t, 10.0, 0.0); }, t, test::smallPattern(), rng);
   };
   OdometryConfig config;
   config.deskew = false;
@@ -122,8 +115,8 @@ TEST(LidarOdometry, DynamicBoxesKeepTheirPointsOutOfTheMaps) {
   car_world.yaw_rad = 0.2;
   const Box3 car_sensor = transformBox(T.inverse(), car_world);
   std::mt19937 rng(3);
-  const PointCloud scan =
-      test::castSweep(scene, [&](double) { return T; }, 0.0, smallPattern(), rng, {car_world});
+  const PointCloud scan = test::castSweep(scene, [&](double) { return T; }, 0.0,
+                                          test::smallPattern(), rng, {car_world});
   for (const bool remove : {true, false}) {
     OdometryConfig config;
     config.remove_dynamic = remove;
@@ -165,7 +158,7 @@ TEST(LidarOdometry, BoxesCoveringMostOfTheScanAreNotBelieved) {
     std::mt19937 rng(5);
     int registered = 0;
     for (int k = 0; k < 5; ++k) {
-      const PointCloud scan = test::castSweep(scene, pose, 0.1 * k, smallPattern(), rng);
+      const PointCloud scan = test::castSweep(scene, pose, 0.1 * k, test::smallPattern(), rng);
       const OdometryResult r = odom.registerScan(scan, 0.1 * k, {around_sensor});
       EXPECT_EQ(r.dynamic_removal_skipped, max_fraction < 1.0) << "frame " << k;
       registered += r.status == OdometryStatus::kOk ? 1 : 0;
@@ -189,7 +182,7 @@ double driftWhileMoving(bool deskew, int frames) {
   double worst = 0.0;
   for (int k = 0; k < frames; ++k) {
     const double stamp = 0.1 * k;
-    const PointCloud scan = test::castSweep(scene, pose, stamp, smallPattern(), rng);
+    const PointCloud scan = test::castSweep(scene, pose, stamp, test::smallPattern(), rng);
     const OdometryResult r = odom.registerScan(scan, stamp);
     EXPECT_TRUE(r.converged) << "frame " << k;
     worst = std::max(worst, translationError(r.T_world_ego, pose(stamp)));

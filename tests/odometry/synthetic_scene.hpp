@@ -30,6 +30,14 @@ struct ScanPattern {
   double range_noise_sigma_m = 0.02;
 };
 
+/// A 32-ring, 720-column pattern: fast enough for unit tests, dense enough for the ICP.
+inline ScanPattern smallPattern() {
+  ScanPattern p;
+  p.rings = 32;
+  p.azimuth_steps = 720;
+  return p;
+}
+
 /// One sweep starting at stamp_s. Column a fires at time offset a / azimuth_steps * period from
 /// the pose T_world_sensor(stamp_s + offset); points are in the sensor frame at their firing time.
 PointCloud castSweep(const SyntheticScene& scene,
