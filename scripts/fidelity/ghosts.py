@@ -48,9 +48,16 @@ def gaps(ghost):
     return [b[0] - a[0] - 1 for a, b in zip(ghost, ghost[1:])]
 
 
-def interior_hit_rate(ghosts):
-    """Share of the frames strictly inside a ghost's span (first and last excluded) with a box: the
-    emulator's per-frame detection probability of a phantom between its first and last report."""
-    inner = [(len(g) - 2, span(g) - 2) for g in ghosts if span(g) >= 3]
+def hit_rate(spans, hits):
+    """Share of the frames strictly inside the spans (first and last excluded) with a box, over the
+    ghosts of span >= 3 (spans, hits: per ghost): the emulator's per-frame detection probability
+    of a phantom between its first and last report. None without such a ghost."""
+    inner = [(h - 2, s - 2) for s, h in zip(spans, hits) if s >= 3]
     frames = sum(s for _, s in inner)
-    return float(sum(h for h, _ in inner) / frames) if frames else 1.0
+    return float(sum(h for h, _ in inner) / frames) if frames else None
+
+
+def interior_hit_rate(ghosts):
+    """hit_rate of a list of ghosts (1.0 without one of span >= 3)."""
+    rate = hit_rate([span(g) for g in ghosts], [len(g) for g in ghosts])
+    return 1.0 if rate is None else rate

@@ -3,6 +3,8 @@ both sides). A row reads one table; its value is NaN when the table has too few 
 
 import numpy as np
 
+from fidelity import ghosts as gh
+
 RANGE_BINS = ((0, 15), (15, 30), (30, 45), (45, 90))
 POINT_BINS = ((1, 9), (10, 49), (50, 199), (200, None))
 MIN_RECORDS = 5  # fewer records in a row's selection: no value (NaN), "no data"
@@ -53,10 +55,9 @@ def pearson(a, b):
 
 
 def _interior_hit_rate(span, hits):
-    inner = span >= 3
-    if inner.sum() < MIN_RECORDS:
+    if (span >= 3).sum() < MIN_RECORDS:
         return float("nan")
-    return float((hits[inner] - 2).sum() / (span[inner] - 2).sum())
+    return gh.hit_rate(span, hits)
 
 
 def _all(t, table):

@@ -41,20 +41,23 @@ def sim_value(method, cls, metric):
     return v if _finite(v) else None
 
 
-def sim_counts(method, cls):
+def sim_counts(method, cls, path):
     """(num_gt, fp, fn, idsw) of the class (the all-class entry for a run without classes)."""
     entry = method.get("classes", {}).get(cls) if "classes" in method else (method if cls == "car" else None)
     c = (entry or {}).get("clear_counts")
-    if not c or not c.get("num_gt"):
+    if not c:
         return None
-    return c["num_gt"], c["fp"], c["fn"], entry.get("idsw", 0)
+    bad = [k for k in ("num_gt", "fp", "fn") if not isinstance(c.get(k), int) or c[k] < 0]
+    if bad:
+        raise InputError(f"{path}: {method.get('method')} {cls} clear_counts: '{bad[0]}' is not a count")
+    return (c["num_gt"], c["fp"], c["fn"], entry.get("idsw", 0)) if c["num_gt"] else None
 
 
 def _suite_values(sims, cls, metric):
     """Per tracker, the suite's mean over the runs with the class, and the pooled figure when
     every such run has its counts (else None); and how many runs were used."""
     per_run = [[sim_value(ms[t], cls, metric) for t in TRACKERS] for _, ms in sims]
-    counts = [[sim_counts(ms[t], cls) for t in TRACKERS] for _, ms in sims]
+    counts = [[sim_counts(ms[t], cls, p) for t in TRACKERS] for p, ms in sims]
     used = [(v, c) for v, c in zip(per_run, counts) if all(x is not None for x in v)]
     if not used:
         return [], None, 0
