@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.21, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1593 / 0.4659 / 3 / 0.025
-  conf-pred: {mota_min: -1.49, hota_min: 0.31, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.4381 / 0.3644 / 3 / 0.025
-  fg3dmot:   {mota_min: -0.79, hota_min: 0.35, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.7390 / 0.4028 / 4 / 0.023
-  ab3dmot:   {mota_min: -1.18, hota_min: 0.25, idsw_max: 29, ate_rmse_max_m: 0.24}  # measured -1.1263 / 0.3018 / 20 / 0.028
-  separate:  {mota_min: -0.21, hota_min: 0.41, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.1593 / 0.4658 / 3 / 0.027
+  conf:      {mota_min: -0.53, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.4703 / 0.4324 / 3 / 0.025
+  conf-pred: {mota_min: -2.02, hota_min: 0.28, idsw_max: 7, ate_rmse_max_m: 0.35}  # measured -1.9610 / 0.3370 / 3 / 0.108
+  fg3dmot:   {mota_min: -1.11, hota_min: 0.33, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -1.0508 / 0.3813 / 4 / 0.023
+  ab3dmot:   {mota_min: -1.74, hota_min: 0.22, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -1.6814 / 0.2786 / 19 / 0.027
+  separate:  {mota_min: -0.53, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.4703 / 0.4318 / 3 / 0.028
   classes:
     car:
-      conf:      {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4330 / 0.5186 / 1
-      conf-pred: {mota_min: -1.51, hota_min: 0.37, idsw_max: 5}  # measured -1.4577 / 0.4298 / 1
-      fg3dmot:   {mota_min: -0.53, hota_min: 0.46, idsw_max: 3}  # measured -0.4742 / 0.5134 / 0
-      ab3dmot:   {mota_min: -0.91, hota_min: 0.33, idsw_max: 7}  # measured -0.8598 / 0.3853 / 3
-      separate:  {mota_min: -0.49, hota_min: 0.46, idsw_max: 5}  # measured -0.4330 / 0.5185 / 1
+      conf:      {mota_min: -0.80, hota_min: 0.43, idsw_max: 5}  # measured -0.7402 / 0.4841 / 1
+      conf-pred: {mota_min: -2.14, hota_min: 0.34, idsw_max: 5}  # measured -2.0887 / 0.3916 / 1
+      fg3dmot:   {mota_min: -1.09, hota_min: 0.41, idsw_max: 3}  # measured -1.0351 / 0.4631 / 0
+      ab3dmot:   {mota_min: -1.80, hota_min: 0.28, idsw_max: 6}  # measured -1.7485 / 0.3385 / 2
+      separate:  {mota_min: -0.80, hota_min: 0.43, idsw_max: 5}  # measured -0.7402 / 0.4832 / 1
     pedestrian:
-      conf:      {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3095 / 0
-      conf-pred: {mota_min: -4.80, hota_min: 0.14, idsw_max: 3}  # measured -4.7478 / 0.1994 / 0
-      fg3dmot:   {mota_min: -3.63, hota_min: 0.13, idsw_max: 5}  # measured -3.5796 / 0.1898 / 1
-      ab3dmot:   {mota_min: -4.33, hota_min: 0.05, idsw_max: 13}  # measured -4.2743 / 0.1045 / 7
-      separate:  {mota_min: -1.00, hota_min: 0.25, idsw_max: 3}  # measured -0.9469 / 0.3097 / 0
+      conf:      {mota_min: -1.68, hota_min: 0.22, idsw_max: 3}  # measured -1.6283 / 0.2769 / 0
+      conf-pred: {mota_min: -5.35, hota_min: 0.14, idsw_max: 3}  # measured -5.2920 / 0.1915 / 0
+      fg3dmot:   {mota_min: -3.53, hota_min: 0.14, idsw_max: 5}  # measured -3.4735 / 0.1916 / 1
+      ab3dmot:   {mota_min: -4.71, hota_min: 0.05, idsw_max: 13}  # measured -4.6549 / 0.1013 / 7
+      separate:  {mota_min: -1.68, hota_min: 0.22, idsw_max: 3}  # measured -1.6283 / 0.2769 / 0
     cyclist:
-      conf:      {mota_min: 0.45, hota_min: 0.42, idsw_max: 6}  # measured 0.5032 / 0.4768 / 2
-      conf-pred: {mota_min: 0.12, hota_min: 0.37, idsw_max: 6}  # measured 0.1770 / 0.4281 / 2
-      fg3dmot:   {mota_min: 0.30, hota_min: 0.39, idsw_max: 7}  # measured 0.3561 / 0.4451 / 3
-      ab3dmot:   {mota_min: 0.06, hota_min: 0.30, idsw_max: 16}  # measured 0.1151 / 0.3510 / 10
-      separate:  {mota_min: 0.45, hota_min: 0.42, idsw_max: 6}  # measured 0.5032 / 0.4763 / 2
+      conf:      {mota_min: 0.31, hota_min: 0.40, idsw_max: 6}  # measured 0.3667 / 0.4550 / 2
+      conf-pred: {mota_min: -0.28, hota_min: 0.33, idsw_max: 6}  # measured -0.2239 / 0.3847 / 2
+      fg3dmot:   {mota_min: 0.05, hota_min: 0.36, idsw_max: 7}  # measured 0.1002 / 0.4122 / 3
+      ab3dmot:   {mota_min: -0.23, hota_min: 0.27, idsw_max: 16}  # measured -0.1791 / 0.3245 / 10
+      separate:  {mota_min: 0.31, hota_min: 0.40, idsw_max: 6}  # measured 0.3667 / 0.4548 / 2
 # END expected

@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.46, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.5192 / 0.5127 / 15 / 0.017
-  conf-pred: {mota_min: -0.05, hota_min: 0.38, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.0044 / 0.4379 / 15 / 0.018
-  fg3dmot:   {mota_min: 0.23, hota_min: 0.39, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.2848 / 0.4410 / 35 / 0.017
-  ab3dmot:   {mota_min: 0.06, hota_min: 0.24, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured 0.1141 / 0.2974 / 108 / 0.017
-  separate:  {mota_min: 0.46, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.5198 / 0.5128 / 15 / 0.017
+  conf:      {mota_min: 0.43, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4862 / 0.5055 / 15 / 0.018
+  conf-pred: {mota_min: -0.18, hota_min: 0.37, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured -0.1233 / 0.4241 / 15 / 0.018
+  fg3dmot:   {mota_min: 0.12, hota_min: 0.37, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.1765 / 0.4270 / 35 / 0.018
+  ab3dmot:   {mota_min: -0.08, hota_min: 0.23, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured -0.0285 / 0.2858 / 108 / 0.017
+  separate:  {mota_min: 0.43, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4866 / 0.5055 / 15 / 0.018
   classes:
     car:
-      conf:      {mota_min: -0.01, hota_min: 0.44, idsw_max: 3}  # measured 0.0446 / 0.4965 / 0
-      conf-pred: {mota_min: -0.70, hota_min: 0.36, idsw_max: 3}  # measured -0.6441 / 0.4179 / 0
-      fg3dmot:   {mota_min: -0.08, hota_min: 0.43, idsw_max: 3}  # measured -0.0267 / 0.4857 / 0
-      ab3dmot:   {mota_min: -0.31, hota_min: 0.26, idsw_max: 18}  # measured -0.2541 / 0.3189 / 11
-      separate:  {mota_min: -0.01, hota_min: 0.44, idsw_max: 3}  # measured 0.0468 / 0.4968 / 0
+      conf:      {mota_min: -0.13, hota_min: 0.42, idsw_max: 3}  # measured -0.0773 / 0.4795 / 0
+      conf-pred: {mota_min: -1.09, hota_min: 0.33, idsw_max: 3}  # measured -1.0342 / 0.3873 / 0
+      fg3dmot:   {mota_min: -0.53, hota_min: 0.38, idsw_max: 3}  # measured -0.4777 / 0.4333 / 0
+      ab3dmot:   {mota_min: -0.80, hota_min: 0.23, idsw_max: 18}  # measured -0.7444 / 0.2851 / 11
+      separate:  {mota_min: -0.13, hota_min: 0.42, idsw_max: 3}  # measured -0.0773 / 0.4795 / 0
     pedestrian:
-      conf:      {mota_min: 0.61, hota_min: 0.40, idsw_max: 20}  # measured 0.6627 / 0.4593 / 13
-      conf-pred: {mota_min: 0.10, hota_min: 0.33, idsw_max: 20}  # measured 0.1539 / 0.3871 / 13
-      fg3dmot:   {mota_min: 0.26, hota_min: 0.29, idsw_max: 45}  # measured 0.3189 / 0.3417 / 32
-      ab3dmot:   {mota_min: 0.11, hota_min: 0.16, idsw_max: 118}  # measured 0.1629 / 0.2144 / 88
-      separate:  {mota_min: 0.61, hota_min: 0.40, idsw_max: 20}  # measured 0.6627 / 0.4593 / 13
+      conf:      {mota_min: 0.63, hota_min: 0.41, idsw_max: 20}  # measured 0.6832 / 0.4608 / 13
+      conf-pred: {mota_min: 0.13, hota_min: 0.34, idsw_max: 20}  # measured 0.1841 / 0.3907 / 13
+      fg3dmot:   {mota_min: 0.32, hota_min: 0.29, idsw_max: 45}  # measured 0.3779 / 0.3483 / 32
+      ab3dmot:   {mota_min: 0.13, hota_min: 0.16, idsw_max: 118}  # measured 0.1869 / 0.2160 / 88
+      separate:  {mota_min: 0.63, hota_min: 0.41, idsw_max: 20}  # measured 0.6839 / 0.4608 / 13
     cyclist:
-      conf:      {mota_min: 0.70, hota_min: 0.58, idsw_max: 6}  # measured 0.7531 / 0.6387 / 2
-      conf-pred: {mota_min: 0.41, hota_min: 0.52, idsw_max: 6}  # measured 0.4637 / 0.5747 / 2
-      fg3dmot:   {mota_min: 0.56, hota_min: 0.55, idsw_max: 7}  # measured 0.6183 / 0.6027 / 3
-      ab3dmot:   {mota_min: 0.43, hota_min: 0.39, idsw_max: 15}  # measured 0.4824 / 0.4433 / 9
-      separate:  {mota_min: 0.70, hota_min: 0.58, idsw_max: 6}  # measured 0.7531 / 0.6385 / 2
+      conf:      {mota_min: 0.63, hota_min: 0.57, idsw_max: 6}  # measured 0.6846 / 0.6216 / 2
+      conf-pred: {mota_min: 0.18, hota_min: 0.48, idsw_max: 6}  # measured 0.2303 / 0.5351 / 2
+      fg3dmot:   {mota_min: 0.43, hota_min: 0.52, idsw_max: 7}  # measured 0.4886 / 0.5756 / 3
+      ab3dmot:   {mota_min: 0.27, hota_min: 0.37, idsw_max: 15}  # measured 0.3278 / 0.4219 / 9
+      separate:  {mota_min: 0.63, hota_min: 0.57, idsw_max: 6}  # measured 0.6846 / 0.6214 / 2
 # END expected

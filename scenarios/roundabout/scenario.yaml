@@ -25,9 +25,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.07, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured 0.1229 / 0.4913 / 1 / 0.049
-  conf-pred: {mota_min: -0.40, hota_min: 0.38, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured -0.3414 / 0.4330 / 1 / 0.045
-  fg3dmot:   {mota_min: 0.11, hota_min: 0.44, idsw_max: 6, ate_rmse_max_m: 0.27}  # measured 0.1624 / 0.4937 / 2 / 0.047
-  ab3dmot:   {mota_min: -0.21, hota_min: 0.34, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.1563 / 0.3977 / 5 / 0.049
-  separate:  {mota_min: 0.07, hota_min: 0.44, idsw_max: 5, ate_rmse_max_m: 0.26}  # measured 0.1229 / 0.4914 / 1 / 0.046
+  conf:      {mota_min: -0.10, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.0440 / 0.4678 / 1 / 0.051
+  conf-pred: {mota_min: -0.58, hota_min: 0.36, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.5281 / 0.4148 / 1 / 0.050
+  fg3dmot:   {mota_min: -0.19, hota_min: 0.40, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1305 / 0.4577 / 1 / 0.049
+  ab3dmot:   {mota_min: -0.51, hota_min: 0.32, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.4568 / 0.3701 / 5 / 0.048
+  separate:  {mota_min: -0.10, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.28}  # measured -0.0440 / 0.4675 / 1 / 0.058
 # END expected

@@ -36,28 +36,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.55, hota_min: 0.36, idsw_max: 221, ate_rmse_max_m: 0.22}  # measured 0.6030 / 0.4157 / 167 / 0.010
-  conf-pred: {mota_min: 0.28, hota_min: 0.33, idsw_max: 197, ate_rmse_max_m: 0.22}  # measured 0.3340 / 0.3868 / 149 / 0.011
-  fg3dmot:   {mota_min: 0.48, hota_min: 0.37, idsw_max: 150, ate_rmse_max_m: 0.22}  # measured 0.5333 / 0.4237 / 113 / 0.011
-  ab3dmot:   {mota_min: 0.34, hota_min: 0.25, idsw_max: 378, ate_rmse_max_m: 0.22}  # measured 0.3923 / 0.3038 / 288 / 0.011
-  separate:  {mota_min: 0.54, hota_min: 0.36, idsw_max: 222, ate_rmse_max_m: 0.22}  # measured 0.5973 / 0.4130 / 168 / 0.011
+  conf:      {mota_min: 0.55, hota_min: 0.37, idsw_max: 208, ate_rmse_max_m: 0.22}  # measured 0.6059 / 0.4263 / 157 / 0.011
+  conf-pred: {mota_min: 0.18, hota_min: 0.32, idsw_max: 221, ate_rmse_max_m: 0.22}  # measured 0.2376 / 0.3768 / 167 / 0.010
+  fg3dmot:   {mota_min: 0.41, hota_min: 0.36, idsw_max: 149, ate_rmse_max_m: 0.22}  # measured 0.4645 / 0.4136 / 112 / 0.010
+  ab3dmot:   {mota_min: 0.26, hota_min: 0.24, idsw_max: 378, ate_rmse_max_m: 0.22}  # measured 0.3110 / 0.2956 / 288 / 0.012
+  separate:  {mota_min: 0.55, hota_min: 0.36, idsw_max: 218, ate_rmse_max_m: 0.22}  # measured 0.6043 / 0.4163 / 165 / 0.011
   classes:
     car:
-      conf:      {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5135 / 0
-      conf-pred: {mota_min: -0.89, hota_min: 0.38, idsw_max: 3}  # measured -0.8398 / 0.4368 / 0
-      fg3dmot:   {mota_min: -0.09, hota_min: 0.47, idsw_max: 3}  # measured -0.0364 / 0.5240 / 0
-      ab3dmot:   {mota_min: -0.36, hota_min: 0.35, idsw_max: 18}  # measured -0.3066 / 0.4022 / 11
-      separate:  {mota_min: -0.17, hota_min: 0.46, idsw_max: 3}  # measured -0.1107 / 0.5134 / 0
+      conf:      {mota_min: -0.20, hota_min: 0.45, idsw_max: 3}  # measured -0.1449 / 0.5090 / 0
+      conf-pred: {mota_min: -1.38, hota_min: 0.35, idsw_max: 5}  # measured -1.3227 / 0.4015 / 1
+      fg3dmot:   {mota_min: -0.52, hota_min: 0.42, idsw_max: 3}  # measured -0.4676 / 0.4715 / 0
+      ab3dmot:   {mota_min: -0.83, hota_min: 0.31, idsw_max: 18}  # measured -0.7749 / 0.3633 / 11
+      separate:  {mota_min: -0.20, hota_min: 0.45, idsw_max: 3}  # measured -0.1471 / 0.5086 / 0
     pedestrian:
-      conf:      {mota_min: 0.68, hota_min: 0.29, idsw_max: 217}  # measured 0.7345 / 0.3431 / 164
-      conf-pred: {mota_min: 0.50, hota_min: 0.28, idsw_max: 193}  # measured 0.5505 / 0.3320 / 146
-      fg3dmot:   {mota_min: 0.59, hota_min: 0.31, idsw_max: 144}  # measured 0.6451 / 0.3627 / 108
-      ab3dmot:   {mota_min: 0.47, hota_min: 0.18, idsw_max: 341}  # measured 0.5283 / 0.2391 / 260
-      separate:  {mota_min: 0.67, hota_min: 0.28, idsw_max: 218}  # measured 0.7270 / 0.3390 / 165
+      conf:      {mota_min: 0.69, hota_min: 0.31, idsw_max: 204}  # measured 0.7409 / 0.3609 / 154
+      conf-pred: {mota_min: 0.48, hota_min: 0.28, idsw_max: 215}  # measured 0.5352 / 0.3321 / 163
+      fg3dmot:   {mota_min: 0.60, hota_min: 0.31, idsw_max: 143}  # measured 0.6521 / 0.3636 / 107
+      ab3dmot:   {mota_min: 0.47, hota_min: 0.18, idsw_max: 341}  # measured 0.5296 / 0.2392 / 260
+      separate:  {mota_min: 0.68, hota_min: 0.29, idsw_max: 214}  # measured 0.7392 / 0.3449 / 162
     cyclist:
-      conf:      {mota_min: 0.52, hota_min: 0.50, idsw_max: 7}  # measured 0.5745 / 0.5579 / 3
-      conf-pred: {mota_min: 0.23, hota_min: 0.45, idsw_max: 7}  # measured 0.2846 / 0.5037 / 3
-      fg3dmot:   {mota_min: 0.41, hota_min: 0.47, idsw_max: 10}  # measured 0.4625 / 0.5251 / 5
-      ab3dmot:   {mota_min: 0.26, hota_min: 0.35, idsw_max: 26}  # measured 0.3144 / 0.4036 / 17
-      separate:  {mota_min: 0.52, hota_min: 0.50, idsw_max: 7}  # measured 0.5745 / 0.5580 / 3
+      conf:      {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5989 / 0.5633 / 3
+      conf-pred: {mota_min: 0.05, hota_min: 0.42, idsw_max: 7}  # measured 0.1048 / 0.4776 / 3
+      fg3dmot:   {mota_min: 0.26, hota_min: 0.44, idsw_max: 10}  # measured 0.3162 / 0.4998 / 5
+      ab3dmot:   {mota_min: 0.08, hota_min: 0.33, idsw_max: 26}  # measured 0.1382 / 0.3819 / 17
+      separate:  {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5989 / 0.5633 / 3
 # END expected

@@ -10,6 +10,9 @@ use this one rule (docs/detector-false-positives.md)."""
 import numpy as np
 
 MAX_GAP = 2  # missed frames a ghost may skip and still be the same ghost
+# A long ghost: PointRCNN's walls that fire for seconds, the false tracks every tracker confirms
+# (about 15 per 1000 frames on both KITTI splits, with higher scores than the short ones).
+LONG_BOXES = 15
 
 
 def link_ghosts(frames_fp, link_m=1.0, max_gap=MAX_GAP):

@@ -68,9 +68,9 @@ SCHEMA = {
     "fp": ("unit", "recur"),
     "fp_range": ("unit", "range"),
     "chain": ("unit", "length"),
-    "ghost": ("unit", "span", "hits"),  # ghost tracks of >= 2 boxes (fidelity/ghosts.py)
+    "ghost": ("unit", "span", "hits", "score"),  # ghost tracks of >= 2 boxes (fidelity/ghosts.py), mean raw score
     "ghost_link": ("unit", "gap"),
-    "ghost_frame": ("unit", "singles", "births"),  # per frame: single-box ghosts, ghosts born
+    "ghost_frame": ("unit", "singles", "births", "long_births", "long_boxes"),  # per frame: single-box ghosts, ghosts born, long ones and their boxes
     "lag": ("unit", "along0", "along1", "across0", "across1", "yaw0", "yaw1"),
 }
 
@@ -99,7 +99,7 @@ def _sequence(side, cls, seq, first, bound, t, points_only):
     poses = kr.read_poses(side.poses / f"{seq}.txt")
     velo_to_rect = None
     frames = range(first, min(bound + 1, len(poses)))
-    fp_world, errors = [], {}
+    fp_world, errors = ([], []), {}  # per frame: world BEV positions (k, 2), raw scores (k,)
     for fr in frames:
         scan = side.scan(seq, fr)
         if points_only and scan is None:
@@ -145,8 +145,10 @@ def _frame(side, cls, seq, fr, labels, dets, pose, pts, t, points_only, fp_world
         if fp:
             t.add("fp_range", unit=unit, range=math.hypot(d[4], d[6]))
             pw = pose[:, :3] @ d[4:7] + pose[:, 3]
-            world.append((pw[0], pw[2]))
-    fp_world.append(np.array(world).reshape(-1, 2))
+            world.append((pw[0], pw[2], d[0]))
+    world = np.array(world).reshape(-1, 3)
+    fp_world[0].append(world[:, :2])
+    fp_world[1].append(world[:, 2])
     t.add("frame", unit=unit, fp=float(len(world)))
     for i, j in pairs:
         o, d = gts[i], dets[j]
@@ -161,7 +163,8 @@ def _frame(side, cls, seq, fr, labels, dets, pose, pts, t, points_only, fp_world
         errors[(o["track"], fr)] = (unit, along, across, small_yaw)
 
 
-def _chains(side, seq, frames, fp_world, t):
+def _chains(side, seq, frames, fp, t):
+    fp_world, fp_score = fp
     for k, pts in enumerate(fp_world[:-1]):
         nxt = fp_world[k + 1]
         for p in pts:
@@ -171,16 +174,21 @@ def _chains(side, seq, frames, fp_world, t):
     for c in chains:
         t.add("chain", unit=side.unit(seq, frames[c[0][0]]), length=float(len(c)))
     ghosts = gh.link_ghosts(fp_world, LINK_M)
-    singles, births = np.zeros(len(frames)), np.zeros(len(frames))
+    singles, births, long_births, long_boxes = (np.zeros(len(frames)) for _ in range(4))
     for g in ghosts:
         (singles if len(g) == 1 else births)[g[0][0]] += 1
+        if len(g) >= gh.LONG_BOXES:
+            long_births[g[0][0]] += 1
+            long_boxes[g[0][0]] += len(g)
     for k in range(len(frames)):
-        t.add("ghost_frame", unit=side.unit(seq, frames[k]), singles=singles[k], births=births[k])
+        t.add("ghost_frame", unit=side.unit(seq, frames[k]), singles=singles[k], births=births[k],
+              long_births=long_births[k], long_boxes=long_boxes[k])
     for g in ghosts:
         if len(g) < 2:
             continue
         unit = side.unit(seq, frames[g[0][0]])
-        t.add("ghost", unit=unit, span=float(gh.span(g)), hits=float(len(g)))
+        score = float(np.mean([fp_score[k][j] for k, j in g]))
+        t.add("ghost", unit=unit, span=float(gh.span(g)), hits=float(len(g)), score=score)
         for gap in gh.gaps(g):
             t.add("ghost_link", unit=unit, gap=float(gap))
 

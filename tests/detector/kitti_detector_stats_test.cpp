@@ -76,13 +76,32 @@ TEST(KittiDetectorStats, PointrcnnPhantomsHoldTheirFitSetFigures) {
     EXPECT_NEAR(c->long_lifetime_fraction, fit["long_fraction"].as<double>(), 1e-3) << name;
     EXPECT_GE(c->long_mean_lifetime_frames, fit["long_mean"].as<double>()) << name;
     const double hit_rate = s["ghost_interior_hit_rate"].as<double>();
-    EXPECT_GE(c->interior_detect_probability, hit_rate) << name;
     EXPECT_LT(hit_rate, 0.8) << name;  // real ghosts flicker
     EXPECT_NEAR(c->jitter_sigma_m, s["jitter_sigma_from_steps_m"].as<double>(), 1e-3) << name;
-    // Raw-score units over the profile's linear raw-score scale give logit units.
-    EXPECT_NEAR(c->score_mean_excess,
-                s["ghost_multi_score_mean_excess"].as<double>() / p.raw_score_scale, 1e-3)
-        << name;
+    // Raw-score units over the profile's linear raw-score scale give logit units. A class whose
+    // long mode has its own score and flicker takes each mode's from the ghosts that mode
+    // explains (the long ones score higher and flicker less); else both from all ghosts.
+    const double scale = p.raw_score_scale;
+    if (c->long_score_mean_excess || c->long_interior_detect_probability) {
+      EXPECT_NEAR(c->score_mean_excess, s["ghost_short_score_mean_excess"].as<double>() / scale,
+                  1e-3)
+          << name;
+      EXPECT_NEAR(c->scoreMeanExcess(true), s["ghost_long_score_mean_excess"].as<double>() / scale,
+                  1e-3)
+          << name;
+      EXPECT_GE(c->interior_detect_probability, s["ghost_short_interior_hit_rate"].as<double>())
+          << name;
+      EXPECT_GE(c->interiorDetectProbability(true), s["ghost_long_interior_hit_rate"].as<double>())
+          << name;
+      EXPECT_GT(s["ghost_long_score_mean_excess"].as<double>(),
+                s["ghost_short_score_mean_excess"].as<double>() + 0.5)
+          << name;
+    } else {
+      EXPECT_GE(c->interior_detect_probability, hit_rate) << name;
+      EXPECT_NEAR(c->score_mean_excess, s["ghost_multi_score_mean_excess"].as<double>() / scale,
+                  1e-3)
+          << name;
+    }
     EXPECT_NEAR(c->score_sigma, s["ghost_multi_score_sd_within"].as<double>() / p.raw_score_scale,
                 1e-3)
         << name;

@@ -75,6 +75,39 @@ TEST(PersistentFalsePositives, EnablingThemLeavesEveryOtherDetectionAlone) {
   EXPECT_GT(phantoms, 20);
 }
 
+// Each class draws its phantoms from its own generator: more pedestrian phantoms leave every car
+// phantom (and every other detection) bit-identical.
+TEST(PersistentFalsePositives, OneClasssPhantomsLeaveTheOthersAlone) {
+  auto carHash = [](double pedestrian_births) {
+    DetectorConfig cfg = ghostConfig(43);
+    cfg.pedestrian_profile = detectorProfileByName("pointrcnn-pedestrian");
+    cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = pedestrian_births;
+    DetectorEmulator emu(cfg);
+    std::uint64_t h = 1469598103934665603ULL;
+    int pedestrians = 0;
+    for (int f = 0; f < 80; ++f) {
+      const test::GhostScene s = ghostScene(f);
+      const auto dets = emu.detect(s.frame, s.gt);
+      std::vector<Detection> cars;
+      std::vector<int> ids;
+      for (std::size_t i = 0; i < dets.size(); ++i) {
+        const bool pedestrian_phantom =
+            emu.lastPhantomIds()[i] >= 0 && dets[i].cls == ObjectClass::kPedestrian;
+        pedestrians += pedestrian_phantom;
+        if (pedestrian_phantom || dets[i].cls != ObjectClass::kCar) continue;
+        cars.push_back(dets[i]);
+        ids.push_back(emu.lastPhantomIds()[i] >= 0);  // ids count every class's phantoms
+      }
+      h = test::hashDetections(cars, ids, h);
+    }
+    return std::make_pair(h, pedestrians);
+  };
+  const auto [few, few_pedestrians] = carHash(0.2);
+  const auto [many, many_pedestrians] = carHash(0.8);
+  EXPECT_GT(many_pedestrians, few_pedestrians + 10);
+  EXPECT_EQ(few, many);
+}
+
 /// Reported frames per phantom id, in order.
 std::map<int, std::vector<int>> phantomFrames(
     DetectorEmulator& emu, int frames, double ego_step_m,
@@ -153,6 +186,50 @@ TEST(PersistentFalsePositives, FlickerKeepsTheEndsAndSkipsInteriorFrames) {
   EXPECT_GT(gapped, 0);
 }
 
+// A long-mode phantom flickers at its own rate and draws its score level from its own mean: all
+// phantoms long here, against all short with otherwise the same settings.
+TEST(PersistentFalsePositives, TheLongModeHasItsOwnFlickerAndScore) {
+  auto measure = [](double long_fraction) {
+    DetectorConfig cfg = ghostConfig(37);
+    cfg.profile.fp_rate_per_frame = 0.0;
+    cfg.profile.fp_rate_fov_deg = 360.0;
+    cfg.profile.persistent_fp.car = {0.1, 12.0, 12.0, 0.1, 0.5, 0.0, long_fraction, 12.0, 0.4};
+    cfg.profile.persistent_fp.car.long_score_mean_excess = 3.0;
+    cfg.profile.persistent_fp.car.long_interior_detect_probability = 0.9;
+    cfg.profile.persistent_fp.pedestrian.birth_rate_per_frame = 0.0;
+    cfg.profile.persistent_fp.cyclist.birth_rate_per_frame = 0.0;
+    DetectorEmulator emu(cfg);
+    std::map<int, std::pair<int, int>> reports;  // id -> first frame, reports
+    double score = 0.0;
+    int n = 0;
+    for (int f = 0; f < 2000; ++f) {
+      const test::GhostScene s = ghostScene(f, true, 6, 0.0);  // anchors stay in view
+      const auto dets = emu.detect(s.frame, s.gt);
+      for (std::size_t i = 0; i < dets.size(); ++i) {
+        const int id = emu.lastPhantomIds()[i];
+        if (id < 0) continue;
+        auto& r = reports.emplace(id, std::make_pair(f, 0)).first->second;
+        ++r.second;
+        score += dets[i].raw_score;
+        ++n;
+      }
+    }
+    int interior = 0, whole = 0;
+    for (const auto& [id, r] : reports) {
+      if (r.first + 12 > 2000) continue;  // still alive when the run ends
+      interior += r.second - 2;
+      ++whole;
+    }
+    return std::make_pair(static_cast<double>(interior) / (10.0 * whole), score / n);
+  };
+  const auto [long_share, long_score] = measure(1.0);
+  const auto [short_share, short_score] = measure(0.0);
+  EXPECT_NEAR(long_share, 0.9, 0.03);
+  EXPECT_NEAR(short_share, 0.4, 0.03);
+  // PointRCNN's raw score is 2 x the latent logit plus an offset: levels of mean 3 against 0.5.
+  EXPECT_NEAR(long_score - short_score, 2.0 * (3.0 - 0.5), 1.2);  // ~200 levels each
+}
+
 TEST(PersistentFalsePositives, PhantomsStayPutInTheWorldAndJitterAsConfigured) {
   DetectorConfig cfg = ghostConfig(23);
   cfg.profile.persistent_fp.car = {0.3, 8.0, 8.0, 0.1, 1.0, 0.3, 0.0, 8.0};
@@ -222,6 +299,17 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
   EXPECT_EQ(c.profile.persistent_fp.car.long_lifetime_fraction, 0.5);
   EXPECT_EQ(c.profile.persistent_fp.car.birth_rate_per_frame, 0.1);
   EXPECT_EQ(c.profile.persistent_fp.anchor_radius_m, 2.0);
+  // The long mode's own score and flicker: set, or the short mode's when not.
+  const PersistentFpClass m = detectorConfigFromYaml(
+                                  "profile: pointrcnn\npersistent_false_positives: {cyclist: "
+                                  "{long_score_mean_excess: 2.5, score_mean_excess: 0.5,\n"
+                                  "  interior_detect_probability: 0.6}}",
+                                  "x")
+                                  .profile.persistent_fp.cyclist;
+  EXPECT_EQ(m.scoreMeanExcess(true), 2.5);
+  EXPECT_EQ(m.scoreMeanExcess(false), 0.5);
+  EXPECT_EQ(m.interiorDetectProbability(true), 0.6);
+  EXPECT_EQ(m.interiorDetectProbability(false), 0.6);
   EXPECT_EQ(c.profile.persistent_fp.pedestrian.long_mean_lifetime_frames,
             detectorProfileByName("pointrcnn").persistent_fp.pedestrian.long_mean_lifetime_frames);
   const std::pair<const char*, const char*> cases[] = {
@@ -238,6 +326,10 @@ TEST(PersistentFalsePositives, YamlEnablesOverridesAndNamesTheBadKey) {
       {"car: {jitter_sigma_m: abc}", "'persistent_false_positives.car.jitter_sigma_m'"},
       {"car: {interior_detect_probability: 0}",
        "'persistent_false_positives.car.interior_detect_probability'"},
+      {"car: {long_interior_detect_probability: 1.5}",
+       "'persistent_false_positives.car.long_interior_detect_probability'"},
+      {"pedestrian: {long_score_mean_excess: 0}",
+       "'persistent_false_positives.pedestrian.long_score_mean_excess'"},
       {"enabled: maybe", "'persistent_false_positives.enabled'"},
       {"anchor_radius_m: 0", "'persistent_false_positives.anchor_radius_m'"},
       {"anchor_min_points: 0.5", "'persistent_false_positives.anchor_min_points'"},

@@ -90,8 +90,11 @@ DetectorProfile pointrcnnProfile() {
   // the measured 0.37 ghosts of >= 2 boxes per frame, as more land in view than the sweep's share
   // (row "FP ghosts of >= 2 boxes born per frame"). Cars: train-minus-val seqmap; pedestrians and
   // cyclists: all 21 training sequences, since their chains differ between train-minus-val and val
-  // beyond the sampling error (docs/fidelity.md, "Fit sets").
-  p.persistent_fp.car = {0.28, 2.0, 4.6, 0.127, 0.9125, 0.3965, 0.193, 18.0, 0.647};
+  // beyond the sampling error (docs/fidelity.md, "Fit sets"). Cars: each lifetime mode with its
+  // own score level and flicker, M from the ghosts the fit's long mode explains ("ghost long
+  // mode" rows of the stats; F: the long flicker above its .781 and the long mean 26, through the
+  // rows "FP ghosts of >= 15 boxes" and "FP ghost links over a missed frame").
+  p.persistent_fp.car = {0.26, 2.0, 4.6, 0.127, 0.861, 0.3965, 0.193, 26.0, 0.52, 1.3835, 0.85};
   p.persistent_fp.pedestrian = {0.24, 2.0, 5.5, 0.047, 0.633, 0.284, 0.214, 24.0, 0.76};
   p.persistent_fp.cyclist = {0.121, 2.0, 4.6, 0.073, 0.7385, 0.338, 0.282, 16.0, 0.72};
   return p;

@@ -51,25 +51,33 @@ struct PersistentFalsePositives::Clutter {
   std::vector<Eigen::Vector3d> wall_world;
 };
 
-PersistentFalsePositives::PersistentFalsePositives(std::uint64_t seed) : rng_(seed) {}
+PersistentFalsePositives::PersistentFalsePositives(std::uint64_t seed)
+    : rng_{std::mt19937_64(seed), std::mt19937_64(seed ^ 0x9E3779B97F4A7C15ull),
+           std::mt19937_64(seed ^ 0xD1B54A32D192ED03ull)} {}
+
+std::mt19937_64& PersistentFalsePositives::rng(ObjectClass cls) {
+  return rng_[cls == ObjectClass::kPedestrian ? 1 : cls == ObjectClass::kCyclist ? 2 : 0];
+}
 
 void PersistentFalsePositives::birth(ObjectClass cls, const PersistentFpClass& params,
                                      double range_exponent, const Clutter& clutter,
                                      const Frame& frame, const GroundTruthFrame& gt,
                                      double ground_z) {
+  std::mt19937_64& g = rng(cls);
   std::uniform_real_distribution<double> u01;
   std::normal_distribution<double> n01;
-  std::exponential_distribution<double> level(1.0 / params.score_mean_excess);
   // Every draw of a birth is taken before placement, so the stream does not depend on the scene.
-  const double u_pick = u01(rng_), u_a = u01(rng_), u_b = u01(rng_);
-  const double n_size[3] = {n01(rng_), n01(rng_), n01(rng_)};
-  const bool long_mode = u01(rng_) < params.long_lifetime_fraction;
+  const double u_pick = u01(g), u_a = u01(g), u_b = u01(g);
+  const double n_size[3] = {n01(g), n01(g), n01(g)};
+  const bool long_mode = u01(g) < params.long_lifetime_fraction;
   const double mean =
       long_mode ? params.long_mean_lifetime_frames : params.short_mean_lifetime_frames;
   std::geometric_distribution<int> extra(1.0 / (1.0 + mean - params.min_lifetime_frames));
+  std::exponential_distribution<double> level(1.0 / params.scoreMeanExcess(long_mode));
   Phantom ph;
-  ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(rng_);
-  ph.score_level = level(rng_);
+  ph.long_mode = long_mode;
+  ph.frames_left = static_cast<int>(params.min_lifetime_frames) + extra(g);
+  ph.score_level = level(g);
   if (clutter.candidates.empty()) return;
   const std::size_t i = clutter.candidates.pick(u_pick, range_exponent);
   ph.id = next_id_++;
@@ -155,22 +163,26 @@ void PersistentFalsePositives::step(const DetectorConfig& config, const Frame& f
                                 : cls == ObjectClass::kCyclist  ? *config.cyclist_profile
                                                                 : p;
     std::poisson_distribution<int> births(detail::sweepRate(p, params->birth_rate_per_frame));
-    for (int k = births(rng_); k > 0; --k)
+    for (int k = births(rng(cls)); k > 0; --k)
       birth(cls, *params, cp.fp_clutter_range_exponent, clutter, frame, gt, ground_z);
   }
 
   // Report the living phantoms whose anchor the sensor sees; every phantom ages either way.
   const Eigen::Isometry3d T_ego_world = gt.T_world_ego.inverse();
-  std::normal_distribution<double> n01;
-  std::uniform_real_distribution<double> u01;
   for (Phantom& ph : live_) {
     const PersistentFpClass& params = ph.cls == ObjectClass::kPedestrian ? pfp.pedestrian
                                       : ph.cls == ObjectClass::kCyclist  ? pfp.cyclist
                                                                          : pfp.car;
-    const double jx = n01(rng_), jy = n01(rng_), js = n01(rng_);
+    // Per phantom: a normal distribution keeps the second value of its pair, which would carry
+    // one class's generator into the next phantom's draws.
+    std::mt19937_64& g = rng(ph.cls);
+    std::normal_distribution<double> n01;
+    std::uniform_real_distribution<double> u01;
+    const double jx = n01(g), jy = n01(g), js = n01(g);
     // A profile without flicker draws nothing more, so its stream stays what it was.
-    const bool flickers = params.interior_detect_probability < 1.0;
-    const bool dark = flickers && u01(rng_) >= params.interior_detect_probability;
+    const double p_interior = params.interiorDetectProbability(ph.long_mode);
+    const bool flickers = p_interior < 1.0;
+    const bool dark = flickers && u01(g) >= p_interior;
     const bool first_or_last = ph.age == 0 || ph.frames_left == 1;
     ++ph.age;
     Box3 b = ph.box_world;

@@ -41,6 +41,15 @@ constexpr ClassField kClassFields[] = {
     {"interior_detect_probability", &PersistentFpClass::interior_detect_probability},
 };
 
+struct OptionalField {
+  const char* key;
+  std::optional<double> PersistentFpClass::*member;
+};
+constexpr OptionalField kOptionalFields[] = {
+    {"long_score_mean_excess", &PersistentFpClass::long_score_mean_excess},
+    {"long_interior_detect_probability", &PersistentFpClass::long_interior_detect_probability},
+};
+
 void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string& where,
                 const std::string& prefix) {
   if (!node.IsMap()) fail(where, prefix, "expected a map of phantom fields");
@@ -52,11 +61,17 @@ void applyClass(const YAML::Node& node, PersistentFpClass& c, const std::string&
       c.*(f.member) = number(kv.second, where, prefix + "." + key);
       known = true;
     }
+    for (const OptionalField& f : kOptionalFields) {
+      if (key != f.key) continue;
+      c.*(f.member) = number(kv.second, where, prefix + "." + key);
+      known = true;
+    }
     if (!known) {
       fail(where, prefix + "." + key,
            "unknown key (birth_rate_per_frame, min_lifetime_frames, short_mean_lifetime_frames, "
            "long_lifetime_fraction, long_mean_lifetime_frames, jitter_sigma_m, score_mean_excess, "
-           "score_sigma, interior_detect_probability)");
+           "score_sigma, interior_detect_probability, long_score_mean_excess, "
+           "long_interior_detect_probability)");
     }
   }
 }
@@ -81,9 +96,13 @@ void validateClass(const PersistentFpClass& c, const std::string& where,
   if (c.jitter_sigma_m < 0.0) fail(where, prefix + ".jitter_sigma_m", "must be >= 0");
   if (c.score_mean_excess <= 0.0) fail(where, prefix + ".score_mean_excess", "must be > 0");
   if (c.score_sigma < 0.0) fail(where, prefix + ".score_sigma", "must be >= 0");
-  if (!(c.interior_detect_probability > 0.0 && c.interior_detect_probability <= 1.0)) {
-    fail(where, prefix + ".interior_detect_probability", "must be in (0, 1]");
+  for (const auto& [key, q] :
+       {std::make_pair("interior_detect_probability", c.interior_detect_probability),
+        std::make_pair("long_interior_detect_probability", c.interiorDetectProbability(true))}) {
+    if (!(q > 0.0 && q <= 1.0)) fail(where, prefix + "." + key, "must be in (0, 1]");
   }
+  if (c.scoreMeanExcess(true) <= 0.0)
+    fail(where, prefix + ".long_score_mean_excess", "must be > 0");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // sources of every number are in the profile table (detector_profile.cpp) and in
 // scenarios/detectors/<name>.yaml.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,18 @@ struct PersistentFpClass {
   /// A real ghost flickers: between its first and last report (both kept) a phantom in view is
   /// reported each frame with this probability (the lifetime being the ghost's span).
   double interior_detect_probability = 1.0;
+  /// The long mode's own score level mean and flicker: a real ghost that lasts scores higher and
+  /// fires more steadily (one latent strength behind all three). Unset: the short mode's values.
+  std::optional<double> long_score_mean_excess{};
+  std::optional<double> long_interior_detect_probability{};
+
+  double scoreMeanExcess(bool long_mode) const {
+    return long_mode ? long_score_mean_excess.value_or(score_mean_excess) : score_mean_excess;
+  }
+  double interiorDetectProbability(bool long_mode) const {
+    return long_mode ? long_interior_detect_probability.value_or(interior_detect_probability)
+                     : interior_detect_probability;
+  }
 };
 
 /// Per-class phantoms and the test that their clutter anchor is in view.

@@ -6,6 +6,7 @@
 // wall or parked row for several frames in a row, which the i.i.d. clutter of false_positives.cpp
 // never does, so no tracker ever confirms one of those.
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -38,6 +39,7 @@ class PersistentFalsePositives {
     int frames_left = 0;
     int age = 0;               ///< frames since birth
     double score_level = 0.0;  ///< logit units above the profile's score floor
+    bool long_mode = false;    ///< drawn from the long lifetime mode (its score and flicker)
   };
   struct Clutter;
 
@@ -50,7 +52,10 @@ class PersistentFalsePositives {
   bool anchorInView(const Phantom& ph, const DetectorConfig& config, const Clutter& clutter,
                     const GroundTruthFrame& gt) const;
 
-  std::mt19937_64 rng_;
+  /// One generator per class (car, pedestrian, cyclist): changing one class's phantoms leaves
+  /// every other class's bits alone, so a study of one class does not reshuffle the others.
+  std::mt19937_64& rng(ObjectClass cls);
+  std::array<std::mt19937_64, 3> rng_;
   std::vector<Phantom> live_;
   int next_id_ = 0;
 };
