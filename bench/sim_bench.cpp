@@ -8,50 +8,19 @@
 #include "sim/lidar/lidar_scanner.hpp"
 #include "sim/lidar/visibility.hpp"
 #include "sim/simulation.hpp"
+#include "sim_bench_scene.hpp"
 
 namespace {
 
 using namespace slammot::sim;
-
-const Scenario& defaultScenario() {
-  static const Scenario s = loadScenario("intersection-occlusion");
-  return s;
-}
-
-/// 30 cars around the junction, the sensor where the ego waits.
-std::vector<SceneObject> junctionTraffic() {
-  std::vector<SceneObject> objects;
-  for (int i = 0; i < 30; ++i) {
-    slammot::Box3 b;
-    const bool ew = i % 2 == 0;
-    const double along = -90.0 + 6.0 * i;
-    b.center_m = ew ? Eigen::Vector3d(along, (i % 4 == 0) ? 1.6 : -4.8, 0.75)
-                    : Eigen::Vector3d((i % 4 == 1) ? 1.6 : -1.6, along, 0.75);
-    b.length_m = 4.5;
-    b.width_m = 1.8;
-    b.height_m = 1.5;
-    b.yaw_rad = ew ? 0.0 : 1.5707963;
-    SceneObject o{i, b, b};
-    o.box_end_world.center_m += (ew ? Eigen::Vector3d(1.2, 0, 0) : Eigen::Vector3d(0, 1.2, 0));
-    objects.push_back(o);
-  }
-  return objects;
-}
-
-Eigen::Isometry3d sensorPose() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(4.8, -20.7, 1.73);
-  T.linear() = Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return T;
-}
+using namespace slammot::sim::bench;
 
 void BM_RayCastHdl64e(benchmark::State& state) {
   Scene scene(defaultScenario().world);
   scene.setObjects(junctionTraffic());
   const LidarScanner scanner(defaultScenario().sensor);
   ScanResult scan;
-  Eigen::Isometry3d T1 = sensorPose();
-  T1.translation().y() += 1.0;
+  const Eigen::Isometry3d T1 = sensorEndPose();
   std::uint64_t seed = 1;
   for (auto _ : state) {
     scanner.scan(scene, sensorPose(), T1, seed++, scan);
