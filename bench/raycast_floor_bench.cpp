@@ -59,7 +59,7 @@ void BM_RayCastFloorHdl64e(benchmark::State& state) {
   const LidarScanner scanner(defaultScenario().sensor);
   const SweepRays rays = sweepRays(scanner, static_cast<float>(scanner.config().min_range_m),
                                    static_cast<float>(scanner.config().max_range_m));
-  const RTCScene top = scene.impl().top;
+  const Scene::Impl& m = scene.impl();
   const std::size_t n = rays.packets.size();
   const int parts = std::max(1, tbb::this_task_arena::max_concurrency());
   std::vector<unsigned> hits(static_cast<std::size_t>(parts));
@@ -67,14 +67,11 @@ void BM_RayCastFloorHdl64e(benchmark::State& state) {
     tbb::parallel_for(0, parts, [&](int p) {
       unsigned hit = 0;
       alignas(64) RTCRayHit8 rh;
-      RTCIntersectContext ctx;
       for (std::size_t i = n * p / parts; i < n * (p + 1) / parts; ++i) {
         rh.ray = rays.packets[i];
         for (int l = 0; l < 8; ++l)
           rh.hit.geomID[l] = rh.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
-        rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        rtcIntersect8(rays.valid[i].data(), top, &ctx, &rh);
+        m.intersect8(rays.valid[i].data(), rh);
         for (int l = 0; l < 8; ++l) hit += rh.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
       }
       hits[static_cast<std::size_t>(p)] = hit;

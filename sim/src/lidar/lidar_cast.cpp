@@ -82,13 +82,10 @@ void LidarScanner::castColumn(const ScanConstants& k, int c, ReturnSink& sink,
   const auto time = static_cast<float>(columnTime_s(c));
   alignas(64) RayHitPacket rh;
   alignas(64) int valid[kPacket];
-  RTCIntersectContext ctx;
   for (int r0 = 0; r0 < R; r0 += kPacket) {
     fillPacket(rh, valid, r0, R, R_c, o, cos_az_[cs], sin_az_[cs], cos_el_.data(), sin_el_.data(),
                k, static_cast<float>(s));
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect8(valid, m.top, &ctx, &rh);
+    m.intersect8(valid, rh);
     for (int i = 0; i < kPacket && r0 + i < R; ++i) {
       const std::size_t ray = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
       const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);

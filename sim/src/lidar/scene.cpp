@@ -135,23 +135,16 @@ Scene::Scene(const StaticWorld& world) : impl_(std::make_unique<Impl>()) {
   addMesh(m.device, m.unit_box, uv, ut);
   rtcCommitScene(m.unit_box);
 
-  m.top = rtcNewScene(m.device);
-  rtcSetSceneFlags(m.top, RTC_SCENE_FLAG_DYNAMIC);
-  rtcSetSceneBuildQuality(m.top, RTC_BUILD_QUALITY_LOW);
-  RTCGeometry inst = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(inst, m.static_scene);
-  const InstanceTransform identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
-  rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity.data());
-  rtcCommitGeometry(inst);
-  m.static_instance = rtcAttachGeometry(m.top, inst);
-  rtcReleaseGeometry(inst);
-  rtcCommitScene(m.top);
+  m.objects = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.objects, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(m.objects, RTC_BUILD_QUALITY_LOW);
+  rtcCommitScene(m.objects);
   throwOnEmbreeError(m.device, "building the static scene");
 }
 
 Scene::~Scene() {
   Impl& m = *impl_;
-  if (m.top) rtcReleaseScene(m.top);
+  if (m.objects) rtcReleaseScene(m.objects);
   if (m.unit_box) rtcReleaseScene(m.unit_box);
   if (m.static_scene) rtcReleaseScene(m.static_scene);
   if (m.device) rtcReleaseDevice(m.device);
@@ -163,7 +156,7 @@ void Scene::setObjects(const std::vector<SceneObject>& objects) {
     RTCGeometry inst = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, m.unit_box);
     rtcSetGeometryTimeStepCount(inst, 2);
-    m.pool.push_back(rtcAttachGeometry(m.top, inst));
+    m.pool.push_back(rtcAttachGeometry(m.objects, inst));
     rtcReleaseGeometry(inst);
   }
   objects_ = objects;
@@ -172,7 +165,7 @@ void Scene::setObjects(const std::vector<SceneObject>& objects) {
   std::fill(m.instance_object.begin(), m.instance_object.end(), -1);
   for (std::size_t i = 0; i < m.pool.size(); ++i) {
     const unsigned gid = m.pool[i];
-    RTCGeometry inst = rtcGetGeometry(m.top, gid);
+    RTCGeometry inst = rtcGetGeometry(m.objects, gid);
     if (i >= objects.size()) {
       rtcDisableGeometry(inst);
       continue;
@@ -188,7 +181,8 @@ void Scene::setObjects(const std::vector<SceneObject>& objects) {
     m.object_id[i] = objects[i].id;
     m.object_yaw_rad[i] = objects[i].box_start_world.yaw_rad;
   }
-  rtcCommitScene(m.top);
+  m.has_objects = !objects.empty();
+  rtcCommitScene(m.objects);
   throwOnEmbreeError(m.device, "updating the object instances");
 }
 

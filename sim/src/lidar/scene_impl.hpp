@@ -17,22 +17,34 @@ namespace slammot::sim {
 using InstanceTransform = std::array<float, 12>;
 InstanceTransform unitBoxTransform(const Box3& box);
 
+/// Two top-level scenes instead of one over both: rays query the static scene directly (no
+/// instance level, a high-quality BVH built once), then the objects with tfar at the static hit.
+/// One scene over both would either wrap the static scene in an instance (one more level for every
+/// ray) or rebuild the static BVH each frame; the hits are the same either way.
 struct Scene::Impl {
   RTCDevice device = nullptr;
   RTCScene static_scene = nullptr;  ///< Ground, buildings, obstacles (built once).
   RTCScene unit_box = nullptr;      ///< Instanced by every object.
-  RTCScene top = nullptr;           ///< Static instance + object instances.
-  unsigned static_instance = RTC_INVALID_GEOMETRY_ID;
+  RTCScene objects = nullptr;       ///< Object instances (2 motion time steps), rebuilt per frame.
+  bool has_objects = false;         ///< Any instance enabled: else the objects query is skipped.
   std::vector<std::int32_t> static_geom_hit;  ///< static-scene geomID -> HitId code.
-  std::vector<unsigned> pool;                 ///< Object instance geomIDs in `top`.
-  std::vector<int> instance_object;           ///< top geomID -> index into objects(), -1 none.
+  std::vector<unsigned> pool;                 ///< Object instance geomIDs in `objects`.
+  std::vector<int> instance_object;           ///< objects geomID -> index into objects(), -1 none.
   std::vector<std::int32_t> object_id;        ///< Per object index: GroundTruthObject id.
   std::vector<double> object_yaw_rad;         ///< Per object index, at sweep start (normals).
 
+  /// First hits of a packet (rays and hits initialised, instID[0] invalid): static, then objects.
+  void intersect8(const int* valid, RTCRayHit8& rh) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect8(valid, static_scene, &ctx, &rh);
+    if (has_objects) rtcIntersect8(valid, objects, &ctx, &rh);
+  }
   /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing. Inline: called per ray.
   std::int32_t hitCode(unsigned inst_id, unsigned geom_id) const {
     if (geom_id == RTC_INVALID_GEOMETRY_ID) return kHitNothing;
-    if (inst_id == static_instance) return static_geom_hit[geom_id];  // static geomIDs all mapped
+    if (inst_id == RTC_INVALID_GEOMETRY_ID) return static_geom_hit[geom_id];  // all mapped
     const int index = objectIndex(inst_id);
     return index >= 0 ? object_id[static_cast<std::size_t>(index)] : kHitNothing;
   }
