@@ -71,7 +71,8 @@ void BM_RayCastFloorHdl64e(benchmark::State& state) {
         rh.ray = rays.packets[i];
         for (int l = 0; l < 8; ++l)
           rh.hit.geomID[l] = rh.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
-        m.intersect8(rays.valid[i].data(), rh);
+        m.intersectStatic8(rays.valid[i].data(), rh);
+        m.intersectObjects8(rays.valid[i].data(), rh);
         for (int l = 0; l < 8; ++l) hit += rh.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
       }
       hits[static_cast<std::size_t>(p)] = hit;

@@ -80,12 +80,18 @@ void LidarScanner::castColumn(const ScanConstants& k, int c, ReturnSink& sink,
   const Eigen::Matrix3f R_c = T_c.linear().cast<float>();
   const Eigen::Vector3f o = T_c.translation().cast<float>();
   const auto time = static_cast<float>(columnTime_s(c));
+  nearObjects(k.spheres, o, R_c * Eigen::Vector3f(cos_az_[cs], sin_az_[cs], 0.0f),
+              R_c * Eigen::Vector3f(-sin_az_[cs], cos_az_[cs], 0.0f), k.tfar, sink.near);
   alignas(64) RayHitPacket rh;
   alignas(64) int valid[kPacket];
+  alignas(64) int object_lanes[kPacket];
   for (int r0 = 0; r0 < R; r0 += kPacket) {
     fillPacket(rh, valid, r0, R, R_c, o, cos_az_[cs], sin_az_[cs], cos_el_.data(), sin_el_.data(),
                k, static_cast<float>(s));
-    m.intersect8(valid, rh);
+    m.intersectStatic8(valid, rh);
+    if (!sink.near.empty() && objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar,
+                                          valid, sink.near, object_lanes))
+      m.intersectObjects8(object_lanes, rh);
     for (int i = 0; i < kPacket && r0 + i < R; ++i) {
       const std::size_t ray = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r0 + i);
       const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "object_cull.hpp"
 #include "scene_impl.hpp"
 
 namespace slammot::sim {
@@ -27,6 +28,7 @@ struct ObjectNormalFrame {
 struct ScanConstants {
   const Scene::Impl* scene = nullptr;
   std::vector<ObjectNormalFrame> frames;  ///< Per object index.
+  std::vector<ObjectSphere> spheres;      ///< Per object index: where it is during the sweep.
   Eigen::Isometry3d T_world_sensor_start, T_world_sensor_end, T_start_world;
   std::uint64_t noise_key = 0, drop_key = 0;  ///< gaussianKey / uniformKey of the seed.
   float tnear = 0, tfar = 0, attenuation_per_m = 0;
@@ -41,6 +43,7 @@ struct ReturnSink {
   std::uint16_t* ring = nullptr;
   std::int32_t* hit_id = nullptr;
   std::size_t n = 0;
+  std::vector<NearObject> near;  ///< Scratch of each column: the objects its rays can reach.
 };
 
 }  // namespace slammot::sim

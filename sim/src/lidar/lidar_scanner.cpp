@@ -83,8 +83,13 @@ ReturnSink sinkOver(PointCloud& pc, std::vector<std::int32_t>& hit_id, std::size
   growTo(pc.time_offset_s, rays);
   growTo(pc.ring, rays);
   growTo(hit_id, rays);
-  return {pc.xyz_m.data(), pc.intensity.data(), pc.time_offset_s.data(),
-          pc.ring.data(),  hit_id.data(),       0};
+  return {pc.xyz_m.data(),
+          pc.intensity.data(),
+          pc.time_offset_s.data(),
+          pc.ring.data(),
+          hit_id.data(),
+          0,
+          {}};
 }
 
 }  // namespace
@@ -100,6 +105,7 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   ScanConstants k;
   k.scene = &scene.impl();
   k.frames = objectNormalFrames(scene.objects());
+  k.spheres = sweptSpheres(scene.objects());
   k.T_world_sensor_start = T_world_sensor_start;
   k.T_world_sensor_end = T_world_sensor_end;
   k.T_start_world = T_world_sensor_start.inverse();

@@ -33,13 +33,19 @@ struct Scene::Impl {
   std::vector<std::int32_t> object_id;        ///< Per object index: GroundTruthObject id.
   std::vector<double> object_yaw_rad;         ///< Per object index, at sweep start (normals).
 
-  /// First hits of a packet (rays and hits initialised, instID[0] invalid): static, then objects.
-  void intersect8(const int* valid, RTCRayHit8& rh) const {
+  /// Static first hits of a packet (rays and hits initialised, instID[0] invalid).
+  void intersectStatic8(const int* valid, RTCRayHit8& rh) const {
+    intersect8(valid, static_scene, rh);
+  }
+  /// Object hits nearer than each valid lane's tfar (its static hit or max range).
+  void intersectObjects8(const int* valid, RTCRayHit8& rh) const {
+    if (has_objects) intersect8(valid, objects, rh);
+  }
+  static void intersect8(const int* valid, RTCScene scene, RTCRayHit8& rh) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect8(valid, static_scene, &ctx, &rh);
-    if (has_objects) rtcIntersect8(valid, objects, &ctx, &rh);
+    rtcIntersect8(valid, scene, &ctx, &rh);
   }
   /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing. Inline: called per ray.
   std::int32_t hitCode(unsigned inst_id, unsigned geom_id) const {

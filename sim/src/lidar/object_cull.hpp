@@ -1,0 +1,42 @@
+#pragma once
+// Which rays of a packet can reach a moving object at all (private to sim/src/lidar): the objects
+// query (motion-blurred instances, a transform interpolated and inverted per ray) is skipped for
+// the others. The tests are conservative (bounding spheres with a margin), so they only drop
+// queries that would find nothing, and the hits stay the same.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/lidar/scene.hpp"
+
+namespace slammot::sim {
+
+/// A sphere holding an object over the whole sweep (world frame).
+struct ObjectSphere {
+  Eigen::Vector3f centre;
+  float radius = 0;
+};
+
+/// An object sphere relative to one column's origin.
+struct NearObject {
+  Eigen::Vector3f v;  ///< Centre minus the column's ray origin.
+  float radius = 0;
+};
+
+/// Embree interpolates an instance's matrix linearly, so each corner moves on the segment between
+/// its start and end places: within half the centre's travel plus the half diagonal of the midpoint.
+std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects);
+
+/// The spheres a column can reach: its rays lie in the half-plane through `o` spanned by `forward`
+/// (the column's horizontal direction) and the sensor's up axis, whose normal is `normal`.
+void nearObjects(const std::vector<ObjectSphere>& spheres, const Eigen::Vector3f& o,
+                 const Eigen::Vector3f& forward, const Eigen::Vector3f& normal, float max_range,
+                 std::vector<NearObject>& out);
+
+/// Sets lanes[i] to -1 where ray i of a packet (direction `dir`, static hit or max range `tfar`)
+/// can meet one of `near` before tfar, else 0; returns whether any lane can.
+bool objectLanes(const float* dir_x, const float* dir_y, const float* dir_z, const float* tfar,
+                 const int* valid, const std::vector<NearObject>& near, int* lanes);
+
+}  // namespace slammot::sim
