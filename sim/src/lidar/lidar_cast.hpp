@@ -1,5 +1,5 @@
 #pragma once
-// What LidarScanner's column cast shares within one scan (private to sim/src/lidar).
+// What LidarScanner's block cast shares within one scan (private to sim/src/lidar).
 
 #include <cstddef>
 #include <cstdint>
@@ -43,7 +43,12 @@ struct ReturnSink {
   std::uint16_t* ring = nullptr;
   std::int32_t* hit_id = nullptr;
   std::size_t n = 0;
-  std::vector<NearObject> near;  ///< Scratch of each column: the objects its rays can reach.
+};
+
+/// What one part of the sweep reuses from block to block.
+struct CastScratch {
+  std::vector<RayHitPacket> rings;  ///< The block's packets, one per ring.
+  std::vector<NearObject> near;     ///< The objects the block's rays can reach.
 };
 
 }  // namespace slammot::sim

@@ -33,11 +33,6 @@ LidarScanner::LidarScanner(LidarConfig config) : config_(std::move(config)) {
     cos_el_.push_back(static_cast<float>(std::cos(e * kPi / 180.0)));
     sin_el_.push_back(static_cast<float>(std::sin(e * kPi / 180.0)));
   }
-  // Padded to whole packets with the last beam, so packet filling needs no bounds test.
-  while (cos_el_.size() % static_cast<std::size_t>(kPacket) != 0) {
-    cos_el_.push_back(cos_el_.back());
-    sin_el_.push_back(sin_el_.back());
-  }
   for (int c = 0; c < config_.azimuth_steps; ++c) {
     cos_az_.push_back(static_cast<float>(std::cos(columnAzimuth_rad(c))));
     sin_az_.push_back(static_cast<float>(std::sin(columnAzimuth_rad(c))));
@@ -83,13 +78,8 @@ ReturnSink sinkOver(PointCloud& pc, std::vector<std::int32_t>& hit_id, std::size
   growTo(pc.time_offset_s, rays);
   growTo(pc.ring, rays);
   growTo(hit_id, rays);
-  return {pc.xyz_m.data(),
-          pc.intensity.data(),
-          pc.time_offset_s.data(),
-          pc.ring.data(),
-          hit_id.data(),
-          0,
-          {}};
+  return {pc.xyz_m.data(), pc.intensity.data(), pc.time_offset_s.data(),
+          pc.ring.data(),  hit_id.data(),       0};
 }
 
 }  // namespace
@@ -114,19 +104,23 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   k.tnear = static_cast<float>(config_.min_range_m);
   k.tfar = static_cast<float>(config_.max_range_m);
   k.attenuation_per_m = static_cast<float>(config_.atmosphere_attenuation_per_m);
-  // One contiguous block of columns per thread; part 0 writes straight into the output, the
-  // others into their own buffers, appended in column order afterwards (the cloud keeps ray order).
-  const int parts = std::clamp(tbb::this_task_arena::max_concurrency(), 1, N);
+  // Blocks of kPacket columns (one packet per ring), one contiguous run of blocks per thread; part
+  // 0 writes straight into the output, the others into their own buffers, appended in column
+  // order afterwards (the cloud keeps ray order).
+  const int blocks = (N + kPacket - 1) / kPacket;
+  const int parts = std::clamp(tbb::this_task_arena::max_concurrency(), 1, blocks);
   out.part_points.resize(static_cast<std::size_t>(parts));
   out.part_hit_id.resize(static_cast<std::size_t>(parts));
   std::vector<std::size_t> kept(static_cast<std::size_t>(parts), 0);
   tbb::parallel_for(0, parts, [&](int p) {
-    const int c0 = N * p / parts, c1 = N * (p + 1) / parts;
+    const int c0 = blocks * p / parts * kPacket;
+    const int c1 = std::min(N, blocks * (p + 1) / parts * kPacket);
     const auto pp = static_cast<std::size_t>(p);
     ReturnSink sink = sinkOver(p == 0 ? out.points : out.part_points[pp],
                                p == 0 ? out.hit_id : out.part_hit_id[pp],
                                static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
-    for (int c = c0; c < c1; ++c) castColumn(k, c, sink, out);
+    CastScratch scratch;
+    for (int c = c0; c < c1; c += kPacket) castBlock(k, c, sink, scratch, out);
     kept[pp] = sink.n;
   });
   joinParts(kept, out);

@@ -26,15 +26,20 @@ std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects) 
   return spheres;
 }
 
-void nearObjects(const std::vector<ObjectSphere>& spheres, const Eigen::Vector3f& o,
-                 const Eigen::Vector3f& forward, const Eigen::Vector3f& normal, float max_range,
-                 std::vector<NearObject>& out) {
+void nearObjects(const std::vector<ObjectSphere>& spheres, const ColumnPlane* columns, int n,
+                 float max_range, std::vector<NearObject>& out) {
   out.clear();
+  const Eigen::Vector3f o0 = columns[0].o;
+  float spread = 0.0f;
+  for (int i = 1; i < n; ++i) spread = std::max(spread, (columns[i].o - o0).norm());
   for (const ObjectSphere& s : spheres) {
-    const Eigen::Vector3f v = s.centre - o;
-    if (std::abs(v.dot(normal)) > s.radius || v.dot(forward) < -s.radius) continue;
-    if (v.norm() - s.radius > max_range) continue;
-    out.push_back({v, s.radius});
+    bool reach = false;
+    for (int i = 0; i < n && !reach; ++i) {
+      const Eigen::Vector3f v = s.centre - columns[i].o;
+      reach = std::abs(v.dot(columns[i].normal)) <= s.radius &&
+              v.dot(columns[i].forward) >= -s.radius && v.norm() - s.radius <= max_range;
+    }
+    if (reach) out.push_back({s.centre - o0, s.radius + spread});
   }
 }
 

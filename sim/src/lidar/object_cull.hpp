@@ -25,14 +25,20 @@ struct NearObject {
 };
 
 /// Embree interpolates an instance's matrix linearly, so each corner moves on the segment between
-/// its start and end places: within half the centre's travel plus the half diagonal of the midpoint.
+/// its start and end places: within half the centre's travel plus the half diagonal of the
+/// midpoint.
 std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects);
 
-/// The spheres a column can reach: its rays lie in the half-plane through `o` spanned by `forward`
-/// (the column's horizontal direction) and the sensor's up axis, whose normal is `normal`.
-void nearObjects(const std::vector<ObjectSphere>& spheres, const Eigen::Vector3f& o,
-                 const Eigen::Vector3f& forward, const Eigen::Vector3f& normal, float max_range,
-                 std::vector<NearObject>& out);
+/// A column's ray origin and the half-plane its rays lie in: spanned by `forward` (the column's
+/// horizontal direction) and the sensor's up axis, with normal `normal`.
+struct ColumnPlane {
+  Eigen::Vector3f o, forward, normal;
+};
+
+/// The spheres some of `n` columns can reach, relative to columns[0].o, the radii grown by the
+/// farthest other origin (a test from that one origin then covers every column's rays).
+void nearObjects(const std::vector<ObjectSphere>& spheres, const ColumnPlane* columns, int n,
+                 float max_range, std::vector<NearObject>& out);
 
 /// Sets lanes[i] to -1 where ray i of a packet (direction `dir`, static hit or max range `tfar`)
 /// can meet one of `near` before tfar, else 0; returns whether any lane can.

@@ -17,6 +17,7 @@ namespace slammot::sim {
 
 struct ScanConstants;  // lidar_cast.hpp: what the column cast shares within one scan
 struct ReturnSink;     // lidar_cast.hpp: where a part of the sweep writes its kept returns
+struct CastScratch;    // lidar_cast.hpp: what a part of the sweep reuses between blocks
 
 /// One scan: the emitted points plus the per-ray record the visibility pass re-uses.
 struct ScanResult {
@@ -52,8 +53,14 @@ class LidarScanner {
             const Eigen::Isometry3d& T_world_sensor_end, std::uint64_t seed, ScanResult& out) const;
 
  private:
-  /// Casts, shades and records column `c`'s rays (out.ray_*), appends its kept returns to `sink`.
-  void castColumn(const ScanConstants& k, int c, ReturnSink& sink, ScanResult& out) const;
+  /// Casts the rays of columns c0 .. c0 + kPacket - 1 (fewer at the end of the sweep), then shades
+  /// them column by column.
+  void castBlock(const ScanConstants& k, int c0, ReturnSink& sink, CastScratch& scratch,
+                 ScanResult& out) const;
+  /// Shades and records column `c`'s rays (lane `lane` of the block's packets) into out.ray_* and
+  /// appends its kept returns to `sink`.
+  void shadeColumn(const ScanConstants& k, int c, const Eigen::Isometry3d& T_c,
+                   const CastScratch& scratch, int lane, ReturnSink& sink, ScanResult& out) const;
   /// Appends the `kept` returns of parts 1.. to part 0's in out.points and out.hit_id.
   void joinParts(const std::vector<std::size_t>& kept, ScanResult& out) const;
 
