@@ -104,25 +104,31 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   k.tnear = static_cast<float>(config_.min_range_m);
   k.tfar = static_cast<float>(config_.max_range_m);
   k.attenuation_per_m = static_cast<float>(config_.atmosphere_attenuation_per_m);
-  // Blocks of kPacket columns (one packet per ring), one contiguous run of blocks per thread; part
-  // 0 writes straight into the output, the others into their own buffers, appended in column
-  // order afterwards (the cloud keeps ray order).
+  // Blocks of kPacket columns (one packet per ring), in parts of kPartBlocks blocks that TBB hands
+  // to whichever thread is free (the sweep's cost is uneven: halves measured 7.4 and 4.4 ms). Part
+  // 0 writes straight into the output, the others into their own buffers, appended in column order
+  // afterwards (the cloud keeps ray order).
+  constexpr int kPartBlocks = 8;
   const int blocks = (N + kPacket - 1) / kPacket;
-  const int parts = std::clamp(tbb::this_task_arena::max_concurrency(), 1, blocks);
+  const int parts = (blocks + kPartBlocks - 1) / kPartBlocks;
   out.part_points.resize(static_cast<std::size_t>(parts));
   out.part_hit_id.resize(static_cast<std::size_t>(parts));
   std::vector<std::size_t> kept(static_cast<std::size_t>(parts), 0);
-  tbb::parallel_for(0, parts, [&](int p) {
-    const int c0 = blocks * p / parts * kPacket;
-    const int c1 = std::min(N, blocks * (p + 1) / parts * kPacket);
-    const auto pp = static_cast<std::size_t>(p);
-    ReturnSink sink = sinkOver(p == 0 ? out.points : out.part_points[pp],
-                               p == 0 ? out.hit_id : out.part_hit_id[pp],
-                               static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
-    CastScratch scratch;
-    for (int c = c0; c < c1; c += kPacket) castBlock(k, c, sink, scratch, out);
-    kept[pp] = sink.n;
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, parts, 1),
+      [&](const tbb::blocked_range<int>& range) {
+        CastScratch scratch;
+        for (int p = range.begin(); p < range.end(); ++p) {
+          const int c0 = p * kPartBlocks * kPacket, c1 = std::min(N, c0 + kPartBlocks * kPacket);
+          const auto pp = static_cast<std::size_t>(p);
+          ReturnSink sink = sinkOver(
+              p == 0 ? out.points : out.part_points[pp], p == 0 ? out.hit_id : out.part_hit_id[pp],
+              static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
+          for (int c = c0; c < c1; c += kPacket) castBlock(k, c, sink, scratch, out);
+          kept[pp] = sink.n;
+        }
+      },
+      tbb::simple_partitioner());
   joinParts(kept, out);
 }
 
