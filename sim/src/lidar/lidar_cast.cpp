@@ -78,6 +78,7 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
                              ScanResult& out) const {
   const Scene::Impl& m = *k.scene;
   const int R = config_.rings(), N = config_.azimuth_steps, n = std::min(kPacket, N - c0);
+  if (n <= 0) return;
   const auto cs0 = static_cast<std::size_t>(c0);
   BlockColumn cols[kPacket];
   ColumnPlane planes[kPacket];
@@ -95,11 +96,10 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
   nearObjects(k.spheres, planes, n, k.tfar, scratch.near);
   // Packets across the block's columns at one ring: neighbouring rays at one elevation are more
   // coherent than one column's beams (about 14 % less Embree time, same hits).
-  scratch.rings.resize(static_cast<std::size_t>(R));
   alignas(64) int valid[kPacket];
   alignas(64) int object_lanes[kPacket];
   for (int r = 0; r < R; ++r) {
-    RayHitPacket& rh = scratch.rings[static_cast<std::size_t>(r)];
+    RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
     fillRing(rh, valid, r, cols, n, &cos_az_[cs0], &sin_az_[cs0], cos_el_[r], sin_el_[r], k);
     m.intersectStatic8(valid, rh);
     if (!scratch.near.empty() && objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar,
@@ -121,9 +121,10 @@ void LidarScanner::shadeColumn(const ScanConstants& k, int c, const Eigen::Isome
   const auto time = static_cast<float>(columnTime_s(c));
   const int i = lane;
   for (int r = 0; r < R; ++r) {
-    const RayHitPacket& rh = scratch.rings[static_cast<std::size_t>(r)];
+    const RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
     const std::size_t ray = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r);
-    const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i]);
+    const int obj = m.objectIndex(rh.hit.instID[0][i]);
+    const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i], obj);
     out.ray_hit[ray] = code;
     if (code == kHitNothing) {
       out.ray_range_m[ray] = k.tfar;
@@ -131,8 +132,7 @@ void LidarScanner::shadeColumn(const ScanConstants& k, int c, const Eigen::Isome
     }
     const float range = rh.ray.tfar[i];
     out.ray_range_m[ray] = range;
-    const float intensity =
-        returnIntensity(rh, i, code, m.objectIndex(rh.hit.instID[0][i]), k, range);
+    const float intensity = returnIntensity(rh, i, code, obj, k, range);
     const double noisy = range + config_.range_noise_sigma_m * gaussianFromKey(k.noise_key, ray);
     double p_drop = config_.dropout_probability;
     if (intensity < config_.weak_intensity_limit)

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -47,8 +48,10 @@ struct ReturnSink {
 
 /// What one part of the sweep reuses from block to block.
 struct CastScratch {
-  std::vector<RayHitPacket> rings;  ///< The block's packets, one per ring.
-  std::vector<NearObject> near;     ///< The objects the block's rays can reach.
+  explicit CastScratch(int rings) : packets(new RayHitPacket[static_cast<std::size_t>(rings)]) {}
+  /// The block's packets, one per ring; not zeroed (each is filled before its query).
+  std::unique_ptr<RayHitPacket[]> packets;
+  std::vector<NearObject> near;  ///< The objects the block's rays can reach.
 };
 
 }  // namespace slammot::sim

@@ -117,7 +117,7 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   tbb::parallel_for(
       tbb::blocked_range<int>(0, parts, 1),
       [&](const tbb::blocked_range<int>& range) {
-        CastScratch scratch;
+        CastScratch scratch(R);
         for (int p = range.begin(); p < range.end(); ++p) {
           const int c0 = p * kPartBlocks * kPacket, c1 = std::min(N, c0 + kPartBlocks * kPacket);
           const auto pp = static_cast<std::size_t>(p);

@@ -47,11 +47,11 @@ struct Scene::Impl {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect8(valid, scene, &ctx, &rh);
   }
-  /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing. Inline: called per ray.
-  std::int32_t hitCode(unsigned inst_id, unsigned geom_id) const {
+  /// HitId code (>= 0 object id) of an Embree hit, or kHitNothing; `index` is
+  /// objectIndex(inst_id). Inline: called per ray.
+  std::int32_t hitCode(unsigned inst_id, unsigned geom_id, int index) const {
     if (geom_id == RTC_INVALID_GEOMETRY_ID) return kHitNothing;
     if (inst_id == RTC_INVALID_GEOMETRY_ID) return static_geom_hit[geom_id];  // all mapped
-    const int index = objectIndex(inst_id);
     return index >= 0 ? object_id[static_cast<std::size_t>(index)] : kHitNothing;
   }
   /// Object index of a hit (-1 for static geometry or nothing).
