@@ -1,5 +1,7 @@
 // Simulator benchmarks on the default scenario (intersection-occlusion): targets ray cast <= 5 ms
-// per HDL-64E scan, whole simulated frame <= 15 ms on the 2-core CI machine.
+// per HDL-64E scan (docs/targets.md; issue 20 asks <= 4 ms), whole simulated frame <= 15 ms on the
+// 2-core CI machine. BM_RayCastFloorHdl64e (raycast_floor_bench.cpp) is Embree alone on the same
+// rays, the floor under BM_RayCastHdl64e.
 
 #include <memory>
 

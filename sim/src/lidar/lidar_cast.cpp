@@ -21,32 +21,36 @@ float reflectivity(std::int32_t code) {
   }
 }
 
-/// One column of a block: its pose at the firing time, in double and in float.
+/// One column of a block: its pose at the firing time.
 struct BlockColumn {
   Eigen::Isometry3d T_world_sensor;
-  Eigen::Matrix3f R;
-  Eigen::Vector3f o;
-  float s = 0;  ///< Embree ray time: the column's fraction of the sweep.
 };
 
-/// The rays of ring r for the block's columns (lanes past the block's n columns invalid).
-void fillRing(RayHitPacket& rh, int* valid, int r, const BlockColumn* cols, int n,
-              const float* cos_az, const float* sin_az, float cos_el, float sin_el,
+/// The block's columns lane by lane (structure of arrays, so filling a packet vectorises): ray
+/// origin, ray time, rotation (row-major) and azimuth; lanes past the last column repeat it.
+struct BlockLanes {
+  alignas(32) float o[3][kPacket];
+  alignas(32) float time[kPacket];
+  alignas(32) float R[9][kPacket];
+  alignas(32) float cos_az[kPacket], sin_az[kPacket];
+  alignas(32) int valid[kPacket];
+};
+
+/// The rays of ring r for the block's columns.
+void fillRing(RayHitPacket& rh, int r, const BlockLanes& b, float cos_el, float sin_el,
               const ScanConstants& k) {
   for (int i = 0; i < kPacket; ++i) {
-    const int l = std::min(i, n - 1);  // padded lanes repeat the last column
-    valid[i] = i < n ? -1 : 0;
-    const Eigen::Vector3f d =
-        cols[l].R * Eigen::Vector3f(cos_el * cos_az[l], cos_el * sin_az[l], sin_el);
-    rh.ray.org_x[i] = cols[l].o.x();
-    rh.ray.org_y[i] = cols[l].o.y();
-    rh.ray.org_z[i] = cols[l].o.z();
-    rh.ray.dir_x[i] = d.x();
-    rh.ray.dir_y[i] = d.y();
-    rh.ray.dir_z[i] = d.z();
+    // The sums in Eigen's order for Matrix3f * Vector3f, so the directions keep their bits.
+    const float x = cos_el * b.cos_az[i], y = cos_el * b.sin_az[i], z = sin_el;
+    rh.ray.dir_x[i] = b.R[0][i] * x + b.R[1][i] * y + b.R[2][i] * z;
+    rh.ray.dir_y[i] = b.R[3][i] * x + b.R[4][i] * y + b.R[5][i] * z;
+    rh.ray.dir_z[i] = b.R[6][i] * x + b.R[7][i] * y + b.R[8][i] * z;
+    rh.ray.org_x[i] = b.o[0][i];
+    rh.ray.org_y[i] = b.o[1][i];
+    rh.ray.org_z[i] = b.o[2][i];
     rh.ray.tnear[i] = k.tnear;
     rh.ray.tfar[i] = k.tfar;
-    rh.ray.time[i] = cols[l].s;
+    rh.ray.time[i] = b.time[i];
     rh.ray.mask[i] = ~0u;
     rh.ray.id[i] = static_cast<unsigned>(r);
     rh.ray.flags[i] = 0;
@@ -79,31 +83,40 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
   const Scene::Impl& m = *k.scene;
   const int R = config_.rings(), N = config_.azimuth_steps, n = std::min(kPacket, N - c0);
   if (n <= 0) return;
-  const auto cs0 = static_cast<std::size_t>(c0);
   BlockColumn cols[kPacket];
+  BlockLanes lanes;
   ColumnPlane planes[kPacket];
-  for (int i = 0; i < n; ++i) {
-    const double s = static_cast<double>(c0 + i) / N;
-    BlockColumn& b = cols[i];
-    b.T_world_sensor = interpolatePose(k.T_world_sensor_start, k.T_world_sensor_end, s);
-    out.T_world_sensor_column[cs0 + static_cast<std::size_t>(i)] = b.T_world_sensor;
-    b.R = b.T_world_sensor.linear().cast<float>();
-    b.o = b.T_world_sensor.translation().cast<float>();
-    planes[i] = {b.o, b.R * Eigen::Vector3f(cos_az_[cs0 + i], sin_az_[cs0 + i], 0.0f),
-                 b.R * Eigen::Vector3f(-sin_az_[cs0 + i], cos_az_[cs0 + i], 0.0f)};
-    b.s = static_cast<float>(s);
+  for (int i = 0; i < kPacket; ++i) {
+    const int c = c0 + std::min(i, n - 1);
+    const auto cs = static_cast<std::size_t>(c);
+    const double s = static_cast<double>(c) / N;
+    const Eigen::Isometry3d T = interpolatePose(k.T_world_sensor_start, k.T_world_sensor_end, s);
+    const Eigen::Matrix3f R_c = T.linear().cast<float>();
+    const Eigen::Vector3f o = T.translation().cast<float>();
+    for (int a = 0; a < 3; ++a) {
+      lanes.o[a][i] = o[a];
+      for (int b = 0; b < 3; ++b) lanes.R[3 * a + b][i] = R_c(a, b);
+    }
+    lanes.time[i] = static_cast<float>(s);
+    lanes.cos_az[i] = cos_az_[cs];
+    lanes.sin_az[i] = sin_az_[cs];
+    lanes.valid[i] = i < n ? -1 : 0;
+    if (i >= n) continue;
+    cols[i].T_world_sensor = T;
+    out.T_world_sensor_column[cs] = T;
+    planes[i] = {o, R_c * Eigen::Vector3f(cos_az_[cs], sin_az_[cs], 0.0f),
+                 R_c * Eigen::Vector3f(-sin_az_[cs], cos_az_[cs], 0.0f)};
   }
   nearObjects(k.spheres, planes, n, k.tfar, scratch.near);
   // Packets across the block's columns at one ring: neighbouring rays at one elevation are more
   // coherent than one column's beams (about 14 % less Embree time, same hits).
-  alignas(64) int valid[kPacket];
   alignas(64) int object_lanes[kPacket];
   for (int r = 0; r < R; ++r) {
     RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
-    fillRing(rh, valid, r, cols, n, &cos_az_[cs0], &sin_az_[cs0], cos_el_[r], sin_el_[r], k);
-    m.intersectStatic8(valid, rh);
+    fillRing(rh, r, lanes, cos_el_[r], sin_el_[r], k);
+    m.intersectStatic8(lanes.valid, rh);
     if (!scratch.near.empty() && objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar,
-                                             valid, scratch.near, object_lanes))
+                                             lanes.valid, scratch.near, object_lanes))
       m.intersectObjects8(object_lanes, rh);
   }
   for (int i = 0; i < n; ++i) shadeColumn(k, c0 + i, cols[i].T_world_sensor, scratch, i, sink, out);

@@ -1,8 +1,9 @@
 #pragma once
-// Rotating multi-beam LiDAR cast into a Scene with Embree ray packets (rtcIntersect8, one column's
-// beams in packets of 8, contiguous column blocks per TBB worker). Sweep motion: each column fires
-// from the sensor pose interpolated between sweep start and end, at Embree ray time column / steps,
-// so moving objects are where they are at that instant (motion blur).
+// Rotating multi-beam LiDAR cast into a Scene with Embree ray packets (rtcIntersect8: blocks of 8
+// columns, one packet per ring across them; parts of 64 columns taken by free TBB workers, joined
+// in column order). Sweep motion: each column fires from the sensor pose interpolated between
+// sweep start and end, at Embree ray time column / steps, so moving objects are where they are at
+// that instant (motion blur).
 
 #include <cstdint>
 #include <vector>
