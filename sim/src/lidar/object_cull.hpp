@@ -30,7 +30,8 @@ struct NearObject {
 std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects);
 
 /// A column's ray origin and the half-plane its rays lie in: spanned by `forward` (the column's
-/// horizontal direction) and the sensor's up axis, with normal `normal`.
+/// horizontal direction) and the sensor's up axis, with normal `normal` (a half-plane because
+/// validateLidarConfig keeps elevations inside +-89 degrees).
 struct ColumnPlane {
   Eigen::Vector3f o, forward, normal;
 };
