@@ -1,12 +1,14 @@
 #pragma once
-// What LidarScanner's column cast shares within one scan (private to sim/src/lidar).
+// What LidarScanner's block cast shares within one scan (private to sim/src/lidar).
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "object_cull.hpp"
 #include "scene_impl.hpp"
 
 namespace slammot::sim {
@@ -27,6 +29,7 @@ struct ObjectNormalFrame {
 struct ScanConstants {
   const Scene::Impl* scene = nullptr;
   std::vector<ObjectNormalFrame> frames;  ///< Per object index.
+  std::vector<ObjectSphere> spheres;      ///< Per object index: where it is during the sweep.
   Eigen::Isometry3d T_world_sensor_start, T_world_sensor_end, T_start_world;
   std::uint64_t noise_key = 0, drop_key = 0;  ///< gaussianKey / uniformKey of the seed.
   float tnear = 0, tfar = 0, attenuation_per_m = 0;
@@ -41,6 +44,14 @@ struct ReturnSink {
   std::uint16_t* ring = nullptr;
   std::int32_t* hit_id = nullptr;
   std::size_t n = 0;
+};
+
+/// What one part of the sweep reuses from block to block.
+struct CastScratch {
+  explicit CastScratch(int rings) : packets(new RayHitPacket[static_cast<std::size_t>(rings)]) {}
+  /// The block's packets, one per ring; not zeroed (each is filled before its query).
+  std::unique_ptr<RayHitPacket[]> packets;
+  std::vector<NearObject> near;  ///< The objects the block's rays can reach.
 };
 
 }  // namespace slammot::sim

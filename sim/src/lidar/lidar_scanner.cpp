@@ -33,11 +33,6 @@ LidarScanner::LidarScanner(LidarConfig config) : config_(std::move(config)) {
     cos_el_.push_back(static_cast<float>(std::cos(e * kPi / 180.0)));
     sin_el_.push_back(static_cast<float>(std::sin(e * kPi / 180.0)));
   }
-  // Padded to whole packets with the last beam, so packet filling needs no bounds test.
-  while (cos_el_.size() % static_cast<std::size_t>(kPacket) != 0) {
-    cos_el_.push_back(cos_el_.back());
-    sin_el_.push_back(sin_el_.back());
-  }
   for (int c = 0; c < config_.azimuth_steps; ++c) {
     cos_az_.push_back(static_cast<float>(std::cos(columnAzimuth_rad(c))));
     sin_az_.push_back(static_cast<float>(std::sin(columnAzimuth_rad(c))));
@@ -100,6 +95,7 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   ScanConstants k;
   k.scene = &scene.impl();
   k.frames = objectNormalFrames(scene.objects());
+  k.spheres = sweptSpheres(scene.objects());
   k.T_world_sensor_start = T_world_sensor_start;
   k.T_world_sensor_end = T_world_sensor_end;
   k.T_start_world = T_world_sensor_start.inverse();
@@ -108,21 +104,31 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   k.tnear = static_cast<float>(config_.min_range_m);
   k.tfar = static_cast<float>(config_.max_range_m);
   k.attenuation_per_m = static_cast<float>(config_.atmosphere_attenuation_per_m);
-  // One contiguous block of columns per thread; part 0 writes straight into the output, the
-  // others into their own buffers, appended in column order afterwards (the cloud keeps ray order).
-  const int parts = std::clamp(tbb::this_task_arena::max_concurrency(), 1, N);
+  // Blocks of kPacket columns (one packet per ring), in parts of kPartBlocks blocks that TBB hands
+  // to whichever thread is free (the sweep's cost is uneven: halves measured 7.4 and 4.4 ms). Part
+  // 0 writes straight into the output, the others into their own buffers, appended in column order
+  // afterwards (the cloud keeps ray order).
+  constexpr int kPartBlocks = 8;
+  const int blocks = (N + kPacket - 1) / kPacket;
+  const int parts = (blocks + kPartBlocks - 1) / kPartBlocks;
   out.part_points.resize(static_cast<std::size_t>(parts));
   out.part_hit_id.resize(static_cast<std::size_t>(parts));
   std::vector<std::size_t> kept(static_cast<std::size_t>(parts), 0);
-  tbb::parallel_for(0, parts, [&](int p) {
-    const int c0 = N * p / parts, c1 = N * (p + 1) / parts;
-    const auto pp = static_cast<std::size_t>(p);
-    ReturnSink sink = sinkOver(p == 0 ? out.points : out.part_points[pp],
-                               p == 0 ? out.hit_id : out.part_hit_id[pp],
-                               static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
-    for (int c = c0; c < c1; ++c) castColumn(k, c, sink, out);
-    kept[pp] = sink.n;
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, parts, 1),
+      [&](const tbb::blocked_range<int>& range) {
+        CastScratch scratch(R);
+        for (int p = range.begin(); p < range.end(); ++p) {
+          const int c0 = p * kPartBlocks * kPacket, c1 = std::min(N, c0 + kPartBlocks * kPacket);
+          const auto pp = static_cast<std::size_t>(p);
+          ReturnSink sink = sinkOver(
+              p == 0 ? out.points : out.part_points[pp], p == 0 ? out.hit_id : out.part_hit_id[pp],
+              static_cast<std::size_t>(c1 - c0) * static_cast<std::size_t>(R));
+          for (int c = c0; c < c1; c += kPacket) castBlock(k, c, sink, scratch, out);
+          kept[pp] = sink.n;
+        }
+      },
+      tbb::simple_partitioner());
   joinParts(kept, out);
 }
 
