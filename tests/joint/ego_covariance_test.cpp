@@ -93,6 +93,7 @@ JointConfig unflooredConfig() {
   jc.min_odometry_sigma_forward_m = jc.min_odometry_sigma_lateral_m = 1e-12;
   jc.min_odometry_sigma_vertical_m = jc.min_odometry_sigma_roll_rad = 1e-12;
   jc.min_odometry_sigma_pitch_rad = jc.min_odometry_sigma_yaw_rad = 1e-12;
+  jc.max_odometry_sigma_translation_m = jc.max_odometry_sigma_rotation_rad = 0.0;  // no ceilings
   return jc;
 }
 
@@ -153,6 +154,7 @@ TEST(EgoCovariance, HeldAnchorWithItsCarriedCovarianceEqualsBatch) {
   jc.window_keyframes = 4;
   jc.covariance_every_n_keyframes = 1;
   jc.min_odometry_sigma_forward_m = jc.min_odometry_sigma_lateral_m = 0.02;  // well above C
+  jc.max_odometry_sigma_translation_m = 0.0;  // floors above the default ceiling
   const Matrix6d batch = batchCovariance(seq, jc, false, false, /*calibrated=*/true);
   const Matrix6d held = lastWindowCovariance(seq, jc);
   EXPECT_LT((held - batch).norm(), 1e-3 * batch.norm()) << held << "\n\n" << batch;

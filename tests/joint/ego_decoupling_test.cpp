@@ -66,6 +66,7 @@ TEST(EgoDecoupling, YoungTracksDoNotMoveTheEgo) {
       test::makeJointSequence(scenarioWith({{{15.0, 4.0}, 0.0, 12.0}, {{25.0, -4.0}, 0.0, 9.0}}));
   const std::vector<test::JointSequenceFrame> first(seq.begin(), seq.begin() + 15);
   JointConfig jc;
+  test::noCeilings(jc);
   jc.decouple_ego_below_speed_mps = 1.0;
   jc.couple_ego_min_track_hits = 0;
   EXPECT_GT(maxDeviationFromOdometry(jc, first), 1e-3);  // from their second detection on

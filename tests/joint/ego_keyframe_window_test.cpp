@@ -1,8 +1,12 @@
 // The ego keyframe window: anchoring of keyframes and non-keyframes, chaining from the corrected
 // estimate, the fixed lag, and the gauge prior.
 
+#include <cmath>
+#include <stdexcept>
+
 #include <ceres/problem.h>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "slammot/core/se3.hpp"
 #include "slammot/joint/ego_keyframe_window.hpp"
@@ -81,6 +85,38 @@ TEST(EgoKeyframeWindow, UnusableOdometryFallsBackToThePrediction) {
   const EgoAnchor a2 = w.addOdometry(keyframe(2, xy(2, 0), xy(1, 0)), 2, xy(0, 0));
   EXPECT_TRUE(a2.new_keyframe);
   EXPECT_NEAR(fromEgoPoseBlock(a2.block).translation().x(), 2.0, 1e-12);
+}
+
+// joint.max_odometry_sigma_*: a keyframe step the odometry doubts (a starved scan) keeps at most
+// the ceiling's sigma on each axis, with its correlations, so objects can only nudge it.
+TEST(FlooredOdometryCovariance, CeilingScalesDoubtedAxesAndKeepsCorrelations) {
+  JointConfig jc;
+  jc.max_odometry_sigma_translation_m = jc.max_odometry_sigma_rotation_rad = 0.0;
+  Matrix6d C = Matrix6d::Zero();
+  C.diagonal() << 1.0, 1e-8, 1e-8, 1e-4, 1e-12, 1e-12;
+  C(0, 3) = C(3, 0) = 0.5 * std::sqrt(C(0, 0) * C(3, 3));
+  const Matrix6d unbounded = flooredOdometryCovariance(C, jc);
+  EXPECT_NEAR(unbounded(0, 0), 1.0 + 4e-6, 1e-12);
+  jc.max_odometry_sigma_translation_m = 0.01;
+  jc.max_odometry_sigma_rotation_rad = 0.001;
+  const Matrix6d capped = flooredOdometryCovariance(C, jc);
+  EXPECT_NEAR(std::sqrt(capped(0, 0)), 0.01, 1e-12);
+  EXPECT_NEAR(std::sqrt(capped(3, 3)), 0.001, 1e-12);
+  for (int i : {1, 2, 4, 5}) EXPECT_EQ(capped(i, i), unbounded(i, i));  // under the ceiling
+  const auto corr = [](const Matrix6d& M) { return M(0, 3) / std::sqrt(M(0, 0) * M(3, 3)); };
+  EXPECT_NEAR(corr(capped), corr(unbounded), 1e-12);
+  EXPECT_EQ(Eigen::LLT<Matrix6d>(capped).info(), Eigen::Success);
+}
+
+TEST(FlooredOdometryCovariance, CeilingUnderAFloorIsRejected) {
+  JointConfig jc;
+  jc.max_odometry_sigma_translation_m = 0.5 * jc.min_odometry_sigma_forward_m;
+  EXPECT_THROW(validateJointConfig(jc), std::invalid_argument);
+  jc.max_odometry_sigma_translation_m = 0.0;
+  jc.max_odometry_sigma_rotation_rad = -1.0;
+  EXPECT_THROW(validateJointConfig(jc), std::invalid_argument);
+  jc.max_odometry_sigma_rotation_rad = jc.min_odometry_sigma_yaw_rad;
+  EXPECT_NO_THROW(validateJointConfig(jc));
 }
 
 }  // namespace

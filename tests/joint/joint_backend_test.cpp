@@ -66,6 +66,7 @@ TEST(JointBackend, MovingObjectsReduceHeadingDriftAndVelocitiesConverge) {
   const auto seq = makeJointSequence(s);
   JointConfig jc;
   jc.couple_ego_min_track_hits = 0;  // the coupling itself, from each track's second detection
+  test::noCeilings(jc);
   JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
   const auto out = run(backend, seq);
   double odom_mean = 0.0, joint_mean = 0.0;
@@ -150,8 +151,10 @@ TEST(JointBackend, BadInputDoesNotCorruptLaterFrames) {
   bad[64].odometry.covariance_prevkf_kf(0, 0) = std::numeric_limits<double>::infinity();
   bad[66].detections.front().box_sensor.center_m.y() += 6.0;  // a gross outlier of object 0
 
-  JointBackend a(trackerConfigFor(TrackerMethod::kConf), JointConfig{});
-  JointBackend b(trackerConfigFor(TrackerMethod::kConf), JointConfig{});
+  JointConfig jc;
+  test::noCeilings(jc);
+  JointBackend a(trackerConfigFor(TrackerMethod::kConf), jc);
+  JointBackend b(trackerConfigFor(TrackerMethod::kConf), jc);
   const auto ra = run(a, clean);
   const auto rb = run(b, bad);
   EXPECT_FALSE(rb[60].odometry_valid);

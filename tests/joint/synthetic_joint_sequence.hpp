@@ -14,9 +14,18 @@
 #include "slammot/core/box3.hpp"
 #include "slammot/core/detection.hpp"
 #include "slammot/core/se3.hpp"
+#include "slammot/joint/joint_config.hpp"
 #include "slammot/odometry/odometry_result.hpp"
 
 namespace slammot::test {
+
+/// The synthetic odometry reports sigmas (centimetres, mrads per step) above the default ceilings
+/// (joint.max_odometry_sigma_*), which would leave the objects little to correct: tests of the
+/// coupling itself lift them.
+inline void noCeilings(JointConfig& jc) {
+  jc.max_odometry_sigma_translation_m = 0.0;
+  jc.max_odometry_sigma_rotation_rad = 0.0;
+}
 
 struct ConstantVelocityObject {
   Eigen::Vector2d start_m = Eigen::Vector2d::Zero();

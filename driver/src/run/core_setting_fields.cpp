@@ -163,6 +163,8 @@ const Table<JointConfig>& jointFields() {
                           SLAMMOT_FIELD(S, min_odometry_sigma_vertical_m),
                           SLAMMOT_FIELD(S, min_odometry_sigma_roll_rad),
                           SLAMMOT_FIELD(S, min_odometry_sigma_pitch_rad),
+                          SLAMMOT_FIELD(S, max_odometry_sigma_translation_m),
+                          SLAMMOT_FIELD(S, max_odometry_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, fallback_odometry_sigma_translation_m),
                           SLAMMOT_FIELD(S, fallback_odometry_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, solver_max_iterations),

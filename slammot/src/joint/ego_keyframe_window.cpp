@@ -1,6 +1,7 @@
 #include "slammot/joint/ego_keyframe_window.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -25,7 +26,16 @@ Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig
                            c.min_odometry_sigma_pitch_rad,  c.min_odometry_sigma_yaw_rad};
   Matrix6d floored = covariance;
   for (int i = 0; i < 6; ++i) floored(i, i) += sigma[i] * sigma[i];
-  return floored;
+  // The ceiling scales an axis' row and column (D C D keeps the correlations and positive
+  // definiteness), so object evidence can only nudge a keyframe step the odometry doubts.
+  const double cap[2] = {c.max_odometry_sigma_translation_m, c.max_odometry_sigma_rotation_rad};
+  Eigen::Matrix<double, 6, 1> scale = Eigen::Matrix<double, 6, 1>::Ones();
+  for (int i = 0; i < 6; ++i) {
+    const double cap_i = cap[i / 3];
+    const double sigma_i = std::sqrt(floored(i, i));
+    if (cap_i > 0.0 && sigma_i > cap_i) scale[i] = cap_i / sigma_i;
+  }
+  return scale.asDiagonal() * floored * scale.asDiagonal();
 }
 
 Matrix6d EgoKeyframeWindow::sqrtInformation(const Matrix6d& covariance) const {

@@ -1,5 +1,6 @@
 #include "slammot/joint/joint_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,14 +14,18 @@ void requirePositive(double v, const char* field) {
   }
 }
 
+void requireNonNegative(double v, const char* field) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw std::invalid_argument(std::string("JointConfig.") + field + " must be finite and >= 0");
+  }
+}
+
 }  // namespace
 
 void validateJointConfig(const JointConfig& c) {
   if (c.window_keyframes < 2)
     throw std::invalid_argument("JointConfig.window_keyframes must be >= 2");
-  if (!(c.decouple_ego_below_speed_mps >= 0.0) || !std::isfinite(c.decouple_ego_below_speed_mps)) {
-    throw std::invalid_argument("JointConfig.decouple_ego_below_speed_mps must be finite and >= 0");
-  }
+  requireNonNegative(c.decouple_ego_below_speed_mps, "decouple_ego_below_speed_mps");
   if (c.couple_ego_min_track_hits < 0)
     throw std::invalid_argument("JointConfig.couple_ego_min_track_hits must be >= 0");
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
@@ -31,6 +36,23 @@ void validateJointConfig(const JointConfig& c) {
   requirePositive(c.min_odometry_sigma_roll_rad, "min_odometry_sigma_roll_rad");
   requirePositive(c.min_odometry_sigma_pitch_rad, "min_odometry_sigma_pitch_rad");
   requirePositive(c.min_odometry_sigma_yaw_rad, "min_odometry_sigma_yaw_rad");
+  requireNonNegative(c.max_odometry_sigma_translation_m, "max_odometry_sigma_translation_m");
+  requireNonNegative(c.max_odometry_sigma_rotation_rad, "max_odometry_sigma_rotation_rad");
+  // A ceiling under a floor would undo the floor.
+  const double max_floor_m =
+      std::max({c.min_odometry_sigma_forward_m, c.min_odometry_sigma_lateral_m,
+                c.min_odometry_sigma_vertical_m});
+  const double max_floor_rad =
+      std::max({c.min_odometry_sigma_roll_rad, c.min_odometry_sigma_pitch_rad,
+                c.min_odometry_sigma_yaw_rad});
+  if (c.max_odometry_sigma_translation_m > 0.0 && c.max_odometry_sigma_translation_m < max_floor_m)
+    throw std::invalid_argument(
+        "JointConfig.max_odometry_sigma_translation_m must be 0 or >= every "
+        "min_odometry_sigma_*_m");
+  if (c.max_odometry_sigma_rotation_rad > 0.0 && c.max_odometry_sigma_rotation_rad < max_floor_rad)
+    throw std::invalid_argument(
+        "JointConfig.max_odometry_sigma_rotation_rad must be 0 or >= every "
+        "min_odometry_sigma_*_rad");
   requirePositive(c.fallback_odometry_sigma_translation_m, "fallback_odometry_sigma_translation_m");
   requirePositive(c.fallback_odometry_sigma_rotation_rad, "fallback_odometry_sigma_rotation_rad");
   if (c.solver_max_iterations < 1)

@@ -28,7 +28,8 @@
 namespace slammot {
 
 /// An odometry factor's covariance with the per-axis floors of `config` added to its diagonal
-/// (the factor's error is in the later keyframe's frame: x forward, z up).
+/// (the factor's error is in the later keyframe's frame: x forward, z up), then each axis' sigma
+/// capped at the ceilings (max_odometry_sigma_*).
 Matrix6d flooredOdometryCovariance(const Matrix6d& covariance, const JointConfig& config);
 
 /// A residual block whose whitened residual has covariance S instead of I.

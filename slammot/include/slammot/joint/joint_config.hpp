@@ -18,10 +18,10 @@ struct JointConfig {
   /// Object tracks slower than this (m/s) do not inform the ego: their perception factors see
   /// constant copies of the ego poses (EgoDecoupling, object_window.hpp). 0: every track does.
   double decouple_ego_below_speed_mps = 1.0;
-  /// Nor do tracks with fewer associated detections than this (Track::hits): a track informs the
-  /// ego only once its motion is determined by a long run of detections; chains of false
-  /// detections rarely last that long. 0: no such rule.
-  int couple_ego_min_track_hits = 30;
+  /// Nor do tracks with fewer associated detections than this (Track::hits): until its held
+  /// window anchor has left the two-point initialisation (window_frames + 1 hits), the anchor's
+  /// velocity is one chord of two noisy boxes, held exact, and pulls the ego. 0: no such rule.
+  int couple_ego_min_track_hits = 6;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;
@@ -40,6 +40,11 @@ struct JointConfig {
   double min_odometry_sigma_roll_rad = 2e-4;
   double min_odometry_sigma_pitch_rad = 5e-5;
   double min_odometry_sigma_yaw_rad = 2e-4;
+  /// Ceilings on the floored covariance's per-axis sigma of a keyframe step (0: none): where a
+  /// scan barely registers, its honest covariance would let the object factors, false tracks
+  /// around the ego included, place the keyframe alone; capped, they can only nudge it.
+  double max_odometry_sigma_translation_m = 5e-3;
+  double max_odometry_sigma_rotation_rad = 5e-4;
   /// Covariance used when the odometry gives no usable one (non-finite, not SPD).
   double fallback_odometry_sigma_translation_m = 0.5;
   double fallback_odometry_sigma_rotation_rad = 0.05;
