@@ -68,9 +68,11 @@ SCHEMA = {
     "fp": ("unit", "recur"),
     "fp_range": ("unit", "range"),
     "chain": ("unit", "length"),
-    "ghost": ("unit", "span", "hits", "score"),  # ghost tracks of >= 2 boxes (fidelity/ghosts.py), mean raw score
+    # ghost tracks of >= 2 boxes (fidelity/ghosts.py) and their mean raw score
+    "ghost": ("unit", "span", "hits", "score"),
     "ghost_link": ("unit", "gap"),
-    "ghost_frame": ("unit", "singles", "births", "long_births", "long_boxes"),  # per frame: single-box ghosts, ghosts born, long ones and their boxes
+    # per frame: single-box ghosts, ghosts of >= 2 boxes born, long ones born and their boxes
+    "ghost_frame": ("unit", "singles", "births", "long_births", "long_boxes"),
     "lag": ("unit", "along0", "along1", "across0", "across1", "yaw0", "yaw1"),
 }
 
