@@ -213,6 +213,10 @@ TEST(ValidateTrackerConfig, DefaultsPassAndEachRuleNamesItsField) {
   c.classes.car.process_noise.sigma_v_mps_per_sqrt_s = 0.0;
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("process_noise.sigma_v_mps_per_sqrt_s"),
             std::string::npos);
+  c = trackerConfigFor(TrackerMethod::kConf);
+  c.lifecycle.output_lag_frames = -1;
+  EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("tracker.output_lag_frames"),
+            std::string::npos);
   c = trackerConfigFor(TrackerMethod::kAb3dmot);
   c.ab3dmot.min_hits = 0;
   EXPECT_NE(errorOf([&] { validateTrackerConfig(c); }).find("ab3dmot.min_hits"), std::string::npos);

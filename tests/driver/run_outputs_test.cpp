@@ -102,6 +102,36 @@ TEST(RunLoop, MethodsSideBySideGiveTheSameTracksAsOneAfterAnother) {
             runTables(sequential.record, sequential.evaluation).at("tracks.csv"));
 }
 
+// tracker.output_lag_frames: a lag of 3 reports both cars from their first detection (online,
+// conf's confirmation hides frames 0-1) and car 1 through the part of its 4-frame gap (15-18)
+// whose end lies within the lag; the frame count and the other frames stay as online.
+TEST(RunLoop, OutputLagReportsTracksFromTheirFirstFrameAndThroughABridgedGap) {
+  auto run = [](int lag) {
+    VectorFrameSource source(test::syntheticStream());
+    std::vector<std::unique_ptr<MethodRunner>> runners;
+    MethodSetup setup{PipelineMethod::kConf, slamMotConfigFor(PipelineMethod::kConf)};
+    setup.config.tracker.lifecycle.output_lag_frames = lag;
+    runners.push_back(makeMethodRunner(setup, true));
+    auto poses = makeGroundTruthPoseStage();
+    return runLockstep(source, poses.get(), runners, 0).methods[0].tracks;
+  };
+  const auto online = run(0), lagged = run(3);
+  ASSERT_EQ(online.size(), 40u);
+  ASSERT_EQ(lagged.size(), 40u);
+  EXPECT_TRUE(online[0].empty());
+  EXPECT_EQ(lagged[0].size(), 2u) << "both cars from frame 0";
+  EXPECT_EQ(online[17].size(), 1u) << "car 1's third and fourth missed frames are hidden online";
+  for (std::size_t f = 16; f <= 18; ++f)
+    EXPECT_EQ(lagged[f].size(), 2u) << f << ": the detection at 19 is within the lag";
+  EXPECT_EQ(lagged[15].size(), 1u) << "decided at 18, while car 1 was still lost";
+  for (std::size_t f = 0; f < 40; ++f) {
+    if (f != 15) {
+      EXPECT_GE(lagged[f].size(), online[f].size()) << f;
+    }
+  }
+  EXPECT_EQ(lagged[30].size(), online[30].size());
+}
+
 TEST(RunLoop, StopsAfterMaxFramesAndNamesAFailingFrame) {
   VectorFrameSource source(test::syntheticStream());
   std::vector<std::unique_ptr<MethodRunner>> runners;

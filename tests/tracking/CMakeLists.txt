@@ -5,6 +5,7 @@ slammot_add_test(NAME test_tracking
     constant_velocity_test.cpp
     ctrv_test.cpp
     duplicate_tracks_test.cpp
+    fixed_lag_output_test.cpp
     curved_motion_test.cpp
     hungarian_test.cpp
     object_window_test.cpp

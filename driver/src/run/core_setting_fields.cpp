@@ -76,11 +76,14 @@ const Table<GateConfig>& gateFields() {
 
 const Table<LifecycleConfig>& lifecycleFields() {
   using S = LifecycleConfig;
-  static const Table<S> t{
-      SLAMMOT_FIELD(S, min_detection_confidence), SLAMMOT_FIELD(S, reacquire_min_misses),
-      SLAMMOT_FIELD(S, reacquire_max_accel_mps2), SLAMMOT_FIELD(S, size_smoothing),
-      SLAMMOT_FIELD(S, score_drop_per_miss),      SLAMMOT_FIELD(S, class_aware),
-      SLAMMOT_FIELD(S, correct_yaw_flips)};
+  static const Table<S> t{SLAMMOT_FIELD(S, min_detection_confidence),
+                          SLAMMOT_FIELD(S, reacquire_min_misses),
+                          SLAMMOT_FIELD(S, reacquire_max_accel_mps2),
+                          SLAMMOT_FIELD(S, size_smoothing),
+                          SLAMMOT_FIELD(S, score_drop_per_miss),
+                          SLAMMOT_FIELD(S, output_lag_frames),
+                          SLAMMOT_FIELD(S, class_aware),
+                          SLAMMOT_FIELD(S, correct_yaw_flips)};
   return t;
 }
 

@@ -18,6 +18,9 @@ class SlamMotRunner : public MethodRunner {
 
   const std::string& name() const override { return name_; }
   bool usesSharedPose() const override { return poses_given_; }
+  int outputLagFrames() const override {
+    return pipeline_.config().tracker.lifecycle.output_lag_frames;
+  }
 
   MethodStep step(const Frame& frame, const SharedPose& shared) override {
     flood_.observe(frame.index, frame.detections.size());
@@ -26,6 +29,7 @@ class SlamMotRunner : public MethodRunner {
     MethodStep out;
     out.T_world_ego = r.T_world_ego;
     out.tracks = r.tracks;  // reported tracks only (SlamMot applies max_reported_misses)
+    out.unreported = r.unreported;
     out.timings.odometry_ms = r.timings.odometry_ms;
     out.timings.association_ms = r.timings.association_ms;
     out.timings.solve_ms = r.timings.solve_ms;

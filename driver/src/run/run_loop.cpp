@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "driver/run/stop_signal.hpp"
+#include "slammot/tracking/fixed_lag_output.hpp"
 
 namespace slammot::driver {
 namespace {
@@ -24,7 +25,14 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
   if (anyUsesSharedPose(runners) && poses == nullptr)
     throw std::invalid_argument("runLockstep: a method needs the shared pose stage");
   RunRecord record;
-  for (const auto& r : runners) record.methods.push_back(MethodRecord{r->name(), {}, {}, {}, {}});
+  std::vector<FixedLagOutput> lagged;  // each method's tracks, final lag frames later
+  for (const auto& r : runners) {
+    record.methods.push_back(MethodRecord{r->name(), {}, {}, {}, {}});
+    lagged.emplace_back(r->outputLagFrames());
+  }
+  auto place = [&](std::size_t m, std::vector<FixedLagOutput::FinalFrame> frames) {
+    for (auto& [f, tracks] : frames) record.methods[m].tracks[f] = std::move(tracks);
+  };
   const int hint = source.frameCountHint();
   const int total = max_frames > 0 ? (hint > 0 ? std::min(hint, max_frames) : max_frames) : hint;
 
@@ -46,7 +54,8 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
       for (std::size_t m = 0; m < runners.size(); ++m) {
         auto& rec = record.methods[m];
         rec.estimate.push_back({in.frame.stamp_s, steps[m].T_world_ego});
-        rec.tracks.push_back(std::move(steps[m].tracks));
+        rec.tracks.emplace_back();
+        place(m, lagged[m].push(std::move(steps[m].tracks), std::move(steps[m].unreported)));
         rec.timings.push_back(steps[m].timings);
         if (steps[m].ego_covariance)
           rec.ego_covariances.emplace_back(rec.estimate.size() - 1, *steps[m].ego_covariance);
@@ -63,6 +72,7 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
     ++done;
     if (progress) progress(done, std::max(total, done));
   }
+  for (std::size_t m = 0; m < runners.size(); ++m) place(m, lagged[m].flush());
   return record;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -114,6 +115,7 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
     if (ego.given == nullptr) out.ego_covariance = r.ego_covariance;
     out.solve_ok = r.solve_ok;
     out.tracks = std::move(r.tracks);
+    out.unreported = std::move(r.tentative);
     out.timings.association_ms = r.association_ms;
     out.timings.solve_ms = r.solve_ms;
     return;
@@ -126,6 +128,7 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
       out.ego_covariance = chain_covariance->add(ego.odometry, frame.index, ego.T_pred);
   }
   out.tracks = tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
+  out.unreported = tracker->lastUnreported();
   out.timings.association_ms = tracker->lastTimings().association_ms;
   out.timings.solve_ms = tracker->lastTimings().solve_ms;
 }
@@ -160,10 +163,11 @@ SlamMotFrameResult SlamMot::process(const Frame& frame,
   m.last_tracks = out.tracks;
   m.last_tracks_stamp_s = frame.stamp_s;
   const TrackerConfig& tracker_config = m.config.tracker;
-  out.tracks.erase(
-      std::remove_if(out.tracks.begin(), out.tracks.end(),
-                     [&](const TrackOutput& t) { return !isReported(tracker_config, t); }),
-      out.tracks.end());
+  const auto hidden =
+      std::stable_partition(out.tracks.begin(), out.tracks.end(),
+                            [&](const TrackOutput& t) { return isReported(tracker_config, t); });
+  std::move(hidden, out.tracks.end(), std::back_inserter(out.unreported));
+  out.tracks.erase(hidden, out.tracks.end());
   out.timings.core_ms = msSince(t_start);
   return out;
 }

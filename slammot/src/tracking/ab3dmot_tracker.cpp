@@ -135,10 +135,11 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
   std::vector<TrackOutput> out;
   const int max_age = config_.ab3dmot.max_age_frames;
   const int min_hits = config_.ab3dmot.min_hits;
+  unreported_.clear();
   for (const KalmanTrack& t : tracks_) {
     if (t.time_since_update >= max_age) continue;
-    if (t.hits < min_hits && frame_count_ > min_hits) continue;
-    out.push_back(outputOf(t, dt));
+    const bool reported = t.hits >= min_hits || frame_count_ <= min_hits;
+    (reported ? out : unreported_).push_back(outputOf(t, dt));
   }
   tracks_.erase(
       std::remove_if(tracks_.begin(), tracks_.end(),

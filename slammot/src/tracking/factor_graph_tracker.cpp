@@ -103,10 +103,10 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
   manager_.step(window_);
 
   std::vector<TrackOutput> out;
+  unreported_.clear();
   for (const Track& t : window_.tracks()) {
-    if (!t.confirmed) continue;
     TrackOutput o = toTrackOutput(t, config_);
-    if (isReported(config_, o)) out.push_back(std::move(o));
+    (t.confirmed && isReported(config_, o) ? out : unreported_).push_back(std::move(o));
   }
   timings_.association_ms = msSince(t_start) - timings_.solve_ms;
   return out;

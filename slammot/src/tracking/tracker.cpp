@@ -50,6 +50,9 @@ std::vector<TrackOutput> Tracker::update(const std::vector<Detection>& detection
 }
 
 const TrackerTimings& Tracker::lastTimings() const { return impl_->timings; }
+const std::vector<TrackOutput>& Tracker::lastUnreported() const {
+  return impl_->graph ? impl_->graph->lastUnreported() : impl_->ab3dmot->lastUnreported();
+}
 const TrackerConfig& Tracker::config() const { return impl_->config; }
 
 }  // namespace slammot

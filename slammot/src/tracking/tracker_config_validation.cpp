@@ -100,6 +100,8 @@ void validateTrackerConfig(const TrackerConfig& c) {
   requireUnit(c.lifecycle.size_smoothing, "size_smoothing");
   require(c.lifecycle.score_drop_per_miss >= 0.0, "score_drop_per_miss", ">= 0",
           c.lifecycle.score_drop_per_miss);
+  require(c.lifecycle.output_lag_frames >= 0 && c.lifecycle.output_lag_frames <= 1000,
+          "output_lag_frames", "in [0, 1000] (0 = online)", c.lifecycle.output_lag_frames);
   // Fixed-lag window (Eq. 11-13).
   require(c.window.window_frames >= 2, "window_frames", ">= 2", c.window.window_frames);
   require(c.window.solver_max_iterations >= 1, "solver_max_iterations", ">= 1",

@@ -5,6 +5,7 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ctrv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detection_covariance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/duplicate_tracks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fixed_lag_output.cpp
   ${CMAKE_CURRENT_LIST_DIR}/factor_graph_tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hungarian.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_window.cpp

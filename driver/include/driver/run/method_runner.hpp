@@ -26,7 +26,8 @@ struct SharedPose {
 
 struct MethodStep {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
-  std::vector<TrackOutput> tracks;  ///< Track boxes in the method's world frame.
+  std::vector<TrackOutput> tracks;      ///< Track boxes in the method's world frame.
+  std::vector<TrackOutput> unreported;  ///< SlamMotFrameResult::unreported.
   StageTimings timings;
   std::optional<Matrix6d> ego_covariance;  ///< SlamMotFrameResult::ego_covariance.
 };
@@ -38,6 +39,8 @@ class MethodRunner {
   /// True when the runner tracks on the shared stage's poses instead of registering scans.
   virtual bool usesSharedPose() const = 0;
   virtual MethodStep step(const Frame& frame, const SharedPose& poses) = 0;
+  /// tracker.output_lag_frames: the run loop delays the method's tracks by it (FixedLagOutput).
+  virtual int outputLagFrames() const { return 0; }
   /// The static map the method's odometry built, in its world frame (empty: none).
   virtual std::vector<Eigen::Vector3f> staticMap() const { return {}; }
 };

@@ -32,6 +32,9 @@ struct SlamMotFrameResult {
   bool solve_ok = true;             ///< False: the joint solve was rejected this frame.
   bool is_keyframe = false;
   std::vector<TrackOutput> tracks;  ///< Reported tracks (ClassModel::max_reported_misses).
+  /// Live tracks not reported this frame (tentative, or hidden by the report rule): a lagged
+  /// output (fixed_lag_output.hpp) reports them when their track is reported soon after.
+  std::vector<TrackOutput> unreported;
   StageTimings timings;
   /// Solver covariance of T_world_ego on due keyframes (joint.covariance_every_n_keyframes;
   /// odometry alone for separate/ab3dmot), in the ego block's tangent (ego_covariance.hpp).

@@ -24,6 +24,8 @@ class Ab3dmotTracker {
   std::vector<TrackOutput> update(const std::vector<Detection>& detections_sensor,
                                   const Eigen::Isometry3d& T_world_ego, double stamp_s);
   double lastAssociationMs() const { return association_ms_; }
+  /// The last update's live tracks short of min_hits, which it did not return.
+  const std::vector<TrackOutput>& lastUnreported() const { return unreported_; }
 
  private:
   using State = Eigen::Matrix<double, 10, 1>;
@@ -52,6 +54,7 @@ class Ab3dmotTracker {
   int next_id_ = 1;
   double last_stamp_s_ = 0.0;
   double association_ms_ = 0.0;
+  std::vector<TrackOutput> unreported_;
 };
 
 }  // namespace slammot

@@ -45,6 +45,9 @@ class FactorGraphTracker {
   std::vector<TrackOutput> update(const std::vector<Detection>& detections_sensor,
                                   const Eigen::Isometry3d& T_world_ego, double stamp_s);
   const TrackerTimings& lastTimings() const { return timings_; }
+  /// The last update's live tracks that it did not return (tentative, or confirmed and hidden by
+  /// isReported): what a lagged output may still report (fixed_lag_output.hpp).
+  const std::vector<TrackOutput>& lastUnreported() const { return unreported_; }
   const ObjectWindow& window() const { return window_; }
 
  private:
@@ -54,6 +57,7 @@ class FactorGraphTracker {
   std::deque<EgoPoseBlock> ego_blocks_;  ///< One per window frame, oldest first.
   int frame_index_ = 0;
   TrackerTimings timings_;
+  std::vector<TrackOutput> unreported_;
 };
 
 }  // namespace slammot

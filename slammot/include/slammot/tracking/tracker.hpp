@@ -26,6 +26,9 @@ class Tracker {
   std::vector<TrackOutput> update(const std::vector<Detection>& detections_sensor,
                                   const Eigen::Isometry3d& T_world_ego, double stamp_s);
   const TrackerTimings& lastTimings() const;
+  /// The last update's live tracks that it did not return (tentative, or hidden by the report
+  /// rule): what a lagged output may still report (fixed_lag_output.hpp).
+  const std::vector<TrackOutput>& lastUnreported() const;
   const TrackerConfig& config() const;
 
  private:
