@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.53, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.4703 / 0.4324 / 3 / 0.025
-  conf-pred: {mota_min: -2.02, hota_min: 0.28, idsw_max: 7, ate_rmse_max_m: 0.35}  # measured -1.9610 / 0.3370 / 3 / 0.108
-  fg3dmot:   {mota_min: -1.11, hota_min: 0.33, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -1.0508 / 0.3813 / 4 / 0.023
-  ab3dmot:   {mota_min: -1.74, hota_min: 0.22, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -1.6814 / 0.2786 / 19 / 0.027
-  separate:  {mota_min: -0.53, hota_min: 0.38, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -0.4703 / 0.4318 / 3 / 0.028
+  conf:      {mota_min: -0.65, hota_min: 0.38, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.5949 / 0.4307 / 4 / 0.030
+  conf-pred: {mota_min: -2.19, hota_min: 0.29, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured -2.1390 / 0.3408 / 3 / 0.037
+  fg3dmot:   {mota_min: -1.10, hota_min: 0.34, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -1.0492 / 0.3911 / 4 / 0.024
+  ab3dmot:   {mota_min: -2.29, hota_min: 0.21, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -2.2390 / 0.2683 / 19 / 0.025
+  separate:  {mota_min: -0.65, hota_min: 0.37, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.5949 / 0.4295 / 4 / 0.027
   classes:
     car:
-      conf:      {mota_min: -0.80, hota_min: 0.43, idsw_max: 5}  # measured -0.7402 / 0.4841 / 1
-      conf-pred: {mota_min: -2.14, hota_min: 0.34, idsw_max: 5}  # measured -2.0887 / 0.3916 / 1
-      fg3dmot:   {mota_min: -1.09, hota_min: 0.41, idsw_max: 3}  # measured -1.0351 / 0.4631 / 0
-      ab3dmot:   {mota_min: -1.80, hota_min: 0.28, idsw_max: 6}  # measured -1.7485 / 0.3385 / 2
-      separate:  {mota_min: -0.80, hota_min: 0.43, idsw_max: 5}  # measured -0.7402 / 0.4832 / 1
+      conf:      {mota_min: -0.97, hota_min: 0.42, idsw_max: 6}  # measured -0.9175 / 0.4779 / 2
+      conf-pred: {mota_min: -2.37, hota_min: 0.34, idsw_max: 5}  # measured -2.3113 / 0.3947 / 1
+      fg3dmot:   {mota_min: -1.09, hota_min: 0.42, idsw_max: 3}  # measured -1.0392 / 0.4731 / 0
+      ab3dmot:   {mota_min: -2.34, hota_min: 0.27, idsw_max: 6}  # measured -2.2804 / 0.3285 / 2
+      separate:  {mota_min: -0.97, hota_min: 0.42, idsw_max: 6}  # measured -0.9175 / 0.4758 / 2
     pedestrian:
-      conf:      {mota_min: -1.68, hota_min: 0.22, idsw_max: 3}  # measured -1.6283 / 0.2769 / 0
-      conf-pred: {mota_min: -5.35, hota_min: 0.14, idsw_max: 3}  # measured -5.2920 / 0.1915 / 0
-      fg3dmot:   {mota_min: -3.53, hota_min: 0.14, idsw_max: 5}  # measured -3.4735 / 0.1916 / 1
-      ab3dmot:   {mota_min: -4.71, hota_min: 0.05, idsw_max: 13}  # measured -4.6549 / 0.1013 / 7
-      separate:  {mota_min: -1.68, hota_min: 0.22, idsw_max: 3}  # measured -1.6283 / 0.2769 / 0
+      conf:      {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2743 / 0
+      conf-pred: {mota_min: -5.76, hota_min: 0.14, idsw_max: 3}  # measured -5.7035 / 0.1915 / 0
+      fg3dmot:   {mota_min: -3.57, hota_min: 0.14, idsw_max: 5}  # measured -3.5177 / 0.1982 / 1
+      ab3dmot:   {mota_min: -6.00, hota_min: 0.04, idsw_max: 13}  # measured -5.9425 / 0.0997 / 7
+      separate:  {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2745 / 0
     cyclist:
-      conf:      {mota_min: 0.31, hota_min: 0.40, idsw_max: 6}  # measured 0.3667 / 0.4550 / 2
-      conf-pred: {mota_min: -0.28, hota_min: 0.33, idsw_max: 6}  # measured -0.2239 / 0.3847 / 2
-      fg3dmot:   {mota_min: 0.05, hota_min: 0.36, idsw_max: 7}  # measured 0.1002 / 0.4122 / 3
-      ab3dmot:   {mota_min: -0.23, hota_min: 0.27, idsw_max: 16}  # measured -0.1791 / 0.3245 / 10
-      separate:  {mota_min: 0.31, hota_min: 0.40, idsw_max: 6}  # measured 0.3667 / 0.4548 / 2
+      conf:      {mota_min: 0.30, hota_min: 0.41, idsw_max: 6}  # measured 0.3539 / 0.4635 / 2
+      conf-pred: {mota_min: -0.30, hota_min: 0.34, idsw_max: 6}  # measured -0.2431 / 0.3941 / 2
+      fg3dmot:   {mota_min: 0.08, hota_min: 0.37, idsw_max: 7}  # measured 0.1301 / 0.4256 / 3
+      ab3dmot:   {mota_min: -0.47, hota_min: 0.26, idsw_max: 16}  # measured -0.4115 / 0.3145 / 10
+      separate:  {mota_min: 0.30, hota_min: 0.41, idsw_max: 6}  # measured 0.3539 / 0.4633 / 2
 # END expected

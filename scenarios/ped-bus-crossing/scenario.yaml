@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.43, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4862 / 0.5055 / 15 / 0.018
-  conf-pred: {mota_min: -0.18, hota_min: 0.37, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured -0.1233 / 0.4241 / 15 / 0.018
-  fg3dmot:   {mota_min: 0.12, hota_min: 0.37, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.1765 / 0.4270 / 35 / 0.018
-  ab3dmot:   {mota_min: -0.08, hota_min: 0.23, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured -0.0285 / 0.2858 / 108 / 0.017
-  separate:  {mota_min: 0.43, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4866 / 0.5055 / 15 / 0.018
+  conf:      {mota_min: 0.41, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.22}  # measured 0.4604 / 0.5047 / 15 / 0.014
+  conf-pred: {mota_min: -0.23, hota_min: 0.37, idsw_max: 23, ate_rmse_max_m: 0.22}  # measured -0.1800 / 0.4223 / 15 / 0.015
+  fg3dmot:   {mota_min: 0.13, hota_min: 0.38, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.1891 / 0.4326 / 35 / 0.018
+  ab3dmot:   {mota_min: -0.22, hota_min: 0.23, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured -0.1694 / 0.2800 / 108 / 0.017
+  separate:  {mota_min: 0.41, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4616 / 0.5047 / 15 / 0.018
   classes:
     car:
-      conf:      {mota_min: -0.13, hota_min: 0.42, idsw_max: 3}  # measured -0.0773 / 0.4795 / 0
-      conf-pred: {mota_min: -1.09, hota_min: 0.33, idsw_max: 3}  # measured -1.0342 / 0.3873 / 0
-      fg3dmot:   {mota_min: -0.53, hota_min: 0.38, idsw_max: 3}  # measured -0.4777 / 0.4333 / 0
-      ab3dmot:   {mota_min: -0.80, hota_min: 0.23, idsw_max: 18}  # measured -0.7444 / 0.2851 / 11
-      separate:  {mota_min: -0.13, hota_min: 0.42, idsw_max: 3}  # measured -0.0773 / 0.4795 / 0
+      conf:      {mota_min: -0.21, hota_min: 0.42, idsw_max: 3}  # measured -0.1538 / 0.4753 / 0
+      conf-pred: {mota_min: -1.22, hota_min: 0.33, idsw_max: 3}  # measured -1.1634 / 0.3836 / 0
+      fg3dmot:   {mota_min: -0.53, hota_min: 0.38, idsw_max: 3}  # measured -0.4799 / 0.4387 / 0
+      ab3dmot:   {mota_min: -1.04, hota_min: 0.22, idsw_max: 18}  # measured -0.9866 / 0.2799 / 11
+      separate:  {mota_min: -0.21, hota_min: 0.42, idsw_max: 3}  # measured -0.1508 / 0.4757 / 0
     pedestrian:
-      conf:      {mota_min: 0.63, hota_min: 0.41, idsw_max: 20}  # measured 0.6832 / 0.4608 / 13
-      conf-pred: {mota_min: 0.13, hota_min: 0.34, idsw_max: 20}  # measured 0.1841 / 0.3907 / 13
-      fg3dmot:   {mota_min: 0.32, hota_min: 0.29, idsw_max: 45}  # measured 0.3779 / 0.3483 / 32
-      ab3dmot:   {mota_min: 0.13, hota_min: 0.16, idsw_max: 118}  # measured 0.1869 / 0.2160 / 88
-      separate:  {mota_min: 0.63, hota_min: 0.41, idsw_max: 20}  # measured 0.6839 / 0.4608 / 13
+      conf:      {mota_min: 0.62, hota_min: 0.41, idsw_max: 20}  # measured 0.6777 / 0.4623 / 13
+      conf-pred: {mota_min: 0.10, hota_min: 0.34, idsw_max: 20}  # measured 0.1511 / 0.3902 / 13
+      fg3dmot:   {mota_min: 0.34, hota_min: 0.30, idsw_max: 45}  # measured 0.3991 / 0.3544 / 32
+      ab3dmot:   {mota_min: 0.04, hota_min: 0.16, idsw_max: 118}  # measured 0.0955 / 0.2129 / 88
+      separate:  {mota_min: 0.62, hota_min: 0.41, idsw_max: 20}  # measured 0.6784 / 0.4622 / 13
     cyclist:
-      conf:      {mota_min: 0.63, hota_min: 0.57, idsw_max: 6}  # measured 0.6846 / 0.6216 / 2
-      conf-pred: {mota_min: 0.18, hota_min: 0.48, idsw_max: 6}  # measured 0.2303 / 0.5351 / 2
-      fg3dmot:   {mota_min: 0.43, hota_min: 0.52, idsw_max: 7}  # measured 0.4886 / 0.5756 / 3
-      ab3dmot:   {mota_min: 0.27, hota_min: 0.37, idsw_max: 15}  # measured 0.3278 / 0.4219 / 9
-      separate:  {mota_min: 0.63, hota_min: 0.57, idsw_max: 6}  # measured 0.6846 / 0.6214 / 2
+      conf:      {mota_min: 0.61, hota_min: 0.57, idsw_max: 6}  # measured 0.6691 / 0.6215 / 2
+      conf-pred: {mota_min: 0.15, hota_min: 0.48, idsw_max: 6}  # measured 0.2044 / 0.5355 / 2
+      fg3dmot:   {mota_min: 0.44, hota_min: 0.53, idsw_max: 7}  # measured 0.4959 / 0.5812 / 3
+      ab3dmot:   {mota_min: 0.13, hota_min: 0.35, idsw_max: 15}  # measured 0.1805 / 0.4087 / 9
+      separate:  {mota_min: 0.61, hota_min: 0.57, idsw_max: 6}  # measured 0.6691 / 0.6213 / 2
 # END expected

@@ -25,9 +25,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: -0.10, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.0440 / 0.4678 / 1 / 0.051
-  conf-pred: {mota_min: -0.58, hota_min: 0.36, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.5281 / 0.4148 / 1 / 0.050
-  fg3dmot:   {mota_min: -0.19, hota_min: 0.40, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1305 / 0.4577 / 1 / 0.049
-  ab3dmot:   {mota_min: -0.51, hota_min: 0.32, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.4568 / 0.3701 / 5 / 0.048
-  separate:  {mota_min: -0.10, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.28}  # measured -0.0440 / 0.4675 / 1 / 0.058
+  conf:      {mota_min: -0.17, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4663 / 1 / 0.054
+  conf-pred: {mota_min: -0.69, hota_min: 0.36, idsw_max: 5, ate_rmse_max_m: 0.30}  # measured -0.6343 / 0.4123 / 1 / 0.073
+  fg3dmot:   {mota_min: -0.18, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1244 / 0.4660 / 1 / 0.049
+  ab3dmot:   {mota_min: -0.73, hota_min: 0.31, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.6753 / 0.3619 / 5 / 0.049
+  separate:  {mota_min: -0.17, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4678 / 1 / 0.048
 # END expected

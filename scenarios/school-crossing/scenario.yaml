@@ -36,28 +36,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.55, hota_min: 0.37, idsw_max: 208, ate_rmse_max_m: 0.22}  # measured 0.6059 / 0.4263 / 157 / 0.011
-  conf-pred: {mota_min: 0.18, hota_min: 0.32, idsw_max: 221, ate_rmse_max_m: 0.22}  # measured 0.2376 / 0.3768 / 167 / 0.010
-  fg3dmot:   {mota_min: 0.41, hota_min: 0.36, idsw_max: 149, ate_rmse_max_m: 0.22}  # measured 0.4645 / 0.4136 / 112 / 0.010
-  ab3dmot:   {mota_min: 0.26, hota_min: 0.24, idsw_max: 378, ate_rmse_max_m: 0.22}  # measured 0.3110 / 0.2956 / 288 / 0.012
-  separate:  {mota_min: 0.55, hota_min: 0.36, idsw_max: 218, ate_rmse_max_m: 0.22}  # measured 0.6043 / 0.4163 / 165 / 0.011
+  conf:      {mota_min: 0.53, hota_min: 0.36, idsw_max: 231, ate_rmse_max_m: 0.22}  # measured 0.5885 / 0.4177 / 175 / 0.011
+  conf-pred: {mota_min: 0.14, hota_min: 0.32, idsw_max: 224, ate_rmse_max_m: 0.22}  # measured 0.1916 / 0.3734 / 170 / 0.009
+  fg3dmot:   {mota_min: 0.43, hota_min: 0.37, idsw_max: 157, ate_rmse_max_m: 0.22}  # measured 0.4862 / 0.4211 / 118 / 0.010
+  ab3dmot:   {mota_min: 0.20, hota_min: 0.24, idsw_max: 379, ate_rmse_max_m: 0.22}  # measured 0.2596 / 0.2939 / 289 / 0.012
+  separate:  {mota_min: 0.53, hota_min: 0.36, idsw_max: 232, ate_rmse_max_m: 0.22}  # measured 0.5862 / 0.4158 / 176 / 0.011
   classes:
     car:
-      conf:      {mota_min: -0.20, hota_min: 0.45, idsw_max: 3}  # measured -0.1449 / 0.5090 / 0
-      conf-pred: {mota_min: -1.38, hota_min: 0.35, idsw_max: 5}  # measured -1.3227 / 0.4015 / 1
-      fg3dmot:   {mota_min: -0.52, hota_min: 0.42, idsw_max: 3}  # measured -0.4676 / 0.4715 / 0
-      ab3dmot:   {mota_min: -0.83, hota_min: 0.31, idsw_max: 18}  # measured -0.7749 / 0.3633 / 11
-      separate:  {mota_min: -0.20, hota_min: 0.45, idsw_max: 3}  # measured -0.1471 / 0.5086 / 0
+      conf:      {mota_min: -0.30, hota_min: 0.45, idsw_max: 3}  # measured -0.2469 / 0.5006 / 0
+      conf-pred: {mota_min: -1.57, hota_min: 0.34, idsw_max: 5}  # measured -1.5164 / 0.3937 / 1
+      fg3dmot:   {mota_min: -0.54, hota_min: 0.42, idsw_max: 3}  # measured -0.4822 / 0.4747 / 0
+      ab3dmot:   {mota_min: -1.10, hota_min: 0.30, idsw_max: 18}  # measured -1.0437 / 0.3502 / 11
+      separate:  {mota_min: -0.32, hota_min: 0.44, idsw_max: 3}  # measured -0.2622 / 0.4986 / 0
     pedestrian:
-      conf:      {mota_min: 0.69, hota_min: 0.31, idsw_max: 204}  # measured 0.7409 / 0.3609 / 154
-      conf-pred: {mota_min: 0.48, hota_min: 0.28, idsw_max: 215}  # measured 0.5352 / 0.3321 / 163
-      fg3dmot:   {mota_min: 0.60, hota_min: 0.31, idsw_max: 143}  # measured 0.6521 / 0.3636 / 107
-      ab3dmot:   {mota_min: 0.47, hota_min: 0.18, idsw_max: 341}  # measured 0.5296 / 0.2392 / 260
-      separate:  {mota_min: 0.68, hota_min: 0.29, idsw_max: 214}  # measured 0.7392 / 0.3449 / 162
+      conf:      {mota_min: 0.68, hota_min: 0.29, idsw_max: 227}  # measured 0.7371 / 0.3480 / 172
+      conf-pred: {mota_min: 0.46, hota_min: 0.27, idsw_max: 219}  # measured 0.5127 / 0.3289 / 166
+      fg3dmot:   {mota_min: 0.63, hota_min: 0.32, idsw_max: 150}  # measured 0.6815 / 0.3722 / 113
+      ab3dmot:   {mota_min: 0.47, hota_min: 0.19, idsw_max: 343}  # measured 0.5287 / 0.2419 / 261
+      separate:  {mota_min: 0.68, hota_min: 0.29, idsw_max: 228}  # measured 0.7368 / 0.3455 / 173
     cyclist:
-      conf:      {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5989 / 0.5633 / 3
-      conf-pred: {mota_min: 0.05, hota_min: 0.42, idsw_max: 7}  # measured 0.1048 / 0.4776 / 3
-      fg3dmot:   {mota_min: 0.26, hota_min: 0.44, idsw_max: 10}  # measured 0.3162 / 0.4998 / 5
-      ab3dmot:   {mota_min: 0.08, hota_min: 0.33, idsw_max: 26}  # measured 0.1382 / 0.3819 / 17
-      separate:  {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5989 / 0.5633 / 3
+      conf:      {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5917 / 0.5678 / 3
+      conf-pred: {mota_min: 0.02, hota_min: 0.43, idsw_max: 7}  # measured 0.0786 / 0.4801 / 3
+      fg3dmot:   {mota_min: 0.27, hota_min: 0.45, idsw_max: 10}  # measured 0.3297 / 0.5089 / 5
+      ab3dmot:   {mota_min: -0.05, hota_min: 0.32, idsw_max: 26}  # measured 0.0054 / 0.3738 / 17
+      separate:  {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5917 / 0.5677 / 3
 # END expected

@@ -49,13 +49,14 @@ std::map<std::pair<std::string, std::string>, Figures> runValReplay(const std::s
   return f;
 }
 
-TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMota) {
+TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMotaAndHota) {
   SLAMMOT_REQUIRE_KITTI();
   const auto f = runValReplay(::testing::TempDir() + "/kitti_val_figures");
-  // conf on val (eval/BENCHMARKS.md, "KITTI per class"): sAMOTA, best MOTA, all-box MOTA, IDSW.
-  const std::map<std::string, Figures> conf = {{"car", {0.9407, 0.8719, 0.7664, 0.6805, 0}},
-                                               {"pedestrian", {0.7824, 0.7174, 0.6298, 0.4941, 4}},
-                                               {"cyclist", {0.9521, 0.8546, 0.3220, 0.5861, 0}}};
+  // conf on val with the default lagged output (eval/BENCHMARKS.md, "Lagged output"): sAMOTA,
+  // best MOTA, all-box MOTA, all-box HOTA, IDSW.
+  const std::map<std::string, Figures> conf = {{"car", {0.9652, 0.8928, 0.7806, 0.6882, 3}},
+                                               {"pedestrian", {0.8049, 0.7263, 0.6343, 0.4997, 6}},
+                                               {"cyclist", {0.9770, 0.8835, 0.2908, 0.5878, 0}}};
   for (const auto& [cls, want] : conf) {
     ASSERT_TRUE(f.count({"conf", cls})) << cls;
     const Figures& got = f.at({"conf", cls});
@@ -66,6 +67,7 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMota) {
     EXPECT_LE(got.idsw, want.idsw + 3) << cls;
     for (const std::string other : {"conf-pred", "fg3dmot", "ab3dmot"}) {
       EXPECT_GT(got.mota, f.at({other, cls}).mota) << cls << ": all-box MOTA vs " << other;
+      EXPECT_GT(got.hota, f.at({other, cls}).hota) << cls << ": all-box HOTA vs " << other;
     }
   }
 }

@@ -87,6 +87,18 @@ TrackOutput Ab3dmotTracker::outputOf(const KalmanTrack& t, double dt) {
   return o;
 }
 
+std::vector<TrackOutput> Ab3dmotTracker::collectOutputs(double dt) {
+  std::vector<TrackOutput> out;
+  const int min_hits = config_.ab3dmot.min_hits;
+  unreported_.clear();
+  for (const KalmanTrack& t : tracks_) {
+    if (t.time_since_update >= config_.ab3dmot.max_age_frames) continue;
+    const bool reported = t.hits >= min_hits || frame_count_ <= min_hits;
+    (reported ? out : unreported_).push_back(outputOf(t, dt));
+  }
+  return out;
+}
+
 std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& detections_sensor,
                                                 const Eigen::Isometry3d& T_world_ego,
                                                 double stamp_s) {
@@ -132,15 +144,8 @@ std::vector<TrackOutput> Ab3dmotTracker::update(const std::vector<Detection>& de
     tracks_.push_back(t);
   }
 
-  std::vector<TrackOutput> out;
+  std::vector<TrackOutput> out = collectOutputs(dt);
   const int max_age = config_.ab3dmot.max_age_frames;
-  const int min_hits = config_.ab3dmot.min_hits;
-  unreported_.clear();
-  for (const KalmanTrack& t : tracks_) {
-    if (t.time_since_update >= max_age) continue;
-    const bool reported = t.hits >= min_hits || frame_count_ <= min_hits;
-    (reported ? out : unreported_).push_back(outputOf(t, dt));
-  }
   tracks_.erase(
       std::remove_if(tracks_.begin(), tracks_.end(),
                      [&](const KalmanTrack& t) { return t.time_since_update >= max_age; }),

@@ -43,6 +43,8 @@ class Ab3dmotTracker {
     double confidence_sum = 0.0;  ///< c_det summed over the hits (TrackOutput::mean_confidence).
   };
 
+  /// The live tracks' outputs: the reported ones returned, the others kept in unreported_.
+  std::vector<TrackOutput> collectOutputs(double dt);
   void predict(KalmanTrack& t) const;
   void correct(KalmanTrack& t, const Box3& box_world) const;
   static TrackOutput outputOf(const KalmanTrack& t, double dt);

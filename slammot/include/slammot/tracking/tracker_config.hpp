@@ -86,8 +86,9 @@ struct LifecycleConfig {
   double score_drop_per_miss = 1.0;
   /// Frames the output waits for (fixed_lag_output.hpp): a track is reported from its first
   /// frame once it is confirmed within them, and a coast that ends the track is not reported.
-  /// 0: online, each frame's output as the frame is processed.
-  int output_lag_frames = 0;
+  /// 0: online, each frame's output as the frame is processed. 3 covers confirm_hits' hidden
+  /// frames and a reported coast (chosen on the KITTI tuning split: eval/BENCHMARKS.md).
+  int output_lag_frames = 3;
   bool class_aware = true;        ///< Only detections of the track's KITTI class associate.
   bool correct_yaw_flips = true;  ///< Flip a detection's yaw by pi when it opposes the track.
 };
