@@ -72,10 +72,8 @@ TEST(FixedLagOutput, CoastThatEndsTheTrackIsDroppedAndABridgedOneKept) {
 
 TEST(FixedLagOutput, CoastUndecidedWithinTheLagKeptWhileReportedDroppedOnceLetGo) {
   // Track 5 coasts from frame 1; in frame 3 the report rule lets it go (alive, unreported).
-  const std::vector<Step> steps{{{box(5, true)}, {}},
-                                {{box(5, false)}, {}},
-                                {{box(5, false)}, {}},
-                                {{}, {box(5, false)}}};
+  const std::vector<Step> steps{
+      {{box(5, true)}, {}}, {{box(5, false)}, {}}, {{box(5, false)}, {}}, {{}, {box(5, false)}}};
   EXPECT_EQ(run(1, steps)[1], (std::vector<int>{5})) << "still reported at the lag's end";
   EXPECT_TRUE(run(2, steps)[1].empty()) << "let go within the lag";
   EXPECT_EQ(run(5, steps)[3], (std::vector<int>{})) << "unreported and never reported again";
