@@ -54,9 +54,9 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMotaAndHota) {
   const auto f = runValReplay(::testing::TempDir() + "/kitti_val_figures");
   // conf on val with the default lagged output (eval/BENCHMARKS.md, "Lagged output"): sAMOTA,
   // best MOTA, all-box MOTA, all-box HOTA, IDSW.
-  const std::map<std::string, Figures> conf = {{"car", {0.9652, 0.8928, 0.7806, 0.6882, 3}},
-                                               {"pedestrian", {0.8049, 0.7263, 0.6343, 0.4997, 6}},
-                                               {"cyclist", {0.9770, 0.8835, 0.2908, 0.5878, 0}}};
+  const std::map<std::string, Figures> conf = {{"car", {0.9666, 0.8928, 0.7790, 0.7004, 2}},
+                                               {"pedestrian", {0.8036, 0.7247, 0.6326, 0.5078, 5}},
+                                               {"cyclist", {0.9768, 0.8813, 0.2908, 0.5969, 0}}};
   for (const auto& [cls, want] : conf) {
     ASSERT_TRUE(f.count({"conf", cls})) << cls;
     const Figures& got = f.at({"conf", cls});

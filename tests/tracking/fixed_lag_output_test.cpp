@@ -84,6 +84,30 @@ TEST(FixedLagOutput, TentativeTrackThatDiesIsNeverReported) {
   for (const auto& frame : run(3, steps)) EXPECT_TRUE(frame.empty());
 }
 
+TEST(FixedLagOutput, PendingFramesTakeTheWindowsLaterEstimates) {
+  for (const int lag : {0, 2}) {
+    FixedLagOutput out(lag);
+    std::vector<FixedLagOutput::FinalFrame> done;
+    auto take = [&](std::vector<FixedLagOutput::FinalFrame> f) {
+      for (auto& x : f) done.push_back(std::move(x));
+    };
+    take(out.push({box(1, true)}, {}));
+    TrackRevision r;
+    r.id = 1;
+    r.frames_ago = 1;
+    r.box_world.center_m.x() = 4.0;
+    take(out.push({box(1, true)}, {}, {r}));
+    r.box_world.center_m.x() = 5.0;  // the next frame's window revises frame 0 again
+    r.frames_ago = 2;
+    take(out.push({box(1, true)}, {}, {r}));
+    take(out.flush());
+    ASSERT_EQ(done.size(), 3u);
+    ASSERT_EQ(done[0].second.size(), 1u);
+    EXPECT_DOUBLE_EQ(done[0].second[0].box_world.center_m.x(), lag == 0 ? 0.0 : 5.0) << lag;
+    EXPECT_DOUBLE_EQ(done[1].second[0].box_world.center_m.x(), 0.0) << "not revised";
+  }
+}
+
 TEST(FixedLagOutput, NegativeLagIsRejected) {
   EXPECT_THROW(FixedLagOutput(-1), std::invalid_argument);
 }

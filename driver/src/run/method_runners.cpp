@@ -30,6 +30,7 @@ class SlamMotRunner : public MethodRunner {
     out.T_world_ego = r.T_world_ego;
     out.tracks = r.tracks;  // reported tracks only (SlamMot applies max_reported_misses)
     out.unreported = r.unreported;
+    out.revisions = r.revisions;
     out.timings.odometry_ms = r.timings.odometry_ms;
     out.timings.association_ms = r.timings.association_ms;
     out.timings.solve_ms = r.timings.solve_ms;

@@ -55,7 +55,8 @@ RunRecord runLockstep(FrameSource& source, PoseStage* poses,
         auto& rec = record.methods[m];
         rec.estimate.push_back({in.frame.stamp_s, steps[m].T_world_ego});
         rec.tracks.emplace_back();
-        place(m, lagged[m].push(std::move(steps[m].tracks), std::move(steps[m].unreported)));
+        place(m, lagged[m].push(std::move(steps[m].tracks), std::move(steps[m].unreported),
+                                steps[m].revisions));
         rec.timings.push_back(steps[m].timings);
         if (steps[m].ego_covariance)
           rec.ego_covariances.emplace_back(rec.estimate.size() - 1, *steps[m].ego_covariance);

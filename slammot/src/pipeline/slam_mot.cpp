@@ -116,6 +116,7 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
     out.solve_ok = r.solve_ok;
     out.tracks = std::move(r.tracks);
     out.unreported = std::move(r.tentative);
+    out.revisions = std::move(r.revisions);
     out.timings.association_ms = r.association_ms;
     out.timings.solve_ms = r.solve_ms;
     return;
@@ -129,6 +130,7 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
   }
   out.tracks = tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
   out.unreported = tracker->lastUnreported();
+  out.revisions = tracker->lastRevisions();
   out.timings.association_ms = tracker->lastTimings().association_ms;
   out.timings.solve_ms = tracker->lastTimings().solve_ms;
 }

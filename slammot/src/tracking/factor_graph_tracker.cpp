@@ -56,6 +56,14 @@ TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config) {
   return o;
 }
 
+void appendRevisions(const Track& track, std::vector<TrackRevision>& out) {
+  const int now = track.current().frame_index;
+  for (std::size_t k = 0; k + 1 < track.nodes.size(); ++k) {
+    const ObjectNode& n = track.nodes[k];
+    out.push_back({track.id, now - n.frame_index, track.boxAt(n)});
+  }
+}
+
 bool isReported(const TrackerConfig& config, const TrackOutput& track) {
   const ClassModel& m = config.model(track.cls);
   return track.misses <= m.max_reported_misses &&
@@ -104,7 +112,9 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
 
   std::vector<TrackOutput> out;
   unreported_.clear();
+  revisions_.clear();
   for (const Track& t : window_.tracks()) {
+    appendRevisions(t, revisions_);
     TrackOutput o = toTrackOutput(t, config_);
     (t.confirmed && isReported(config_, o) ? out : unreported_).push_back(std::move(o));
   }

@@ -22,9 +22,11 @@ FixedLagOutput::FixedLagOutput(int lag_frames) : lag_frames_(lag_frames) {
   }
 }
 
-std::vector<FixedLagOutput::FinalFrame> FixedLagOutput::push(std::vector<TrackOutput> reported,
-                                                             std::vector<TrackOutput> unreported) {
+std::vector<FixedLagOutput::FinalFrame> FixedLagOutput::push(
+    std::vector<TrackOutput> reported, std::vector<TrackOutput> unreported,
+    const std::vector<TrackRevision>& revisions) {
   pending_.push_back({std::move(reported), std::move(unreported)});
+  if (lag_frames_ > 0) revise(revisions);
   std::vector<FinalFrame> out;
   if (pending_.size() > static_cast<std::size_t>(lag_frames_)) {
     out.emplace_back(next_final_++, finalizeFront());
@@ -40,6 +42,18 @@ std::vector<FixedLagOutput::FinalFrame> FixedLagOutput::flush() {
     pending_.pop_front();
   }
   return out;
+}
+
+void FixedLagOutput::revise(const std::vector<TrackRevision>& revisions) {
+  for (const TrackRevision& r : revisions) {
+    if (r.frames_ago < 1 || static_cast<std::size_t>(r.frames_ago) >= pending_.size()) continue;
+    Pending& p = pending_[pending_.size() - 1 - static_cast<std::size_t>(r.frames_ago)];
+    for (auto* list : {&p.reported, &p.unreported}) {
+      for (TrackOutput& t : *list) {
+        if (t.id == r.id) t.box_world = r.box_world;
+      }
+    }
+  }
 }
 
 bool FixedLagOutput::keepCoast(int id) const {

@@ -50,6 +50,10 @@ std::vector<TrackOutput> Tracker::update(const std::vector<Detection>& detection
 }
 
 const TrackerTimings& Tracker::lastTimings() const { return impl_->timings; }
+const std::vector<TrackRevision>& Tracker::lastRevisions() const {
+  static const std::vector<TrackRevision> kNone;
+  return impl_->graph ? impl_->graph->lastRevisions() : kNone;
+}
 const std::vector<TrackOutput>& Tracker::lastUnreported() const {
   return impl_->graph ? impl_->graph->lastUnreported() : impl_->ab3dmot->lastUnreported();
 }

@@ -26,8 +26,9 @@ struct SharedPose {
 
 struct MethodStep {
   Eigen::Isometry3d T_world_ego = Eigen::Isometry3d::Identity();
-  std::vector<TrackOutput> tracks;      ///< Track boxes in the method's world frame.
-  std::vector<TrackOutput> unreported;  ///< SlamMotFrameResult::unreported.
+  std::vector<TrackOutput> tracks;       ///< Track boxes in the method's world frame.
+  std::vector<TrackOutput> unreported;   ///< SlamMotFrameResult::unreported.
+  std::vector<TrackRevision> revisions;  ///< SlamMotFrameResult::revisions.
   StageTimings timings;
   std::optional<Matrix6d> ego_covariance;  ///< SlamMotFrameResult::ego_covariance.
 };

@@ -32,4 +32,12 @@ struct TrackOutput {
   double mean_confidence = 0.0;  ///< Mean c_det over the hits.
 };
 
+/// A track's box at an earlier frame as its fixed-lag window estimates it now (smoothed by the
+/// frames since): what a lagged output writes for that frame (fixed_lag_output.hpp).
+struct TrackRevision {
+  int id = -1;
+  int frames_ago = 0;  ///< 1 = the frame before the current one.
+  Box3 box_world;
+};
+
 }  // namespace slammot

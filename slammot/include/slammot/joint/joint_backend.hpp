@@ -32,9 +32,10 @@ struct JointStepResult {
   bool solve_ok = true;        ///< False: a solve was rejected and the predicted state kept.
   bool odometry_valid = true;  ///< False: the odometry input was unusable (prediction used).
   bool is_keyframe = false;
-  int keyframe_serial = -1;            ///< The keyframe this frame's detections were tied to.
-  std::vector<TrackOutput> tracks;     ///< Confirmed tracks.
-  std::vector<TrackOutput> tentative;  ///< Live tracks not yet confirmed (fixed_lag_output.hpp).
+  int keyframe_serial = -1;              ///< The keyframe this frame's detections were tied to.
+  std::vector<TrackOutput> tracks;       ///< Confirmed tracks.
+  std::vector<TrackOutput> tentative;    ///< Live tracks not yet confirmed (fixed_lag_output.hpp).
+  std::vector<TrackRevision> revisions;  ///< Live tracks' window estimates of earlier frames.
   double association_ms = 0.0;
   double solve_ms = 0.0;
   int solve_rounds = 0;

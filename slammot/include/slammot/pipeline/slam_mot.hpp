@@ -35,6 +35,7 @@ struct SlamMotFrameResult {
   /// Live tracks not reported this frame (tentative, or hidden by the report rule): a lagged
   /// output (fixed_lag_output.hpp) reports them when their track is reported soon after.
   std::vector<TrackOutput> unreported;
+  std::vector<TrackRevision> revisions;  ///< Window estimates of earlier frames' boxes.
   StageTimings timings;
   /// Solver covariance of T_world_ego on due keyframes (joint.covariance_every_n_keyframes;
   /// odometry alone for separate/ab3dmot), in the ego block's tangent (ego_covariance.hpp).

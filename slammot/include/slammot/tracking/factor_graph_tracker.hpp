@@ -34,6 +34,9 @@ double trackScore(const Track& track, double drop_per_miss);
 /// Output record of a track (id, world box, velocity, c_pre, trackScore).
 TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config);
 
+/// The track's window nodes before the current one, as revisions of the boxes output then.
+void appendRevisions(const Track& track, std::vector<TrackRevision>& out);
+
 /// Whether a confirmed track's output goes into the reported set: at most the class model's
 /// max_reported_misses consecutive misses (predicted-only boxes beyond are not reported) and a
 /// mean c_det of at least its report_min_mean_confidence.
@@ -48,6 +51,8 @@ class FactorGraphTracker {
   /// The last update's live tracks that it did not return (tentative, or confirmed and hidden by
   /// isReported): what a lagged output may still report (fixed_lag_output.hpp).
   const std::vector<TrackOutput>& lastUnreported() const { return unreported_; }
+  /// Every live track's window estimates of its earlier frames (appendRevisions).
+  const std::vector<TrackRevision>& lastRevisions() const { return revisions_; }
   const ObjectWindow& window() const { return window_; }
 
  private:
@@ -58,6 +63,7 @@ class FactorGraphTracker {
   int frame_index_ = 0;
   TrackerTimings timings_;
   std::vector<TrackOutput> unreported_;
+  std::vector<TrackRevision> revisions_;
 };
 
 }  // namespace slammot

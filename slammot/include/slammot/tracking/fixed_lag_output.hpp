@@ -7,6 +7,8 @@
 //  - a coasted box (a reported track that took no detection at f) is dropped when its track dies
 //    within them, or is no longer reported at their end, without taking a detection again: the
 //    object was lost, and the prediction is where a lost track most often reports nothing real.
+// Each box written is the track's latest estimate of that frame: the fixed-lag window's, smoothed
+// by the frames after it (SlamMotFrameResult::revisions), where the window still holds it.
 // L = 0 passes every frame through unchanged. Offline runs that have every frame get the same
 // result by pushing them all and flushing; the decision at f never looks past f+L.
 
@@ -29,8 +31,11 @@ class FixedLagOutput {
 
   /// The next frame's reported tracks and its live unreported ones (SlamMotFrameResult). Returns
   /// the frame that became final, if one did (the frame pushed lag_frames pushes ago).
+  /// `revisions` (SlamMotFrameResult::revisions) replace the boxes of pending frames: a frame is
+  /// written with its tracks' latest window estimates.
   std::vector<FinalFrame> push(std::vector<TrackOutput> reported,
-                               std::vector<TrackOutput> unreported);
+                               std::vector<TrackOutput> unreported,
+                               const std::vector<TrackRevision>& revisions = {});
   /// Every frame not yet final, decided on the frames that exist (end of the stream).
   std::vector<FinalFrame> flush();
 
@@ -45,6 +50,7 @@ class FixedLagOutput {
   std::vector<TrackOutput> finalizeFront() const;
   bool keepCoast(int id) const;
   bool reportedLater(int id) const;
+  void revise(const std::vector<TrackRevision>& revisions);
 
   int lag_frames_;
   std::deque<Pending> pending_;

@@ -47,6 +47,7 @@ struct Track {
   ObjectNode& current() { return nodes.back(); }
   CtrvState state() const { return {current().pose, current().velocity}; }
   Box3 boxWorld() const;
+  Box3 boxAt(const ObjectNode& node) const;  ///< The track's box at one of its window's nodes.
 };
 
 }  // namespace slammot

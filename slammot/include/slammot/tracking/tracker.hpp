@@ -29,6 +29,8 @@ class Tracker {
   /// The last update's live tracks that it did not return (tentative, or hidden by the report
   /// rule): what a lagged output may still report (fixed_lag_output.hpp).
   const std::vector<TrackOutput>& lastUnreported() const;
+  /// The last update's window estimates of earlier frames (none for ab3dmot, a filter).
+  const std::vector<TrackRevision>& lastRevisions() const;
   const TrackerConfig& config() const;
 
  private:
