@@ -3,6 +3,7 @@ slammot_add_test(NAME test_joint
     marginalization_test.cpp
     ego_covariance_test.cpp
     ego_decoupling_test.cpp
+    ego_trust_test.cpp
     solve_guard_test.cpp
     ego_keyframe_window_test.cpp
     joint_backend_test.cpp

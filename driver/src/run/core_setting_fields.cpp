@@ -155,6 +155,7 @@ const Table<JointConfig>& jointFields() {
                           SLAMMOT_FIELD(S, marginalize_ego_keyframes),
                           SLAMMOT_FIELD(S, decouple_ego_below_speed_mps),
                           SLAMMOT_FIELD(S, couple_ego_min_track_hits),
+                          SLAMMOT_FIELD(S, decouple_ego_above_aspect_change_rad),
                           SLAMMOT_FIELD(S, prior_sigma_translation_m),
                           SLAMMOT_FIELD(S, prior_sigma_rotation_rad),
                           SLAMMOT_FIELD(S, min_odometry_sigma_yaw_rad),

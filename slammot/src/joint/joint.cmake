@@ -6,6 +6,7 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ego_covariance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_keyframe_window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_prediction.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ego_trust.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_config.cpp
   ${CMAKE_CURRENT_LIST_DIR}/marginalization.cpp

@@ -13,6 +13,7 @@
 #include "slammot/core/stopwatch.hpp"
 #include "slammot/joint/ego_covariance.hpp"
 #include "slammot/joint/ego_prediction.hpp"
+#include "slammot/joint/ego_trust.hpp"
 #include "slammot/joint/solve_guard.hpp"
 #include "slammot/tracking/association_rounds.hpp"
 #include "slammot/tracking/factor_graph_tracker.hpp"
@@ -84,6 +85,8 @@ void JointBackend::beginFrame(const EgoAnchor& anchor,
     history_->recordFrame(frame_index, stamp_s, anchor.keyframe_serial, anchor.T_kf_ego,
                           detections_kf);
   objects_.beginFrame(frame_index, stamp_s, std::move(detections_kf), anchor.block);
+  sensor_in_keyframe_.emplace_back(frame_index, anchor.T_kf_ego.translation());
+  while (sensor_in_keyframe_.size() > objects_.frames().size()) sensor_in_keyframe_.pop_front();
   std::vector<EgoKeyframe> dropped;
   ego_.prune(objects_.frames(), history_ ? &dropped : nullptr);
   if (history_) history_->recordKeyframes(dropped);
@@ -110,8 +113,14 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
   bool hold_ego = false;
-  const bool decouple =
-      config_.decouple_ego_below_speed_mps > 0.0 || config_.couple_ego_min_track_hits > 0;
+  // Given poses (tracking-only replay) cannot move: the aspect rule is then left out, so the
+  // replay's problem is the object window's own.
+  const auto& kfs = ego_.keyframes();
+  const bool turning_rule =
+      config_.decouple_ego_above_aspect_change_rad > 0.0 &&
+      std::any_of(kfs.begin(), kfs.end(), [](const EgoKeyframe& k) { return !k.given; });
+  const bool decouple = config_.decouple_ego_below_speed_mps > 0.0 ||
+                        config_.couple_ego_min_track_hits > 0 || turning_rule;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps, config_.couple_ego_min_track_hits,
                            [this](const double* block) { return ego_.heldCopy(block); }};
   // The anchor's covariance is carried from keyframe to keyframe, so it is solved for on every
@@ -124,6 +133,7 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
         ego_.addToProblem(problem, hold_ego, decouple, &noise);
         // Eq. 10-12, after the ego blocks.
         objects_.addToProblem(problem, decouple ? &decoupling : nullptr);
+        if (turning_rule && !hold_ego) holdEgoOfTurningAspects(problem);
         return true;
       },
       [&](const ceres::Solver::Options& options, ceres::Problem& problem) {
@@ -144,6 +154,23 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
                            tracker_config_.window.max_association_rounds, hooks);
   out.solve_ms = rounds.solve_ms;
   out.solve_rounds = rounds.solve_rounds;
+}
+
+void JointBackend::holdEgoOfTurningAspects(ceres::Problem& problem) {
+  const auto& frames = objects_.frames();
+  const SensorAtFrame sensor_at = [&](int frame_index) -> std::optional<Eigen::Vector3d> {
+    const auto f = std::find_if(frames.begin(), frames.end(),
+                                [&](const WindowFrame& w) { return w.frame_index == frame_index; });
+    const auto s = std::find_if(sensor_in_keyframe_.begin(), sensor_in_keyframe_.end(),
+                                [&](const auto& p) { return p.first == frame_index; });
+    if (f == frames.end() || s == sensor_in_keyframe_.end()) return std::nullopt;
+    return fromEgoPoseBlock(f->ego_block) * s->second;
+  };
+  const HeldEgoBlock held = [this](const double* block) { return ego_.heldCopy(block); };
+  for (const Track& t : objects_.tracks()) {
+    if (aspectChange(t, sensor_at) > config_.decouple_ego_above_aspect_change_rad)
+      holdEgoOfTrack(problem, t, held);
+  }
 }
 
 void JointBackend::updateCovariances(ceres::Problem& problem, const EgoAnchor& anchor,

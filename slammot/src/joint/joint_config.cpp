@@ -28,6 +28,10 @@ void validateJointConfig(const JointConfig& c) {
   requireNonNegative(c.decouple_ego_below_speed_mps, "decouple_ego_below_speed_mps");
   if (c.couple_ego_min_track_hits < 0)
     throw std::invalid_argument("JointConfig.couple_ego_min_track_hits must be >= 0");
+  requireNonNegative(c.decouple_ego_above_aspect_change_rad,
+                     "decouple_ego_above_aspect_change_rad");
+  if (c.decouple_ego_above_aspect_change_rad > M_PI)
+    throw std::invalid_argument("JointConfig.decouple_ego_above_aspect_change_rad must be <= pi");
   requirePositive(c.prior_sigma_translation_m, "prior_sigma_translation_m");
   requirePositive(c.prior_sigma_rotation_rad, "prior_sigma_rotation_rad");
   requirePositive(c.min_odometry_sigma_forward_m, "min_odometry_sigma_forward_m");

@@ -8,9 +8,11 @@
 // Fed with odometry results (relative pose + covariance between keyframes, T_kf_ego for every
 // frame), it never touches a scan: tests drive it with synthetic OdometryResults.
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -78,6 +80,9 @@ class JointBackend {
   /// The joint solve with its association rounds and fallbacks (run's second step).
   void solve(const EgoAnchor& anchor, JointStepResult& out);
   void checkStamp(double stamp_s) const;
+  /// joint.decouple_ego_above_aspect_change_rad: re-binds the ego edges of the tracks whose
+  /// aspect turned past it to the held ego copies (ego_trust.hpp), after the objects' factors.
+  void holdEgoOfTurningAspects(ceres::Problem& problem);
   /// On a keyframe: the solved covariances of the newest and the next anchor keyframe, made
   /// marginal (EgoKeyframeWindow::marginalCovariance) and kept; the newest's is reported when due.
   /// `noise`: the odometry factors' calibrated noise (the sandwich of egoBlockCovariances).
@@ -89,7 +94,9 @@ class JointBackend {
   EgoKeyframeWindow ego_;
   ObjectWindow objects_;
   TrackManager manager_;
-  std::vector<StampedPose> last_poses_;    ///< The last two online outputs (ego prediction).
+  std::vector<StampedPose> last_poses_;  ///< The last two online outputs (ego prediction).
+  /// Per window frame (oldest first): its index and the sensor's place in its keyframe, T_kf_ego.
+  std::deque<std::pair<int, Eigen::Vector3d>> sensor_in_keyframe_;
   std::unique_ptr<BatchHistory> history_;  ///< Only with keep_history_for_batch.
 };
 

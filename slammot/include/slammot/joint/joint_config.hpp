@@ -22,6 +22,11 @@ struct JointConfig {
   /// window anchor has left the two-point initialisation (window_frames + 1 hits), the anchor's
   /// velocity is one chord of two noisy boxes, held exact, and pulls the ego. 0: no such rule.
   int couple_ego_min_track_hits = 6;
+  /// Nor do tracks whose aspect (the direction the sensor sees them from, in their own frame)
+  /// turned by more than this (rad) between an older window state with a detection and the newest
+  /// (ego_trust.hpp): the detector's centre error follows the faces it sees, so a turning aspect
+  /// reads as motion and would pull the ego. 0: no such rule.
+  double decouple_ego_above_aspect_change_rad = 0.2;
 
   // --- gauge prior on the first keyframe (Eq. 13, e_p) ---
   double prior_sigma_translation_m = 1e-3;
