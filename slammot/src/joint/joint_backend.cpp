@@ -113,12 +113,7 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
   // frame then keeps the odometry's ego state and solves the objects alone on it, so tracking
   // goes on. Should that fail too, the objects keep their predicted state.
   bool hold_ego = false;
-  // Given poses (tracking-only replay) cannot move: the aspect rule is then left out, so the
-  // replay's problem is the object window's own.
-  const auto& kfs = ego_.keyframes();
-  const bool turning_rule =
-      config_.decouple_ego_above_aspect_change_rad > 0.0 &&
-      std::any_of(kfs.begin(), kfs.end(), [](const EgoKeyframe& k) { return !k.given; });
+  const bool turning_rule = aspectRuleApplies();
   const bool decouple = config_.decouple_ego_below_speed_mps > 0.0 ||
                         config_.couple_ego_min_track_hits > 0 || turning_rule;
   EgoDecoupling decoupling{config_.decouple_ego_below_speed_mps, config_.couple_ego_min_track_hits,
@@ -154,6 +149,14 @@ void JointBackend::solve(const EgoAnchor& anchor, JointStepResult& out) {
                            tracker_config_.window.max_association_rounds, hooks);
   out.solve_ms = rounds.solve_ms;
   out.solve_rounds = rounds.solve_rounds;
+}
+
+bool JointBackend::aspectRuleApplies() const {
+  // Given poses (tracking-only replay) cannot move: the rule is then left out, so the replay's
+  // problem is the object window's own.
+  const auto& kfs = ego_.keyframes();
+  return config_.decouple_ego_above_aspect_change_rad > 0.0 &&
+         std::any_of(kfs.begin(), kfs.end(), [](const EgoKeyframe& k) { return !k.given; });
 }
 
 void JointBackend::holdEgoOfTurningAspects(ceres::Problem& problem) {

@@ -83,6 +83,8 @@ class JointBackend {
   /// joint.decouple_ego_above_aspect_change_rad: re-binds the ego edges of the tracks whose
   /// aspect turned past it to the held ego copies (ego_trust.hpp), after the objects' factors.
   void holdEgoOfTurningAspects(ceres::Problem& problem);
+  /// Whether that rule is on and some ego keyframe of the window can move.
+  bool aspectRuleApplies() const;
   /// On a keyframe: the solved covariances of the newest and the next anchor keyframe, made
   /// marginal (EgoKeyframeWindow::marginalCovariance) and kept; the newest's is reported when due.
   /// `noise`: the odometry factors' calibrated noise (the sandwich of egoBlockCovariances).
