@@ -6,24 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "joint_ego_deviation.hpp"
 #include "slammot/joint/joint_backend.hpp"
 #include "synthetic_joint_sequence.hpp"
 
 namespace slammot {
 namespace {
 
-/// Largest distance between the joint ego output and the odometry's pose over the sequence.
-double maxDeviationFromOdometry(const JointConfig& jc,
-                                const std::vector<test::JointSequenceFrame>& seq) {
-  JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < seq.size(); ++k) {
-    const JointStepResult r = backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));
-    worst = std::max(
-        worst, (r.T_world_ego.translation() - seq[k].odometry.T_world_ego.translation()).norm());
-  }
-  return worst;
-}
+using test::maxDeviationFromOdometry;
 
 test::JointScenario scenarioWith(std::vector<test::ConstantVelocityObject> objects) {
   test::JointScenario s;

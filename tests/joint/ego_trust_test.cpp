@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include "joint_ego_deviation.hpp"
 #include "slammot/factors/ego_pose_block.hpp"
 #include "slammot/factors/max_mixture_perception_factor.hpp"
 #include "slammot/joint/ego_trust.hpp"
@@ -162,18 +163,7 @@ TEST(EgoTrust, ThresholdIsValidated) {
   EXPECT_THROW(validateJointConfig(jc), std::invalid_argument);
 }
 
-/// Largest distance between the joint ego output and the odometry's pose over the sequence.
-double maxDeviationFromOdometry(const JointConfig& jc,
-                                const std::vector<test::JointSequenceFrame>& seq) {
-  JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < seq.size(); ++k) {
-    const JointStepResult r = backend.step(seq[k].odometry, seq[k].detections, static_cast<int>(k));
-    worst = std::max(
-        worst, (r.T_world_ego.translation() - seq[k].odometry.T_world_ego.translation()).norm());
-  }
-  return worst;
-}
+using test::maxDeviationFromOdometry;
 
 // On the backend: cars crossing in front of the ego inform it without the rule and not at all
 // with a threshold under any aspect change (every ego edge of theirs is then on a held copy);
