@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 250
-  conf:      {mota_min: -0.65, hota_min: 0.38, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.5949 / 0.4307 / 4 / 0.030
-  conf-pred: {mota_min: -2.19, hota_min: 0.29, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured -2.1390 / 0.3408 / 3 / 0.037
-  fg3dmot:   {mota_min: -1.10, hota_min: 0.34, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -1.0492 / 0.3911 / 4 / 0.024
+  conf:      {mota_min: -0.58, hota_min: 0.39, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured -0.5263 / 0.4439 / 5 / 0.022
+  conf-pred: {mota_min: -2.01, hota_min: 0.30, idsw_max: 7, ate_rmse_max_m: 0.24}  # measured -1.9551 / 0.3536 / 3 / 0.027
+  fg3dmot:   {mota_min: -1.02, hota_min: 0.35, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.9686 / 0.4030 / 4 / 0.024
   ab3dmot:   {mota_min: -2.29, hota_min: 0.21, idsw_max: 28, ate_rmse_max_m: 0.24}  # measured -2.2390 / 0.2683 / 19 / 0.025
-  separate:  {mota_min: -0.65, hota_min: 0.37, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.5949 / 0.4295 / 4 / 0.027
+  separate:  {mota_min: -0.58, hota_min: 0.39, idsw_max: 9, ate_rmse_max_m: 0.24}  # measured -0.5229 / 0.4434 / 4 / 0.028
   classes:
     car:
-      conf:      {mota_min: -0.97, hota_min: 0.42, idsw_max: 6}  # measured -0.9175 / 0.4779 / 2
-      conf-pred: {mota_min: -2.37, hota_min: 0.34, idsw_max: 5}  # measured -2.3113 / 0.3947 / 1
-      fg3dmot:   {mota_min: -1.09, hota_min: 0.42, idsw_max: 3}  # measured -1.0392 / 0.4731 / 0
+      conf:      {mota_min: -0.98, hota_min: 0.43, idsw_max: 7}  # measured -0.9258 / 0.4827 / 3
+      conf-pred: {mota_min: -2.37, hota_min: 0.34, idsw_max: 5}  # measured -2.3113 / 0.3982 / 1
+      fg3dmot:   {mota_min: -1.09, hota_min: 0.42, idsw_max: 3}  # measured -1.0392 / 0.4785 / 0
       ab3dmot:   {mota_min: -2.34, hota_min: 0.27, idsw_max: 6}  # measured -2.2804 / 0.3285 / 2
-      separate:  {mota_min: -0.97, hota_min: 0.42, idsw_max: 6}  # measured -0.9175 / 0.4758 / 2
+      separate:  {mota_min: -0.97, hota_min: 0.43, idsw_max: 6}  # measured -0.9175 / 0.4823 / 2
     pedestrian:
-      conf:      {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2743 / 0
-      conf-pred: {mota_min: -5.76, hota_min: 0.14, idsw_max: 3}  # measured -5.7035 / 0.1915 / 0
-      fg3dmot:   {mota_min: -3.57, hota_min: 0.14, idsw_max: 5}  # measured -3.5177 / 0.1982 / 1
+      conf:      {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2787 / 0
+      conf-pred: {mota_min: -5.75, hota_min: 0.14, idsw_max: 3}  # measured -5.6947 / 0.1943 / 0
+      fg3dmot:   {mota_min: -3.60, hota_min: 0.15, idsw_max: 5}  # measured -3.5442 / 0.2021 / 1
       ab3dmot:   {mota_min: -6.00, hota_min: 0.04, idsw_max: 13}  # measured -5.9425 / 0.0997 / 7
-      separate:  {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2745 / 0
+      separate:  {mota_min: -1.93, hota_min: 0.22, idsw_max: 3}  # measured -1.8717 / 0.2785 / 0
     cyclist:
-      conf:      {mota_min: 0.30, hota_min: 0.41, idsw_max: 6}  # measured 0.3539 / 0.4635 / 2
-      conf-pred: {mota_min: -0.30, hota_min: 0.34, idsw_max: 6}  # measured -0.2431 / 0.3941 / 2
-      fg3dmot:   {mota_min: 0.08, hota_min: 0.37, idsw_max: 7}  # measured 0.1301 / 0.4256 / 3
+      conf:      {mota_min: 0.48, hota_min: 0.45, idsw_max: 6}  # measured 0.5352 / 0.5052 / 2
+      conf-pred: {mota_min: 0.16, hota_min: 0.40, idsw_max: 6}  # measured 0.2154 / 0.4550 / 2
+      fg3dmot:   {mota_min: 0.29, hota_min: 0.41, idsw_max: 7}  # measured 0.3454 / 0.4662 / 3
       ab3dmot:   {mota_min: -0.47, hota_min: 0.26, idsw_max: 16}  # measured -0.4115 / 0.3145 / 10
-      separate:  {mota_min: 0.30, hota_min: 0.41, idsw_max: 6}  # measured 0.3539 / 0.4633 / 2
+      separate:  {mota_min: 0.48, hota_min: 0.45, idsw_max: 6}  # measured 0.5352 / 0.5053 / 2
 # END expected

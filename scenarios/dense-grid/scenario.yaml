@@ -27,14 +27,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 220 frames, measured 2026-12-17 with
+# Regression figures of the first 220 frames, measured 2026-12-18 with
 # `slammot run dense-grid --method all --frames 220` (seed 51) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 220
-  conf:      {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9578 / 0.7588 / 1 / 0.013
-  conf-pred: {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9539 / 0.7504 / 1 / 0.013
-  fg3dmot:   {mota_min: 0.88, hota_min: 0.62, idsw_max: 16, ate_rmse_max_m: 0.22}  # measured 0.9343 / 0.6797 / 10 / 0.012
-  ab3dmot:   {mota_min: 0.83, hota_min: 0.49, idsw_max: 26, ate_rmse_max_m: 0.22}  # measured 0.8833 / 0.5482 / 17 / 0.012
-  separate:  {mota_min: 0.90, hota_min: 0.70, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9578 / 0.7585 / 1 / 0.013
+  conf:      {mota_min: 0.92, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9794 / 0.7925 / 1 / 0.009
+  conf-pred: {mota_min: 0.92, hota_min: 0.73, idsw_max: 6, ate_rmse_max_m: 0.22}  # measured 0.9735 / 0.7816 / 2 / 0.009
+  fg3dmot:   {mota_min: 0.90, hota_min: 0.65, idsw_max: 18, ate_rmse_max_m: 0.22}  # measured 0.9578 / 0.7072 / 11 / 0.012
+  ab3dmot:   {mota_min: 0.87, hota_min: 0.51, idsw_max: 28, ate_rmse_max_m: 0.22}  # measured 0.9245 / 0.5637 / 19 / 0.012
+  separate:  {mota_min: 0.92, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.22}  # measured 0.9794 / 0.7928 / 1 / 0.013
 # END expected

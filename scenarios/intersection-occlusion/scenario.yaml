@@ -29,14 +29,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 200 frames, measured 2026-12-17 with
+# Regression figures of the first 200 frames, measured 2026-12-18 with
 # `slammot run intersection-occlusion --method all --frames 200` (seed 11) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.87, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7553 / 3 / 0.020
-  conf-pred: {mota_min: 0.87, hota_min: 0.69, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7451 / 4 / 0.021
-  fg3dmot:   {mota_min: 0.81, hota_min: 0.62, idsw_max: 28, ate_rmse_max_m: 0.23}  # measured 0.8651 / 0.6761 / 19 / 0.021
-  ab3dmot:   {mota_min: 0.80, hota_min: 0.53, idsw_max: 26, ate_rmse_max_m: 0.23}  # measured 0.8553 / 0.5813 / 17 / 0.020
-  separate:  {mota_min: 0.87, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9227 / 0.7551 / 3 / 0.020
+  conf:      {mota_min: 0.88, hota_min: 0.71, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9347 / 0.7691 / 3 / 0.020
+  conf-pred: {mota_min: 0.88, hota_min: 0.70, idsw_max: 9, ate_rmse_max_m: 0.23}  # measured 0.9380 / 0.7570 / 4 / 0.020
+  fg3dmot:   {mota_min: 0.84, hota_min: 0.64, idsw_max: 27, ate_rmse_max_m: 0.23}  # measured 0.8955 / 0.6963 / 18 / 0.020
+  ab3dmot:   {mota_min: 0.84, hota_min: 0.54, idsw_max: 24, ate_rmse_max_m: 0.23}  # measured 0.8934 / 0.5920 / 16 / 0.020
+  separate:  {mota_min: 0.88, hota_min: 0.71, idsw_max: 7, ate_rmse_max_m: 0.23}  # measured 0.9347 / 0.7690 / 3 / 0.020
 # END expected

@@ -25,14 +25,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 200 frames, measured 2026-12-17 with
+# Regression figures of the first 200 frames, measured 2026-12-18 with
 # `slammot run multilane-trucks --method all --frames 200` (seed 23) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 200
-  conf:      {mota_min: 0.89, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.26}  # measured 0.9429 / 0.7523 / 3 / 0.039
-  conf-pred: {mota_min: 0.89, hota_min: 0.69, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured 0.9429 / 0.7487 / 3 / 0.036
-  fg3dmot:   {mota_min: 0.88, hota_min: 0.68, idsw_max: 10, ate_rmse_max_m: 0.25}  # measured 0.9385 / 0.7356 / 5 / 0.037
-  ab3dmot:   {mota_min: 0.83, hota_min: 0.53, idsw_max: 27, ate_rmse_max_m: 0.25}  # measured 0.8883 / 0.5806 / 18 / 0.033
-  separate:  {mota_min: 0.89, hota_min: 0.70, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured 0.9429 / 0.7534 / 3 / 0.032
+  conf:      {mota_min: 0.91, hota_min: 0.72, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured 0.9680 / 0.7795 / 3 / 0.035
+  conf-pred: {mota_min: 0.91, hota_min: 0.72, idsw_max: 7, ate_rmse_max_m: 0.26}  # measured 0.9680 / 0.7733 / 3 / 0.043
+  fg3dmot:   {mota_min: 0.91, hota_min: 0.70, idsw_max: 10, ate_rmse_max_m: 0.26}  # measured 0.9602 / 0.7597 / 5 / 0.045
+  ab3dmot:   {mota_min: 0.86, hota_min: 0.54, idsw_max: 27, ate_rmse_max_m: 0.25}  # measured 0.9160 / 0.5935 / 18 / 0.033
+  separate:  {mota_min: 0.91, hota_min: 0.72, idsw_max: 7, ate_rmse_max_m: 0.25}  # measured 0.9680 / 0.7793 / 3 / 0.032
 # END expected

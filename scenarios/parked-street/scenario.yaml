@@ -183,14 +183,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 150 frames, measured 2026-12-17 with
+# Regression figures of the first 150 frames, measured 2026-12-18 with
 # `slammot run parked-street --method all --frames 150` (seed 31) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8318 / 0.6241 / 6 / 0.021
-  conf-pred: {mota_min: 0.78, hota_min: 0.56, idsw_max: 10, ate_rmse_max_m: 0.23}  # measured 0.8387 / 0.6156 / 5 / 0.019
-  fg3dmot:   {mota_min: 0.71, hota_min: 0.47, idsw_max: 66, ate_rmse_max_m: 0.23}  # measured 0.7672 / 0.5296 / 48 / 0.019
-  ab3dmot:   {mota_min: 0.68, hota_min: 0.37, idsw_max: 137, ate_rmse_max_m: 0.23}  # measured 0.7360 / 0.4266 / 103 / 0.020
-  separate:  {mota_min: 0.78, hota_min: 0.57, idsw_max: 11, ate_rmse_max_m: 0.23}  # measured 0.8318 / 0.6242 / 6 / 0.020
+  conf:      {mota_min: 0.81, hota_min: 0.60, idsw_max: 14, ate_rmse_max_m: 0.22}  # measured 0.8627 / 0.6516 / 8 / 0.012
+  conf-pred: {mota_min: 0.81, hota_min: 0.58, idsw_max: 10, ate_rmse_max_m: 0.22}  # measured 0.8645 / 0.6389 / 5 / 0.012
+  fg3dmot:   {mota_min: 0.74, hota_min: 0.49, idsw_max: 65, ate_rmse_max_m: 0.22}  # measured 0.7939 / 0.5488 / 47 / 0.013
+  ab3dmot:   {mota_min: 0.73, hota_min: 0.38, idsw_max: 140, ate_rmse_max_m: 0.23}  # measured 0.7860 / 0.4359 / 105 / 0.020
+  separate:  {mota_min: 0.81, hota_min: 0.60, idsw_max: 14, ate_rmse_max_m: 0.23}  # measured 0.8627 / 0.6516 / 8 / 0.020
 # END expected

@@ -35,28 +35,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.41, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.22}  # measured 0.4604 / 0.5047 / 15 / 0.014
-  conf-pred: {mota_min: -0.23, hota_min: 0.37, idsw_max: 23, ate_rmse_max_m: 0.22}  # measured -0.1800 / 0.4223 / 15 / 0.015
-  fg3dmot:   {mota_min: 0.13, hota_min: 0.38, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.1891 / 0.4326 / 35 / 0.018
+  conf:      {mota_min: 0.43, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.22}  # measured 0.4822 / 0.5174 / 15 / 0.015
+  conf-pred: {mota_min: -0.19, hota_min: 0.38, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured -0.1320 / 0.4343 / 15 / 0.018
+  fg3dmot:   {mota_min: 0.15, hota_min: 0.39, idsw_max: 49, ate_rmse_max_m: 0.23}  # measured 0.2060 / 0.4415 / 35 / 0.018
   ab3dmot:   {mota_min: -0.22, hota_min: 0.23, idsw_max: 144, ate_rmse_max_m: 0.23}  # measured -0.1694 / 0.2800 / 108 / 0.017
-  separate:  {mota_min: 0.41, hota_min: 0.45, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4616 / 0.5047 / 15 / 0.018
+  separate:  {mota_min: 0.43, hota_min: 0.46, idsw_max: 23, ate_rmse_max_m: 0.23}  # measured 0.4829 / 0.5176 / 15 / 0.019
   classes:
     car:
-      conf:      {mota_min: -0.21, hota_min: 0.42, idsw_max: 3}  # measured -0.1538 / 0.4753 / 0
-      conf-pred: {mota_min: -1.22, hota_min: 0.33, idsw_max: 3}  # measured -1.1634 / 0.3836 / 0
-      fg3dmot:   {mota_min: -0.53, hota_min: 0.38, idsw_max: 3}  # measured -0.4799 / 0.4387 / 0
+      conf:      {mota_min: -0.21, hota_min: 0.43, idsw_max: 3}  # measured -0.1538 / 0.4808 / 0
+      conf-pred: {mota_min: -1.22, hota_min: 0.33, idsw_max: 3}  # measured -1.1634 / 0.3883 / 0
+      fg3dmot:   {mota_min: -0.53, hota_min: 0.39, idsw_max: 3}  # measured -0.4799 / 0.4437 / 0
       ab3dmot:   {mota_min: -1.04, hota_min: 0.22, idsw_max: 18}  # measured -0.9866 / 0.2799 / 11
-      separate:  {mota_min: -0.21, hota_min: 0.42, idsw_max: 3}  # measured -0.1508 / 0.4757 / 0
+      separate:  {mota_min: -0.21, hota_min: 0.43, idsw_max: 3}  # measured -0.1508 / 0.4812 / 0
     pedestrian:
-      conf:      {mota_min: 0.62, hota_min: 0.41, idsw_max: 20}  # measured 0.6777 / 0.4623 / 13
-      conf-pred: {mota_min: 0.10, hota_min: 0.34, idsw_max: 20}  # measured 0.1511 / 0.3902 / 13
-      fg3dmot:   {mota_min: 0.34, hota_min: 0.30, idsw_max: 45}  # measured 0.3991 / 0.3544 / 32
+      conf:      {mota_min: 0.63, hota_min: 0.42, idsw_max: 20}  # measured 0.6825 / 0.4761 / 13
+      conf-pred: {mota_min: 0.10, hota_min: 0.35, idsw_max: 20}  # measured 0.1532 / 0.4002 / 13
+      fg3dmot:   {mota_min: 0.34, hota_min: 0.31, idsw_max: 46}  # measured 0.3987 / 0.3616 / 33
       ab3dmot:   {mota_min: 0.04, hota_min: 0.16, idsw_max: 118}  # measured 0.0955 / 0.2129 / 88
-      separate:  {mota_min: 0.62, hota_min: 0.41, idsw_max: 20}  # measured 0.6784 / 0.4622 / 13
+      separate:  {mota_min: 0.63, hota_min: 0.42, idsw_max: 20}  # measured 0.6825 / 0.4761 / 13
     cyclist:
-      conf:      {mota_min: 0.61, hota_min: 0.57, idsw_max: 6}  # measured 0.6691 / 0.6215 / 2
-      conf-pred: {mota_min: 0.15, hota_min: 0.48, idsw_max: 6}  # measured 0.2044 / 0.5355 / 2
-      fg3dmot:   {mota_min: 0.44, hota_min: 0.53, idsw_max: 7}  # measured 0.4959 / 0.5812 / 3
+      conf:      {mota_min: 0.72, hota_min: 0.60, idsw_max: 6}  # measured 0.7718 / 0.6545 / 2
+      conf-pred: {mota_min: 0.40, hota_min: 0.53, idsw_max: 6}  # measured 0.4564 / 0.5843 / 2
+      fg3dmot:   {mota_min: 0.53, hota_min: 0.56, idsw_max: 6}  # measured 0.5882 / 0.6107 / 2
       ab3dmot:   {mota_min: 0.13, hota_min: 0.35, idsw_max: 15}  # measured 0.1805 / 0.4087 / 9
-      separate:  {mota_min: 0.61, hota_min: 0.57, idsw_max: 6}  # measured 0.6691 / 0.6213 / 2
+      separate:  {mota_min: 0.72, hota_min: 0.60, idsw_max: 6}  # measured 0.7718 / 0.6550 / 2
 # END expected

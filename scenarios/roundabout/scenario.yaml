@@ -25,9 +25,9 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 150
-  conf:      {mota_min: -0.17, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4663 / 1 / 0.054
-  conf-pred: {mota_min: -0.69, hota_min: 0.36, idsw_max: 5, ate_rmse_max_m: 0.30}  # measured -0.6343 / 0.4123 / 1 / 0.073
-  fg3dmot:   {mota_min: -0.18, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1244 / 0.4660 / 1 / 0.049
+  conf:      {mota_min: -0.17, hota_min: 0.42, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4791 / 1 / 0.050
+  conf-pred: {mota_min: -0.69, hota_min: 0.37, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.6343 / 0.4229 / 1 / 0.053
+  fg3dmot:   {mota_min: -0.18, hota_min: 0.42, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1244 / 0.4765 / 1 / 0.049
   ab3dmot:   {mota_min: -0.73, hota_min: 0.31, idsw_max: 10, ate_rmse_max_m: 0.27}  # measured -0.6753 / 0.3619 / 5 / 0.049
-  separate:  {mota_min: -0.17, hota_min: 0.41, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4678 / 1 / 0.048
+  separate:  {mota_min: -0.17, hota_min: 0.42, idsw_max: 5, ate_rmse_max_m: 0.27}  # measured -0.1138 / 0.4792 / 1 / 0.048
 # END expected

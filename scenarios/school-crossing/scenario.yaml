@@ -36,28 +36,28 @@ evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 350
-  conf:      {mota_min: 0.53, hota_min: 0.36, idsw_max: 231, ate_rmse_max_m: 0.22}  # measured 0.5885 / 0.4177 / 175 / 0.011
-  conf-pred: {mota_min: 0.14, hota_min: 0.32, idsw_max: 224, ate_rmse_max_m: 0.22}  # measured 0.1916 / 0.3734 / 170 / 0.009
-  fg3dmot:   {mota_min: 0.43, hota_min: 0.37, idsw_max: 157, ate_rmse_max_m: 0.22}  # measured 0.4862 / 0.4211 / 118 / 0.010
+  conf:      {mota_min: 0.54, hota_min: 0.37, idsw_max: 210, ate_rmse_max_m: 0.22}  # measured 0.5968 / 0.4263 / 159 / 0.011
+  conf-pred: {mota_min: 0.16, hota_min: 0.33, idsw_max: 195, ate_rmse_max_m: 0.22}  # measured 0.2140 / 0.3838 / 147 / 0.012
+  fg3dmot:   {mota_min: 0.44, hota_min: 0.38, idsw_max: 158, ate_rmse_max_m: 0.22}  # measured 0.4993 / 0.4307 / 119 / 0.010
   ab3dmot:   {mota_min: 0.20, hota_min: 0.24, idsw_max: 379, ate_rmse_max_m: 0.22}  # measured 0.2596 / 0.2939 / 289 / 0.012
-  separate:  {mota_min: 0.53, hota_min: 0.36, idsw_max: 232, ate_rmse_max_m: 0.22}  # measured 0.5862 / 0.4158 / 176 / 0.011
+  separate:  {mota_min: 0.54, hota_min: 0.37, idsw_max: 210, ate_rmse_max_m: 0.22}  # measured 0.5954 / 0.4261 / 159 / 0.010
   classes:
     car:
-      conf:      {mota_min: -0.30, hota_min: 0.45, idsw_max: 3}  # measured -0.2469 / 0.5006 / 0
-      conf-pred: {mota_min: -1.57, hota_min: 0.34, idsw_max: 5}  # measured -1.5164 / 0.3937 / 1
-      fg3dmot:   {mota_min: -0.54, hota_min: 0.42, idsw_max: 3}  # measured -0.4822 / 0.4747 / 0
+      conf:      {mota_min: -0.30, hota_min: 0.45, idsw_max: 3}  # measured -0.2462 / 0.5054 / 0
+      conf-pred: {mota_min: -1.57, hota_min: 0.34, idsw_max: 5}  # measured -1.5164 / 0.3974 / 1
+      fg3dmot:   {mota_min: -0.54, hota_min: 0.42, idsw_max: 3}  # measured -0.4822 / 0.4790 / 0
       ab3dmot:   {mota_min: -1.10, hota_min: 0.30, idsw_max: 18}  # measured -1.0437 / 0.3502 / 11
-      separate:  {mota_min: -0.32, hota_min: 0.44, idsw_max: 3}  # measured -0.2622 / 0.4986 / 0
+      separate:  {mota_min: -0.31, hota_min: 0.45, idsw_max: 3}  # measured -0.2578 / 0.5041 / 0
     pedestrian:
-      conf:      {mota_min: 0.68, hota_min: 0.29, idsw_max: 227}  # measured 0.7371 / 0.3480 / 172
-      conf-pred: {mota_min: 0.46, hota_min: 0.27, idsw_max: 219}  # measured 0.5127 / 0.3289 / 166
-      fg3dmot:   {mota_min: 0.63, hota_min: 0.32, idsw_max: 150}  # measured 0.6815 / 0.3722 / 113
+      conf:      {mota_min: 0.68, hota_min: 0.30, idsw_max: 206}  # measured 0.7370 / 0.3576 / 156
+      conf-pred: {mota_min: 0.46, hota_min: 0.29, idsw_max: 189}  # measured 0.5159 / 0.3408 / 143
+      fg3dmot:   {mota_min: 0.63, hota_min: 0.33, idsw_max: 152}  # measured 0.6816 / 0.3825 / 114
       ab3dmot:   {mota_min: 0.47, hota_min: 0.19, idsw_max: 343}  # measured 0.5287 / 0.2419 / 261
-      separate:  {mota_min: 0.68, hota_min: 0.29, idsw_max: 228}  # measured 0.7368 / 0.3455 / 173
+      separate:  {mota_min: 0.68, hota_min: 0.30, idsw_max: 206}  # measured 0.7372 / 0.3575 / 156
     cyclist:
-      conf:      {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5917 / 0.5678 / 3
-      conf-pred: {mota_min: 0.02, hota_min: 0.43, idsw_max: 7}  # measured 0.0786 / 0.4801 / 3
-      fg3dmot:   {mota_min: 0.27, hota_min: 0.45, idsw_max: 10}  # measured 0.3297 / 0.5089 / 5
+      conf:      {mota_min: 0.61, hota_min: 0.54, idsw_max: 7}  # measured 0.6676 / 0.5913 / 3
+      conf-pred: {mota_min: 0.21, hota_min: 0.46, idsw_max: 7}  # measured 0.2611 / 0.5106 / 3
+      fg3dmot:   {mota_min: 0.39, hota_min: 0.48, idsw_max: 10}  # measured 0.4490 / 0.5351 / 5
       ab3dmot:   {mota_min: -0.05, hota_min: 0.32, idsw_max: 26}  # measured 0.0054 / 0.3738 / 17
-      separate:  {mota_min: 0.54, hota_min: 0.51, idsw_max: 7}  # measured 0.5917 / 0.5677 / 3
+      separate:  {mota_min: 0.61, hota_min: 0.54, idsw_max: 7}  # measured 0.6676 / 0.5916 / 3
 # END expected

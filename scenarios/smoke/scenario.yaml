@@ -33,14 +33,14 @@ tracker: {beta: 20, report_min_mean_confidence: 0}
 evaluation: {iou_threshold: 0.25, min_points_on_object: 5}
 
 # BEGIN expected (written by scripts/measure-expected; the regression test reads it)
-# Regression figures of the first 100 frames, measured 2026-12-17 with
+# Regression figures of the first 100 frames, measured 2026-12-18 with
 # `slammot run smoke --method all --frames 100` (seed 7) (LiDAR odometry):
 # measured MOTA/HOTA - 0.05, IDSW x 1.3 + 3, ATE RMSE x 1.3 + 0.2 m; past one is a regression.
 expected:
   frames: 100
-  conf:      {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8083 / 0 / 0.024
-  conf-pred: {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8065 / 0 / 0.026
-  fg3dmot:   {mota_min: 0.89, hota_min: 0.74, idsw_max: 5, ate_rmse_max_m: 0.24}  # measured 0.9463 / 0.7939 / 1 / 0.026
-  ab3dmot:   {mota_min: 0.83, hota_min: 0.54, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.8896 / 0.5936 / 6 / 0.026
-  separate:  {mota_min: 0.90, hota_min: 0.75, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9552 / 0.8084 / 0 / 0.024
+  conf:      {mota_min: 0.93, hota_min: 0.78, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9821 / 0.8385 / 0 / 0.023
+  conf-pred: {mota_min: 0.93, hota_min: 0.78, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9821 / 0.8339 / 0 / 0.028
+  fg3dmot:   {mota_min: 0.92, hota_min: 0.77, idsw_max: 5, ate_rmse_max_m: 0.24}  # measured 0.9701 / 0.8214 / 1 / 0.028
+  ab3dmot:   {mota_min: 0.86, hota_min: 0.55, idsw_max: 11, ate_rmse_max_m: 0.24}  # measured 0.9104 / 0.6032 / 6 / 0.026
+  separate:  {mota_min: 0.93, hota_min: 0.78, idsw_max: 3, ate_rmse_max_m: 0.24}  # measured 0.9821 / 0.8384 / 0 / 0.024
 # END expected

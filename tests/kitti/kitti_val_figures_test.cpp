@@ -56,7 +56,7 @@ TEST(KittiValFigures, ConfKeepsItsMeasuredFiguresAndLeadsAllBoxMotaAndHota) {
   // best MOTA, all-box MOTA, all-box HOTA, IDSW.
   const std::map<std::string, Figures> conf = {{"car", {0.9666, 0.8928, 0.7790, 0.7004, 2}},
                                                {"pedestrian", {0.8036, 0.7247, 0.6326, 0.5078, 5}},
-                                               {"cyclist", {0.9768, 0.8813, 0.2908, 0.5969, 0}}};
+                                               {"cyclist", {0.9848, 0.8932, 0.4258, 0.6263, 0}}};
   for (const auto& [cls, want] : conf) {
     ASSERT_TRUE(f.count({"conf", cls})) << cls;
     const Figures& got = f.at({"conf", cls});

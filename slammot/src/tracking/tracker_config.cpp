@@ -47,6 +47,9 @@ ClassModels defaultClassModels() {
   m.pedestrian.prediction_gate_accel_across_mps2 = 1.0;
   // Cyclists likewise (their measured sigmas: eval/BENCHMARKS.md).
   m.cyclist.detection_noise = {0.15, 0.10, 0.15, 0.20};
+  // PointRCNN's cyclist ghosts come in short chains that three hits confirm; with the lagged
+  // output a true cyclist loses no frame to the fourth (train-minus-val, eval/BENCHMARKS.md).
+  m.cyclist.confirm_hits = 4;
   // Duplicate merging (duplicate_tracks.hpp) pays in a crowd (school-crossing) but not along
   // parked rows, where the identity it restores counts as a switch (eval/BENCHMARKS.md).
   m.car.duplicate_min_bev_iou = 0.0;
