@@ -11,7 +11,7 @@ namespace slammot::test {
 
 /// Largest distance between the joint ego output and the odometry's pose over the sequence.
 inline double maxDeviationFromOdometry(const JointConfig& jc,
-                                const std::vector<JointSequenceFrame>& seq) {
+                                       const std::vector<JointSequenceFrame>& seq) {
   JointBackend backend(trackerConfigFor(TrackerMethod::kConf), jc);
   double worst = 0.0;
   for (std::size_t k = 0; k < seq.size(); ++k) {
