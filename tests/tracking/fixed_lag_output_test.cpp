@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "slammot/tracking/factor_graph_tracker.hpp"
 #include "slammot/tracking/fixed_lag_output.hpp"
 
 namespace slammot {
@@ -106,6 +107,24 @@ TEST(FixedLagOutput, PendingFramesTakeTheWindowsLaterEstimates) {
     EXPECT_DOUBLE_EQ(done[0].second[0].box_world.center_m.x(), lag == 0 ? 0.0 : 5.0) << lag;
     EXPECT_DOUBLE_EQ(done[1].second[0].box_world.center_m.x(), 0.0) << "not revised";
   }
+}
+
+TEST(FixedLagOutput, RevisionsCountProcessedFramesNotFrameIndices) {
+  Track t;
+  t.id = 9;
+  for (const int index : {0, 5, 7}) {  // the caller skipped frames
+    ObjectNode n;
+    n.frame_index = index;
+    n.pose = {static_cast<double>(index), 0.0, 0.0, 0.0};
+    t.nodes.push_back(n);
+  }
+  std::vector<TrackRevision> r;
+  appendRevisions(t, r);
+  ASSERT_EQ(r.size(), 2u) << "the current node is not a revision";
+  EXPECT_EQ(r[0].frames_ago, 2);
+  EXPECT_DOUBLE_EQ(r[0].box_world.center_m.x(), 0.0);
+  EXPECT_EQ(r[1].frames_ago, 1);
+  EXPECT_DOUBLE_EQ(r[1].box_world.center_m.x(), 5.0);
 }
 
 TEST(FixedLagOutput, NegativeLagIsRejected) {

@@ -24,13 +24,12 @@ class SlamMotRunner : public MethodRunner {
 
   MethodStep step(const Frame& frame, const SharedPose& shared) override {
     flood_.observe(frame.index, frame.detections.size());
-    const SlamMotFrameResult r =
-        pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
+    SlamMotFrameResult r = pipeline_.process(frame, poses_given_ ? &shared.T_world_ego : nullptr);
     MethodStep out;
     out.T_world_ego = r.T_world_ego;
-    out.tracks = r.tracks;  // reported tracks only (SlamMot applies max_reported_misses)
-    out.unreported = r.unreported;
-    out.revisions = r.revisions;
+    out.tracks = std::move(r.tracks);  // reported only (SlamMot applies max_reported_misses)
+    out.unreported = std::move(r.unreported);
+    out.revisions = std::move(r.revisions);
     out.timings.odometry_ms = r.timings.odometry_ms;
     out.timings.association_ms = r.timings.association_ms;
     out.timings.solve_ms = r.timings.solve_ms;

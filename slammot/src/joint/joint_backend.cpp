@@ -214,7 +214,7 @@ JointStepResult JointBackend::run(const EgoAnchor& anchor,
   out.T_world_ego = fromEgoPoseBlock(anchor.block) * anchor.T_kf_ego;
   for (const Track& t : objects_.tracks()) {
     (t.confirmed ? out.tracks : out.tentative).push_back(toTrackOutput(t, tracker_config_));
-    appendRevisions(t, out.revisions);
+    if (tracker_config_.lifecycle.output_lag_frames > 0) appendRevisions(t, out.revisions);
   }
   last_poses_.push_back({stamp_s, out.T_world_ego});
   if (last_poses_.size() > 2) last_poses_.erase(last_poses_.begin());

@@ -57,11 +57,11 @@ TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config) {
 }
 
 void appendRevisions(const Track& track, std::vector<TrackRevision>& out) {
-  const int now = track.current().frame_index;
-  for (std::size_t k = 0; k + 1 < track.nodes.size(); ++k) {
-    const ObjectNode& n = track.nodes[k];
-    out.push_back({track.id, now - n.frame_index, track.boxAt(n)});
-  }
+  // The window holds one node per processed frame, so a node's age is its place from the back:
+  // a caller whose frame indices skip (dropped frames) still revises the frame it means.
+  const std::size_t n = track.nodes.size();
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    out.push_back({track.id, static_cast<int>(n - 1 - k), track.boxAt(track.nodes[k])});
 }
 
 bool isReported(const TrackerConfig& config, const TrackOutput& track) {
@@ -114,7 +114,7 @@ std::vector<TrackOutput> FactorGraphTracker::update(const std::vector<Detection>
   unreported_.clear();
   revisions_.clear();
   for (const Track& t : window_.tracks()) {
-    appendRevisions(t, revisions_);
+    if (config_.lifecycle.output_lag_frames > 0) appendRevisions(t, revisions_);
     TrackOutput o = toTrackOutput(t, config_);
     (t.confirmed && isReported(config_, o) ? out : unreported_).push_back(std::move(o));
   }

@@ -34,7 +34,8 @@ double trackScore(const Track& track, double drop_per_miss);
 /// Output record of a track (id, world box, velocity, c_pre, trackScore).
 TrackOutput toTrackOutput(const Track& track, const TrackerConfig& config);
 
-/// The track's window nodes before the current one, as revisions of the boxes output then.
+/// The track's window nodes before the current one, as revisions of the boxes output then
+/// (collected only when the output is lagged: nothing else reads them).
 void appendRevisions(const Track& track, std::vector<TrackRevision>& out);
 
 /// Whether a confirmed track's output goes into the reported set: at most the class model's
