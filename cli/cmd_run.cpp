@@ -45,6 +45,8 @@ void setupRun(CLI::App& app, int& exit_code) {
                 "Track on ground-truth ego poses instead of LiDAR odometry");
   cmd->add_flag("--keep-dynamic-points", opts->keep_dynamic_points,
                 "Odometry keeps the points of detected and tracked objects (paper's X* rows)");
+  cmd->add_flag("--tracker-defaults", opts->tracker_defaults,
+                "Ignore the scenario's tracker: block (each method's own defaults, as on KITTI)");
   cmd->add_flag("--quiet", opts->quiet, "No progress bar and no table (sweep jobs)");
   cmd->add_flag("--force", opts->force,
                 "Clear --out first when it is a non-empty run folder (else it is refused)");

@@ -279,6 +279,38 @@ TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
   EXPECT_EQ(resolveRun(o).core.odometry.recordedText(), "");  // no block: the defaults
 }
 
+// A scenario's tracker block (and --set tracker.*) applies to every method, so it can hand the
+// baselines conf's report rule; --tracker-defaults gives each method its own defaults instead.
+TEST(CoreSettings, TrackerDefaultsIgnoreTheScenarioTrackerBlock) {
+  const fs::path dir = fs::temp_directory_path() / "slammot_core_settings_defaults_test";
+  fs::create_directories(dir);
+  const fs::path smoke = slammot::test::sourceDir() / "scenarios" / "smoke";
+  std::ofstream(dir / "scenario.yaml")
+      << "sumo:\n  net: " << (smoke / "smoke.net.xml").string()
+      << "\n  routes: " << (smoke / "smoke.rou.xml").string() << "\nego: ego\nduration_s: 5\n"
+      << "tracker: {beta: 20, report_min_mean_confidence: 0.4}\nodometry: {voxel_size_m: 0.9}\n";
+  RunOptions o;
+  o.scenario = (dir / "scenario.yaml").string();
+  o.methods = "conf,fg3dmot";
+  const auto report = [](const ResolvedRun& r, std::size_t i) {
+    return r.methods.at(i).config.tracker.classes.car.report_min_mean_confidence;
+  };
+  const ResolvedRun as_file = resolveRun(o);
+  EXPECT_DOUBLE_EQ(report(as_file, 0), 0.4);
+  EXPECT_DOUBLE_EQ(report(as_file, 1), 0.4);  // the file's rule reaches fg3dmot too
+  o.tracker_defaults = true;
+  const ResolvedRun defaults = resolveRun(o);
+  const SlamMotConfig conf = slamMotConfigFor(PipelineMethod::kConf);
+  EXPECT_DOUBLE_EQ(defaults.methods.at(0).config.tracker.confidence.beta,
+                   conf.tracker.confidence.beta);
+  EXPECT_DOUBLE_EQ(report(defaults, 0), conf.tracker.classes.car.report_min_mean_confidence);
+  EXPECT_DOUBLE_EQ(report(defaults, 1), 0.0);  // fg3dmot's own: no report rule
+  EXPECT_DOUBLE_EQ(defaults.methods.at(0).config.odometry.voxel_size_m, 0.9);  // other blocks kept
+  EXPECT_EQ(defaults.core.tracker.recordedText(), "");
+  o.sets = {"tracker.beta=30"};  // --set still applies on top
+  EXPECT_DOUBLE_EQ(resolveRun(o).methods.at(0).config.tracker.confidence.beta, 30.0);
+}
+
 TEST(CoreSettings, StudiesCheckCoreKeysOnLoading) {
   const Study ok = parseStudy(
       "scenario: x\nmethods: conf\naxes:\n  - {name: beta, set: tracker.beta, values: [5, 20]}\n"

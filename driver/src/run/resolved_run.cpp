@@ -63,8 +63,8 @@ ResolvedRun resolveLoaded(const sim::ScenarioFile& file, const std::vector<Pipel
   if (o.seed) r.scenario.seed = *o.seed;
   r.detector_yaml = fileBlock(file.yaml, "detector");
   r.evaluation_yaml = fileBlock(file.yaml, "evaluation");
-  r.core = {fileBlock(file.yaml, "tracker"), fileBlock(file.yaml, "odometry"),
-            fileBlock(file.yaml, "joint")};
+  r.core = {o.tracker_defaults ? YamlBlock{} : fileBlock(file.yaml, "tracker"),
+            fileBlock(file.yaml, "odometry"), fileBlock(file.yaml, "joint")};
   applyOverrides(o, r);
   const std::string where = r.scenario.file.string() + " (with overrides)";
   try {

@@ -39,6 +39,7 @@ nlohmann::json runConfigJson(const RunOptions& o, const ResolvedRun& in, std::si
           {"frames", frames},
           {"ego", o.ego_from_gt ? "ground_truth" : "lidar_odometry"},
           {"dynamic_point_removal", !o.keep_dynamic_points},
+          {"tracker_defaults", o.tracker_defaults},
           {"detector_overrides", o.detector_overrides},
           {"sets", o.sets},
           {"gap_length", o.gap_length},

@@ -25,6 +25,9 @@ struct RunOptions {
   bool ego_from_gt = false;  ///< Track on ground-truth ego poses instead of LiDAR odometry.
   /// The odometry keeps the points of detected/tracked objects (the paper's X* rows).
   bool keep_dynamic_points = false;
+  /// Ignore the scenario file's `tracker:` block: every method runs its own default tracker, as
+  /// `slammot kitti` does (a scenario's block applies to every method; --set still applies).
+  bool tracker_defaults = false;
   bool quiet = false;  ///< No progress bar and no table (sweep jobs).
   bool report = true;  ///< Make report.html (needs /usr/bin/python3 for the plots).
   bool force = false;  ///< Clear a non-empty run folder first (run_folder.hpp).
