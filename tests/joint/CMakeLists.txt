@@ -2,6 +2,7 @@ slammot_add_test(NAME test_joint
   SOURCES
     marginalization_test.cpp
     ego_covariance_test.cpp
+    ego_covariance_model_test.cpp
     ego_decoupling_test.cpp
     ego_trust_test.cpp
     solve_guard_test.cpp

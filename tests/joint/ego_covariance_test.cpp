@@ -33,6 +33,20 @@ std::vector<test::JointSequenceFrame> egoOnlySequence() {
   return test::makeJointSequence(s);
 }
 
+/// The reported model without its drift and keyframe terms: the odometry's calibrated chain
+/// alone, which the synthetic sequence draws its errors from; the gauge prior tight, as its own
+/// uncertainty is not reported (the known-start alignment).
+JointConfig chainOnly(JointConfig jc) {
+  jc.covariance_scan_scale = 0.0;
+  jc.covariance_turn_translation_m = jc.covariance_turn_yaw_rad = 0.0;
+  jc.covariance_drift_horizontal_m = jc.covariance_drift_vertical_m = 0.0;
+  jc.covariance_drift_tilt_rad = 0.0;
+  jc.covariance_drift_yaw_rad = 0.0;
+  jc.prior_sigma_translation_m = 1e-7;
+  jc.prior_sigma_rotation_rad = 1e-8;
+  return jc;
+}
+
 /// Covariance of the last keyframe of a batch over every keyframe (prior + odometry factors).
 /// With `shuffled_storage` keyframe k lives at a shuffled slot, so the blocks' addresses do not
 /// follow the order they are added in; with `ceres_covariance` ceres::Covariance computes it.
@@ -111,8 +125,8 @@ Matrix6d lastWindowCovariance(const std::vector<test::JointSequenceFrame>& seq,
 }
 
 TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
-  const auto seq = egoOnlySequence();  // 30 keyframes, window 4
-  JointConfig jc = unflooredConfig();  // the solve's weights are then the calibrated model's
+  const auto seq = egoOnlySequence();             // 30 keyframes, window 4
+  JointConfig jc = chainOnly(unflooredConfig());  // the solve's weights are then the model's
   jc.window_keyframes = 4;
   jc.covariance_every_n_keyframes = 1;
   jc.marginalize_ego_keyframes = true;
@@ -150,7 +164,7 @@ TEST(EgoCovariance, MarginalisedWindowEqualsBatchHeldAnchorIsOverconfident) {
 // the calibrated model: the same as a batch weighted by the calibrated covariance.
 TEST(EgoCovariance, HeldAnchorWithItsCarriedCovarianceEqualsBatch) {
   const auto seq = egoOnlySequence();
-  JointConfig jc;
+  JointConfig jc = chainOnly(JointConfig{});
   jc.window_keyframes = 4;
   jc.covariance_every_n_keyframes = 1;
   jc.min_odometry_sigma_forward_m = jc.min_odometry_sigma_lateral_m = 0.02;  // well above C
@@ -209,6 +223,25 @@ TEST(EgoCovariance, SandwichScalesTheNoisyFactorsShare) {
   const Matrix6d expected = 3.0 * B * C * B.transpose();
   EXPECT_LT((four - P - expected).norm(), 1e-6 * expected.norm()) << (four - P) << "\n\n"
                                                                   << expected;
+}
+
+// The factors the noise does not list (the joint graph's object factors) have whitened residual
+// covariance c I: a block that only they constrain gets c times its covariance.
+TEST(EgoCovariance, UnlistedFactorsScaleByTheirNoise) {
+  EgoPoseBlock x0 = toEgoPoseBlock(Eigen::Isometry3d::Identity());
+  EgoPoseBlock x1 = toEgoPoseBlock(poseFromXyzRpy(1.0, 0.2, 0.0, 0.0, 0.0, 0.1));
+  ceres::Problem problem;
+  for (double* x : {x0.data(), x1.data()})
+    problem.AddParameterBlock(x, kEgoPoseSize, makeEgoPoseManifold().release());
+  const ceres::ResidualBlockId prior = problem.AddResidualBlock(
+      EgoPosePriorFactor::Create(fromEgoPoseBlock(x0.data()), 0.01, 0.001), nullptr, x0.data());
+  problem.AddResidualBlock(EgoPosePriorFactor::Create(fromEgoPoseBlock(x1.data()), 0.02, 0.003),
+                           nullptr, x1.data());
+  const auto one = egoBlockCovariances(problem, {x0.data(), x1.data()});
+  const auto quarter =
+      egoBlockCovariances(problem, {x0.data(), x1.data()}, {{prior, Matrix6d::Identity()}}, 0.25);
+  EXPECT_LT((*quarter[1] - 0.25 * *one[1]).norm(), 1e-12 * one[1]->norm());
+  EXPECT_LT((*quarter[0] - *one[0]).norm(), 1e-12 * one[0]->norm());  // listed: S = I
 }
 
 TEST(EgoCovariance, NeesOfErrorsDrawnFromTheCovarianceAveragesSix) {

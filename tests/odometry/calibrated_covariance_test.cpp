@@ -80,6 +80,11 @@ TEST(CalibratedCovariance, ScaleAndRotationTermLeaveTheWeightsAlone) {
   EXPECT_TRUE(
       r2.calibrated_covariance_prevkf_kf.isApprox(2.0 * r1.calibrated_covariance_prevkf_kf, 1e-9));
   EXPECT_TRUE(r2.covariance_prevkf_kf == r1.covariance_prevkf_kf);  // the joint graph's weights
+  // The scan's own s^2 H^-1 (the reported model's keyframe term) is the unscaled one: here the
+  // only step of the chain.
+  EXPECT_TRUE(
+      (0.4 * r1.registration_covariance).isApprox(r1.calibrated_covariance_prevkf_kf, 1e-9));
+  EXPECT_TRUE(r2.registration_covariance == r1.registration_covariance);
   c.calibrated_rotation_sigma_per_rad = 0.01;
   const OdometryResult r3 = secondScan(s, c);
   const double angle = rotationAngle(r3.T_prevkf_kf);

@@ -177,6 +177,14 @@ const Table<JointConfig>& jointFields() {
                           SLAMMOT_FIELD(S, max_cost_increase_ratio),
                           SLAMMOT_FIELD(S, covariance_every_n_keyframes),
                           SLAMMOT_FIELD(S, propagate_anchor_covariance),
+                          SLAMMOT_FIELD(S, covariance_scan_scale),
+                          SLAMMOT_FIELD(S, covariance_drift_horizontal_m),
+                          SLAMMOT_FIELD(S, covariance_drift_vertical_m),
+                          SLAMMOT_FIELD(S, covariance_drift_tilt_rad),
+                          SLAMMOT_FIELD(S, covariance_drift_yaw_rad),
+                          SLAMMOT_FIELD(S, covariance_turn_translation_m),
+                          SLAMMOT_FIELD(S, covariance_turn_yaw_rad),
+                          SLAMMOT_FIELD(S, covariance_object_noise_scale),
                           SLAMMOT_FIELD(S, keep_history_for_batch),
                           SLAMMOT_FIELD(S, batch_max_iterations)};
   return t;

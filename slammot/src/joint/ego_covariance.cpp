@@ -40,10 +40,11 @@ std::vector<double*> activeBlocks(ceres::Problem& problem) {
   return active;
 }
 
-/// sum_b (J_b X)^T (S_b - I) (J_b X) over the noise's residual blocks (rows of J in `order`).
+/// sum_b (J_b X)^T (S_b - c I) (J_b X) over the noise's residual blocks (rows of J in `order`),
+/// c the whitened residual variance of every other block.
 Eigen::MatrixXd sandwichTerm(
     const ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& order,
-    const std::vector<ResidualNoise>& noise,
+    const std::vector<ResidualNoise>& noise, double c,
     const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>& J,
     const Eigen::MatrixXd& X) {
   Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(X.cols(), X.cols());
@@ -58,7 +59,7 @@ Eigen::MatrixXd sandwichTerm(
     const auto it = row.find(n.residual);
     if (it == row.end()) continue;
     const Eigen::MatrixXd Y = J.middleRows(it->second, 6) * X;
-    extra += Y.transpose() * (n.S - Matrix6d::Identity()) * Y;
+    extra += Y.transpose() * (n.S - c * Matrix6d::Identity()) * Y;
   }
   return extra;
 }
@@ -71,7 +72,8 @@ std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double
 
 std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem,
                                                          const std::vector<const double*>& blocks,
-                                                         const std::vector<ResidualNoise>& noise) {
+                                                         const std::vector<ResidualNoise>& noise,
+                                                         double unlisted_scale) {
   std::vector<std::optional<Matrix6d>> out(blocks.size());
   // P = [(J^T J)^-1]_ego with J the tangent-space Jacobian at the solution. ceres::Covariance
   // computes the same but orders its columns by parameter-block address, which made the NEES
@@ -103,11 +105,12 @@ std::vector<std::optional<Matrix6d>> egoBlockCovariances(ceres::Problem& problem
   for (std::size_t k = 0; k < blocks.size(); ++k)
     if (column[k] >= 0) E.block<6, 6>(column[k], 6 * static_cast<Eigen::Index>(k)).setIdentity();
   const Eigen::MatrixXd X = ldlt.solve(E);
-  const Eigen::MatrixXd extra = sandwichTerm(problem, options.residual_blocks, noise, J, X);
+  const Eigen::MatrixXd extra =
+      sandwichTerm(problem, options.residual_blocks, noise, unlisted_scale, J, X);
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     if (column[k] < 0) continue;
     const Eigen::Index c = 6 * static_cast<Eigen::Index>(k);
-    const Matrix6d P = X.block<6, 6>(column[k], c) + extra.block<6, 6>(c, c);
+    const Matrix6d P = unlisted_scale * X.block<6, 6>(column[k], c) + extra.block<6, 6>(c, c);
     if (P.allFinite()) out[k] = Matrix6d(0.5 * (P + P.transpose()));
   }
   return out;

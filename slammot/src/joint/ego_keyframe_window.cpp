@@ -10,6 +10,7 @@
 #include "slammot/factors/ego_pose_prior_factor.hpp"
 #include "slammot/factors/odometry_factor.hpp"
 #include "slammot/factors/pose_error.hpp"
+#include "slammot/joint/ego_covariance_model.hpp"
 #include "slammot/joint/marginalization.hpp"
 
 namespace slammot {
@@ -101,6 +102,7 @@ EgoAnchor EgoKeyframeWindow::addOdometry(const OdometryResult& odo, int frame_in
   if (odo.is_keyframe) {
     kf.odometry_keyframe = odo.keyframe_index;
     kf.T_odom_kf = odo.T_world_ego;
+    kf.scan_covariance = odo.registration_covariance;
     if (!prior_used_) {  // Eq. 13's e_p: the world is the odometry's world at its first keyframe
       prior_used_ = true;
       kf.has_prior = true;
@@ -161,6 +163,12 @@ double* EgoKeyframeWindow::heldCopy(const double* block) {
 Matrix6d EgoKeyframeWindow::marginalCovariance(const double* block,
                                                const Matrix6d& conditional) const {
   if (!frontHeld() || !keyframes_.front().covariance) return conditional;
+  return conditional + anchorTerm(block, *keyframes_.front().covariance);
+}
+
+Matrix6d EgoKeyframeWindow::anchorTerm(const double* block,
+                                       const Matrix6d& anchor_covariance) const {
+  if (!frontHeld()) return Matrix6d::Zero();
   const EgoKeyframe& anchor = keyframes_.front();
   const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(block) -
                             Eigen::Map<const Eigen::Vector3d>(anchor.pose.data());
@@ -169,7 +177,7 @@ Matrix6d EgoKeyframeWindow::marginalCovariance(const double* block,
   Matrix6d A = Matrix6d::Identity();
   A.topRightCorner<3, 3>() << 0.0, d.z(), -d.y(), -d.z(), 0.0, d.x(), d.y(), -d.x(), 0.0;
   A.topRightCorner<3, 3>() *= 2.0;
-  return conditional + A * (*anchor.covariance) * A.transpose();
+  return A * anchor_covariance * A.transpose();
 }
 
 void EgoKeyframeWindow::setCovariance(const double* block, const Matrix6d& marginal) {
@@ -192,10 +200,13 @@ void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, boo
       problem.SetParameterBlockConstant(kf.held_copy.data());
     }
     if (kf.has_prior) {
-      problem.AddResidualBlock(
+      const ceres::ResidualBlockId id = problem.AddResidualBlock(
           EgoPosePriorFactor::Create(kf.T_odom_kf, config_.prior_sigma_translation_m,
                                      config_.prior_sigma_rotation_rad),
           nullptr, kf.pose.data());  // Eq. 13, e_p
+      // The reported error is taken after the known-start alignment, which puts the first pose on
+      // the ground truth: the gauge prior's own uncertainty is not in it (S = 0).
+      if (noise != nullptr && !calibrated_weights_) noise->push_back({id, Matrix6d::Zero()});
     }
     if (kf.has_odometry && i > 0) {
       const ceres::ResidualBlockId id = problem.AddResidualBlock(
@@ -203,13 +214,17 @@ void EgoKeyframeWindow::addToProblem(ceres::Problem& problem, bool hold_all, boo
           keyframes_[i - 1].pose.data(), kf.pose.data());  // Eq. 9
       if (noise != nullptr && !calibrated_weights_ && kf.calibrated_covariance.allFinite()) {
         const Matrix6d& L = kf.sqrt_information;
-        noise->push_back({id, L * kf.calibrated_covariance * L.transpose()});
+        const Matrix6d Q = driftIncrement(config_, kf.T_prevkf_kf, kf.calibrated_covariance);
+        noise->push_back({id, L * Q * L.transpose()});
       }
     }
   }
   if (marginal_prior_) {
     auto* f = MarginalPriorFactor::Create(*marginal_prior_);
-    problem.AddResidualBlock(f, nullptr, f->parameterBlocks());
+    const ceres::ResidualBlockId id = problem.AddResidualBlock(f, nullptr, f->parameterBlocks());
+    // What the marginalised keyframes' factors said, at their own noise (not the objects' scale).
+    if (noise != nullptr && !calibrated_weights_ && f->num_residuals() == 6)
+      noise->push_back({id, Matrix6d::Identity()});
   }
 }
 

@@ -4,6 +4,7 @@ target_sources(slammot PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/batch_history.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dynamic_boxes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_covariance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ego_covariance_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_keyframe_window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_prediction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego_trust.cpp

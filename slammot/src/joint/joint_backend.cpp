@@ -12,6 +12,7 @@
 #include "slammot/core/se3.hpp"
 #include "slammot/core/stopwatch.hpp"
 #include "slammot/joint/ego_covariance.hpp"
+#include "slammot/joint/ego_covariance_model.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/ego_trust.hpp"
 #include "slammot/joint/solve_guard.hpp"
@@ -182,7 +183,8 @@ void JointBackend::updateCovariances(ceres::Problem& problem, const EgoAnchor& a
   const auto& kfs = ego_.keyframes();
   // The second oldest keyframe becomes the anchor when the window slides.
   const double* next_anchor = kfs.size() > 1 ? kfs[1].pose.data() : anchor.block;
-  const auto conditional = egoBlockCovariances(problem, {next_anchor, anchor.block}, noise);
+  const auto conditional = egoBlockCovariances(problem, {next_anchor, anchor.block}, noise,
+                                               config_.covariance_object_noise_scale);
   std::optional<Matrix6d> marginal[2];
   for (int k = 0; k < 2; ++k) {
     if (!conditional[k]) continue;
@@ -194,7 +196,15 @@ void JointBackend::updateCovariances(ceres::Problem& problem, const EgoAnchor& a
   for (int k = 0; k < 2; ++k) {
     if (marginal[k]) ego_.setCovariance(k == 0 ? next_anchor : anchor.block, *marginal[k]);
   }
-  if (covarianceDue(config_, anchor.keyframe_serial)) out.ego_covariance = marginal[1];
+  if (!covarianceDue(config_, anchor.keyframe_serial) || !marginal[1]) return;
+  // The newest keyframe's own error against the map (its scan, its turn) is not carried on.
+  const auto newest = std::find_if(
+      kfs.begin(), kfs.end(), [&](const EgoKeyframe& k) { return k.pose.data() == anchor.block; });
+  out.ego_covariance = *marginal[1];
+  if (newest != kfs.end()) {
+    *out.ego_covariance += keyframeCovarianceTerm(
+        config_, newest->scan_covariance, newest->T_prevkf_kf, fromEgoPoseBlock(anchor.block));
+  }
 }
 
 JointStepResult JointBackend::run(const EgoAnchor& anchor,

@@ -69,6 +69,14 @@ void validateJointConfig(const JointConfig& c) {
   if (c.covariance_every_n_keyframes < 0) {
     throw std::invalid_argument("JointConfig.covariance_every_n_keyframes must be >= 0");
   }
+  requireNonNegative(c.covariance_scan_scale, "covariance_scan_scale");
+  requireNonNegative(c.covariance_drift_horizontal_m, "covariance_drift_horizontal_m");
+  requireNonNegative(c.covariance_drift_vertical_m, "covariance_drift_vertical_m");
+  requireNonNegative(c.covariance_drift_tilt_rad, "covariance_drift_tilt_rad");
+  requireNonNegative(c.covariance_drift_yaw_rad, "covariance_drift_yaw_rad");
+  requireNonNegative(c.covariance_turn_translation_m, "covariance_turn_translation_m");
+  requireNonNegative(c.covariance_turn_yaw_rad, "covariance_turn_yaw_rad");
+  requirePositive(c.covariance_object_noise_scale, "covariance_object_noise_scale");
   if (c.batch_max_iterations < 1)
     throw std::invalid_argument("JointConfig.batch_max_iterations must be >= 1");
 }

@@ -241,6 +241,7 @@ void LidarOdometry::commit(const PointCloud& scan, double stamp_s, const ScanSte
   const bool registered = step.registered;
   keyframes_.addFrame(T, stepCovariance(step.icp_covariance, registered),
                       calibratedStepCovariance(step), stamp_s, registered, result);
+  result->registration_covariance = registered ? step.icp_covariance : Matrix6d::Zero();
   if (step.update_map) insertIntoMaps(scan, T, result->is_keyframe);
   if (scans_ > 0 && registered) twist_per_s_ = logSE3(T_world_prev_.inverse() * T) / step.dt_s;
   twist_measured_ =

@@ -12,6 +12,7 @@
 #include "slammot/core/stopwatch.hpp"
 #include "slammot/joint/dynamic_boxes.hpp"
 #include "slammot/joint/ego_covariance.hpp"
+#include "slammot/joint/ego_covariance_model.hpp"
 #include "slammot/joint/ego_prediction.hpp"
 #include "slammot/joint/joint_backend.hpp"
 #include "slammot/odometry/lidar_odometry.hpp"
@@ -51,7 +52,7 @@ struct SlamMot::Impl {
     } else {
       tracker = std::make_unique<Tracker>(config.tracker);
       if (config.joint.covariance_every_n_keyframes > 0) {
-        chain_covariance = std::make_unique<OdometryChainCovariance>(config.joint);
+        chain_covariance = std::make_unique<MapReferencedCovariance>(config.joint);
       }
     }
   }
@@ -69,7 +70,7 @@ struct SlamMot::Impl {
   LidarOdometry odometry;
   std::unique_ptr<JointBackend> backend;                      ///< Joint methods.
   std::unique_ptr<Tracker> tracker;                           ///< separate, ab3dmot.
-  std::unique_ptr<OdometryChainCovariance> chain_covariance;  ///< Their ego covariance (NEES).
+  std::unique_ptr<MapReferencedCovariance> chain_covariance;  ///< Their ego covariance (NEES).
   std::optional<OdometryResult> last_odometry;
   std::vector<StampedPose> poses;  ///< The last two outputs.
   std::vector<TrackOutput> last_tracks;
@@ -125,8 +126,7 @@ void SlamMot::Impl::track(const Frame& frame, const EgoInput& ego, SlamMotFrameR
     out.T_world_ego = *ego.given;
   } else {
     out.T_world_ego = isValidPose(ego.odometry.T_world_ego) ? ego.odometry.T_world_ego : ego.T_pred;
-    if (chain_covariance)
-      out.ego_covariance = chain_covariance->add(ego.odometry, frame.index, ego.T_pred);
+    if (chain_covariance) out.ego_covariance = chain_covariance->add(ego.odometry);
   }
   out.tracks = tracker->update(frame.detections, out.T_world_ego, frame.stamp_s);
   out.unreported = tracker->lastUnreported();

@@ -7,11 +7,12 @@
 // The mean of N independent samples times N is chi^2(6N); chiSquareMeanBand gives its two-sided
 // 95 % band (Wilson-Hilferty approximation: 2.5 % low at N = 1, < 0.1 % off from N = 100).
 //
-// OdometryChainCovariance gives the same covariance for odometry alone (`separate`): the gauge
-// prior and the odometry factors of a two-keyframe window that marginalises what leaves it,
-// weighted by the odometry's calibrated covariance (OdometryConfig::calibrated_*). The joint
-// graph weights its odometry by floors instead (its tuning); its covariance is the sandwich
-// under the calibrated model (egoBlockCovariances with noise), so both report the same model.
+// OdometryChainCovariance is the batch of an odometry chain through Ceres: the gauge prior and the
+// odometry factors of a two-keyframe window that marginalises what leaves it, weighted by the
+// odometry's calibrated step covariances; the reference the closed-form model of
+// ego_covariance_model.hpp (what `separate` reports) is tested against. The joint graph weights
+// its odometry by floors instead (its tuning); its covariance is the sandwich under the reported
+// model (egoBlockCovariances with noise), so both report the same model.
 
 #include <optional>
 #include <utility>
@@ -31,13 +32,15 @@ namespace slammot {
 std::optional<Matrix6d> egoBlockCovariance(ceres::Problem& problem, const double* ego_block);
 /// The same for several blocks from one factorisation (one entry per block, in order).
 /// With `noise`, the sandwich covariance of the estimator whose weights are the problem's while
-/// the listed residual blocks' whitened residuals have covariance S (the others I):
-///   P = H^-1 J^T S J H^-1 = H^-1 + sum_b (J_b H^-1)^T (S_b - I) (J_b H^-1),  H = J^T J,
+/// the listed residual blocks' whitened residuals have covariance S (the others c I, c =
+/// `unlisted_scale`):
+///   P = H^-1 J^T S J H^-1 = c H^-1 + sum_b (J_b H^-1)^T (S_b - c I) (J_b H^-1),  H = J^T J,
 /// restricted to the blocks' rows and columns. Used when the solve weights the odometry by floors
-/// (the joint graph's tuning) while the odometry's error follows its calibrated model.
+/// (the joint graph's tuning) while the odometry's error follows the reported model, and the
+/// object factors' by at least Gamma while their real noise is smaller.
 std::vector<std::optional<Matrix6d>> egoBlockCovariances(
     ceres::Problem& problem, const std::vector<const double*>& blocks,
-    const std::vector<ResidualNoise>& noise = {});
+    const std::vector<ResidualNoise>& noise = {}, double unlisted_scale = 1.0);
 
 /// e^T P^-1 e of the header; NaN when P is not positive definite.
 double egoNees(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_true,

@@ -53,6 +53,8 @@ struct EgoKeyframe {
   Matrix6d sqrt_information = Matrix6d::Identity();
   /// The step's covariance under the odometry's calibrated model (NaN: none, the weight is true).
   Matrix6d calibrated_covariance = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The keyframe scan's s^2 H^-1 against the map (OdometryResult::registration_covariance).
+  Matrix6d scan_covariance = Matrix6d::Zero();
   /// Constant copy of `pose` for factors that must not move the ego (EgoDecoupling).
   EgoPoseBlock held_copy{};
   /// Marginal covariance of `pose` (block tangent) from its latest covariance solve, if any.
@@ -85,9 +87,10 @@ class EgoKeyframeWindow {
   /// keyframe is constant unless it carries the prior; given poses are always constant.
   /// `hold_all`: every keyframe constant (objects-only fallback solve).
   /// `held_copies`: also adds each keyframe's held_copy, set to its pose, as a constant block.
-  /// `noise`: when given, receives each odometry factor with S = L C L^T, the covariance of its
-  /// whitened residual under the calibrated model (L its sqrt information, C the calibrated
-  /// covariance), for the sandwich covariance (ego_covariance.hpp).
+  /// `noise`: when given, receives each odometry factor with S = L Q L^T, the covariance of its
+  /// whitened residual under the reported model (L its sqrt information, Q the model's drift
+  /// increment, ego_covariance_model.hpp), and the gauge prior with S = 0, for the sandwich
+  /// covariance (ego_covariance.hpp).
   void addToProblem(ceres::Problem& problem, bool hold_all = false, bool held_copies = false,
                     std::vector<ResidualNoise>* noise = nullptr);
   /// The held copy of a keyframe's pose block (nullptr when `block` is no keyframe of the window).
@@ -109,6 +112,8 @@ class EgoKeyframeWindow {
   /// phi = 2 delta (the tangent's rotation is Ceres' quaternion delta, half the angle).
   /// P_anchor is 0 when the oldest keyframe is free (gauge prior or marginal prior in the graph).
   Matrix6d marginalCovariance(const double* block, const Matrix6d& conditional) const;
+  /// A P_anchor A^T of marginalCovariance for a given P_anchor (0 when the oldest is free).
+  Matrix6d anchorTerm(const double* block, const Matrix6d& anchor_covariance) const;
   /// Records the marginal covariance of a keyframe of the window (no-op for other blocks).
   void setCovariance(const double* block, const Matrix6d& marginal);
   /// The marginal prior on the oldest keyframe (marginalize_ego_keyframes), if any.

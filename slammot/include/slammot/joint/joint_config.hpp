@@ -71,6 +71,23 @@ struct JointConfig {
   /// keyframe (EgoKeyframeWindow::marginalCovariance); false: conditional on the anchor, i.e. only
   /// the window's information (over-confident: the anchor is not known exactly).
   bool propagate_anchor_covariance = true;
+  /// The reported covariance's model (not the solve's weights; ego_covariance_model.hpp). The
+  /// map's error, carried from keyframe to keyframe, grows per keyframe step by drift^2 *
+  /// distance (m) on its axis plus the odometry's calibrated step covariance
+  /// (OdometryConfig::calibrated_*); each keyframe adds, not carried, covariance_scan_scale * its
+  /// scan's s^2 H^-1 and turn^2 * |rotation of its step| (rad) on the horizontal translation and
+  /// yaw. Fitted on six bench scenarios (eval/BENCHMARKS.md, "Ego NEES, session 12").
+  double covariance_scan_scale = 22.6;
+  double covariance_drift_horizontal_m = 5.0e-4;  ///< Forward and lateral, per sqrt(m).
+  double covariance_drift_vertical_m = 4.2e-4;    ///< Per sqrt(m).
+  double covariance_drift_tilt_rad = 2.3e-5;      ///< Roll and pitch, per sqrt(m).
+  double covariance_drift_yaw_rad = 1.7e-5;       ///< Per sqrt(m).
+  double covariance_turn_translation_m = 0.155;   ///< Per sqrt(rad) of the keyframe step.
+  double covariance_turn_yaw_rad = 0.0086;        ///< Per sqrt(rad) of the keyframe step.
+  /// The object factors' whitened residual variance in the joint graph's sandwich covariance
+  /// (their weights are at least Gamma, wider than the detections' real noise): < 1 counts them
+  /// as that much more informative than their weights say.
+  double covariance_object_noise_scale = 0.01;
 
   // --- offline full-batch smoothing ---
   /// Keep every keyframe, odometry factor, object state and association for smoothedTrajectory().

@@ -80,13 +80,14 @@ struct OdometryConfig {
   /// Per-frame sigmas used when a frame fell back to the prediction.
   double prediction_sigma_translation_m = 0.5;
   double prediction_sigma_rotation_rad = 0.05;
-  /// The calibrated per-frame covariance (OdometryResult::calibrated_*; the reported ego
-  /// covariance and NEES, not the joint graph's weights): scale * s^2 H^-1 of the ICP plus
-  /// (rotation_sigma_per_rad * |rotation of the scan step|)^2 on each rotation axis, no floors.
-  /// The scale stands for the correlation of the scan's points (< 1: the scan-to-map error
-  /// accumulates slower than independent steps); both fitted once (eval/BENCHMARKS.md, "NEES").
-  double calibrated_covariance_scale = 0.4;
-  double calibrated_rotation_sigma_per_rad = 0.005;
+  /// The calibrated per-frame covariance (OdometryResult::calibrated_*; part of the reported ego
+  /// covariance's drift, ego_covariance_model.hpp, not the joint graph's weights): scale * s^2
+  /// H^-1 of the ICP plus (rotation_sigma_per_rad * |rotation of the scan step|)^2 on each
+  /// rotation axis, no floors. The scale is far below 1: a scan registers against the map, so
+  /// only a small share of its error stays in the map's error (eval/BENCHMARKS.md, "Ego NEES,
+  /// session 12", where both were fitted with the model's other terms).
+  double calibrated_covariance_scale = 3.2e-4;
+  double calibrated_rotation_sigma_per_rad = 1.4e-4;
 
   // --- accumulated static map output ---
   bool build_output_map = true;      ///< Keep every keyframe's static points for mapPoints().

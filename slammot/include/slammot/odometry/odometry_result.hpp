@@ -46,6 +46,9 @@ struct OdometryResult {
   /// The same two covariances under the calibrated noise model (OdometryConfig::calibrated_*).
   Matrix6d calibrated_covariance_prevkf_kf = Matrix6d::Zero();
   Matrix6d calibrated_covariance_kf_ego = Matrix6d::Zero();
+  /// This scan's own s^2 H^-1 of its registration against the map, in the ego frame (zero when
+  /// the scan was not registered): the map-referenced part of the reported ego covariance.
+  Matrix6d registration_covariance = Matrix6d::Zero();
 };
 
 }  // namespace slammot
