@@ -59,21 +59,19 @@ void fillRing(RayHitPacket& rh, int r, const BlockLanes& b, float cos_el, float 
   }
 }
 
-/// Intensity of a return: reflectivity, incidence and atmospheric attenuation.
-float returnIntensity(const RayHitPacket& rh, int i, std::int32_t code, int obj,
-                      const ScanConstants& k, float range) {
+/// Cosine of the incidence angle of a hit (1 for a degenerate normal); `frame` is the object's
+/// for an object hit, else null.
+float incidence(const RayHitPacket& rh, int i, const ObjectNormalFrame* frame,
+                const Eigen::Vector3f& d) {
   Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
-  if (obj >= 0) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
-    const ObjectNormalFrame& f = k.frames[static_cast<std::size_t>(obj)];
+  if (frame) {  // instance normals come in box space: world = R S^-1 n (M^-T n)
+    const ObjectNormalFrame& f = *frame;
     const Eigen::Vector3f ns(n.x() / f.length_m, n.y() / f.width_m, n.z() / f.height_m);
     n = Eigen::Vector3f(f.cos_yaw * ns.x() - f.sin_yaw * ns.y(),
                         f.sin_yaw * ns.x() + f.cos_yaw * ns.y(), ns.z());
   }
-  const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
   const float n_norm = n.norm();
-  const float cos_inc = n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
-  return std::clamp(reflectivity(code) * cos_inc * std::exp(-k.attenuation_per_m * range), 0.0f,
-                    1.0f);
+  return n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
 }
 
 }  // namespace
@@ -125,41 +123,59 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
 void LidarScanner::shadeColumn(const ScanConstants& k, int c, const Eigen::Isometry3d& T_c,
                                const CastScratch& scratch, int lane, ReturnSink& sink,
                                ScanResult& out) const {
+  // Everything the loop reads is copied into locals first: the expf call may write errno, so the
+  // compiler would otherwise reload members, pointers and poses from memory after every ray.
   const Scene::Impl& m = *k.scene;
-  const int R = config_.rings();
-  const auto cs = static_cast<std::size_t>(c);
+  const int R = config_.rings(), i = lane;
+  const std::size_t ray0 = static_cast<std::size_t>(c) * static_cast<std::size_t>(R);
   // Returns go to the sweep-start frame (motion compensated) or to the column's own frame.
   const Eigen::Isometry3d T_out_world =
       config_.motion_compensated ? k.T_start_world : T_c.inverse();
+  const Eigen::Vector3d origin = T_c.translation();
   const auto time = static_cast<float>(columnTime_s(c));
-  const int i = lane;
+  const float tfar = k.tfar, attenuation = k.attenuation_per_m;
+  const double sigma = config_.range_noise_sigma_m, p_drop0 = config_.dropout_probability,
+               weak_p = config_.weak_dropout_probability, weak = config_.weak_intensity_limit,
+               min_range = config_.min_range_m;
+  const std::uint64_t noise_key = k.noise_key, drop_key = k.drop_key;
+  const ObjectNormalFrame* frames = k.frames.data();
+  const RayHitPacket* packets = scratch.packets.get();
+  std::int32_t* ray_hit = out.ray_hit.data() + ray0;
+  float* ray_range = out.ray_range_m.data() + ray0;
+  Eigen::Vector3f* xyz = sink.xyz_m;
+  float *intensity_out = sink.intensity, *time_out = sink.time_offset_s;
+  std::uint16_t* ring_out = sink.ring;
+  std::int32_t* hit_out = sink.hit_id;
+  std::size_t kept = sink.n;
   for (int r = 0; r < R; ++r) {
-    const RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
-    const std::size_t ray = cs * static_cast<std::size_t>(R) + static_cast<std::size_t>(r);
+    const RayHitPacket& rh = packets[r];
     const int obj = m.objectIndex(rh.hit.instID[0][i]);
     const std::int32_t code = m.hitCode(rh.hit.instID[0][i], rh.hit.geomID[i], obj);
-    out.ray_hit[ray] = code;
+    ray_hit[r] = code;
     if (code == kHitNothing) {
-      out.ray_range_m[ray] = k.tfar;
+      ray_range[r] = tfar;
       continue;
     }
     const float range = rh.ray.tfar[i];
-    out.ray_range_m[ray] = range;
-    const float intensity = returnIntensity(rh, i, code, obj, k, range);
-    const double noisy = range + config_.range_noise_sigma_m * gaussianFromKey(k.noise_key, ray);
-    double p_drop = config_.dropout_probability;
-    if (intensity < config_.weak_intensity_limit)
-      p_drop += config_.weak_dropout_probability * (1.0 - intensity / config_.weak_intensity_limit);
-    if (noisy < config_.min_range_m || uniformFromKey(k.drop_key, ray) < p_drop) continue;
+    ray_range[r] = range;
     const Eigen::Vector3f d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-    const Eigen::Vector3d p_world = T_c.translation() + noisy * d.cast<double>();
-    sink.xyz_m[sink.n] = (T_out_world * p_world).cast<float>();
-    sink.intensity[sink.n] = intensity;
-    sink.time_offset_s[sink.n] = time;
-    sink.ring[sink.n] = static_cast<std::uint16_t>(r);
-    sink.hit_id[sink.n] = code;
-    ++sink.n;
+    const float cos_inc = incidence(rh, i, obj >= 0 ? &frames[obj] : nullptr, d);
+    const float intensity =
+        std::clamp(reflectivity(code) * cos_inc * std::exp(-attenuation * range), 0.0f, 1.0f);
+    const std::uint64_t ray = ray0 + static_cast<std::size_t>(r);
+    const double noisy = range + sigma * gaussianFromKey(noise_key, ray);
+    double p_drop = p_drop0;
+    if (intensity < weak) p_drop += weak_p * (1.0 - intensity / weak);
+    if (noisy < min_range || uniformFromKey(drop_key, ray) < p_drop) continue;
+    const Eigen::Vector3d p_world = origin + noisy * d.cast<double>();
+    xyz[kept] = (T_out_world * p_world).cast<float>();
+    intensity_out[kept] = intensity;
+    time_out[kept] = time;
+    ring_out[kept] = static_cast<std::uint16_t>(r);
+    hit_out[kept] = code;
+    ++kept;
   }
+  sink.n = kept;
 }
 
 }  // namespace slammot::sim
