@@ -30,16 +30,25 @@ void nearObjects(const std::vector<ObjectSphere>& spheres, const ColumnPlane* co
                  float max_range, std::vector<NearObject>& out) {
   out.clear();
   const Eigen::Vector3f o0 = columns[0].o;
-  float spread = 0.0f;
-  for (int i = 1; i < n; ++i) spread = std::max(spread, (columns[i].o - o0).norm());
-  for (const ObjectSphere& s : spheres) {
-    bool reach = false;
-    for (int i = 0; i < n && !reach; ++i) {
-      const Eigen::Vector3f v = s.centre - columns[i].o;
-      reach = std::abs(v.dot(columns[i].normal)) <= s.radius &&
-              v.dot(columns[i].forward) >= -s.radius && v.norm() - s.radius <= max_range;
-    }
-    if (reach) out.push_back({s.centre - o0, s.radius + spread});
+  // One test per object from the middle column instead of one per column: a sphere some column i
+  // reaches is within r of i's half-plane, so within r + |v_i| s + d of the middle one's, where s
+  // bounds |n_i - n_m| and |f_i - f_m| (>= the sine of the angle between the planes) and d the
+  // distance between the origins (|v_i| <= |v_m| + d).
+  const ColumnPlane& mid = columns[n / 2];
+  float spread = 0.0f, d = 0.0f, s = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    spread = std::max(spread, (columns[i].o - o0).norm());
+    d = std::max(d, (columns[i].o - mid.o).norm());
+    s = std::max(s, std::max((columns[i].normal - mid.normal).norm(),
+                             (columns[i].forward - mid.forward).norm()));
+  }
+  for (const ObjectSphere& sphere : spheres) {
+    const Eigen::Vector3f v = sphere.centre - mid.o;
+    const float dist = v.norm();
+    const float slack = sphere.radius + (dist + d) * s + d;
+    if (std::abs(v.dot(mid.normal)) <= slack && v.dot(mid.forward) >= -slack &&
+        dist - sphere.radius - d <= max_range)
+      out.push_back({sphere.centre - o0, sphere.radius + spread});
   }
 }
 
