@@ -36,27 +36,31 @@ struct BlockLanes {
   alignas(32) int valid[kPacket];
 };
 
+/// A packet's lanes as one Eigen array (SIMD): the compiler did not vectorise the lane loop over
+/// the packet's fields (it cannot rule out their aliasing the block's).
+using Lanes = Eigen::Array<float, kPacket, 1>;
+using LanesOut = Eigen::Map<Lanes, Eigen::Aligned32>;
+using LanesIn = Eigen::Map<const Lanes, Eigen::Aligned32>;
+
 /// The rays of ring r for the block's columns.
 void fillRing(RayHitPacket& rh, int r, const BlockLanes& b, float cos_el, float sin_el,
               const ScanConstants& k) {
-  for (int i = 0; i < kPacket; ++i) {
-    // The sums in Eigen's order for Matrix3f * Vector3f, so the directions keep their bits.
-    const float x = cos_el * b.cos_az[i], y = cos_el * b.sin_az[i], z = sin_el;
-    rh.ray.dir_x[i] = b.R[0][i] * x + b.R[1][i] * y + b.R[2][i] * z;
-    rh.ray.dir_y[i] = b.R[3][i] * x + b.R[4][i] * y + b.R[5][i] * z;
-    rh.ray.dir_z[i] = b.R[6][i] * x + b.R[7][i] * y + b.R[8][i] * z;
-    rh.ray.org_x[i] = b.o[0][i];
-    rh.ray.org_y[i] = b.o[1][i];
-    rh.ray.org_z[i] = b.o[2][i];
-    rh.ray.tnear[i] = k.tnear;
-    rh.ray.tfar[i] = k.tfar;
-    rh.ray.time[i] = b.time[i];
-    rh.ray.mask[i] = ~0u;
-    rh.ray.id[i] = static_cast<unsigned>(r);
-    rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
+  // The sums in Eigen's order for Matrix3f * Vector3f, so the directions keep their bits.
+  const Lanes x = cos_el * LanesIn(b.cos_az), y = cos_el * LanesIn(b.sin_az);
+  LanesOut(rh.ray.dir_x) = LanesIn(b.R[0]) * x + LanesIn(b.R[1]) * y + LanesIn(b.R[2]) * sin_el;
+  LanesOut(rh.ray.dir_y) = LanesIn(b.R[3]) * x + LanesIn(b.R[4]) * y + LanesIn(b.R[5]) * sin_el;
+  LanesOut(rh.ray.dir_z) = LanesIn(b.R[6]) * x + LanesIn(b.R[7]) * y + LanesIn(b.R[8]) * sin_el;
+  LanesOut(rh.ray.org_x) = LanesIn(b.o[0]);
+  LanesOut(rh.ray.org_y) = LanesIn(b.o[1]);
+  LanesOut(rh.ray.org_z) = LanesIn(b.o[2]);
+  LanesOut(rh.ray.tnear) = Lanes::Constant(k.tnear);
+  LanesOut(rh.ray.tfar) = Lanes::Constant(k.tfar);
+  LanesOut(rh.ray.time) = LanesIn(b.time);
+  std::fill_n(rh.ray.mask, kPacket, ~0u);
+  std::fill_n(rh.ray.id, kPacket, static_cast<unsigned>(r));
+  std::fill_n(rh.ray.flags, kPacket, 0u);
+  std::fill_n(rh.hit.geomID, kPacket, RTC_INVALID_GEOMETRY_ID);
+  std::fill_n(rh.hit.instID[0], kPacket, RTC_INVALID_GEOMETRY_ID);
 }
 
 /// Cosine of the incidence angle of a hit (1 for a degenerate normal); `frame` is the object's
