@@ -6,20 +6,11 @@
 
 #include "lidar_cast.hpp"
 #include "ray_noise.hpp"
+#include "shade_avx2.hpp"
 #include "sim/lidar/lidar_scanner.hpp"
 
 namespace slammot::sim {
 namespace {
-
-/// Diffuse reflectivity per surface kind (dimensionless, [0, 1]).
-float reflectivity(std::int32_t code) {
-  switch (code) {
-    case kHitGround: return 0.25f;
-    case kHitBuilding: return 0.45f;
-    case kHitObstacle: return 0.5f;
-    default: return 0.6f;  // vehicle paint, glass averaged
-  }
-}
 
 /// One column of a block: its pose at the firing time.
 struct BlockColumn {
@@ -78,6 +69,33 @@ float incidence(const RayHitPacket& rh, int i, const ObjectNormalFrame* frame,
   return n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
 }
 
+/// Records column c's rays (lane `lane` of the block) from the AVX2 shading into out.ray_* and
+/// appends its kept returns to the sink, branch-free: every ray is written at the sink's end (the
+/// sink holds at least the part's ray count), which only advances past kept ones.
+void emitColumn(const BlockShade& s, int c, int lane, int R, float time, ReturnSink& sink,
+                ScanResult& out) {
+  const std::size_t ray0 = static_cast<std::size_t>(c) * static_cast<std::size_t>(R);
+  std::int32_t* ray_hit = out.ray_hit.data() + ray0;
+  float* ray_range = out.ray_range_m.data() + ray0;
+  Eigen::Vector3f* xyz = sink.xyz_m;
+  float *intensity = sink.intensity, *time_out = sink.time_offset_s;
+  std::uint16_t* ring = sink.ring;
+  std::int32_t* hit = sink.hit_id;
+  std::size_t n = sink.n;
+  for (int r = 0; r < R; ++r) {
+    const std::size_t j = static_cast<std::size_t>(r) * kPacket + static_cast<std::size_t>(lane);
+    ray_hit[r] = s.code[j];
+    ray_range[r] = s.range[j];
+    xyz[n] = Eigen::Vector3f(s.x[j], s.y[j], s.z[j]);
+    intensity[n] = s.intensity[j];
+    time_out[n] = time;
+    ring[n] = static_cast<std::uint16_t>(r);
+    hit[n] = s.code[j];
+    n += static_cast<std::size_t>(s.kept[j]);
+  }
+  sink.n = n;
+}
+
 }  // namespace
 
 void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, CastScratch& scratch,
@@ -87,6 +105,7 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
   if (n <= 0) return;
   BlockColumn cols[kPacket];
   BlockLanes lanes;
+  ShadeLanes shade;
   ColumnPlane planes[kPacket];
   for (int i = 0; i < kPacket; ++i) {
     const int c = c0 + std::min(i, n - 1);
@@ -103,6 +122,12 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
     lanes.cos_az[i] = cos_az_[cs];
     lanes.sin_az[i] = sin_az_[cs];
     lanes.valid[i] = i < n ? -1 : 0;
+    const Eigen::Matrix4d T_out = (k.motion_compensated ? k.T_start_world : T.inverse()).matrix();
+    for (int a = 0; a < 3; ++a) {
+      shade.origin[a][i] = T.translation()[a];
+      for (int b = 0; b < 4; ++b) shade.T_out[4 * a + b][i] = T_out(a, b);
+    }
+    shade.ray0[i] = cs * static_cast<std::size_t>(R);
     if (i >= n) continue;
     cols[i].T_world_sensor = T;
     out.T_world_sensor_column[cs] = T;
@@ -120,8 +145,14 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
     if (!scratch.near.empty() && objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar,
                                              lanes.valid, scratch.near, object_lanes))
       m.intersectObjects8(object_lanes, rh);
+    if (k.avx2) shadePacketAvx2(k, rh, r, shade, scratch.shade);
   }
-  for (int i = 0; i < n; ++i) shadeColumn(k, c0 + i, cols[i].T_world_sensor, scratch, i, sink, out);
+  for (int i = 0; i < n; ++i) {
+    if (k.avx2)
+      emitColumn(scratch.shade, c0 + i, i, R, static_cast<float>(columnTime_s(c0 + i)), sink, out);
+    else
+      shadeColumn(k, c0 + i, cols[i].T_world_sensor, scratch, i, sink, out);
+  }
 }
 
 void LidarScanner::shadeColumn(const ScanConstants& k, int c, const Eigen::Isometry3d& T_c,

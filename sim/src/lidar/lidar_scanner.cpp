@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
@@ -10,6 +11,7 @@
 
 #include "lidar_cast.hpp"
 #include "ray_noise.hpp"
+#include "shade_avx2.hpp"
 
 namespace slammot::sim {
 namespace {
@@ -104,6 +106,14 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   k.tnear = static_cast<float>(config_.min_range_m);
   k.tfar = static_cast<float>(config_.max_range_m);
   k.attenuation_per_m = static_cast<float>(config_.atmosphere_attenuation_per_m);
+  k.min_range_m = config_.min_range_m;
+  k.range_noise_sigma_m = config_.range_noise_sigma_m;
+  k.dropout_probability = config_.dropout_probability;
+  k.weak_dropout_probability = config_.weak_dropout_probability;
+  k.weak_intensity_limit = config_.weak_intensity_limit;
+  k.motion_compensated = config_.motion_compensated;
+  static const bool avx2 = haveAvx2() && !std::getenv("SLAMMOT_NO_AVX2");
+  k.avx2 = avx2;
   // Blocks of kPacket columns (one packet per ring), in parts of kPartBlocks blocks that TBB hands
   // to whichever thread is free (the sweep's cost is uneven: halves measured 7.4 and 4.4 ms). Part
   // 0 writes straight into the output, the others into their own buffers, appended in column order

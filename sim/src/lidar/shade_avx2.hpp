@@ -1,0 +1,17 @@
+#pragma once
+// Shading of one ring packet eight lanes at once with AVX2 (private to sim/src/lidar): the same
+// operations in the same order as LidarScanner::shadeColumn, so the same bits, at about half the
+// instructions. Compiled for AVX2 by function attribute and taken only where the CPU has it.
+
+#include "lidar_cast.hpp"
+
+namespace slammot::sim {
+
+/// Whether this CPU (and OS) runs AVX2 code.
+bool haveAvx2();
+
+/// Shades ring r's packet into `out` (rays r * kPacket ..): hit code, range, kept flag, return.
+void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh, int r, const ShadeLanes& lanes,
+                     BlockShade& out);
+
+}  // namespace slammot::sim
