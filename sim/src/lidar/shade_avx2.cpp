@@ -37,8 +37,7 @@ SLAMMOT_AVX2 inline __m256i splitmix(__m256i x) {
 /// in the mantissa of 2^52, minus 2^52.
 SLAMMOT_AVX2 inline __m256d smallToDouble(__m256i v) {
   const __m256i magic = _mm256_set1_epi64x(0x4330000000000000ll);
-  return _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(v, magic)),
-                       _mm256_castsi256_pd(magic));
+  return _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(v, magic)), _mm256_castsi256_pd(magic));
 }
 
 /// uniformFromKey per lane: h >> 11 (< 2^53) converted exactly as two halves below 2^26 and 2^27.
@@ -89,6 +88,11 @@ SLAMMOT_AVX2 __m256 incidence8(const RayHitPacket& rh, const float (&f)[5][kPack
                           _mm256_cmp_ps(norm, _mm256_setzero_ps(), _CMP_GT_OQ));
 }
 
+/// All-ones lanes where `codes` is `c`.
+SLAMMOT_AVX2 inline __m256 isCode(__m256i codes, std::int32_t c) {
+  return _mm256_castsi256_ps(_mm256_cmpeq_epi32(codes, _mm256_set1_epi32(c)));
+}
+
 SLAMMOT_AVX2 inline __m256d load4(const float* p) { return _mm256_cvtps_pd(_mm_load_ps(p)); }
 
 /// The double-precision half of the shading for lanes o .. o + 3: noise, drop-out, the return in
@@ -98,8 +102,8 @@ SLAMMOT_AVX2 void shadeHalf(const ScanConstants& k, const RayHitPacket& rh, int 
                             BlockShade& out) {
   const std::size_t j = static_cast<std::size_t>(r) * kPacket + static_cast<std::size_t>(o);
   const __m256d I = load4(inten + o), range = load4(rh.ray.tfar + o);
-  const __m256i ray = _mm256_add_epi64(_mm256_load_si256(reinterpret_cast<const __m256i*>(L.ray0 + o)),
-                                       _mm256_set1_epi64x(r));
+  const __m256i ray = _mm256_add_epi64(
+      _mm256_load_si256(reinterpret_cast<const __m256i*>(L.ray0 + o)), _mm256_set1_epi64x(r));
   const __m256i noise_ray =
       _mm256_add_epi64(_mm256_set1_epi64x(static_cast<long long>(k.noise_key)), ray);
   const __m256i drop_ray =
@@ -108,9 +112,9 @@ SLAMMOT_AVX2 void shadeHalf(const ScanConstants& k, const RayHitPacket& rh, int 
       range, _mm256_mul_pd(_mm256_set1_pd(k.range_noise_sigma_m), gaussian(noise_ray)));
   const __m256d weak = _mm256_set1_pd(k.weak_intensity_limit),
                 p0 = _mm256_set1_pd(k.dropout_probability);
-  const __m256d p_weak = _mm256_add_pd(
-      p0, _mm256_mul_pd(_mm256_set1_pd(k.weak_dropout_probability),
-                        _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(I, weak))));
+  const __m256d p_weak =
+      _mm256_add_pd(p0, _mm256_mul_pd(_mm256_set1_pd(k.weak_dropout_probability),
+                                      _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(I, weak))));
   const __m256d p_drop = _mm256_blendv_pd(p0, p_weak, _mm256_cmp_pd(I, weak, _CMP_LT_OQ));
   const int dropped = _mm256_movemask_pd(
       _mm256_or_pd(_mm256_cmp_pd(noisy, _mm256_set1_pd(k.min_range_m), _CMP_LT_OQ),
@@ -140,33 +144,47 @@ SLAMMOT_AVX2 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh
                                   const ShadeLanes& lanes, BlockShade& out) {
   const Scene::Impl& m = *k.scene;
   const std::size_t j = static_cast<std::size_t>(r) * kPacket;
-  alignas(32) float f[5][kPacket], refl[kPacket], att[kPacket], inten[kPacket];
+  std::int32_t* code = out.code.data() + j;
+  alignas(32) float f[5][kPacket], att[kPacket], inten[kPacket];
   alignas(32) std::int32_t hit[kPacket], is_obj[kPacket];
-  for (int i = 0; i < kPacket; ++i) {
-    const unsigned inst = rh.hit.instID[0][i];
-    const int obj = m.objectIndex(inst);
-    const std::int32_t code = m.hitCode(inst, rh.hit.geomID[i], obj);
-    out.code[j + i] = code;
-    hit[i] = code != kHitNothing;
-    is_obj[i] = obj >= 0 ? -1 : 0;
-    static constexpr ObjectNormalFrame kNone{1.0f, 1.0f, 1.0f, 1.0f, 0.0f};
-    const ObjectNormalFrame& fr = obj >= 0 ? k.frames[static_cast<std::size_t>(obj)] : kNone;
-    f[0][i] = fr.length_m, f[1][i] = fr.width_m, f[2][i] = fr.height_m;
-    f[3][i] = fr.cos_yaw, f[4][i] = fr.sin_yaw;
-    refl[i] = reflectivity(code);
-    att[i] = std::exp(-k.attenuation_per_m * rh.ray.tfar[i]);
+  const __m256i invalid = _mm256_set1_epi32(-1);
+  const __m256i inst = _mm256_load_si256(reinterpret_cast<const __m256i*>(rh.hit.instID[0]));
+  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(inst, invalid)) == -1) {  // static hits only
+    for (int i = 0; i < kPacket; ++i)
+      code[i] = m.hitCode(RTC_INVALID_GEOMETRY_ID, rh.hit.geomID[i], -1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(is_obj), _mm256_setzero_si256());
+  } else {
+    for (int i = 0; i < kPacket; ++i) {
+      const unsigned id = rh.hit.instID[0][i];
+      const int obj = m.objectIndex(id);
+      code[i] = m.hitCode(id, rh.hit.geomID[i], obj);
+      is_obj[i] = obj >= 0 ? -1 : 0;
+      static constexpr ObjectNormalFrame kNone{1.0f, 1.0f, 1.0f, 1.0f, 0.0f};
+      const ObjectNormalFrame& fr = obj >= 0 ? k.frames[static_cast<std::size_t>(obj)] : kNone;
+      f[0][i] = fr.length_m, f[1][i] = fr.width_m, f[2][i] = fr.height_m;
+      f[3][i] = fr.cos_yaw, f[4][i] = fr.sin_yaw;
+    }
   }
-  const __m256 cos_inc =
-      incidence8(rh, f, _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(is_obj))));
-  const __m256 raw = _mm256_mul_ps(_mm256_mul_ps(_mm256_load_ps(refl), cos_inc), _mm256_load_ps(att));
+  // The attenuation's argument as the scalar code forms it, then std::exp lane by lane.
+  alignas(32) float arg[kPacket];
+  _mm256_store_ps(arg,
+                  _mm256_mul_ps(_mm256_set1_ps(-k.attenuation_per_m), _mm256_load_ps(rh.ray.tfar)));
+  for (int i = 0; i < kPacket; ++i) att[i] = std::exp(arg[i]);
+  const __m256i codes = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(code));
+  __m256 refl = _mm256_set1_ps(reflectivity(0));  // reflectivity(), one kind at a time
+  for (const std::int32_t kind : {kHitGround, kHitBuilding, kHitObstacle})
+    refl = _mm256_blendv_ps(refl, _mm256_set1_ps(reflectivity(kind)), isCode(codes, kind));
+  const __m256 hit_mask = _mm256_xor_ps(isCode(codes, kHitNothing), _mm256_castsi256_ps(invalid));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(hit),
+                     _mm256_srli_epi32(_mm256_castps_si256(hit_mask), 31));
+  const __m256 cos_inc = incidence8(
+      rh, f, _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(is_obj))));
+  const __m256 raw = _mm256_mul_ps(_mm256_mul_ps(refl, cos_inc), _mm256_load_ps(att));
   const __m256 I = _mm256_min_ps(_mm256_max_ps(raw, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
   _mm256_store_ps(inten, I);
   _mm256_storeu_ps(out.intensity.data() + j, I);
-  const __m256 hit_mask =
-      _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(hit)),
-                                             _mm256_setzero_si256()));
-  _mm256_storeu_ps(out.range.data() + j, _mm256_blendv_ps(_mm256_set1_ps(k.tfar),
-                                                           _mm256_load_ps(rh.ray.tfar), hit_mask));
+  _mm256_storeu_ps(out.range.data() + j,
+                   _mm256_blendv_ps(_mm256_set1_ps(k.tfar), _mm256_load_ps(rh.ray.tfar), hit_mask));
   shadeHalf(k, rh, r, 0, lanes, inten, hit, out);
   shadeHalf(k, rh, r, 4, lanes, inten, hit, out);
 }
