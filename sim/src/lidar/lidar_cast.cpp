@@ -142,9 +142,12 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
     RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
     fillRing(rh, r, lanes, cos_el_[r], sin_el_[r], k);
     m.intersectStatic8(lanes.valid, rh);
-    if (!scratch.near.empty() && objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar,
-                                             lanes.valid, scratch.near, object_lanes))
-      m.intersectObjects8(object_lanes, rh);
+    const bool objects =
+        !scratch.near.empty() &&
+        (k.avx2 ? objectLanesAvx2(rh, lanes.valid, scratch.near, object_lanes)
+                : objectLanes(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z, rh.ray.tfar, lanes.valid,
+                              scratch.near, object_lanes));
+    if (objects) m.intersectObjects8(object_lanes, rh);
     if (k.avx2) shadePacketAvx2(k, rh, r, shade, scratch.shade);
   }
   for (int i = 0; i < n; ++i) {

@@ -189,6 +189,34 @@ SLAMMOT_AVX2 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh
   shadeHalf(k, rh, r, 4, lanes, inten, hit, out);
 }
 
+SLAMMOT_AVX2 bool objectLanesAvx2(const RayHitPacket& rh, const int* valid,
+                                  const std::vector<NearObject>& near, int* lanes) {
+  const __m256 x = _mm256_load_ps(rh.ray.dir_x), y = _mm256_load_ps(rh.ray.dir_y),
+               z = _mm256_load_ps(rh.ray.dir_z), t = _mm256_load_ps(rh.ray.tfar);
+  __m256 worst = _mm256_set1_ps(1.0f);
+  for (const NearObject& s : near) {  // objectLanes' expressions, 8 lanes in one register
+    const __m256 vx = _mm256_set1_ps(s.v.x()), vy = _mm256_set1_ps(s.v.y()),
+                 vz = _mm256_set1_ps(s.v.z()), rad = _mm256_set1_ps(s.radius);
+    const __m256 entry =
+        _mm256_sub_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(vx, x), _mm256_mul_ps(vy, y)),
+                                    _mm256_mul_ps(vz, z)),
+                      rad);
+    const __m256 cx = _mm256_sub_ps(_mm256_mul_ps(vy, z), _mm256_mul_ps(vz, y)),
+                 cy = _mm256_sub_ps(_mm256_mul_ps(vz, x), _mm256_mul_ps(vx, z)),
+                 cz = _mm256_sub_ps(_mm256_mul_ps(vx, y), _mm256_mul_ps(vy, x));
+    const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(cx, cx), _mm256_mul_ps(cy, cy)),
+                                    _mm256_mul_ps(cz, cz));
+    const __m256 miss =
+        _mm256_max_ps(_mm256_sub_ps(d2, _mm256_mul_ps(rad, rad)), _mm256_sub_ps(entry, t));
+    worst = _mm256_min_ps(worst, miss);
+  }
+  const __m256i reach = _mm256_castps_si256(_mm256_cmp_ps(worst, _mm256_setzero_ps(), _CMP_LE_OQ));
+  const __m256i out =
+      _mm256_and_si256(reach, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(valid)));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(lanes), out);
+  return !_mm256_testz_si256(out, out);
+}
+
 }  // namespace slammot::sim
 
 #else  // not x86-64 GCC/Clang: the scalar path only
@@ -197,6 +225,9 @@ namespace slammot::sim {
 bool haveAvx2() { return false; }
 void shadePacketAvx2(const ScanConstants&, const RayHitPacket&, int, const ShadeLanes&,
                      BlockShade&) {}
+bool objectLanesAvx2(const RayHitPacket&, const int*, const std::vector<NearObject>&, int*) {
+  return false;
+}
 }  // namespace slammot::sim
 
 #endif

@@ -3,6 +3,8 @@
 // operations in the same order as LidarScanner::shadeColumn, so the same bits, at about half the
 // instructions. Compiled for AVX2 by function attribute and taken only where the CPU has it.
 
+#include <vector>
+
 #include "lidar_cast.hpp"
 
 namespace slammot::sim {
@@ -13,5 +15,9 @@ bool haveAvx2();
 /// Shades ring r's packet into `out` (rays r * kPacket ..): hit code, range, kept flag, return.
 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh, int r, const ShadeLanes& lanes,
                      BlockShade& out);
+
+/// objectLanes (object_cull.hpp) on a packet's rays, 8 lanes in one AVX2 register.
+bool objectLanesAvx2(const RayHitPacket& rh, const int* valid, const std::vector<NearObject>& near,
+                     int* lanes);
 
 }  // namespace slammot::sim
