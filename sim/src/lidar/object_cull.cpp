@@ -11,6 +11,13 @@ namespace {
 /// Covers float rounding in the tests below (coordinates of a few hundred metres) many times over.
 constexpr float kMargin_m = 0.1f;
 
+/// Half the world-axis extent of a box turned by its yaw.
+Eigen::Vector3d halfExtent(const Box3& b) {
+  const double c = std::abs(std::cos(b.yaw_rad)), s = std::abs(std::sin(b.yaw_rad));
+  return 0.5 * Eigen::Vector3d(c * b.length_m + s * b.width_m, s * b.length_m + c * b.width_m,
+                               b.height_m);
+}
+
 }  // namespace
 
 std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects) {
@@ -20,8 +27,12 @@ std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects) 
     const Box3 &a = o.box_start_world, &b = o.box_end_world;
     const double half_diag = 0.5 * std::max(a.size_m().norm(), b.size_m().norm());
     const double travel = 0.5 * (b.center_m - a.center_m).norm();
+    const Eigen::Vector3d ea = halfExtent(a), eb = halfExtent(b);
+    const Eigen::Vector3f margin = Eigen::Vector3f::Constant(kMargin_m);
     spheres.push_back({(0.5 * (a.center_m + b.center_m)).cast<float>(),
-                       static_cast<float>(half_diag + travel) + kMargin_m});
+                       static_cast<float>(half_diag + travel) + kMargin_m,
+                       (a.center_m - ea).cwiseMin(b.center_m - eb).cast<float>() - margin,
+                       (a.center_m + ea).cwiseMax(b.center_m + eb).cast<float>() + margin});
   }
   return spheres;
 }
@@ -48,7 +59,9 @@ void nearObjects(const std::vector<ObjectSphere>& spheres, const ColumnPlane* co
     const float slack = sphere.radius + (dist + d) * s + d;
     if (std::abs(v.dot(mid.normal)) <= slack && v.dot(mid.forward) >= -slack &&
         dist - sphere.radius - d <= max_range)
-      out.push_back({sphere.centre - o0, sphere.radius + spread});
+      out.push_back({sphere.centre - o0, sphere.radius + spread,
+                     sphere.lo - o0 - Eigen::Vector3f::Constant(spread),
+                     sphere.hi - o0 + Eigen::Vector3f::Constant(spread)});
   }
 }
 

@@ -16,17 +16,19 @@ namespace slammot::sim {
 struct ObjectSphere {
   Eigen::Vector3f centre;
   float radius = 0;
+  Eigen::Vector3f lo, hi;  ///< Corners of a world-axis box holding the object over the sweep.
 };
 
-/// An object sphere relative to one column's origin.
+/// An object sphere and box relative to one column's origin.
 struct NearObject {
   Eigen::Vector3f v;  ///< Centre minus the column's ray origin.
   float radius = 0;
+  Eigen::Vector3f lo, hi;  ///< Box corners minus the column's ray origin.
 };
 
 /// Embree interpolates an instance's matrix linearly, so each corner moves on the segment between
 /// its start and end places: within half the centre's travel plus the half diagonal of the
-/// midpoint.
+/// midpoint, and within the world-axis box around both places.
 std::vector<ObjectSphere> sweptSpheres(const std::vector<SceneObject>& objects);
 
 /// A column's ray origin and the half-plane its rays lie in: spanned by `forward` (the column's

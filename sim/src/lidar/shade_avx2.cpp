@@ -189,26 +189,34 @@ SLAMMOT_AVX2 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh
   shadeHalf(k, rh, r, 4, lanes, inten, hit, out);
 }
 
+/// Reciprocals kept finite: a zero component gives +-1e30, and the slab test below then sees
+/// the ray as parallel to that slab (inside it for every t or for none, no inf * 0).
+SLAMMOT_AVX2 inline __m256 finiteInverse(__m256 d) {
+  const __m256 tiny =
+      _mm256_cmp_ps(_mm256_andnot_ps(_mm256_set1_ps(-0.0f), d), _mm256_set1_ps(1e-30f), _CMP_LT_OQ);
+  return _mm256_blendv_ps(_mm256_div_ps(_mm256_set1_ps(1.0f), d), _mm256_set1_ps(1e30f), tiny);
+}
+
 SLAMMOT_AVX2 bool objectLanesAvx2(const RayHitPacket& rh, const int* valid,
                                   const std::vector<NearObject>& near, int* lanes) {
-  const __m256 x = _mm256_load_ps(rh.ray.dir_x), y = _mm256_load_ps(rh.ray.dir_y),
-               z = _mm256_load_ps(rh.ray.dir_z), t = _mm256_load_ps(rh.ray.tfar);
-  __m256 worst = _mm256_set1_ps(1.0f);
-  for (const NearObject& s : near) {  // objectLanes' expressions, 8 lanes in one register
-    const __m256 vx = _mm256_set1_ps(s.v.x()), vy = _mm256_set1_ps(s.v.y()),
-                 vz = _mm256_set1_ps(s.v.z()), rad = _mm256_set1_ps(s.radius);
-    const __m256 entry =
-        _mm256_sub_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(vx, x), _mm256_mul_ps(vy, y)),
-                                    _mm256_mul_ps(vz, z)),
-                      rad);
-    const __m256 cx = _mm256_sub_ps(_mm256_mul_ps(vy, z), _mm256_mul_ps(vz, y)),
-                 cy = _mm256_sub_ps(_mm256_mul_ps(vz, x), _mm256_mul_ps(vx, z)),
-                 cz = _mm256_sub_ps(_mm256_mul_ps(vx, y), _mm256_mul_ps(vy, x));
-    const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(cx, cx), _mm256_mul_ps(cy, cy)),
-                                    _mm256_mul_ps(cz, cz));
-    const __m256 miss =
-        _mm256_max_ps(_mm256_sub_ps(d2, _mm256_mul_ps(rad, rad)), _mm256_sub_ps(entry, t));
-    worst = _mm256_min_ps(worst, miss);
+  // A slab test against each near object's box (tighter than its sphere for a car: the sphere
+  // reaches 3 m above it), from t = 0 to the static hit; the boxes' margin covers the rounding.
+  const __m256 ix = finiteInverse(_mm256_load_ps(rh.ray.dir_x)),
+               iy = finiteInverse(_mm256_load_ps(rh.ray.dir_y)),
+               iz = finiteInverse(_mm256_load_ps(rh.ray.dir_z)), t = _mm256_load_ps(rh.ray.tfar);
+  __m256 worst = _mm256_set1_ps(1.0f);  // min over boxes of entry - exit: <= 0 where reached
+  for (const NearObject& s : near) {
+    const __m256 ax = _mm256_mul_ps(_mm256_set1_ps(s.lo.x()), ix),
+                 bx = _mm256_mul_ps(_mm256_set1_ps(s.hi.x()), ix),
+                 ay = _mm256_mul_ps(_mm256_set1_ps(s.lo.y()), iy),
+                 by = _mm256_mul_ps(_mm256_set1_ps(s.hi.y()), iy),
+                 az = _mm256_mul_ps(_mm256_set1_ps(s.lo.z()), iz),
+                 bz = _mm256_mul_ps(_mm256_set1_ps(s.hi.z()), iz);
+    const __m256 entry = _mm256_max_ps(_mm256_max_ps(_mm256_min_ps(ax, bx), _mm256_min_ps(ay, by)),
+                                       _mm256_max_ps(_mm256_min_ps(az, bz), _mm256_setzero_ps()));
+    const __m256 exit = _mm256_min_ps(_mm256_min_ps(_mm256_max_ps(ax, bx), _mm256_max_ps(ay, by)),
+                                      _mm256_min_ps(_mm256_max_ps(az, bz), t));
+    worst = _mm256_min_ps(worst, _mm256_sub_ps(entry, exit));
   }
   const __m256i reach = _mm256_castps_si256(_mm256_cmp_ps(worst, _mm256_setzero_ps(), _CMP_LE_OQ));
   const __m256i out =
