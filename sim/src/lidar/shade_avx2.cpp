@@ -64,8 +64,9 @@ SLAMMOT_AVX2 inline __m256d gaussian(__m256i key_plus_ray) {
 
 /// Cosine of incidence per lane (lidar_cast.cpp incidence()): object lanes' normals from box
 /// space, norm and dot in Eigen's order x + (y + z), 1 for a degenerate normal.
-SLAMMOT_AVX2 __m256 incidence8(const RayHitPacket& rh, const float (&f)[5][kPacket],
-                               __m256 is_obj) {
+SLAMMOT_AVX2 inline __attribute__((always_inline)) __m256 incidence8(const RayHitPacket& rh,
+                                                                     const float (&f)[5][kPacket],
+                                                                     __m256 is_obj) {
   __m256 nx = _mm256_load_ps(rh.hit.Ng_x), ny = _mm256_load_ps(rh.hit.Ng_y),
          nz = _mm256_load_ps(rh.hit.Ng_z);
   if (_mm256_movemask_ps(is_obj)) {
@@ -97,9 +98,9 @@ SLAMMOT_AVX2 inline __m256d load4(const float* p) { return _mm256_cvtps_pd(_mm_l
 
 /// The double-precision half of the shading for lanes o .. o + 3: noise, drop-out, the return in
 /// the output frame (shadeColumn's expressions, term by term).
-SLAMMOT_AVX2 void shadeHalf(const ScanConstants& k, const RayHitPacket& rh, int r, int o,
-                            const ShadeLanes& L, const float* inten, const std::int32_t* hit,
-                            BlockShade& out) {
+SLAMMOT_AVX2 inline __attribute__((always_inline)) void shadeHalf(
+    const ScanConstants& k, const RayHitPacket& rh, int r, int o, const ShadeLanes& L,
+    const float* inten, const std::int32_t* hit, BlockShade& out) {
   const std::size_t j = static_cast<std::size_t>(r) * kPacket + static_cast<std::size_t>(o);
   const __m256d I = load4(inten + o), range = load4(rh.ray.tfar + o);
   const __m256i ray = _mm256_add_epi64(
