@@ -69,6 +69,31 @@ float incidence(const RayHitPacket& rh, int i, const ObjectNormalFrame* frame,
   return n_norm > 0.0f ? std::abs(n.dot(d)) / n_norm : 1.0f;
 }
 
+/// Lane i of the block's packets for the column at sweep fraction s, fired from pose T.
+void setLane(int i, const Eigen::Isometry3d& T, double s, float cos_az, float sin_az,
+             BlockLanes& lanes) {
+  const Eigen::Matrix3f R_c = T.linear().cast<float>();
+  const Eigen::Vector3f o = T.translation().cast<float>();
+  for (int a = 0; a < 3; ++a) {
+    lanes.o[a][i] = o[a];
+    for (int b = 0; b < 3; ++b) lanes.R[3 * a + b][i] = R_c(a, b);
+  }
+  lanes.time[i] = static_cast<float>(s);
+  lanes.cos_az[i] = cos_az;
+  lanes.sin_az[i] = sin_az;
+}
+
+/// Lane i of the AVX2 shading's per-column constants (shadeColumn's T_out_world and origin).
+void setShadeLane(const ScanConstants& k, int i, const Eigen::Isometry3d& T, std::size_t ray0,
+                  ShadeLanes& shade) {
+  const Eigen::Matrix4d T_out = (k.motion_compensated ? k.T_start_world : T.inverse()).matrix();
+  for (int a = 0; a < 3; ++a) {
+    shade.origin[a][i] = T.translation()[a];
+    for (int b = 0; b < 4; ++b) shade.T_out[4 * a + b][i] = T_out(a, b);
+  }
+  shade.ray0[i] = ray0;
+}
+
 /// Records column c's rays (lane `lane` of the block) from the AVX2 shading into out.ray_* and
 /// appends its kept returns to the sink, branch-free: every ray is written at the sink's end (the
 /// sink holds at least the part's ray count), which only advances past kept ones.
@@ -112,26 +137,15 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
     const auto cs = static_cast<std::size_t>(c);
     const double s = static_cast<double>(c) / N;
     const Eigen::Isometry3d T = interpolatePose(k.T_world_sensor_start, k.T_world_sensor_end, s);
-    const Eigen::Matrix3f R_c = T.linear().cast<float>();
-    const Eigen::Vector3f o = T.translation().cast<float>();
-    for (int a = 0; a < 3; ++a) {
-      lanes.o[a][i] = o[a];
-      for (int b = 0; b < 3; ++b) lanes.R[3 * a + b][i] = R_c(a, b);
-    }
-    lanes.time[i] = static_cast<float>(s);
-    lanes.cos_az[i] = cos_az_[cs];
-    lanes.sin_az[i] = sin_az_[cs];
+    setLane(i, T, s, cos_az_[cs], sin_az_[cs], lanes);
     lanes.valid[i] = i < n ? -1 : 0;
-    const Eigen::Matrix4d T_out = (k.motion_compensated ? k.T_start_world : T.inverse()).matrix();
-    for (int a = 0; a < 3; ++a) {
-      shade.origin[a][i] = T.translation()[a];
-      for (int b = 0; b < 4; ++b) shade.T_out[4 * a + b][i] = T_out(a, b);
-    }
-    shade.ray0[i] = cs * static_cast<std::size_t>(R);
+    if (k.avx2) setShadeLane(k, i, T, cs * static_cast<std::size_t>(R), shade);
     if (i >= n) continue;
     cols[i].T_world_sensor = T;
     out.T_world_sensor_column[cs] = T;
-    planes[i] = {o, R_c * Eigen::Vector3f(cos_az_[cs], sin_az_[cs], 0.0f),
+    const Eigen::Matrix3f R_c = T.linear().cast<float>();
+    planes[i] = {T.translation().cast<float>(),
+                 R_c * Eigen::Vector3f(cos_az_[cs], sin_az_[cs], 0.0f),
                  R_c * Eigen::Vector3f(-sin_az_[cs], cos_az_[cs], 0.0f)};
   }
   nearObjects(k.spheres, planes, n, k.tfar, scratch.near);
@@ -139,7 +153,8 @@ void LidarScanner::castBlock(const ScanConstants& k, int c0, ReturnSink& sink, C
   // coherent than one column's beams (about 14 % less Embree time, same hits).
   alignas(64) int object_lanes[kPacket];
   for (int r = 0; r < R; ++r) {
-    RayHitPacket& rh = scratch.packets[static_cast<std::size_t>(r)];
+    // The AVX2 path shades each packet at once, so one packet (in L1) serves every ring.
+    RayHitPacket& rh = scratch.packets[k.avx2 ? 0 : static_cast<std::size_t>(r)];
     fillRing(rh, r, lanes, cos_el_[r], sin_el_[r], k);
     m.intersectStatic8(lanes.valid, rh);
     const bool objects =
