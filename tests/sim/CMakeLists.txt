@@ -1,9 +1,11 @@
 find_package(SUMO CONFIG REQUIRED)
 
 slammot_add_test(NAME test_sim_unit
-  SOURCES lidar_scanner_test.cpp visibility_test.cpp scenario_test.cpp
+  SOURCES lidar_scanner_test.cpp lidar_shading_test.cpp visibility_test.cpp scenario_test.cpp
   LIBS slammot_sim
   LABELS unit)
+# lidar_shading_test.cpp switches the ray caster's AVX2 shading (sim/src/lidar/shade_avx2.hpp).
+target_include_directories(test_sim_unit PRIVATE ${PROJECT_SOURCE_DIR}/sim/src/lidar)
 
 # Runs SUMO (libsumo, one simulation per process at a time); reads SUMO directly to cross-check.
 slammot_add_test(NAME test_sim_run

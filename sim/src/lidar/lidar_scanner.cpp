@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
@@ -112,8 +111,7 @@ void LidarScanner::scan(const Scene& scene, const Eigen::Isometry3d& T_world_sen
   k.weak_dropout_probability = config_.weak_dropout_probability;
   k.weak_intensity_limit = config_.weak_intensity_limit;
   k.motion_compensated = config_.motion_compensated;
-  static const bool avx2 = haveAvx2() && !std::getenv("SLAMMOT_NO_AVX2");
-  k.avx2 = avx2;
+  k.avx2 = avx2Shading();
   // Blocks of kPacket columns (one packet per ring), in parts of kPartBlocks blocks that TBB hands
   // to whichever thread is free (the sweep's cost is uneven: halves measured 7.4 and 4.4 ms). Part
   // 0 writes straight into the output, the others into their own buffers, appended in column order

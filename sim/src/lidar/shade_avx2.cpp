@@ -4,7 +4,9 @@
 
 #include "shade_avx2.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -139,7 +141,8 @@ SLAMMOT_AVX2 inline __attribute__((always_inline)) void shadeHalf(
 
 }  // namespace
 
-bool haveAvx2() { return __builtin_cpu_supports("avx2"); }
+/// The CPU (and OS, which __builtin_cpu_supports checks too) runs AVX2, and no one opted out.
+bool haveAvx2() { return __builtin_cpu_supports("avx2") && !std::getenv("SLAMMOT_NO_AVX2"); }
 
 SLAMMOT_AVX2 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh, int r,
                                   const ShadeLanes& lanes, BlockShade& out) {
@@ -240,3 +243,13 @@ bool objectLanesAvx2(const RayHitPacket&, const int*, const std::vector<NearObje
 }  // namespace slammot::sim
 
 #endif
+
+namespace slammot::sim {
+namespace {
+std::atomic<bool> avx2_shading{haveAvx2()};
+}  // namespace
+
+bool avx2Shading() { return avx2_shading.load(std::memory_order_relaxed); }
+void setAvx2Shading(bool on) { avx2_shading.store(on && haveAvx2(), std::memory_order_relaxed); }
+
+}  // namespace slammot::sim

@@ -9,8 +9,13 @@
 
 namespace slammot::sim {
 
-/// Whether this CPU (and OS) runs AVX2 code.
+/// Whether the CPU (and OS) runs AVX2 code and SLAMMOT_NO_AVX2 is unset.
 bool haveAvx2();
+/// Whether scans shade with shadePacketAvx2: haveAvx2() and setAvx2Shading(false) was not
+/// called.
+bool avx2Shading();
+/// Turns the AVX2 shading off (or back on where the CPU has it), for tests comparing both paths.
+void setAvx2Shading(bool on);
 
 /// Shades ring r's packet into `out` (rays r * kPacket ..): hit code, range, kept flag, return.
 void shadePacketAvx2(const ScanConstants& k, const RayHitPacket& rh, int r, const ShadeLanes& lanes,
