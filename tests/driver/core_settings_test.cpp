@@ -256,17 +256,24 @@ TEST(CoreSettings, CheckRunsOnTheSelectedMethods) {
                    .config.remove_dynamic_points);  // --keep-dynamic-points
 }
 
-TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
-  const fs::path dir = fs::temp_directory_path() / "slammot_core_settings_test";
+/// A 5 s scenario on the smoke network with the given core blocks; returns its path.
+std::string smokeScenarioWith(const std::string& dir_name, const std::string& blocks) {
+  const fs::path dir = fs::temp_directory_path() / dir_name;
   fs::create_directories(dir);
   const fs::path smoke = slammot::test::sourceDir() / "scenarios" / "smoke";
   std::ofstream(dir / "scenario.yaml")
       << "sumo:\n  net: " << (smoke / "smoke.net.xml").string()
       << "\n  routes: " << (smoke / "smoke.rou.xml").string() << "\nego: ego\nduration_s: 5\n"
-      << "tracker:\n  beta: 20\n  ab3dmot: {min_hits: 2}\nodometry: {voxel_size_m: 0.9}\n"
-      << "joint: {window_keyframes: 9}\n";
+      << blocks;
+  return (dir / "scenario.yaml").string();
+}
+
+TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
   RunOptions o;
-  o.scenario = (dir / "scenario.yaml").string();
+  o.scenario = smokeScenarioWith(
+      "slammot_core_settings_test",
+      "tracker:\n  beta: 20\n  ab3dmot: {min_hits: 2}\nodometry: {voxel_size_m: 0.9}\n"
+      "joint: {window_keyframes: 9}\n");
   o.methods = "conf";
   const ResolvedRun run = resolveRun(o);
   ASSERT_EQ(run.methods.size(), 1u);
@@ -282,15 +289,10 @@ TEST(CoreSettings, ScenarioCarriesTheCoreBlocks) {
 // A scenario's tracker block (and --set tracker.*) applies to every method, so it can hand the
 // baselines conf's report rule; --tracker-defaults gives each method its own defaults instead.
 TEST(CoreSettings, TrackerDefaultsIgnoreTheScenarioTrackerBlock) {
-  const fs::path dir = fs::temp_directory_path() / "slammot_core_settings_defaults_test";
-  fs::create_directories(dir);
-  const fs::path smoke = slammot::test::sourceDir() / "scenarios" / "smoke";
-  std::ofstream(dir / "scenario.yaml")
-      << "sumo:\n  net: " << (smoke / "smoke.net.xml").string()
-      << "\n  routes: " << (smoke / "smoke.rou.xml").string() << "\nego: ego\nduration_s: 5\n"
-      << "tracker: {beta: 20, report_min_mean_confidence: 0.4}\nodometry: {voxel_size_m: 0.9}\n";
   RunOptions o;
-  o.scenario = (dir / "scenario.yaml").string();
+  o.scenario = smokeScenarioWith(
+      "slammot_core_settings_defaults_test",
+      "tracker: {beta: 20, report_min_mean_confidence: 0.4}\nodometry: {voxel_size_m: 0.9}\n");
   o.methods = "conf,fg3dmot";
   const auto report = [](const ResolvedRun& r, std::size_t i) {
     return r.methods.at(i).config.tracker.classes.car.report_min_mean_confidence;
