@@ -112,12 +112,38 @@ def _methods(doc, path):
     return ms
 
 
+def _run_tracker_yaml(results_path):
+    """The tracker block a suite run ran with (its run_config.json), or None when not recorded."""
+    try:
+        return json.loads((results_path.parent / "run_config.json").read_text()).get("tracker_yaml")
+    except (OSError, ValueError):
+        return None
+
+
+def tracker_mismatches(sim_paths, kdoc):
+    """Suite runs whose tracker block differs from the replay's. A tracker block applies to every
+    method, so such a run compares the trackers under other settings than KITTI's (before
+    session 12 the road configuration gave every baseline conf's report rule this way)."""
+    kitti_yaml = (kdoc.get("tracker_yaml") or "").strip()
+    out = []
+    for p in sim_paths:
+        y = _run_tracker_yaml(p)
+        if y is not None and y.strip() != kitti_yaml:
+            out.append({"run": str(p), "tracker_yaml": y.strip(), "kitti_tracker_yaml": kitti_yaml})
+    return out
+
+
+def _one_line(yaml_text):
+    return "; ".join(line.strip() for line in yaml_text.splitlines() if line.strip()) or "(none)"
+
+
 def transfer(sim_paths, kitti_path):
     sims = [(p, _methods(d, p)) for p, d in (_load(s) for s in sim_paths)]
     kp, kdoc = _load(kitti_path)
     kitti = _methods(kdoc, kp)
     out = {"suite": [str(p) for p, _ in sims], "kitti": str(kp), "trackers": list(TRACKERS),
-           "goal": GOAL, "entries": []}
+           "goal": GOAL, "tracker_mismatch": tracker_mismatches([p for p, _ in sims], kdoc),
+           "entries": []}
     for cls in CLASSES:
         for metric in METRICS:
             mean, pooled, n_used = _suite_values(sims, cls, metric)
@@ -155,4 +181,11 @@ def table_text(doc):
         k = " > ".join(f"{t} {e['kitti'][t]:.3f}" for t in e["kitti_rank"])
         tp = f"{e['tau_pooled']:.3f}" if e.get("tau_pooled") is not None else "-"
         out.append(f"| {e['class']} | {e['metric']} | {s} | {k} | {e['tau']:.3f} | {e['verdict']} | {tp} |")
+    bad = doc.get("tracker_mismatch") or []
+    if bad:
+        out += ["", f"warning: {len(bad)} of {len(doc['suite'])} suite runs ran with tracker settings the KITTI "
+                f"replay did not use (replay: {_one_line(bad[0]['kitti_tracker_yaml'])}; first run {bad[0]['run']}: "
+                f"{_one_line(bad[0]['tracker_yaml'])}). "
+                "A tracker block applies to every method, so these rankings compare the trackers under other "
+                "settings (scripts/transfer-check runs the suite with --tracker-defaults)."]
     return "\n".join(out) + "\n"

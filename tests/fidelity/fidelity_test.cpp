@@ -196,6 +196,41 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
   EXPECT_NE(text.str().find("| car | hota |"), std::string::npos) << text.str();
 }
 
+// A suite run whose tracker block is not the replay's ranks the trackers under other settings
+// (the block reaches every method): the check names such runs and warns.
+TEST(FidelityTransfer, SuiteRunsWithOtherTrackerSettingsThanTheReplayAreNamed) {
+  const fs::path d = tempDir("transfer-tracker-mismatch");
+  const nlohmann::json methods = {simMethod("conf", .7, .9), simMethod("conf-pred", .6, .8),
+                                  simMethod("fg3dmot", .65, .7), simMethod("ab3dmot", .5, .6)};
+  writeResults(d / "defaults" / "results.json", methods);
+  std::ofstream(d / "defaults" / "run_config.json") << R"({"tracker_yaml": ""})";
+  writeResults(d / "tuned" / "results.json", methods);
+  std::ofstream(d / "tuned" / "run_config.json")
+      << R"({"tracker_yaml": "{report_min_mean_confidence: 0.7}\n"})";
+  writeResults(d / "k" / "results.json",
+               {kittiMethod("conf", .7, .9), kittiMethod("conf-pred", .6, .6),
+                kittiMethod("fg3dmot", .65, .8), kittiMethod("ab3dmot", .62, .7)});
+  FidelityOptions o;
+  o.transfer = true;
+  o.suite_results = {d / "defaults", d / "tuned"};
+  o.kitti_results = d / "k";
+  o.out_dir = d / "out";
+  std::ostringstream text, log;
+  ASSERT_EQ(fidelityCommand(o, text, log), 0);
+  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  ASSERT_EQ(doc["tracker_mismatch"].size(), 1u) << doc["tracker_mismatch"].dump();
+  EXPECT_NE(doc["tracker_mismatch"][0]["run"].get<std::string>().find("tuned"), std::string::npos);
+  EXPECT_EQ(doc["tracker_mismatch"][0]["tracker_yaml"], "{report_min_mean_confidence: 0.7}");
+  EXPECT_NE(text.str().find("warning: 1 of 2 suite runs ran with tracker settings"),
+            std::string::npos)
+      << text.str();
+  o.suite_results = {d / "defaults"};  // every run as the replay: no warning
+  o.out_dir = d / "out-same";
+  std::ostringstream same, log2;
+  ASSERT_EQ(fidelityCommand(o, same, log2), 0);
+  EXPECT_EQ(same.str().find("warning"), std::string::npos) << same.str();
+}
+
 /// A run's method entry with the CLEAR MOT counts behind its MOTA (fn + fp = errors).
 nlohmann::json countedMethod(const std::string& name, long num_gt, long errors) {
   nlohmann::json m =

@@ -22,17 +22,17 @@ def run(cmd):
 
 
 def produce(slammot, work):
-    """Real outputs: a short smoke run, its export replayed in full and tracking-only mode, and
-    `slammot eval` of the replay's results with the sweep."""
+    """Real outputs: a short smoke run, its export replayed in full and tracking-only mode,
+    `slammot eval` of the replay's results with the sweep, fidelity and the transfer check."""
     if work.exists():
         shutil.rmtree(work)
     work.mkdir(parents=True)
-    run([slammot, "run", "smoke", "--frames", "6", "--method", "conf,ab3dmot", "--quiet",
+    run([slammot, "run", "smoke", "--frames", "6", "--method", "all", "--quiet",
          "--no-report", "--out", work / "run"])
     run([slammot, "export", "smoke", "--frames", "6", "--out", work / "export"])
     run([slammot, "kitti", "--root", work / "export", "--method", "conf", "--mode", "full",
          "--quiet", "--out", work / "kitti_full"])
-    run([slammot, "kitti", "--root", work / "export", "--method", "conf,ab3dmot", "--mode",
+    run([slammot, "kitti", "--root", work / "export", "--method", "all", "--mode",
          "tracking", "--no-sweep", "--quiet", "--out", work / "kitti_tracking"])
     run([slammot, "eval", "--gt", work / "export", "--results", work / "kitti_full" / "conf" / "data",
          "--seqmap", work / "export" / "evaluate_tracking.seqmap", "--class", "all", "--sweep",
@@ -41,7 +41,11 @@ def produce(slammot, work):
     run([slammot, "fidelity", "--kitti", work / "export", "--detections", work / "export" / "detections",
          "--seqmap", work / "export" / "evaluate_tracking.seqmap", "--poses", work / "export" / "poses",
          "--profile", "pvrcnn", "--scenario", "smoke", "--frames", "6", "--out", work / "fidelity"])
+    # the transfer check needs all four trackers on both sides (hence --method all above)
+    run([slammot, "fidelity", "--transfer", "--suite", work / "run", "--kitti-results",
+         work / "kitti_tracking", "--out", work / "transfer"])
     return {
+        work / "transfer" / "transfer.json": "transfer",
         work / "fidelity" / "fidelity.json": "fidelity",
         work / "run" / "results.json": "run-results",
         work / "run" / "run_config.json": "run-config",
