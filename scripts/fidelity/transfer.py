@@ -113,11 +113,18 @@ def _methods(doc, path):
 
 
 def _run_tracker_yaml(results_path):
-    """The tracker block a suite run ran with (its run_config.json), or None when not recorded."""
-    try:
-        return json.loads((results_path.parent / "run_config.json").read_text()).get("tracker_yaml")
-    except (OSError, ValueError):
+    """The tracker block a suite run ran with (its run_config.json), or None when not recorded;
+    a run_config.json that is there but unreadable is an error, not a silent pass."""
+    cfg = results_path.parent / "run_config.json"
+    if not cfg.is_file():
         return None
+    try:
+        y = json.loads(cfg.read_text()).get("tracker_yaml")
+    except (OSError, ValueError, AttributeError) as e:
+        raise InputError(f"{cfg}: {e}") from None
+    if y is not None and not isinstance(y, str):
+        raise InputError(f"{cfg}: tracker_yaml is not a string")
+    return y
 
 
 def tracker_mismatches(sim_paths, kdoc):
