@@ -158,6 +158,27 @@ nlohmann::json kittiMethod(const std::string& name, double hota, double mota) {
   return {{"method", name}, {"evaluations", nlohmann::json::array({e})}};
 }
 
+/// `fidelity --transfer` of these suite runs against the replay at `kitti`: transfer.json and
+/// the printed table.
+std::pair<nlohmann::json, std::string> runTransfer(const std::vector<fs::path>& suite,
+                                                   const fs::path& kitti, const fs::path& out) {
+  FidelityOptions o;
+  o.transfer = true;
+  o.suite_results = suite;
+  o.kitti_results = kitti;
+  o.out_dir = out;
+  std::ostringstream text, log;
+  EXPECT_EQ(fidelityCommand(o, text, log), 0) << log.str();
+  return {nlohmann::json::parse(slurp(out / "transfer.json")), text.str()};
+}
+
+/// A replay ranking conf > fg3dmot > ab3dmot > conf-pred on both metrics.
+void writeKittiReplay(const fs::path& dir) {
+  writeResults(dir / "results.json",
+               {kittiMethod("conf", .7, .9), kittiMethod("conf-pred", .6, .6),
+                kittiMethod("fg3dmot", .65, .8), kittiMethod("ab3dmot", .62, .7)});
+}
+
 TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
   const fs::path d = tempDir("transfer");
   // Suite means: HOTA conf .70 > conf-pred .65 > fg3dmot .60 > ab3dmot .50 (two runs averaged).
@@ -171,14 +192,7 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
   writeResults(d / "k" / "results.json",
                {kittiMethod("conf", .68, .1), kittiMethod("conf-pred", .64, .2),
                 kittiMethod("fg3dmot", .66, .3), kittiMethod("ab3dmot", .60, .4)});
-  FidelityOptions o;
-  o.transfer = true;
-  o.suite_results = {d / "s1", d / "s2" / "results.json"};
-  o.kitti_results = d / "k";
-  o.out_dir = d / "out";
-  std::ostringstream text, log;
-  ASSERT_EQ(fidelityCommand(o, text, log), 0);
-  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  const auto [doc, text] = runTransfer({d / "s1", d / "s2" / "results.json"}, d / "k", d / "out");
   EXPECT_EQ(doc["schema_version"], 1);
   for (const auto& e : doc["entries"]) {
     if (e["class"] != "car") {
@@ -193,7 +207,7 @@ TEST(FidelityTransfer, KendallTauOfTheTwoRankings) {
       EXPECT_EQ(e["verdict"], "fail");
     }
   }
-  EXPECT_NE(text.str().find("| car | hota |"), std::string::npos) << text.str();
+  EXPECT_NE(text.find("| car | hota |"), std::string::npos) << text;
 }
 
 // A suite run whose tracker block is not the replay's ranks the trackers under other settings
@@ -207,28 +221,16 @@ TEST(FidelityTransfer, SuiteRunsWithOtherTrackerSettingsThanTheReplayAreNamed) {
   writeResults(d / "tuned" / "results.json", methods);
   std::ofstream(d / "tuned" / "run_config.json")
       << R"({"tracker_yaml": "{report_min_mean_confidence: 0.7}\n"})";
-  writeResults(d / "k" / "results.json",
-               {kittiMethod("conf", .7, .9), kittiMethod("conf-pred", .6, .6),
-                kittiMethod("fg3dmot", .65, .8), kittiMethod("ab3dmot", .62, .7)});
-  FidelityOptions o;
-  o.transfer = true;
-  o.suite_results = {d / "defaults", d / "tuned"};
-  o.kitti_results = d / "k";
-  o.out_dir = d / "out";
-  std::ostringstream text, log;
-  ASSERT_EQ(fidelityCommand(o, text, log), 0);
-  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  writeKittiReplay(d / "k");
+  const auto [doc, text] = runTransfer({d / "defaults", d / "tuned"}, d / "k", d / "out");
   ASSERT_EQ(doc["tracker_mismatch"].size(), 1u) << doc["tracker_mismatch"].dump();
   EXPECT_NE(doc["tracker_mismatch"][0]["run"].get<std::string>().find("tuned"), std::string::npos);
   EXPECT_EQ(doc["tracker_mismatch"][0]["tracker_yaml"], "{report_min_mean_confidence: 0.7}");
-  EXPECT_NE(text.str().find("warning: 1 of 2 suite runs ran with tracker settings"),
-            std::string::npos)
-      << text.str();
-  o.suite_results = {d / "defaults"};  // every run as the replay: no warning
-  o.out_dir = d / "out-same";
-  std::ostringstream same, log2;
-  ASSERT_EQ(fidelityCommand(o, same, log2), 0);
-  EXPECT_EQ(same.str().find("warning"), std::string::npos) << same.str();
+  EXPECT_NE(text.find("warning: 1 of 2 suite runs ran with tracker settings"), std::string::npos)
+      << text;
+  // every run as the replay: no warning
+  const std::string same = runTransfer({d / "defaults"}, d / "k", d / "out-same").second;
+  EXPECT_EQ(same.find("warning"), std::string::npos) << same;
 }
 
 /// A run's method entry with the CLEAR MOT counts behind its MOTA (fn + fp = errors).
@@ -252,17 +254,8 @@ TEST(FidelityTransfer, RunsWithCountsAreAlsoPooledAsTheDevkitPoolsSequences) {
   writeResults(d / "large" / "results.json",
                {countedMethod("conf", 1000, 100), countedMethod("conf-pred", 1000, 400),
                 countedMethod("fg3dmot", 1000, 200), countedMethod("ab3dmot", 1000, 300)});
-  writeResults(d / "k" / "results.json",
-               {kittiMethod("conf", .7, .9), kittiMethod("conf-pred", .6, .6),
-                kittiMethod("fg3dmot", .65, .8), kittiMethod("ab3dmot", .62, .7)});
-  FidelityOptions o;
-  o.transfer = true;
-  o.suite_results = {d / "small", d / "large"};
-  o.kitti_results = d / "k";
-  o.out_dir = d / "out";
-  std::ostringstream text, log;
-  ASSERT_EQ(fidelityCommand(o, text, log), 0);
-  const auto doc = nlohmann::json::parse(slurp(d / "out" / "transfer.json"));
+  writeKittiReplay(d / "k");
+  const nlohmann::json doc = runTransfer({d / "small", d / "large"}, d / "k", d / "out").first;
   bool seen = false;
   for (const auto& e : doc["entries"]) {
     if (e["class"] != "car" || e["metric"] != "mota") continue;
